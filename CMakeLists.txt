@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(kinegen VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(KINEGEN_WERROR "Treat warnings as errors" OFF)
+option(KINEGEN_BUILD_TESTS "Build the tests" ON)
+option(KINEGEN_BUILD_BENCH "Build the benchmarks" OFF)
+set(KINEGEN_WARNINGS -Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports -Wrestrict false positives inside std::string concatenation (GCC bug 105329).
+  list(APPEND KINEGEN_WARNINGS -Wno-restrict)
+endif()
+if(KINEGEN_WERROR)
+  list(APPEND KINEGEN_WARNINGS -Werror)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+add_subdirectory(runtime)
+add_subdirectory(generator)
+include(cmake/KinegenGenerate.cmake)
+
+if(KINEGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(KINEGEN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# kinegen_generate() — see issue 3

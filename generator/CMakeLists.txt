@@ -1,0 +1,31 @@
+add_library(kinegen_core STATIC
+  spec/spec_parser.cpp
+  symbolic/ring.cpp
+  symbolic/chain.cpp
+  symbolic/kinematics.cpp
+  symbolic/determinant.cpp
+  symbolic/factorization.cpp
+  symbolic/canonical.cpp
+  symbolic/angle_sums.cpp
+  symbolic/numeric_eval.cpp
+  analysis/progress.cpp
+  analysis/singular_conditions.cpp
+  analysis/analysis.cpp
+  report/report.cpp
+  report/text_report.cpp
+  report/latex_report.cpp
+  report/json_report.cpp
+  codegen/code_builder.cpp
+  codegen/emit_robot.cpp
+  cli/atomic_file.cpp
+  cli/commands.cpp)
+target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
+target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
+find_package(Threads REQUIRED)
+target_link_libraries(kinegen_core PUBLIC Threads::Threads)
+
+add_executable(kinegen cli/main.cpp)
+target_link_libraries(kinegen PRIVATE kinegen_core)
+target_compile_options(kinegen PRIVATE ${KINEGEN_WARNINGS})
+install(TARGETS kinegen EXPORT kinegenTargets RUNTIME DESTINATION bin)

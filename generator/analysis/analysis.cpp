@@ -1,0 +1,147 @@
+#include "analysis/analysis.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+namespace kinegen {
+
+using namespace GiNaC;
+
+namespace {
+
+// Joint axes (direction, point) in the base frame at configuration q, from the symbolic chain.
+struct Axis {
+  Eigen::Vector3d z, o;
+};
+
+std::vector<Axis> axes_at(const Ring& ring, const Chain& chain, const std::vector<Transform>& rel,
+                          const std::vector<double>& q) {
+  std::vector<Axis> out;
+  for (int op : chain.joint_op) {
+    Axis a;
+    for (int k = 0; k < 3; ++k) {
+      a.z[k] = ring.evaluate(rel[op].R[k][2], q);
+      a.o[k] = ring.evaluate(rel[op].p[k], q);
+    }
+    out.push_back(a);
+  }
+  return out;
+}
+
+std::string names(const Ring& ring, const std::vector<int>& js) {
+  std::string s;
+  for (size_t i = 0; i < js.size(); ++i)
+    s += (i == 0 ? "" : (i + 1 == js.size() ? " and " : ", ")) + ring.joints()[js[i]].name;
+  return s;
+}
+
+// Structural reasons for a rank-deficient J, checked at several random configurations.
+std::vector<std::string> explain_structure(const Ring& ring, const Chain& chain, int rank) {
+  auto rel = poses_relative_to(ring, chain, 0);
+  const int n = static_cast<int>(chain.joint_op.size());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-M_PI, M_PI);
+  std::vector<std::vector<Axis>> samples;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> q(n);
+    for (auto& x : q) x = u(rng);
+    samples.push_back(axes_at(ring, chain, rel, q));
+  }
+  auto revolute = [&](int j) { return ring.joints()[j].type == JointType::Revolute; };
+  auto parallel = [&](int i, int j) {
+    for (auto& s : samples)
+      if (s[i].z.cross(s[j].z).norm() > 1e-9) return false;
+    return true;
+  };
+  auto coincident = [&](int i, int j) {
+    if (!parallel(i, j)) return false;
+    for (auto& s : samples)
+      if (s[i].z.cross(s[j].o - s[i].o).norm() > 1e-9) return false;
+    return true;
+  };
+  std::vector<std::string> out;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      if (revolute(i) && revolute(j) && coincident(i, j))
+        out.push_back("the axes of joints " + names(ring, {i, j}) +
+                      " coincide: columns " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+                      " of J are identical, so " + names(ring, {i, j}) + " move the arm the same way");
+      if (!revolute(i) && !revolute(j) && parallel(i, j))
+        out.push_back("prismatic joints " + names(ring, {i, j}) + " slide along parallel axes: their columns of J are equal");
+    }
+  std::vector<bool> grouped(n, false);
+  for (int i = 0; i < n; ++i) {
+    if (!revolute(i) || grouped[i]) continue;
+    std::vector<int> g{i};
+    for (int j = i + 1; j < n; ++j)
+      if (revolute(j) && parallel(i, j)) g.push_back(j);
+    for (int j : g) grouped[j] = true;
+    if (g.size() > 3)
+      out.push_back(std::to_string(g.size()) + " revolute axes are parallel (joints " + names(ring, g) +
+                    "): parallel axes contribute at most 3 independent motions (one rotation, two "
+                    "translations)");
+  }
+  if (out.empty())
+    out.push_back("no coincident or over-large parallel axis groups were found; the rank is " +
+                  std::to_string(rank) + " at every configuration sampled");
+  return out;
+}
+
+}  // namespace
+
+std::string Analysis::pose_name(int pose) const {
+  if (pose == 0) return "the base frame";
+  for (size_t i = 0; i < chain.link_end.size(); ++i)
+    if (chain.link_end[i] == pose) return "frame " + std::to_string(i + 1);
+  for (size_t j = 0; j < chain.joint_op.size(); ++j)
+    if (chain.joint_op[j] == pose) return "the axis frame of joint " + std::to_string(j + 1);
+  return "pose " + std::to_string(pose);
+}
+
+Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
+  Progress progress(opt.quiet);
+  Analysis a;
+  a.spec = spec;
+  a.ring = std::make_unique<Ring>(spec);
+  Ring& ring = *a.ring;
+
+  progress.phase("forward kinematics");
+  a.chain = lower_to_chain(spec, ring);
+  a.frames = link_frames(ring, a.chain);
+
+  progress.phase("Jacobian");
+  a.jacobian = base_jacobian(ring, a.chain);
+  const SymMatrix task = select_rows(a.jacobian, spec.task_rows);
+  a.square = task.size() == static_cast<size_t>(spec.dof());
+
+  progress.phase("generic rank");
+  std::mt19937_64 rng(12345);
+  for (int k = 0; k < 3; ++k) a.generic_rank = std::max(a.generic_rank, exact_rank_at_random_point(ring, task, rng));
+
+  a.roles = joint_roles(ring);
+  if (a.square) {
+    progress.phase("determinant");
+    a.det_frame = choose_determinant_frame(ring, a.chain, spec.task_rows);
+    a.det = determinant(ring, a.det_frame.J);
+    a.identically_singular = a.det.is_zero();
+    if (!a.identically_singular) {
+      progress.phase("factoring");
+      a.factorization = factor_in_ring(ring, a.det);
+      progress.phase("conditions");
+      uint64_t seed = 1;
+      for (const auto& f : a.factorization.factors)
+        a.conditions.push_back(describe_factor(ring, f, a.roles, seed++));
+    }
+  }
+  if (a.generic_rank < static_cast<int>(std::min(task.size(), static_cast<size_t>(spec.dof()))) ||
+      a.identically_singular) {
+    progress.phase("structure");
+    a.structure = explain_structure(ring, a.chain, a.generic_rank);
+  }
+  progress.finish();
+  a.timings = progress.timings();
+  return a;
+}
+
+}  // namespace kinegen

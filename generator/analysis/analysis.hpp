@@ -1,0 +1,41 @@
+// The whole symbolic analysis of one robot: a pure function of the spec.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/progress.hpp"
+#include "analysis/singular_conditions.hpp"
+#include "symbolic/determinant.hpp"
+#include "symbolic/factorization.hpp"
+#include "symbolic/kinematics.hpp"
+
+namespace kinegen {
+
+struct AnalysisOptions {
+  bool quiet = false;
+};
+
+struct Analysis {
+  RobotSpec spec;
+  std::unique_ptr<Ring> ring;  // owns the symbols every expression below refers to
+  Chain chain;
+  std::vector<Transform> frames;  // T_0^i, i = 1..n, base frame
+  SymMatrix jacobian;             // 6 x n, base frame, tool origin
+  bool square = false;            // task Jacobian square
+  int generic_rank = 0;           // of the task Jacobian
+  bool identically_singular = false;
+  DeterminantFrame det_frame;
+  ex det;  // of the task Jacobian, normal form (square only)
+  RingFactorization factorization;
+  JointRoles roles;
+  std::vector<SingularCondition> conditions;  // one per factor, in factorization order
+  std::vector<std::string> structure;         // why J is rank-deficient, in words
+  std::vector<std::pair<std::string, double>> timings;
+  std::string pose_name(int pose) const;      // "frame 3", "tool frame", "joint 4 axis frame"
+};
+
+Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt = {});
+
+}  // namespace kinegen

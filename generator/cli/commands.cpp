@@ -1,0 +1,77 @@
+#include "cli/commands.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "analysis/analysis.hpp"
+#include "cli/atomic_file.hpp"
+#include "codegen/emit_robot.hpp"
+#include "report/report.hpp"
+#include "spec/spec_parser.hpp"
+
+namespace kinegen::cli {
+
+namespace {
+
+struct Parsed {
+  std::string spec, output, format = "text";
+  bool quiet = false, frames = false;
+};
+
+Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
+  Parsed p;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--quiet" || a == "-q") p.quiet = true;
+    else if (allow_format && a == "--frames") p.frames = true;
+    else if (allow_format && a == "--format") p.format = value();
+    else if (allow_format && a.rfind("--format=", 0) == 0) p.format = a.substr(9);
+    else if (a == "-o" || a == "--output") p.output = value();
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+    else if (p.spec.empty()) p.spec = a;
+    else throw UsageError("more than one spec file given ('" + p.spec + "', '" + a + "')");
+  }
+  if (p.spec.empty()) throw UsageError("no spec file given");
+  return p;
+}
+
+}  // namespace
+
+int analyze(const std::vector<std::string>& args) {
+  Parsed p = parse_args(args, true);
+  ReportFormat f;
+  if (p.format == "text") f = ReportFormat::Text;
+  else if (p.format == "markdown" || p.format == "md") f = ReportFormat::Markdown;
+  else if (p.format == "latex") f = ReportFormat::Latex;
+  else if (p.format == "json") f = ReportFormat::Json;
+  else throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
+  RobotSpec spec = parse_robot_spec_file(p.spec);
+  Analysis a = analyze(spec, {p.quiet});
+  std::string out = render_report(a, f, {p.frames});
+  if (p.output.empty()) std::fwrite(out.data(), 1, out.size(), stdout);
+  else write_file_atomically(p.output, out);
+  return 0;
+}
+
+int generate(const std::vector<std::string>& args) {
+  Parsed p = parse_args(args, false);
+  if (p.output.empty()) throw UsageError("generate needs -o DIR");
+  RobotSpec spec = parse_robot_spec_file(p.spec);
+  Analysis a = analyze(spec, {p.quiet});
+  auto files = emit_robot_files(a);
+  // Everything is rendered before anything is written; each file is renamed into place whole.
+  namespace fs = std::filesystem;
+  for (auto& [rel, content] : files) {
+    fs::path path = fs::path(p.output) / rel;
+    fs::create_directories(path.parent_path());
+    write_file_atomically(path.string(), content);
+  }
+  return 0;
+}
+
+}  // namespace kinegen::cli

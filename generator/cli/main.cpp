@@ -1,0 +1,51 @@
+// kinegen: verbs analyze and generate. Exit codes: 0 success, 2 bad input or usage, 1 internal error.
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "spec/spec_error.hpp"
+#include "version.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage:\n"
+    "  kinegen analyze SPEC [--format text|markdown|latex|json] [--frames] [--quiet] [-o FILE]\n"
+    "  kinegen generate SPEC -o DIR [--quiet]\n"
+    "  kinegen --version\n"
+    "exit status: 0 success, 2 bad input or usage, 1 internal error\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::printf("kinegen %s\n", kinegen::kKinegenVersion);
+    return 0;
+  }
+  try {
+    const std::string verb = args[0];
+    std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (verb == "analyze") return kinegen::cli::analyze(rest);
+    if (verb == "generate") return kinegen::cli::generate(rest);
+    std::fprintf(stderr, "kinegen: unknown command '%s'\n%s", verb.c_str(), kUsage);
+    return 2;
+  } catch (const kinegen::cli::UsageError& e) {
+    std::fprintf(stderr, "kinegen: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const kinegen::SpecError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kinegen: internal error: %s\n", e.what());
+    return 1;
+  }
+}

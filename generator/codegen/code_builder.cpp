@@ -1,0 +1,99 @@
+#include "codegen/code_builder.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace kinegen {
+
+std::string CodeBuilder::literal(double x) {
+  // The shortest decimal that reads back as the same double.
+  char buf[40];
+  for (int prec = 15; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
+  std::string s = buf;
+  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string CodeBuilder::operand(const CodeValue& v) {
+  return v.kind == CodeValue::Kind::Number ? literal(std::fabs(v.number)) : v.code;
+}
+
+CodeValue CodeBuilder::neg(CodeValue a) const {
+  if (a.kind == CodeValue::Kind::Number) a.number = -a.number;
+  else a.negated = !a.negated;
+  return a;
+}
+
+CodeValue CodeBuilder::temp(const std::string& expr, bool scalar, bool negated) {
+  auto it = cse_.find(expr);
+  std::string name;
+  if (it != cse_.end()) {
+    name = it->second;
+  } else {
+    name = "t" + std::to_string(next_++);
+    cse_.emplace(expr, name);
+    lines_.push_back(std::string("const ") + (scalar ? "double " : "S ") + name + " = " + expr + ";");
+  }
+  CodeValue v = sym(name, scalar);
+  v.negated = negated;
+  return v;
+}
+
+CodeValue CodeBuilder::mul(const CodeValue& a, const CodeValue& b) {
+  using K = CodeValue::Kind;
+  if (a.is_zero() || b.is_zero()) return num(0);
+  if (a.kind == K::Number && b.kind == K::Number) return num(a.number * b.number);
+  if (a.kind == K::Number || b.kind == K::Number) {
+    const CodeValue& n = a.kind == K::Number ? a : b;
+    CodeValue s = a.kind == K::Number ? b : a;
+    if (n.number == 1) return s;
+    if (n.number == -1) return neg(s);
+    bool negated = s.negated != (n.number < 0);
+    ++muls_;
+    return temp(literal(std::fabs(n.number)) + " * " + s.code, s.scalar, negated);
+  }
+  // Canonical operand order so that a*b and b*a share one temporary.
+  std::string x = operand(a), y = operand(b);
+  if (y < x) std::swap(x, y);
+  ++muls_;
+  return temp(x + " * " + y, a.scalar && b.scalar, a.negated != b.negated);
+}
+
+CodeValue CodeBuilder::add(const CodeValue& a, const CodeValue& b) {
+  using K = CodeValue::Kind;
+  if (a.is_zero()) return b;
+  if (b.is_zero()) return a;
+  if (a.kind == K::Number && b.kind == K::Number) return num(a.number + b.number);
+  const bool an = a.kind == K::Number ? a.number < 0 : a.negated;
+  const bool bn = b.kind == K::Number ? b.number < 0 : b.negated;
+  std::string x = operand(a), y = operand(b);
+  const bool scalar = a.scalar && b.scalar;
+  ++adds_;
+  if (an == bn) {  // x + y or -(x + y)
+    if (y < x) std::swap(x, y);
+    return temp(x + " + " + y, scalar, an);
+  }
+  // one negated: keep the positive first; x - y
+  const std::string& pos = an ? y : x;
+  const std::string& ng = an ? x : y;
+  return temp(pos + " - " + ng, scalar, false);
+}
+
+std::string CodeBuilder::as_output(const CodeValue& v) {
+  if (v.kind == CodeValue::Kind::Number) {
+    uses_zero_ = true;
+    return v.number == 0 ? "kg_zero" : "kg_zero + " + literal(v.number);
+  }
+  std::string s = (v.negated ? "-" : "") + v.code;
+  if (v.scalar) {
+    uses_zero_ = true;
+    return "kg_zero + " + (v.negated ? "(-" + v.code + ")" : v.code);
+  }
+  return s;
+}
+
+}  // namespace kinegen

@@ -1,0 +1,315 @@
+#include "codegen/emit_robot.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <regex>
+#include <set>
+
+#include "codegen/code_builder.hpp"
+#include "symbolic/canonical.hpp"
+#include "version.hpp"
+
+namespace kinegen {
+
+using namespace GiNaC;
+
+namespace {
+
+using Kind = ElementaryTransform::Kind;
+
+uint64_t fnv1a(const std::string& s) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+struct CPose {
+  CodeValue R[3][3], p[3];
+};
+
+// Turns ring polynomials into folded code, walking terms in canonical order (never GiNaC's
+// hash order) so that the same spec always gives the same code.
+class Lowering {
+ public:
+  Lowering(const Ring& ring, CodeBuilder& b) : ring_(ring), b_(b) {
+    for (size_t i = 0; i < ring.joints().size(); ++i) {
+      const auto& j = ring.joints()[i];
+      if (j.type == JointType::Revolute) {
+        names_[j.c] = {"c" + std::to_string(i + 1), false};
+        names_[j.s] = {"s" + std::to_string(i + 1), false};
+      } else {
+        names_[j.q] = {"q[" + std::to_string(i) + "]", false};
+      }
+    }
+    for (const auto& [s, v] : ring.parameters()) names_[s] = {"p." + s.get_name(), true};
+    int k = 0;
+    for (const auto& t : ring.trig_pairs()) {
+      if (t.joint >= 0 || !t.sum_of.empty()) continue;
+      names_[t.c] = {"kc" + std::to_string(k), true};
+      names_[t.s] = {"ks" + std::to_string(k), true};
+      ++k;
+    }
+  }
+
+  CodeValue value(const ex& e) {
+    CodeValue sum = CodeBuilder::num(0);
+    for (const auto& t : canonical_terms(ring_, e)) {
+      CodeValue term = CodeBuilder::num(t.coeff.to_double());
+      for (const auto& [s, k] : t.symbols) {
+        auto it = names_.find(s);
+        CodeValue v = CodeBuilder::sym(it->second.first, it->second.second);
+        for (int i = 0; i < k; ++i) term = b_.mul(term, v);
+      }
+      sum = b_.add(sum, term);
+    }
+    return sum;
+  }
+
+ private:
+  const Ring& ring_;
+  CodeBuilder& b_;
+  std::map<ex, std::pair<std::string, bool>, ex_is_less> names_;
+};
+
+CPose identity() {
+  CPose P;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) P.R[r][c] = CodeBuilder::num(r == c ? 1 : 0);
+    P.p[r] = CodeBuilder::num(0);
+  }
+  return P;
+}
+
+CPose apply(CodeBuilder& b, Lowering& low, const CPose& A, const ElementaryTransform& e) {
+  CPose B = A;
+  if (e.kind == Kind::Rz || e.kind == Kind::Rx) {
+    const int i = e.kind == Kind::Rz ? 0 : 1, j = i + 1;
+    CodeValue c = low.value(e.c), s = low.value(e.s);
+    for (int r = 0; r < 3; ++r) {
+      B.R[r][i] = b.add(b.mul(A.R[r][i], c), b.mul(A.R[r][j], s));
+      B.R[r][j] = b.sub(b.mul(A.R[r][j], c), b.mul(A.R[r][i], s));
+    }
+  } else {
+    const int col = e.kind == Kind::Tx ? 0 : 2;
+    CodeValue len = low.value(e.length);
+    for (int r = 0; r < 3; ++r) B.p[r] = b.add(A.p[r], b.mul(A.R[r][col], len));
+  }
+  return B;
+}
+
+// All poses along the chain: pose m = after m ops.
+std::vector<CPose> poses(CodeBuilder& b, Lowering& low, const Chain& ch) {
+  std::vector<CPose> out{identity()};
+  for (const auto& op : ch.ops) out.push_back(apply(b, low, out.back(), op));
+  return out;
+}
+
+struct Function {
+  std::string signature;
+  std::vector<std::string> outputs;  // statements after the temporaries
+};
+
+bool uses(const std::string& body, const std::string& name) {
+  std::regex re("\\b" + std::regex_replace(name, std::regex(R"([\[\]\.])"), R"(\$&)") + "\\b");
+  return std::regex_search(body, re);
+}
+
+std::string render_function(const Analysis& a, const std::string& signature, CodeBuilder& b,
+                            const std::vector<std::string>& outputs) {
+  std::string body;
+  for (auto& l : b.lines()) body += "  " + l + "\n";
+  for (auto& l : outputs) body += "  " + l + "\n";
+  std::string head;
+  head += "template <class S>\n" + signature + " {\n";
+  head += "  using std::cos;\n  using std::sin;\n";
+  const Ring& ring = *a.ring;
+  for (size_t i = 0; i < ring.joints().size(); ++i) {
+    if (ring.joints()[i].type != JointType::Revolute) continue;
+    const std::string c = "c" + std::to_string(i + 1), s = "s" + std::to_string(i + 1);
+    const std::string q = "q[" + std::to_string(i) + "]";
+    if (uses(body, c)) head += "  const S " + c + " = cos(" + q + ");\n";
+    if (uses(body, s)) head += "  const S " + s + " = sin(" + q + ");\n";
+  }
+  int k = 0;
+  for (const auto& t : ring.trig_pairs()) {
+    if (t.joint >= 0 || !t.sum_of.empty()) continue;
+    const std::string c = "kc" + std::to_string(k), s = "ks" + std::to_string(k);
+    if (uses(body, c)) head += "  const double " + c + " = " + CodeBuilder::literal(std::cos(t.value)) + ";\n";
+    if (uses(body, s)) head += "  const double " + s + " = " + CodeBuilder::literal(std::sin(t.value)) + ";\n";
+    ++k;
+  }
+  if (b.uses_zero()) head += "  const S kg_zero = q[0] * 0.0;\n";
+  std::string tail;
+  if (!uses(body, "p")) head += "  (void)p;\n";
+  if (!uses(body + head, "q")) head += "  (void)q;\n";
+  return head + body + "}\n";
+}
+
+std::string emit_main_header(Analysis& a, const std::string& banner) {
+  const Ring& ring = *a.ring;
+  const std::string& name = a.spec.name;
+  const int n = a.spec.dof();
+  std::string h = banner;
+  h += "#pragma once\n\n#include <cmath>\n\nnamespace kinegen::robots::" + name + " {\n\n";
+  h += "inline constexpr int dof = " + std::to_string(n) + ";\n";
+  h += "inline constexpr int num_task_rows = " + std::to_string(a.spec.task_rows.size()) + ";\n";
+  h += "inline constexpr int task_rows[] = {";
+  for (size_t i = 0; i < a.spec.task_rows.size(); ++i) h += (i ? ", " : "") + std::to_string(a.spec.task_rows[i]);
+  h += "};  // 0..5 = vx vy vz wx wy wz\n\n";
+  h += "// Link parameters, defaulting to the spec's values (metres, radians).\nstruct Params {\n";
+  for (const auto& p : a.spec.parameters)
+    h += "  double " + p.name + " = " + CodeBuilder::literal(p.value.to_double()) + ";\n";
+  h += "};\n\n";
+
+  {  // forward: T_0^n, column-major
+    CodeBuilder b;
+    Lowering low(ring, b);
+    auto P = poses(b, low, a.chain);
+    const CPose& T = P.back();
+    std::vector<std::string> out;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) {
+        const int k = 4 * c + r;
+        std::string v = r == 3 ? (c == 3 ? "kg_zero + 1.0" : "kg_zero")
+                               : b.as_output(c < 3 ? T.R[r][c] : T.p[r]);
+        if (r == 3) b.as_output(CodeBuilder::num(0));
+        out.push_back("T[" + std::to_string(k) + "] = " + v + ";");
+      }
+    h += "// T_0^n: 16 values, column-major.\n";
+    h += render_function(a, "void forward(const S* q, const Params& p, S* T)", b, out) + "\n";
+  }
+  {  // frames: every T_0^i
+    CodeBuilder b;
+    Lowering low(ring, b);
+    auto P = poses(b, low, a.chain);
+    std::vector<std::string> out;
+    for (int i = 0; i < n; ++i) {
+      const CPose& T = P[a.chain.link_end[i]];
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) {
+          const int k = 16 * i + 4 * c + r;
+          std::string v = r == 3 ? (c == 3 ? "kg_zero + 1.0" : "kg_zero")
+                                 : b.as_output(c < 3 ? T.R[r][c] : T.p[r]);
+          if (r == 3) b.as_output(CodeBuilder::num(0));
+          out.push_back("T[" + std::to_string(k) + "] = " + v + ";");
+        }
+    }
+    h += "// T_0^i for i = 1..dof: 16 * dof values, each column-major.\n";
+    h += render_function(a, "void frames(const S* q, const Params& p, S* T)", b, out) + "\n";
+  }
+  {  // jacobian: base frame, tool origin
+    CodeBuilder b;
+    Lowering low(ring, b);
+    auto P = poses(b, low, a.chain);
+    const CPose& E = P.back();
+    std::vector<std::string> out;
+    for (int j = 0; j < n; ++j) {
+      const int op = a.chain.joint_op[j];
+      const CPose& A = P[op];
+      CodeValue z[3] = {A.R[0][2], A.R[1][2], A.R[2][2]};
+      CodeValue col[6];
+      if (a.chain.ops[op].kind == Kind::Tz) {
+        for (int k = 0; k < 3; ++k) col[k] = z[k], col[3 + k] = CodeBuilder::num(0);
+      } else {
+        CodeValue d[3];
+        for (int k = 0; k < 3; ++k) d[k] = b.sub(E.p[k], A.p[k]);
+        col[0] = b.sub(b.mul(z[1], d[2]), b.mul(z[2], d[1]));
+        col[1] = b.sub(b.mul(z[2], d[0]), b.mul(z[0], d[2]));
+        col[2] = b.sub(b.mul(z[0], d[1]), b.mul(z[1], d[0]));
+        for (int k = 0; k < 3; ++k) col[3 + k] = z[k];
+      }
+      for (int r = 0; r < 6; ++r)
+        out.push_back("J[" + std::to_string(6 * j + r) + "] = " + b.as_output(col[r]) + ";");
+    }
+    h += "// Geometric Jacobian, 6 x dof column-major, base frame, tool origin; rows vx vy vz wx wy wz.\n";
+    h += render_function(a, "void jacobian(const S* q, const Params& p, S* J)", b, out) + "\n";
+  }
+  if (a.square) {
+    const auto& fs = a.factorization.factors;
+    const int nf = a.identically_singular ? 0 : static_cast<int>(fs.size());
+    h += "// The factors of det J in the order `kinegen analyze` prints them.\n";
+    h += "inline constexpr int num_singular_factors = " + std::to_string(nf) + ";\n\n";
+    CodeBuilder b;
+    Lowering low(ring, b);
+    std::vector<CodeValue> vals;
+    if (!a.identically_singular)
+      for (const auto& f : fs) vals.push_back(low.value(f.expr));
+    std::vector<std::string> out;
+    for (int k = 0; k < nf; ++k) out.push_back("f[" + std::to_string(k) + "] = " + b.as_output(vals[k]) + ";");
+    std::string fn = render_function(a, "void singular_factors(const S* q, const Params& p, S* f)", b, out);
+    if (nf == 0) fn = std::regex_replace(fn, std::regex("\\{\n"), "{\n  (void)f;\n", std::regex_constants::format_first_only);
+    h += "// Values of the factors of det J (empty where det J vanishes identically).\n" + fn + "\n";
+
+    CodeBuilder b2;
+    Lowering low2(ring, b2);
+    CodeValue det = CodeBuilder::num(a.identically_singular ? 0 : a.factorization.sign);
+    if (!a.identically_singular)
+      for (const auto& f : fs) {
+        CodeValue v = low2.value(f.expr);
+        for (int k = 0; k < f.power; ++k) det = b2.mul(det, v);
+      }
+    std::vector<std::string> out2{"return " + b2.as_output(det) + ";"};
+    h += "// det of the task Jacobian, evaluated from its factored form.\n";
+    h += render_function(a, "S det_jacobian(const S* q, const Params& p)", b2, out2) + "\n";
+  }
+  h += "}  // namespace kinegen::robots::" + name + "\n";
+  return h;
+}
+
+std::string emit_spec_header(const Analysis& a, const std::string& banner) {
+  const std::string& name = a.spec.name;
+  std::string h = banner;
+  h += "#pragma once\n\n#include <kinegen/runtime/dh_table.hpp>\n\n";
+  h += "// The numeric DH table at the default parameters, for the runtime's independent reference.\n";
+  h += "namespace kinegen::robots::" + name + "::spec {\n\n";
+  auto len = [&](const LengthValue& v) {
+    double x = v.param.empty() ? v.number.to_double() : v.sign * a.spec.find_parameter(v.param)->value.to_double();
+    return CodeBuilder::literal(x);
+  };
+  auto ang = [&](const AngleValue& v) {
+    double x = v.kind == AngleValue::Kind::Param ? v.sign * a.spec.find_parameter(v.param)->value.to_double()
+                                                 : v.number.to_double() * (v.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
+    return CodeBuilder::literal(x);
+  };
+  h += "using kinegen::runtime::Convention;\nusing kinegen::runtime::JointType;\n\n";
+  h += "inline constexpr kinegen::runtime::DhRow rows[] = {\n";
+  h += "    // type, a, alpha, d, theta\n";
+  for (const auto& j : a.spec.joints)
+    h += std::string("    {") + (j.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic") +
+         ", " + len(j.a) + ", " + ang(j.alpha) + ", " + len(j.d) + ", " + ang(j.theta) + "},\n";
+  h += "};\n";
+  h += std::string("inline constexpr kinegen::runtime::DhTable table{") +
+       (a.spec.convention == Convention::Standard ? "Convention::Standard" : "Convention::Modified") + ", " +
+       std::to_string(a.spec.dof()) + ", rows};\n";
+  h += "inline constexpr int task_rows[] = {";
+  for (size_t i = 0; i < a.spec.task_rows.size(); ++i) h += (i ? ", " : "") + std::to_string(a.spec.task_rows[i]);
+  h += "};\n";
+  h += "inline constexpr bool has_limits[] = {";
+  for (size_t i = 0; i < a.spec.joints.size(); ++i) h += (i ? ", " : "") + std::string(a.spec.joints[i].limits ? "true" : "false");
+  h += "};\n";
+  h += "inline constexpr double limits[][2] = {";
+  for (size_t i = 0; i < a.spec.joints.size(); ++i) {
+    const auto& l = a.spec.joints[i].limits;
+    h += (i ? ", " : "") + std::string("{") + (l ? CodeBuilder::literal(l->first) + ", " + CodeBuilder::literal(l->second) : "0.0, 0.0") + "}";
+  }
+  h += "};\n\n}  // namespace kinegen::robots::" + name + "::spec\n";
+  return h;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> emit_robot_files(Analysis& a) {
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(a.spec.source_text)));
+  const std::string file = std::filesystem::path(a.spec.file).filename().string();
+  const std::string banner = std::string("// generated by kinegen ") + kKinegenVersion + " from " + file +
+                             " (fnv1a-64 " + hash + ") -- generated, do not edit.\n"
+                             "// Regenerate with: kinegen generate " + file + " -o <dir>\n\n";
+  std::map<std::string, std::string> files;
+  files["kinegen/robots/" + a.spec.name + ".hpp"] = emit_main_header(a, banner);
+  files["kinegen/robots/" + a.spec.name + "_spec.hpp"] = emit_spec_header(a, banner);
+  return files;
+}
+
+}  // namespace kinegen

@@ -1,0 +1,156 @@
+#include "report/json_writer.hpp"
+#include "report/report.hpp"
+#include "symbolic/angle_sums.hpp"
+#include "symbolic/canonical.hpp"
+#include "version.hpp"
+
+namespace kinegen::report_detail {
+
+namespace {
+
+std::string plain(Analysis& a, const ex& e) {
+  return print_polynomial(*a.ring, rewrite_angle_sums(*a.ring, e), Notation::Plain);
+}
+
+const char* solution_kind(SolutionSet::Kind k) {
+  switch (k) {
+    case SolutionSet::Kind::Never: return "never";
+    case SolutionSet::Kind::JointValues: return "joint_values";
+    case SolutionSet::Kind::Implicit: return "implicit";
+    case SolutionSet::Kind::Always: return "always";
+  }
+  return "";
+}
+
+void doubles(JsonWriter& w, const std::vector<double>& v) {
+  w.begin_array();
+  for (double x : v) w.number(fmt_double(x));
+  w.end_array();
+}
+
+}  // namespace
+
+std::string render_json(Analysis& a, const ReportOptions& opt) {
+  Ring& ring = *a.ring;
+  const int n = a.spec.dof();
+  JsonWriter w;
+  w.begin_object();
+  w.key("kinegen_version").value(kKinegenVersion);
+  w.key("robot").value(a.spec.name);
+  w.key("spec").value(a.spec.file);
+  w.key("convention").value(a.spec.convention == Convention::Standard ? "standard" : "modified");
+  w.key("dof").value(n);
+  w.key("joints").begin_array();
+  for (const auto& j : a.spec.joints) {
+    w.begin_object();
+    w.key("name").value(j.name);
+    w.key("type").value(j.type == JointType::Revolute ? "revolute" : "prismatic");
+    if (j.limits) {
+      w.key("limits");
+      doubles(w, {j.limits->first, j.limits->second});
+    }
+    w.end_object();
+  }
+  w.end_array();
+  w.key("parameters").begin_object();
+  for (const auto& p : a.spec.parameters) w.key(p.name).number(fmt_double(p.value.to_double()));
+  w.end_object();
+  w.key("task_rows").begin_array();
+  for (int r : a.spec.task_rows) w.value(kTaskRowNames[r]);
+  w.end_array();
+  w.key("square").value(a.square);
+  w.key("generic_rank").value(a.generic_rank);
+  w.key("identically_singular").value(a.identically_singular);
+
+  w.key("determinant");
+  if (!a.square) {
+    w.null();
+  } else if (a.identically_singular) {
+    w.begin_object();
+    w.key("sign").value(1);
+    w.key("expr").value("0");
+    w.key("factors").begin_array().begin_object();
+    w.key("expr").value("0");
+    w.key("power").value(1);
+    w.key("class").value("identically_singular");
+    w.key("condition").value("always: J is singular at every configuration");
+    w.end_object().end_array();
+    w.end_object();
+  } else {
+    w.begin_object();
+    w.key("sign").value(a.factorization.sign);
+    std::vector<RingFactor> shown;
+    for (auto& c : a.conditions) shown.push_back({c.display, c.factor.power});
+    w.key("expr").value(print_product(ring, a.factorization.sign, shown, Notation::Plain));
+    w.key("verified").value(a.factorization.verified);
+    w.key("fully_factored").value(!a.factorization.fell_back);
+    w.key("frame").value(a.pose_name(a.det_frame.frame));
+    w.key("reference_point").value("origin of " + a.pose_name(a.det_frame.point));
+    w.key("factors").begin_array();
+    for (auto& c : a.conditions) {
+      w.begin_object();
+      w.key("expr").value(print_polynomial(ring, c.display, Notation::Plain));
+      w.key("power").value(c.factor.power);
+      w.key("class").value(c.cls);
+      w.key("class_rule").value(c.class_rule);
+      w.key("condition").value(c.solution.statement.plain);
+      w.key("text").value(print_polynomial(ring, c.display, Notation::Text));
+      w.key("latex").value(print_polynomial(ring, c.display, Notation::Latex));
+      w.key("solution").begin_object();
+      w.key("kind").value(solution_kind(c.solution.kind));
+      if (c.solution.joint >= 0) w.key("joint").value(a.spec.joints[c.solution.joint].name);
+      if (c.solution.kind == SolutionSet::Kind::JointValues) {
+        w.key("values");
+        doubles(w, c.solution.values);
+      }
+      w.key("statement").value(c.solution.statement.text);
+      w.end_object();
+      w.end_object();
+    }
+    w.end_array();
+    w.end_object();
+  }
+  w.key("classification_rules").value(a.roles.describe(ring));
+  w.key("samples").begin_array();
+  for (auto& c : a.conditions) {
+    if (c.sample.empty()) continue;
+    w.begin_object();
+    w.key("condition").value(print_polynomial(ring, c.display, Notation::Plain));
+    w.key("q");
+    doubles(w, c.sample);
+    w.key("sigma_min").number(fmt_double(sigma_min_at(a, c.sample)));
+    w.end_object();
+  }
+  w.end_array();
+  w.key("structure").begin_array();
+  for (auto& s : a.structure) w.value(s);
+  w.end_array();
+
+  w.key("forward_kinematics").begin_array();
+  const size_t first = opt.all_frames ? 0 : a.frames.size() - 1;
+  for (size_t i = first; i < a.frames.size(); ++i) {
+    w.begin_object();
+    w.key("frame").value(static_cast<int>(i + 1));
+    w.key("T").begin_array();
+    for (int r = 0; r < 3; ++r) {
+      w.begin_array();
+      for (int c = 0; c < 4; ++c) w.value(plain(a, c < 3 ? a.frames[i].R[r][c] : a.frames[i].p[r]));
+      w.end_array();
+    }
+    w.begin_array().value("0").value("0").value("0").value("1").end_array();
+    w.end_array();
+    w.end_object();
+  }
+  w.end_array();
+  w.key("jacobian").begin_array();
+  for (int r = 0; r < 6; ++r) {
+    w.begin_array();
+    for (int c = 0; c < n; ++c) w.value(plain(a, a.jacobian[r][c]));
+    w.end_array();
+  }
+  w.end_array();
+  w.end_object();
+  return w.str();
+}
+
+}  // namespace kinegen::report_detail

@@ -1,0 +1,56 @@
+#include "report/report.hpp"
+#include "symbolic/angle_sums.hpp"
+#include "symbolic/canonical.hpp"
+
+namespace kinegen::report_detail {
+
+namespace {
+std::string tex_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c == '_' || c == '&' || c == '%' || c == '#') ? std::string("\\") + c : std::string(1, c);
+  return o;
+}
+}  // namespace
+
+std::string render_latex(Analysis& a, const ReportOptions& opt) {
+  Ring& ring = *a.ring;
+  auto tex = [&](const ex& e) { return print_polynomial(ring, rewrite_angle_sums(ring, e), Notation::Latex); };
+  std::string s;
+  s += "% kinegen analysis of " + a.spec.name + " (" + a.spec.file + ")\n";
+  s += "\\section*{Kinematics of \\texttt{" + tex_escape(a.spec.name) + "}}\n";
+  const size_t first = opt.all_frames ? 0 : a.frames.size() - 1;
+  for (size_t i = first; i < a.frames.size(); ++i) {
+    s += "\\[ T_0^{" + std::to_string(i + 1) + "} = \\begin{bmatrix}\n";
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) s += (c ? " & " : "") + tex(c < 3 ? a.frames[i].R[r][c] : a.frames[i].p[r]);
+      s += " \\\\\n";
+    }
+    s += "0 & 0 & 0 & 1\n\\end{bmatrix} \\]\n";
+  }
+  s += "\\[ J = \\begin{bmatrix}\n";
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < a.spec.dof(); ++c) s += (c ? " & " : "") + tex(a.jacobian[r][c]);
+    s += " \\\\\n";
+  }
+  s += "\\end{bmatrix} \\]\n";
+  if (!a.square) {
+    s += "The task Jacobian is not square; its generic rank is " + std::to_string(a.generic_rank) + ".\n";
+  } else if (a.identically_singular) {
+    s += "$\\det J \\equiv 0$: the Jacobian is singular at every configuration (generic rank " +
+         std::to_string(a.generic_rank) + ").\n\\begin{itemize}\n";
+    for (auto& x : a.structure) s += "\\item " + tex_escape(x) + "\n";
+    s += "\\end{itemize}\n";
+  } else {
+    std::vector<RingFactor> shown;
+    for (auto& c : a.conditions) shown.push_back({c.display, c.factor.power});
+    s += "\\[ \\det J = " + print_product(ring, a.factorization.sign, shown, Notation::Latex) + " \\]\n";
+    s += "\\begin{tabular}{lll}\nfactor & singular when & class \\\\ \\hline\n";
+    for (auto& c : a.conditions)
+      s += "$" + print_factor(ring, c.display, c.factor.power, Notation::Latex) + "$ & $" +
+           c.solution.statement.latex + "$ & " + c.cls + " \\\\\n";
+    s += "\\end{tabular}\n";
+  }
+  return s;
+}
+
+}  // namespace kinegen::report_detail

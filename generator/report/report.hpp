@@ -1,0 +1,30 @@
+// Renders an Analysis as text, Markdown, LaTeX or JSON. JSON keys are a contract (other tools
+// read them): extend, never rename.
+#pragma once
+
+#include <string>
+
+#include "analysis/analysis.hpp"
+
+namespace kinegen {
+
+enum class ReportFormat { Text, Markdown, Latex, Json };
+
+struct ReportOptions {
+  bool all_frames = false;  // every T_0^i, not only T_0^n
+};
+
+std::string render_report(Analysis& a, ReportFormat f, const ReportOptions& o = {});
+
+// Shared pieces of the renderers.
+namespace report_detail {
+std::string render_text(Analysis& a, bool markdown, const ReportOptions& o);
+std::string render_latex(Analysis& a, const ReportOptions& o);
+std::string render_json(Analysis& a, const ReportOptions& o);
+std::string fmt_double(double x);
+double sigma_min_at(const Analysis& a, const std::vector<double>& q);
+std::string joint_types(const Analysis& a);  // "RRRRRP"
+std::string task_row_list(const Analysis& a, const std::string& sep);
+}  // namespace report_detail
+
+}  // namespace kinegen

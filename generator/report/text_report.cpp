@@ -1,0 +1,148 @@
+// Text and Markdown reports: the same content, two layouts.
+#include <algorithm>
+
+#include "report/report.hpp"
+#include "symbolic/angle_sums.hpp"
+#include "symbolic/canonical.hpp"
+
+namespace kinegen::report_detail {
+
+namespace {
+
+struct Out {
+  bool md;
+  std::string s;
+  void heading(const std::string& h) { s += md ? "\n## " + h + "\n\n" : "\n" + h + "\n" + std::string(h.size(), '-') + "\n"; }
+  void line(const std::string& l) { s += l + "\n"; }
+  void code(const std::string& l) { s += md ? "    " + l + "\n" : "  " + l + "\n"; }
+  void table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows) {
+    if (md) {
+      auto row = [&](const std::vector<std::string>& r) {
+        std::string x = "|";
+        for (auto& c : r) x += " " + c + " |";
+        line(x);
+      };
+      row(head);
+      std::string sep = "|";
+      for (size_t i = 0; i < head.size(); ++i) sep += " --- |";
+      line(sep);
+      for (auto& r : rows) row(r);
+      return;
+    }
+    std::vector<size_t> w(head.size());
+    for (size_t i = 0; i < head.size(); ++i) w[i] = head[i].size();
+    for (auto& r : rows)
+      for (size_t i = 0; i < r.size(); ++i) w[i] = std::max(w[i], r[i].size());
+    auto row = [&](const std::vector<std::string>& r) {
+      std::string x = " ";
+      for (size_t i = 0; i < r.size(); ++i)
+        x += " " + r[i] + (i + 1 < r.size() ? std::string(w[i] - r[i].size() + 2, ' ') : "");
+      line(x);
+    };
+    row(head);
+    for (auto& r : rows) row(r);
+  }
+};
+
+std::string entry(Analysis& a, const ex& e) {
+  return print_polynomial(*a.ring, rewrite_angle_sums(*a.ring, e), Notation::Text);
+}
+
+void print_transform(Analysis& a, Out& o, const Transform& T) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c)
+      o.code("T[" + std::to_string(r + 1) + "," + std::to_string(c + 1) + "] = " +
+             entry(a, c < 3 ? T.R[r][c] : T.p[r]));
+  o.code("T[4,1..4] = 0 0 0 1");
+}
+
+}  // namespace
+
+std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
+  Out o{md, {}};
+  Ring& ring = *a.ring;
+  const int n = a.spec.dof();
+  o.line(std::string(md ? "# " : "") + "kinegen analysis: " + a.spec.name);
+  if (!md) o.line(std::string(("kinegen analysis: " + a.spec.name).size(), '='));
+  o.line("");
+  o.line(std::string(md ? "- " : "") + "spec: " + a.spec.file);
+  o.line(std::string(md ? "- " : "") + "convention: " +
+         (a.spec.convention == Convention::Standard ? "standard DH" : "modified DH (Craig)") + ", " +
+         std::to_string(n) + " joints (" + joint_types(a) + ")");
+  o.line(std::string(md ? "- " : "") + "task rows: " + task_row_list(a, " ") + " (" +
+         std::to_string(a.spec.task_rows.size()) + " x " + std::to_string(n) +
+         (a.square ? ", square)" : ", not square)"));
+  o.line(std::string(md ? "- " : "") + "generic rank: " + std::to_string(a.generic_rank) +
+         " (exact, at random rational configurations)");
+  o.line(std::string(md ? "- " : "") + "notation: ci = cos(qi), sij = sin(qi + qj), parameters at their names");
+
+  o.heading("Forward kinematics");
+  const size_t first = opt.all_frames ? 0 : a.frames.size() - 1;
+  for (size_t i = first; i < a.frames.size(); ++i) {
+    o.line("T_0^" + std::to_string(i + 1) + ":");
+    print_transform(a, o, a.frames[i]);
+  }
+
+  o.heading("Geometric Jacobian (base frame, tool origin; rows vx vy vz wx wy wz)");
+  static const char* rows[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < 6; ++r)
+      o.code(std::string("J[") + rows[r] + "," + std::to_string(c + 1) + "] = " + entry(a, a.jacobian[r][c]));
+
+  if (!a.square) {
+    o.heading("Determinant");
+    o.line("The task Jacobian is " + std::to_string(a.spec.task_rows.size()) + " x " + std::to_string(n) +
+           ": it has no determinant. Generic rank " + std::to_string(a.generic_rank) + ".");
+  } else if (a.identically_singular) {
+    o.heading("Determinant");
+    o.line("det J = 0 identically: J is singular at EVERY configuration (generic rank " +
+           std::to_string(a.generic_rank) + " < " + std::to_string(n) + ").");
+    o.line("A factored determinant would be meaningless here. Why:");
+    for (auto& s : a.structure) o.line((md ? "- " : "  - ") + s);
+  } else {
+    o.heading("Determinant");
+    o.line("computed in " + a.pose_name(a.det_frame.frame) + " about the origin of " +
+           a.pose_name(a.det_frame.point) + " (" + std::to_string(a.det_frame.terms) +
+           " terms in J there; det J does not change with the frame or the reference point)");
+    std::vector<RingFactor> shown;
+    for (auto& c : a.conditions) shown.push_back({c.display, c.factor.power});
+    o.code("det J = " + print_product(ring, a.factorization.sign, shown, Notation::Text));
+    o.line(a.factorization.fell_back
+               ? "warning: the half-angle factorisation did not split det J; it is shown whole"
+               : "verified: the product of the factors equals det J in normal form");
+
+    o.heading("Singularities");
+    std::vector<std::vector<std::string>> t;
+    int k = 1;
+    for (auto& c : a.conditions) {
+      std::string f = print_factor(ring, c.display, c.factor.power, Notation::Text);
+      t.push_back({std::to_string(k++), f, c.solution.statement.text, c.cls});
+    }
+    o.table({"#", "factor", "singular when", "class"}, t);
+    o.line("");
+    o.line("classes: " + a.roles.describe(ring));
+    o.heading("Sample singular configurations");
+    std::vector<std::vector<std::string>> st;
+    for (size_t ci = 0; ci < a.conditions.size(); ++ci) {
+      const auto& c = a.conditions[ci];
+      if (c.sample.empty()) continue;
+      std::string q;
+      for (size_t i = 0; i < c.sample.size(); ++i) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.6f", c.sample[i]);
+        q += (i ? " " : "") + std::string(buf);
+      }
+      char sm[32];
+      std::snprintf(sm, sizeof sm, "%.1e", sigma_min_at(a, c.sample));
+      st.push_back({std::to_string(ci + 1), "q = [" + q + "]", sm});
+    }
+    o.table({"#", "configuration", "sigma_min(J)"}, st);
+  }
+  if (!a.structure.empty() && !a.identically_singular) {
+    o.heading("Structure");
+    for (auto& s : a.structure) o.line((md ? "- " : "  - ") + s);
+  }
+  return o.s;
+}
+
+}  // namespace kinegen::report_detail

@@ -1,0 +1,236 @@
+#include "symbolic/factorization.hpp"
+
+#include <algorithm>
+
+#include "symbolic/canonical.hpp"
+
+namespace kinegen {
+
+using namespace GiNaC;
+
+namespace {
+
+struct HalfAnglePair {
+  symbol c, s, t;
+  int D = 0;     // degree of the input in (c, s)
+  int pool = 0;  // roots at t = infinity (q = pi) not seen by the t-polynomial
+};
+
+// c^a s^b (1+t^2)^(D-a-b) -> (1-t^2)^a (2t)^b (1+t^2)^(D-a-b), one pair at a time.
+ex to_half_angle(const ex& p, HalfAnglePair& h) {
+  ex e = expand(p);
+  const int dc = e.degree(h.c), ds = e.degree(h.s);
+  std::vector<std::pair<std::pair<int, int>, ex>> parts;
+  int D = 0;
+  for (int b = 0; b <= ds; ++b) {
+    ex cb = e.coeff(h.s, b);
+    for (int a = 0; a <= dc; ++a) {
+      ex ca = cb.coeff(h.c, a);
+      if (ca.is_zero()) continue;
+      parts.push_back({{a, b}, ca});
+      D = std::max(D, a + b);
+    }
+  }
+  h.D = D;
+  exvector out;
+  for (auto& [ab, coeff] : parts)
+    out.push_back(coeff * pow(1 - h.t * h.t, ab.first) * pow(2 * h.t, ab.second) *
+                  pow(1 + h.t * h.t, D - ab.first - ab.second));
+  return expand(add(out));
+}
+
+// g(t) / (1+t^2)^d in terms of c, s: t^k -> s^k (1+c)^(d-k) / 2^d for k <= d,
+// s^(2d-k) (1-c)^(k-d) / 2^d for k >= d. Valid for deg g <= 2d.
+ex from_half_angle(const ex& g, const HalfAnglePair& h, int d) {
+  ex e = expand(g);
+  const int deg = e.degree(h.t);
+  exvector out;
+  for (int k = 0; k <= deg; ++k) {
+    ex ck = e.coeff(h.t, k);
+    if (ck.is_zero()) continue;
+    ex m = k <= d ? pow(h.s, k) * pow(1 + h.c, d - k) : pow(h.s, 2 * d - k) * pow(1 - h.c, k - d);
+    out.push_back(ck * m / pow(numeric(2), d));
+  }
+  return add(out);
+}
+
+struct Item {
+  ex g;
+  int m;
+};
+
+}  // namespace
+
+ex primitive_part(const Ring& ring, const ex& e, numeric& content) {
+  auto terms = canonical_terms(ring, e);
+  if (terms.empty()) {
+    content = 0;
+    return 0;
+  }
+  numeric num_gcd = 0, den_lcm = 1;
+  for (auto& t : terms) {
+    num_gcd = gcd(num_gcd, t.coeff.numer());
+    den_lcm = lcm(den_lcm, t.coeff.denom());
+  }
+  content = num_gcd / den_lcm;
+  if (terms.front().coeff < 0) content = -content;
+  return expand(e / content);
+}
+
+RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
+  RingFactorization out;
+  const ex poly = ring.reduce(input);
+  if (poly.is_zero()) return out;
+
+  std::vector<HalfAnglePair> pairs;
+  ex pt = poly;
+  for (const auto& tp : ring.trig_pairs()) {
+    if (!poly.has(tp.c) && !poly.has(tp.s)) continue;
+    HalfAnglePair h{tp.c, tp.s, symbol("t_" + tp.c.get_name()), 0, 0};
+    pt = to_half_angle(pt, h);
+    h.pool = 2 * h.D - pt.degree(h.t);
+    pairs.push_back(h);
+  }
+
+  numeric constant = 1;
+  std::vector<Item> items;
+  auto collect = [&](const ex& f) {
+    if (is_a<numeric>(f)) constant *= ex_to<numeric>(f);
+    else if (is_a<power>(f) && is_a<numeric>(f.op(1)))
+      items.push_back({f.op(0), ex_to<numeric>(f.op(1)).to_int()});
+    else items.push_back({f, 1});
+  };
+  const ex fac = factor(pt);
+  if (is_a<mul>(fac))
+    for (size_t i = 0; i < fac.nops(); ++i) collect(fac.op(i));
+  else collect(fac);
+
+  auto degs = [&](const ex& g) {
+    std::vector<int> d;
+    for (auto& h : pairs) d.push_back(g.degree(h.t));
+    return d;
+  };
+  auto odd = [](const std::vector<int>& d) {
+    return std::any_of(d.begin(), d.end(), [](int x) { return x % 2 != 0; });
+  };
+  std::vector<ex> mapped;  // c/s factors, each to the power in mapped_pow
+  std::vector<int> mapped_pow;
+  bool ok = true;
+  // Map group g to (c, s) taking d_i = ceil(deg_i / 2); an odd degree takes a root at infinity.
+  auto map_group = [&](const ex& g, int m) {
+    ex e = g;
+    auto d = degs(g);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      int di = (d[i] + 1) / 2;
+      pairs[i].pool -= m * (2 * di - d[i]);
+      if (pairs[i].pool < 0) ok = false;
+      e = from_half_angle(e, pairs[i], di);
+    }
+    mapped.push_back(ring.reduce(e));
+    mapped_pow.push_back(m);
+  };
+
+  // t_i alone, with the root at infinity, is s_i: zero at q = 0 and at q = pi.
+  std::vector<Item> rest;
+  for (auto& it : items) {
+    bool taken = false;
+    for (auto& h : pairs) {
+      int sgn = it.g.is_equal(h.t) ? 1 : ((-it.g).is_equal(h.t) ? -1 : 0);
+      if (sgn != 0 && h.pool >= it.m) {
+        if (sgn < 0 && it.m % 2) constant = -constant;
+        map_group(h.t, it.m);
+        taken = true;
+        break;
+      }
+    }
+    if (!taken) rest.push_back(it);
+  }
+  // Odd-degree factors: split squares off, then pair equal parities (1-t)(1+t) -> c.
+  std::vector<Item> odd_items;
+  for (auto& it : rest) {
+    auto d = degs(it.g);
+    if (!odd(d)) {
+      map_group(it.g, it.m);
+      continue;
+    }
+    if (it.m >= 2) map_group(expand(it.g * it.g), it.m / 2);
+    if (it.m % 2) odd_items.push_back({it.g, 1});
+  }
+  std::vector<bool> used(odd_items.size(), false);
+  std::vector<ex> unpaired;
+  for (size_t a = 0; a < odd_items.size(); ++a) {
+    if (used[a]) continue;
+    used[a] = true;
+    auto pa = degs(odd_items[a].g);
+    int best = -1;
+    size_t best_terms = 0;
+    for (size_t b = a + 1; b < odd_items.size(); ++b) {
+      if (used[b]) continue;
+      auto pb = degs(odd_items[b].g);
+      bool same = true;
+      for (size_t i = 0; i < pa.size(); ++i) same &= (pa[i] % 2) == (pb[i] % 2);
+      if (!same) continue;
+      ex prod = expand(odd_items[a].g * odd_items[b].g);
+      size_t n = is_a<add>(prod) ? prod.nops() : 1;
+      if (best < 0 || n < best_terms) best = static_cast<int>(b), best_terms = n;
+    }
+    if (best >= 0) {
+      used[best] = true;
+      map_group(expand(odd_items[a].g * odd_items[best].g), 1);
+    } else {
+      unpaired.push_back(odd_items[a].g);
+    }
+  }
+  if (!unpaired.empty()) {
+    // Whatever is left shares the remaining roots at infinity as one factor.
+    ex g = 1;
+    for (auto& u : unpaired) g = expand(g * u);
+    map_group(g, 1);
+  }
+  for (auto& h : pairs) {
+    if (h.pool % 2) ok = false;
+    if (h.pool >= 2) {
+      // (1 + c) = 2 / (1 + t^2): a pair of roots at infinity with no finite root.
+      mapped.push_back(1 + h.c);
+      mapped_pow.push_back(h.pool / 2);
+      constant /= numeric(2).power(h.pool / 2);
+    }
+  }
+
+  // Normalise: primitive, positive leading term; merge equal factors; canonical order.
+  std::vector<RingFactor> fs;
+  for (size_t i = 0; i < mapped.size(); ++i) {
+    numeric content;
+    ex p = primitive_part(ring, mapped[i], content);
+    if (content.is_zero()) {
+      ok = false;
+      continue;
+    }
+    constant *= content.power(mapped_pow[i]);
+    if (is_a<numeric>(p)) continue;
+    auto same = std::find_if(fs.begin(), fs.end(), [&](auto& f) { return f.expr.is_equal(p); });
+    if (same != fs.end()) same->power += mapped_pow[i];
+    else fs.push_back({p, mapped_pow[i]});
+  }
+  out.sign = constant < 0 ? -1 : 1;
+  numeric mag = abs(constant);
+  out.factors = fs;
+  if (mag != 1) out.factors.push_back({mag, 1});
+
+  ex product = out.sign;
+  for (auto& f : out.factors) product *= pow(f.expr, f.power);
+  out.verified = ok && ring.reduce(product - poly).is_zero();
+  if (!out.verified) {
+    numeric content;
+    ex p = primitive_part(ring, poly, content);
+    out.sign = content < 0 ? -1 : 1;
+    out.factors = {{p, 1}};
+    if (abs(content) != 1) out.factors.push_back({abs(content), 1});
+    out.fell_back = true;
+    out.verified = true;
+  }
+  sort_factors(ring, out.factors);
+  return out;
+}
+
+}  // namespace kinegen

@@ -1,0 +1,4 @@
+#pragma once
+namespace kinegen {
+inline constexpr const char* kKinegenVersion = "0.1.0";
+}

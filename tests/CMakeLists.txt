@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/runtime_tests.cmake)
+
+set(KINEGEN_ROBOTS_DIR ${PROJECT_SOURCE_DIR}/robots)
+
+function(kinegen_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE kinegen_core kinegen::runtime GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${KINEGEN_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    KINEGEN_ROBOTS_DIR="${KINEGEN_ROBOTS_DIR}"
+    KINEGEN_EXE="$<TARGET_FILE:kinegen>"
+    KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+kinegen_test(spec_parser_test spec_parser_test.cpp)
+kinegen_test(symbolic_core_test symbolic_core_test.cpp)
+kinegen_test(known_determinants_test known_determinants_test.cpp)
+kinegen_test(cli_determinism_test cli_determinism_test.cpp)
+add_dependencies(cli_determinism_test kinegen)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/generated_tests.cmake OPTIONAL)
+
+# The team's external contract checker (JSON keys, factored det vs numeric det, generated header),
+# where the shared folder sits beside the checkout as it does on the team's machines and in CI.
+set(KINEGEN_CONTRACT_CHECK ${PROJECT_SOURCE_DIR}/../shared/contract-check/check.py)
+if(EXISTS ${KINEGEN_CONTRACT_CHECK})
+  file(GLOB KINEGEN_ROBOT_SPECS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/robots/*.yaml)
+  list(SORT KINEGEN_ROBOT_SPECS)
+  add_test(NAME contract_check
+    COMMAND /usr/bin/python3 ${KINEGEN_CONTRACT_CHECK} --kinegen $<TARGET_FILE:kinegen> ${KINEGEN_ROBOT_SPECS}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
