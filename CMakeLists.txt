@@ -29,6 +29,20 @@ add_subdirectory(runtime)
 add_subdirectory(generator)
 include(cmake/KinegenGenerate.cmake)
 
+# Package export: find_package(kinegen) gives kinegen::kinegen (the generator), kinegen::runtime
+# and kinegen_generate().
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(KINEGEN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kinegen)
+install(EXPORT kinegenTargets NAMESPACE kinegen:: DESTINATION ${KINEGEN_CMAKE_DIR})
+configure_package_config_file(cmake/kinegenConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/kinegenConfig.cmake INSTALL_DESTINATION ${KINEGEN_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kinegenConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinegenConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/kinegenConfigVersion.cmake cmake/KinegenGenerate.cmake
+  DESTINATION ${KINEGEN_CMAKE_DIR})
+
 if(KINEGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

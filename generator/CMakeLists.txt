@@ -26,6 +26,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(kinegen_core PUBLIC Threads::Threads)
 
 add_executable(kinegen cli/main.cpp)
+add_executable(kinegen::kinegen ALIAS kinegen)
 target_link_libraries(kinegen PRIVATE kinegen_core)
 target_compile_options(kinegen PRIVATE ${KINEGEN_WARNINGS})
 install(TARGETS kinegen EXPORT kinegenTargets RUNTIME DESTINATION bin)

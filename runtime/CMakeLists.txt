@@ -6,6 +6,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(kinegen_runtime INTERFACE)
 add_library(kinegen::runtime ALIAS kinegen_runtime)
+set_target_properties(kinegen_runtime PROPERTIES EXPORT_NAME runtime)
 target_compile_features(kinegen_runtime INTERFACE cxx_std_20)
 target_include_directories(kinegen_runtime INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

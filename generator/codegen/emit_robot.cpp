@@ -117,12 +117,29 @@ bool uses(const std::string& body, const std::string& name) {
 
 std::string render_function(const Analysis& a, const std::string& signature, CodeBuilder& b,
                             const std::vector<std::string>& outputs) {
+  // Keep only the temporaries the outputs need (the last link's rotation, say, is not in J).
+  static const std::regex temp_re(R"(\bt[0-9]+\b)");
+  std::set<std::string> needed;
+  auto mark = [&](const std::string& text) {
+    for (std::sregex_iterator it(text.begin(), text.end(), temp_re), end; it != end; ++it)
+      needed.insert(it->str());
+  };
+  for (auto& l : outputs) mark(l);
+  const auto& lines = b.lines();
+  std::vector<bool> keep(lines.size(), false);
+  for (size_t i = lines.size(); i-- > 0;) {
+    const std::string& l = lines[i];
+    const size_t eq = l.find(" = ");
+    const size_t name_start = l.rfind(' ', eq - 1) + 1;
+    if (!needed.count(l.substr(name_start, eq - name_start))) continue;
+    keep[i] = true;
+    mark(l.substr(eq));
+  }
   std::string body;
-  for (auto& l : b.lines()) body += "  " + l + "\n";
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (keep[i]) body += "  " + lines[i] + "\n";
   for (auto& l : outputs) body += "  " + l + "\n";
-  std::string head;
-  head += "template <class S>\n" + signature + " {\n";
-  head += "  using std::cos;\n  using std::sin;\n";
+  std::string head = "  using std::cos;\n  using std::sin;\n";
   const Ring& ring = *a.ring;
   for (size_t i = 0; i < ring.joints().size(); ++i) {
     if (ring.joints()[i].type != JointType::Revolute) continue;
@@ -141,8 +158,9 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
   }
   if (b.uses_zero()) head += "  const S kg_zero = q[0] * 0.0;\n";
   std::string tail;
-  if (!uses(body, "p")) head += "  (void)p;\n";
+  if (!uses(body + head, "p")) head += "  (void)p;\n";
   if (!uses(body + head, "q")) head += "  (void)q;\n";
+  head = "template <class S>\n" + signature + " {\n" + head;
   return head + body + "}\n";
 }
 
@@ -237,8 +255,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
       for (const auto& f : fs) vals.push_back(low.value(f.expr));
     std::vector<std::string> out;
     for (int k = 0; k < nf; ++k) out.push_back("f[" + std::to_string(k) + "] = " + b.as_output(vals[k]) + ";");
+    if (nf == 0) out.push_back("(void)f;");
     std::string fn = render_function(a, "void singular_factors(const S* q, const Params& p, S* f)", b, out);
-    if (nf == 0) fn = std::regex_replace(fn, std::regex("\\{\n"), "{\n  (void)f;\n", std::regex_constants::format_first_only);
     h += "// Values of the factors of det J (empty where det J vanishes identically).\n" + fn + "\n";
 
     CodeBuilder b2;
