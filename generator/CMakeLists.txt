@@ -18,7 +18,9 @@ add_library(kinegen_core STATIC
   codegen/code_builder.cpp
   codegen/emit_robot.cpp
   cli/atomic_file.cpp
-  cli/commands.cpp)
+  cli/commands.cpp
+  cli/plot_command.cpp
+  plot/analysis_plots.cpp)
 target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace kinegen {
@@ -141,6 +142,8 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
   }
   progress.finish();
   a.timings = progress.timings();
+  if (opt.print_timings)
+    for (const auto& [phase, seconds] : a.timings) std::fprintf(stderr, "kinegen: phase %-20s %9.3f ms\n", phase.c_str(), seconds * 1e3);
   return a;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,14 @@ namespace kinegen {
 
 struct AnalysisOptions {
   bool quiet = false;
+  double max_seconds = 0;  // 0: no limit. Past it the analysis stops with AnalysisLimitError.
+  long max_terms = 0;      // 0: no limit on the size of intermediate expressions
+  bool print_timings = false;  // phase timings on stderr
+};
+
+// An analysis stopped at a configured limit; the message says what to do instead.
+struct AnalysisLimitError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct Analysis {

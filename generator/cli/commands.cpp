@@ -7,6 +7,7 @@
 #include "analysis/analysis.hpp"
 #include "cli/atomic_file.hpp"
 #include "codegen/emit_robot.hpp"
+#include "plot/analysis_plots.hpp"
 #include "report/report.hpp"
 #include "spec/spec_parser.hpp"
 
@@ -15,9 +16,21 @@ namespace kinegen::cli {
 namespace {
 
 struct Parsed {
-  std::string spec, output, format = "text";
-  bool quiet = false, frames = false;
+  std::string spec, output, format = "text", plots_dir;
+  bool quiet = false, frames = false, timings = false;
+  double max_seconds = 0;
+  long max_terms = 0;
 };
+
+double number_arg(const std::string& opt, const std::string& v) {
+  try {
+    size_t used = 0;
+    double x = std::stod(v, &used);
+    if (used == v.size() && x >= 0) return x;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(opt + " needs a non-negative number; found '" + v + "'");
+}
 
 Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
   Parsed p;
@@ -30,6 +43,10 @@ Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
     if (a == "--quiet" || a == "-q") p.quiet = true;
     else if (allow_format && a == "--frames") p.frames = true;
     else if (allow_format && a == "--format") p.format = value();
+    else if (allow_format && a == "--plots") p.plots_dir = value();
+    else if (a == "--timings") p.timings = true;
+    else if (a == "--max-seconds") p.max_seconds = number_arg(a, value());
+    else if (a == "--max-terms") p.max_terms = static_cast<long>(number_arg(a, value()));
     else if (allow_format && a.rfind("--format=", 0) == 0) p.format = a.substr(9);
     else if (a == "-o" || a == "--output") p.output = value();
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
@@ -38,6 +55,15 @@ Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
   }
   if (p.spec.empty()) throw UsageError("no spec file given");
   return p;
+}
+
+AnalysisOptions options_of(const Parsed& p) {
+  AnalysisOptions o;
+  o.quiet = p.quiet;
+  o.max_seconds = p.max_seconds;
+  o.max_terms = p.max_terms;
+  o.print_timings = p.timings;
+  return o;
 }
 
 }  // namespace
@@ -51,8 +77,9 @@ int analyze(const std::vector<std::string>& args) {
   else if (p.format == "json") f = ReportFormat::Json;
   else throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
   RobotSpec spec = parse_robot_spec_file(p.spec);
-  Analysis a = analyze(spec, {p.quiet});
+  Analysis a = analyze(spec, options_of(p));
   std::string out = render_report(a, f, {p.frames});
+  if (!p.plots_dir.empty()) write_analysis_plots(a, p.plots_dir);
   if (p.output.empty()) std::fwrite(out.data(), 1, out.size(), stdout);
   else write_file_atomically(p.output, out);
   return 0;
@@ -62,7 +89,7 @@ int generate(const std::vector<std::string>& args) {
   Parsed p = parse_args(args, false);
   if (p.output.empty()) throw UsageError("generate needs -o DIR");
   RobotSpec spec = parse_robot_spec_file(p.spec);
-  Analysis a = analyze(spec, {p.quiet});
+  Analysis a = analyze(spec, options_of(p));
   auto files = emit_robot_files(a);
   // Everything is rendered before anything is written; each file is renamed into place whole.
   namespace fs = std::filesystem;

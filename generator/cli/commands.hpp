@@ -12,5 +12,6 @@ struct UsageError : std::runtime_error {
 
 int analyze(const std::vector<std::string>& args);
 int generate(const std::vector<std::string>& args);
+int plot(const std::vector<std::string>& args);  // plot_command.cpp
 
 }  // namespace kinegen::cli

@@ -15,7 +15,9 @@ namespace {
 const char* kUsage =
     "usage:\n"
     "  kinegen analyze SPEC [--format text|markdown|latex|json] [--frames] [--quiet] [-o FILE]\n"
+    "                  [--plots DIR] [--timings] [--max-seconds S] [--max-terms N]\n"
     "  kinegen generate SPEC -o DIR [--quiet]\n"
+    "  kinegen plot SPEC --x Q --y Q [--fix q1=0,q2=-90deg] [--measure M] [--style S] -o FILE.svg\n"
     "  kinegen --version\n"
     "exit status: 0 success, 2 bad input or usage, 1 internal error\n";
 
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> rest(args.begin() + 1, args.end());
     if (verb == "analyze") return kinegen::cli::analyze(rest);
     if (verb == "generate") return kinegen::cli::generate(rest);
+    if (verb == "plot") return kinegen::cli::plot(rest);
     std::fprintf(stderr, "kinegen: unknown command '%s'\n%s", verb.c_str(), kUsage);
     return 2;
   } catch (const kinegen::cli::UsageError& e) {
