@@ -8,9 +8,12 @@ add_library(kinegen_core STATIC
   symbolic/canonical.cpp
   symbolic/angle_sums.cpp
   symbolic/numeric_eval.cpp
+  symbolic/exact_rank.cpp
   analysis/progress.cpp
   analysis/singular_conditions.cpp
   analysis/analysis.cpp
+  analysis/rank_analysis.cpp
+  analysis/block_decoupling.cpp
   report/report.cpp
   report/text_report.cpp
   report/latex_report.cpp
@@ -20,7 +23,15 @@ add_library(kinegen_core STATIC
   cli/atomic_file.cpp
   cli/commands.cpp
   cli/plot_command.cpp
-  plot/analysis_plots.cpp)
+  plot/analysis_plots.cpp
+  plot/png.cpp
+  plot/colormap.cpp
+  plot/contour.cpp
+  plot/view.cpp
+  plot/measures.cpp
+  plot/curves.cpp
+  plot/svg.cpp
+  plot/plot.cpp)
 target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})

@@ -21,7 +21,13 @@ kinegen_test(spec_parser_test spec_parser_test.cpp)
 kinegen_test(symbolic_core_test symbolic_core_test.cpp)
 kinegen_test(known_determinants_test known_determinants_test.cpp)
 kinegen_test(cli_determinism_test cli_determinism_test.cpp)
+kinegen_test(rank_analysis_test rank_analysis_test.cpp)
 add_dependencies(cli_determinism_test kinegen)
+kinegen_test(plot_svg_test plot_svg_test.cpp)
+target_link_libraries(plot_svg_test PRIVATE tinyxml2)
+kinegen_test(plot_render_test plot_render_test.cpp)
+kinegen_test(plot_cli_test plot_cli_test.cpp)
+add_dependencies(plot_cli_test kinegen)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/generated_tests.cmake OPTIONAL)
 

@@ -135,10 +135,20 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
         a.conditions.push_back(describe_factor(ring, f, a.roles, seed++));
     }
   }
+  if (a.square && spec.dof() == 6) {
+    progress.phase("block determinants");
+    a.blocks = analyze_blocks(ring, a.chain, a.det, a.det_frame, a.roles);
+  }
   if (a.generic_rank < static_cast<int>(std::min(task.size(), static_cast<size_t>(spec.dof()))) ||
       a.identically_singular) {
     progress.phase("structure");
     a.structure = explain_structure(ring, a.chain, a.generic_rank);
+  }
+  if (!a.square || a.identically_singular) {
+    progress.phase("rank drop");
+    const SymMatrix& J = a.square ? a.det_frame.J
+                                  : (task.size() == 6 ? choose_determinant_frame(ring, a.chain, spec.task_rows).J : task);
+    a.rank_drop = analyze_rank_drop(ring, J, a.generic_rank, a.roles);
   }
   progress.finish();
   a.timings = progress.timings();

@@ -2,11 +2,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "analysis/block_decoupling.hpp"
 #include "analysis/progress.hpp"
+#include "analysis/rank_analysis.hpp"
 #include "analysis/singular_conditions.hpp"
 #include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
@@ -41,6 +44,8 @@ struct Analysis {
   JointRoles roles;
   std::vector<SingularCondition> conditions;  // one per factor, in factorization order
   std::vector<std::string> structure;         // why J is rank-deficient, in words
+  std::optional<BlockAnalysis> blocks;        // 6x6 arms: det J11, det J22, spherical wrist
+  std::optional<RankAnalysis> rank_drop;      // non-square or identically singular task J
   std::vector<std::pair<std::string, double>> timings;
   std::string pose_name(int pose) const;      // "frame 3", "tool frame", "joint 4 axis frame"
 };

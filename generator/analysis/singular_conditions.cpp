@@ -55,6 +55,11 @@ double at_defaults(const Ring& ring, const ex& e) {
 SolutionSet solve(const Ring& ring, const ex& f) {
   SolutionSet out;
   auto js = ring.joints_in(f);
+  if (f.is_zero()) {
+    out.kind = SolutionSet::Kind::Always;
+    out.statement = {"always (identically zero)", "always", "\\text{always}"};
+    return out;
+  }
   if (is_a<numeric>(f)) {
     out.kind = SolutionSet::Kind::Never;
     out.statement = {"never", "never", "\\text{never}"};
@@ -219,7 +224,10 @@ SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRo
   auto in_wrist = [&](int j) {
     return std::find(roles.wrist.begin(), roles.wrist.end(), j) != roles.wrist.end();
   };
-  if (is_a<numeric>(f.expr)) {
+  if (f.expr.is_zero()) {
+    c.cls = "identically_singular";
+    c.class_rule = "the determinant vanishes at every configuration";
+  } else if (is_a<numeric>(f.expr)) {
     c.cls = "constant";
     c.class_rule = "a number";
   } else if (js.empty()) {

@@ -1,5 +1,7 @@
 #include "codegen/code_builder.hpp"
 
+#include "util/shortest_double.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,13 +9,7 @@
 namespace kinegen {
 
 std::string CodeBuilder::literal(double x) {
-  // The shortest decimal that reads back as the same double.
-  char buf[40];
-  for (int prec = 15; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, x);
-    if (std::strtod(buf, nullptr) == x) break;
-  }
-  std::string s = buf;
+  std::string s = shortest_double(x);
   if (s.find_first_of(".eE") == std::string::npos) s += ".0";
   return s;
 }

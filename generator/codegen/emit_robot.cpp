@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <regex>
+#include <algorithm>
+#include <cctype>
+#include <string_view>
 #include <set>
 
 #include "codegen/code_builder.hpp"
@@ -105,24 +107,86 @@ std::vector<CPose> poses(CodeBuilder& b, Lowering& low, const Chain& ch) {
   return out;
 }
 
+// Output statements for a pose as a column-major 4x4 at array[offset..offset+15].
+std::vector<std::string> pose_outputs(CodeBuilder& b, const CPose& T, const std::string& array, int offset) {
+  std::vector<std::string> out;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) {
+      const int k = offset + 4 * c + r;
+      std::string v = r == 3 ? (c == 3 ? "kg_zero + 1.0" : "kg_zero") : b.as_output(c < 3 ? T.R[r][c] : T.p[r]);
+      if (r == 3) b.as_output(CodeBuilder::num(0));
+      out.push_back(array + "[" + std::to_string(k) + "] = " + v + ";");
+    }
+  return out;
+}
+
+// Output statements for the geometric Jacobian (base frame, tool origin), 6 x dof column-major.
+std::vector<std::string> jacobian_outputs(CodeBuilder& b, const Chain& chain, const std::vector<CPose>& P,
+                                          const std::string& array) {
+  const CPose& E = P.back();
+  std::vector<std::string> out;
+  for (size_t j = 0; j < chain.joint_op.size(); ++j) {
+    const int op = chain.joint_op[j];
+    const CPose& A = P[op];
+    CodeValue z[3] = {A.R[0][2], A.R[1][2], A.R[2][2]};
+    CodeValue col[6];
+    if (chain.ops[op].kind == Kind::Tz) {
+      for (int k = 0; k < 3; ++k) col[k] = z[k], col[3 + k] = CodeBuilder::num(0);
+    } else {
+      CodeValue d[3];
+      for (int k = 0; k < 3; ++k) d[k] = b.sub(E.p[k], A.p[k]);
+      col[0] = b.sub(b.mul(z[1], d[2]), b.mul(z[2], d[1]));
+      col[1] = b.sub(b.mul(z[2], d[0]), b.mul(z[0], d[2]));
+      col[2] = b.sub(b.mul(z[0], d[1]), b.mul(z[1], d[0]));
+      for (int k = 0; k < 3; ++k) col[3 + k] = z[k];
+    }
+    for (int r = 0; r < 6; ++r)
+      out.push_back(array + "[" + std::to_string(6 * j + r) + "] = " + b.as_output(col[r]) + ";");
+  }
+  return out;
+}
+
 struct Function {
   std::string signature;
   std::vector<std::string> outputs;  // statements after the temporaries
 };
 
-bool uses(const std::string& body, const std::string& name) {
-  std::regex re("\\b" + std::regex_replace(name, std::regex(R"([\[\]\.])"), R"(\$&)") + "\\b");
-  return std::regex_search(body, re);
+// The identifiers of C++ text: maximal runs of [A-Za-z0-9_] (what regex \bNAME\b delimits). One
+// scan per function instead of a std::regex per name, which dominated emission time.
+template <class F>
+void for_each_word(const std::string& text, F&& f) {
+  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (size_t i = 0; i < text.size();) {
+    if (!word(text[i])) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < text.size() && word(text[j])) ++j;
+    f(std::string_view(text).substr(i, j - i));
+    i = j;
+  }
+}
+
+std::set<std::string, std::less<>> words_of(const std::string& text) {
+  std::set<std::string, std::less<>> w;
+  for_each_word(text, [&](std::string_view v) { w.emplace(v); });
+  return w;
+}
+
+bool is_temp(std::string_view v) {
+  return v.size() > 1 && v[0] == 't' &&
+         std::all_of(v.begin() + 1, v.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
 std::string render_function(const Analysis& a, const std::string& signature, CodeBuilder& b,
                             const std::vector<std::string>& outputs) {
   // Keep only the temporaries the outputs need (the last link's rotation, say, is not in J).
-  static const std::regex temp_re(R"(\bt[0-9]+\b)");
-  std::set<std::string> needed;
+  std::set<std::string, std::less<>> needed;
   auto mark = [&](const std::string& text) {
-    for (std::sregex_iterator it(text.begin(), text.end(), temp_re), end; it != end; ++it)
-      needed.insert(it->str());
+    for_each_word(text, [&](std::string_view v) {
+      if (is_temp(v)) needed.emplace(v);
+    });
   };
   for (auto& l : outputs) mark(l);
   const auto& lines = b.lines();
@@ -131,7 +195,7 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
     const std::string& l = lines[i];
     const size_t eq = l.find(" = ");
     const size_t name_start = l.rfind(' ', eq - 1) + 1;
-    if (!needed.count(l.substr(name_start, eq - name_start))) continue;
+    if (!needed.count(std::string_view(l).substr(name_start, eq - name_start))) continue;
     keep[i] = true;
     mark(l.substr(eq));
   }
@@ -140,26 +204,29 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
     if (keep[i]) body += "  " + lines[i] + "\n";
   for (auto& l : outputs) body += "  " + l + "\n";
   std::string head = "  using std::cos;\n  using std::sin;\n";
+  const auto used = words_of(body);
+  auto uses = [&](const std::string& name) { return used.count(name) > 0; };
   const Ring& ring = *a.ring;
   for (size_t i = 0; i < ring.joints().size(); ++i) {
     if (ring.joints()[i].type != JointType::Revolute) continue;
     const std::string c = "c" + std::to_string(i + 1), s = "s" + std::to_string(i + 1);
     const std::string q = "q[" + std::to_string(i) + "]";
-    if (uses(body, c)) head += "  const S " + c + " = cos(" + q + ");\n";
-    if (uses(body, s)) head += "  const S " + s + " = sin(" + q + ");\n";
+    if (uses(c)) head += "  const S " + c + " = cos(" + q + ");\n";
+    if (uses(s)) head += "  const S " + s + " = sin(" + q + ");\n";
   }
   int k = 0;
   for (const auto& t : ring.trig_pairs()) {
     if (t.joint >= 0 || !t.sum_of.empty()) continue;
     const std::string c = "kc" + std::to_string(k), s = "ks" + std::to_string(k);
-    if (uses(body, c)) head += "  const double " + c + " = " + CodeBuilder::literal(std::cos(t.value)) + ";\n";
-    if (uses(body, s)) head += "  const double " + s + " = " + CodeBuilder::literal(std::sin(t.value)) + ";\n";
+    if (uses(c)) head += "  const double " + c + " = " + CodeBuilder::literal(std::cos(t.value)) + ";\n";
+    if (uses(s)) head += "  const double " + s + " = " + CodeBuilder::literal(std::sin(t.value)) + ";\n";
     ++k;
   }
   if (b.uses_zero()) head += "  const S kg_zero = q[0] * 0.0;\n";
-  std::string tail;
-  if (!uses(body + head, "p")) head += "  (void)p;\n";
-  if (!uses(body + head, "q")) head += "  (void)q;\n";
+  const auto used_head = words_of(head);
+  auto uses_anywhere = [&](const std::string& name) { return used.count(name) || used_head.count(name); };
+  if (!uses_anywhere("p")) head += "  (void)p;\n";
+  if (!uses_anywhere("q")) head += "  (void)q;\n";
   head = "template <class S>\n" + signature + " {\n" + head;
   return head + body + "}\n";
 }
@@ -184,16 +251,7 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     CodeBuilder b;
     Lowering low(ring, b);
     auto P = poses(b, low, a.chain);
-    const CPose& T = P.back();
-    std::vector<std::string> out;
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) {
-        const int k = 4 * c + r;
-        std::string v = r == 3 ? (c == 3 ? "kg_zero + 1.0" : "kg_zero")
-                               : b.as_output(c < 3 ? T.R[r][c] : T.p[r]);
-        if (r == 3) b.as_output(CodeBuilder::num(0));
-        out.push_back("T[" + std::to_string(k) + "] = " + v + ";");
-      }
+    const std::vector<std::string> out = pose_outputs(b, P.back(), "T", 0);
     h += "// T_0^n: 16 values, column-major.\n";
     h += render_function(a, "void forward(const S* q, const Params& p, S* T)", b, out) + "\n";
   }
@@ -202,17 +260,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     Lowering low(ring, b);
     auto P = poses(b, low, a.chain);
     std::vector<std::string> out;
-    for (int i = 0; i < n; ++i) {
-      const CPose& T = P[a.chain.link_end[i]];
-      for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) {
-          const int k = 16 * i + 4 * c + r;
-          std::string v = r == 3 ? (c == 3 ? "kg_zero + 1.0" : "kg_zero")
-                                 : b.as_output(c < 3 ? T.R[r][c] : T.p[r]);
-          if (r == 3) b.as_output(CodeBuilder::num(0));
-          out.push_back("T[" + std::to_string(k) + "] = " + v + ";");
-        }
-    }
+    for (int i = 0; i < n; ++i)
+      for (auto& l : pose_outputs(b, P[a.chain.link_end[i]], "T", 16 * i)) out.push_back(std::move(l));
     h += "// T_0^i for i = 1..dof: 16 * dof values, each column-major.\n";
     h += render_function(a, "void frames(const S* q, const Params& p, S* T)", b, out) + "\n";
   }
@@ -220,28 +269,18 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     CodeBuilder b;
     Lowering low(ring, b);
     auto P = poses(b, low, a.chain);
-    const CPose& E = P.back();
-    std::vector<std::string> out;
-    for (int j = 0; j < n; ++j) {
-      const int op = a.chain.joint_op[j];
-      const CPose& A = P[op];
-      CodeValue z[3] = {A.R[0][2], A.R[1][2], A.R[2][2]};
-      CodeValue col[6];
-      if (a.chain.ops[op].kind == Kind::Tz) {
-        for (int k = 0; k < 3; ++k) col[k] = z[k], col[3 + k] = CodeBuilder::num(0);
-      } else {
-        CodeValue d[3];
-        for (int k = 0; k < 3; ++k) d[k] = b.sub(E.p[k], A.p[k]);
-        col[0] = b.sub(b.mul(z[1], d[2]), b.mul(z[2], d[1]));
-        col[1] = b.sub(b.mul(z[2], d[0]), b.mul(z[0], d[2]));
-        col[2] = b.sub(b.mul(z[0], d[1]), b.mul(z[1], d[0]));
-        for (int k = 0; k < 3; ++k) col[3 + k] = z[k];
-      }
-      for (int r = 0; r < 6; ++r)
-        out.push_back("J[" + std::to_string(6 * j + r) + "] = " + b.as_output(col[r]) + ";");
-    }
+    const std::vector<std::string> out = jacobian_outputs(b, a.chain, P, "J");
     h += "// Geometric Jacobian, 6 x dof column-major, base frame, tool origin; rows vx vy vz wx wy wz.\n";
     h += render_function(a, "void jacobian(const S* q, const Params& p, S* J)", b, out) + "\n";
+  }
+  {  // forward and jacobian in one pass: one sin/cos per joint and the chain's temporaries shared
+    CodeBuilder b;
+    Lowering low(ring, b);
+    auto P = poses(b, low, a.chain);
+    std::vector<std::string> out = pose_outputs(b, P.back(), "T", 0);
+    for (auto& l : jacobian_outputs(b, a.chain, P, "J")) out.push_back(std::move(l));
+    h += "// forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.\n";
+    h += render_function(a, "void forward_and_jacobian(const S* q, const Params& p, S* T, S* J)", b, out) + "\n";
   }
   if (a.square) {
     const auto& fs = a.factorization.factors;

@@ -1,11 +1,138 @@
 #include "plot/analysis_plots.hpp"
 
-#include <stdexcept>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <set>
+
+#include "cli/atomic_file.hpp"
+#include "plot/plot.hpp"
+#include "symbolic/numeric_eval.hpp"
 
 namespace kinegen {
 
-void write_analysis_plots(Analysis&, const std::string&) {
-  throw std::runtime_error("--plots is not implemented yet");
+namespace {
+
+std::string file_part(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return o;
+}
+
+// Joints whose motion changes the singular values of the task Jacobian.
+std::vector<int> joints_changing_singular_values(const Analysis& a) {
+  const Ring& ring = *a.ring;
+  const int n = a.spec.dof();
+  const auto& rows = a.spec.task_rows;
+  NumericEvaluator ev(ring);
+  std::vector<NumericEvaluator::Compiled> entries;
+  for (int r : rows)
+    for (int c = 0; c < n; ++c) entries.push_back(ev.compile(a.jacobian[r][c]));
+  auto sv = [&](const std::vector<double>& q) {
+    const auto slots = ev.slots(q);
+    Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), n);
+    for (size_t r = 0; r < rows.size(); ++r)
+      for (int c = 0; c < n; ++c) J(static_cast<Eigen::Index>(r), c) = NumericEvaluator::eval(entries[r * n + c], slots);
+    return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().eval();
+  };
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> ang(-M_PI, M_PI), ext(0.05, 0.5);
+  std::vector<int> out;
+  std::vector<std::vector<double>> samples;
+  for (int s = 0; s < 3; ++s) {
+    std::vector<double> q(n);
+    for (int j = 0; j < n; ++j) q[j] = a.spec.joints[j].type == JointType::Revolute ? ang(rng) : ext(rng);
+    samples.push_back(q);
+  }
+  for (int j = 0; j < n; ++j) {
+    bool changes = false;
+    for (const auto& q : samples) {
+      auto q2 = q;
+      q2[j] += a.spec.joints[j].type == JointType::Revolute ? 0.7 : 0.1;
+      const auto s1 = sv(q), s2 = sv(q2);
+      if ((s1 - s2).norm() > 1e-9 * std::max(1.0, s1.norm())) changes = true;
+    }
+    if (changes) out.push_back(j);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> analysis_plot_pairs(Analysis& a) {
+  std::set<std::pair<int, int>> pairs;
+  const Ring& ring = *a.ring;
+  const int n = a.spec.dof();
+  if (a.square && !a.identically_singular) {
+    std::vector<int> single, in_factor;
+    for (const auto& c : a.conditions) {
+      auto js = ring.joints_in(c.factor.expr);
+      if (js.empty()) continue;
+      for (int j : js) in_factor.push_back(j);
+      if (js.size() == 1) single.push_back(js[0]);
+      for (size_t p = 0; p < js.size(); ++p)
+        for (size_t q = p + 1; q < js.size(); ++q) pairs.insert({js[p], js[q]});
+    }
+    std::sort(single.begin(), single.end());
+    single.erase(std::unique(single.begin(), single.end()), single.end());
+    for (size_t p = 0; p < single.size(); ++p)
+      for (size_t q = p + 1; q < single.size(); ++q) pairs.insert({single[p], single[q]});
+    for (int j : in_factor) {
+      const bool has = std::any_of(pairs.begin(), pairs.end(), [&](auto& pr) { return pr.first == j || pr.second == j; });
+      if (!has && n >= 2) {
+        const int k = j + 1 < n ? j + 1 : j - 1;
+        pairs.insert({std::min(j, k), std::max(j, k)});
+      }
+    }
+  } else {
+    const auto js = joints_changing_singular_values(a);
+    for (size_t p = 0; p < js.size(); ++p)
+      for (size_t q = p + 1; q < js.size(); ++q) pairs.insert({js[p], js[q]});
+  }
+  return {pairs.begin(), pairs.end()};
+}
+
+std::vector<std::string> write_analysis_plots(Analysis& a, const std::string& dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  std::vector<std::string> written;
+  for (auto [x, y] : analysis_plot_pairs(a)) {
+    plot::PlotRequest req;
+    req.x = x;
+    req.y = y;
+    plot::PlotResult r = plot::make_plot(a, req);
+    // At the default fixed values (mostly 0) a whole view can be singular (q5 = 0 makes s5 vanish
+    // everywhere): such a picture shows nothing, so the joints responsible are moved once, to 30
+    // degrees (prismatic: into the middle of the limits, else 0.2 m).
+    std::vector<int> move;
+    for (const auto& c : r.curves) {
+      if (!c.everywhere) continue;
+      if (c.joints.empty())
+        for (int j = 0; j < a.spec.dof(); ++j) move.push_back(j);
+      else
+        move.insert(move.end(), c.joints.begin(), c.joints.end());
+    }
+    bool moved = false;
+    req.fixed.resize(a.spec.dof());
+    for (int j : move) {
+      if (j == x || j == y || req.fixed[j]) continue;
+      const auto& js = a.spec.joints[j];
+      req.fixed[j] = js.type == JointType::Revolute
+                         ? M_PI / 6
+                         : (js.limits ? 0.5 * (js.limits->first + js.limits->second) : 0.2);
+      moved = true;
+    }
+    if (moved) r = plot::make_plot(a, req);
+    const std::string path = (fs::path(dir) / (file_part(a.spec.name) + "_" + file_part(a.spec.joints[x].name) + "_" +
+                                               file_part(a.spec.joints[y].name) + ".svg"))
+                                 .string();
+    write_file_atomically(path, r.svg);
+    written.push_back(path);
+  }
+  return written;
 }
 
 }  // namespace kinegen

@@ -28,6 +28,55 @@ void doubles(JsonWriter& w, const std::vector<double>& v) {
   w.end_array();
 }
 
+std::vector<std::string> names_of(const Analysis& a, const std::vector<int>& idx, bool joints) {
+  std::vector<std::string> out;
+  for (int i : idx) out.push_back(joints ? a.spec.joints[i].name : kTaskRowNames[a.spec.task_rows.size() == 6 ? i : a.spec.task_rows[i]]);
+  return out;
+}
+
+void strings(JsonWriter& w, const std::vector<std::string>& v) {
+  w.begin_array();
+  for (const auto& x : v) w.value(x);
+  w.end_array();
+}
+
+// sign, expr, factors: [{expr, power, class, class_rule, condition, ...}] (inside an object)
+void factorization_keys(JsonWriter& w, Analysis& a, int sign, const std::vector<SingularCondition>& conds) {
+  Ring& ring = *a.ring;
+  w.key("sign").value(sign);
+  std::vector<RingFactor> shown;
+  for (auto& c : conds) shown.push_back({c.display, c.factor.power});
+  w.key("expr").value(print_product(ring, sign, shown, Notation::Plain));
+  w.key("factors").begin_array();
+  for (auto& c : conds) {
+    w.begin_object();
+    w.key("expr").value(print_polynomial(ring, c.display, Notation::Plain));
+    w.key("power").value(c.factor.power);
+    w.key("class").value(c.cls);
+    w.key("class_rule").value(c.class_rule);
+    w.key("condition").value(c.solution.statement.plain);
+    w.key("text").value(print_polynomial(ring, c.display, Notation::Text));
+    w.key("latex").value(print_polynomial(ring, c.display, Notation::Latex));
+    w.key("solution").begin_object();
+    w.key("kind").value(solution_kind(c.solution.kind));
+    if (c.solution.joint >= 0) w.key("joint").value(a.spec.joints[c.solution.joint].name);
+    if (c.solution.kind == SolutionSet::Kind::JointValues) {
+      w.key("values");
+      doubles(w, c.solution.values);
+    }
+    w.key("statement").value(c.solution.statement.text);
+    w.end_object();
+    w.end_object();
+  }
+  w.end_array();
+}
+
+void factorization(JsonWriter& w, Analysis& a, int sign, const std::vector<SingularCondition>& conds) {
+  w.begin_object();
+  factorization_keys(w, a, sign, conds);
+  w.end_object();
+}
+
 }  // namespace
 
 std::string render_json(Analysis& a, const ReportOptions& opt) {
@@ -77,41 +126,30 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
     w.end_object().end_array();
     w.end_object();
   } else {
+    // The determinant object: sign * prod(expr^power) == det J of the task rows.
     w.begin_object();
-    w.key("sign").value(a.factorization.sign);
-    std::vector<RingFactor> shown;
-    for (auto& c : a.conditions) shown.push_back({c.display, c.factor.power});
-    w.key("expr").value(print_product(ring, a.factorization.sign, shown, Notation::Plain));
+    factorization_keys(w, a, a.factorization.sign, a.conditions);
     w.key("verified").value(a.factorization.verified);
     w.key("fully_factored").value(!a.factorization.fell_back);
     w.key("frame").value(a.pose_name(a.det_frame.frame));
     w.key("reference_point").value("origin of " + a.pose_name(a.det_frame.point));
-    w.key("factors").begin_array();
-    for (auto& c : a.conditions) {
-      w.begin_object();
-      w.key("expr").value(print_polynomial(ring, c.display, Notation::Plain));
-      w.key("power").value(c.factor.power);
-      w.key("class").value(c.cls);
-      w.key("class_rule").value(c.class_rule);
-      w.key("condition").value(c.solution.statement.plain);
-      w.key("text").value(print_polynomial(ring, c.display, Notation::Text));
-      w.key("latex").value(print_polynomial(ring, c.display, Notation::Latex));
-      w.key("solution").begin_object();
-      w.key("kind").value(solution_kind(c.solution.kind));
-      if (c.solution.joint >= 0) w.key("joint").value(a.spec.joints[c.solution.joint].name);
-      if (c.solution.kind == SolutionSet::Kind::JointValues) {
-        w.key("values");
-        doubles(w, c.solution.values);
-      }
-      w.key("statement").value(c.solution.statement.text);
-      w.end_object();
-      w.end_object();
-    }
-    w.end_array();
     w.end_object();
   }
   w.key("classification_rules").value(a.roles.describe(ring));
   w.key("samples").begin_array();
+  if (a.rank_drop)
+    for (const auto& d : a.rank_drop->drops) {
+      if (d.sample.empty()) continue;
+      w.begin_object();
+      std::string cond;
+      for (const auto& p : d.plain) cond += (cond.empty() ? "" : " = ") + p;
+      w.key("condition").value(cond + " = 0");
+      w.key("q");
+      doubles(w, d.sample);
+      w.key("sigma_min").number(fmt_double(sigma_min_at(a, d.sample)));
+      w.key("rank").value(numeric_rank_at(a, d.sample));
+      w.end_object();
+    }
   for (auto& c : a.conditions) {
     if (c.sample.empty()) continue;
     w.begin_object();
@@ -124,6 +162,88 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
   w.end_array();
   w.key("structure").begin_array();
   for (auto& s : a.structure) w.value(s);
+  w.end_array();
+
+  w.key("rank_drop").begin_array();
+  if (a.rank_drop) {
+    for (const auto& d : a.rank_drop->drops) {
+      w.begin_object();
+      w.key("conditions");
+      strings(w, d.plain);
+      w.key("rank").value(d.rank);
+      w.key("statement");
+      std::vector<std::string> st;
+      for (const auto& c : d.conditions) st.push_back(c.text);
+      strings(w, st);
+      w.key("class").value(d.cls);
+      w.key("source").value(d.source);
+      w.end_object();
+    }
+  } else {
+    for (const auto& c : a.conditions) {
+      if (!a.ring->has_joint_symbols(c.factor.expr) || c.sample.empty()) continue;
+      w.begin_object();
+      w.key("conditions");
+      strings(w, {print_polynomial(ring, c.display, Notation::Plain)});
+      w.key("rank").value(numeric_rank_at(a, c.sample));
+      w.key("statement");
+      strings(w, {c.solution.statement.text});
+      w.key("class").value(c.cls);
+      w.key("source").value("factor of det J");
+      w.end_object();
+    }
+  }
+  w.end_array();
+  if (a.rank_drop) {
+    w.key("rank_witness").begin_object();
+    w.key("rows");
+    strings(w, names_of(a, a.rank_drop->witness.rows, false));
+    w.key("columns");
+    strings(w, names_of(a, a.rank_drop->witness.cols, true));
+    w.key("minors").value(static_cast<int>(a.rank_drop->minors));
+    w.key("nonzero_minors").value(static_cast<int>(a.rank_drop->nonzero_minors));
+    w.end_object();
+    w.key("rank_drop_search").value(a.rank_drop->search_statement);
+    w.key("null_space");
+    strings(w, a.rank_drop->null_motion);
+    w.key("locked_joint_determinants").begin_array();
+    for (const auto& lj : a.rank_drop->locked) {
+      w.begin_object();
+      w.key("locked").value(a.spec.joints[lj.joint].name);
+      w.key("determinant");
+      factorization(w, a, lj.det.sign, lj.conditions);
+      w.end_object();
+    }
+    w.end_array();
+  }
+  w.key("blocks");
+  if (!a.blocks) {
+    w.null();
+  } else {
+    w.begin_object();
+    w.key("spherical_wrist").value(a.blocks->spherical_wrist);
+    w.key("wrist").value(a.blocks->wrist_reason);
+    w.key("frame").value(a.pose_name(a.blocks->frame));
+    w.key("reference_point").value("origin of " + a.pose_name(a.blocks->point));
+    w.key("det_J11");
+    factorization(w, a, a.blocks->det_J11.sign, a.blocks->J11_conditions);
+    w.key("det_J22");
+    factorization(w, a, a.blocks->det_J22.sign, a.blocks->J22_conditions);
+    w.key("product_equals_det").value(a.blocks->product_equals_det);
+    w.end_object();
+  }
+  w.key("joint_limits").begin_array();
+  for (const auto& j : a.spec.joints) {
+    if (!j.limits) continue;
+    w.begin_object();
+    w.key("joint").value(j.name);
+    w.key("type").value(j.type == JointType::Revolute ? "revolute" : "prismatic");
+    w.key("limits");
+    doubles(w, {j.limits->first, j.limits->second});
+    w.key("class").value("boundary");
+    w.key("condition").value(j.name + " = " + fmt_double(j.limits->first) + " or " + j.name + " = " + fmt_double(j.limits->second));
+    w.end_object();
+  }
   w.end_array();
 
   w.key("forward_kinematics").begin_array();

@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <cstdio>
 
+#include "util/shortest_double.hpp"
+
 namespace kinegen {
 
 std::string render_report(Analysis& a, ReportFormat f, const ReportOptions& o) {
@@ -17,20 +19,28 @@ std::string render_report(Analysis& a, ReportFormat f, const ReportOptions& o) {
 
 namespace report_detail {
 
-std::string fmt_double(double x) {
-  if (x == 0) return "0";  // no "-0"
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
+std::string fmt_double(double x) { return shortest_double(x); }
 
-double sigma_min_at(const Analysis& a, const std::vector<double>& q) {
+namespace {
+Eigen::VectorXd singular_values(const Analysis& a, const std::vector<double>& q) {
   const auto& rows = a.spec.task_rows;
   Eigen::MatrixXd J(rows.size(), a.spec.dof());
   for (size_t r = 0; r < rows.size(); ++r)
     for (int c = 0; c < a.spec.dof(); ++c) J(r, c) = a.ring->evaluate(a.jacobian[rows[r]][c], q);
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-  return svd.singularValues().minCoeff();
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+}
+}  // namespace
+
+double sigma_min_at(const Analysis& a, const std::vector<double>& q) {
+  // The smallest of min(rows, dof) singular values: 0 where J loses rank.
+  return singular_values(a, q).minCoeff();
+}
+
+int numeric_rank_at(const Analysis& a, const std::vector<double>& q) {
+  const Eigen::VectorXd s = singular_values(a, q);
+  int rank = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) rank += s[i] > 1e-9 * std::max(1.0, s[0]);
+  return rank;
 }
 
 std::string joint_types(const Analysis& a) {

@@ -142,6 +142,70 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     o.heading("Structure");
     for (auto& s : a.structure) o.line((md ? "- " : "  - ") + s);
   }
+  const std::string bullet = md ? "- " : "  - ";
+  auto product = [&](const RingFactorization& f, const std::vector<SingularCondition>& cs) {
+    std::vector<RingFactor> shown;
+    for (auto& c : cs) shown.push_back({c.display, c.factor.power});
+    return print_product(ring, f.sign, shown, Notation::Text);
+  };
+  if (a.blocks) {
+    o.heading("Block determinants");
+    o.line(std::string(a.blocks->spherical_wrist ? "spherical wrist: " : "not a spherical wrist: ") +
+           a.blocks->wrist_reason + ".");
+    o.line("blocks of J in " + a.pose_name(a.blocks->frame) + " about the origin of " +
+           a.pose_name(a.blocks->point) + " (J11: linear rows x joints 1-3; J22: angular rows x joints 4-6):");
+    o.code("det J11 = " + product(a.blocks->det_J11, a.blocks->J11_conditions));
+    o.code("det J22 = " + product(a.blocks->det_J22, a.blocks->J22_conditions));
+    o.line(a.blocks->product_equals_det
+               ? (a.blocks->spherical_wrist
+                      ? "det J = det J11 * det J22: arm singularities (J11) times wrist singularities (J22)"
+                      : "det J11 * det J22 equals det J here")
+               : "det J11 * det J22 is not det J here (J is not block triangular about this point)");
+  }
+  if (a.rank_drop) {
+    const RankAnalysis& r = *a.rank_drop;
+    o.heading("Rank");
+    std::string rows, cols;
+    for (int i : r.witness.rows) rows += std::string(rows.empty() ? "" : " ") + kTaskRowNames[a.spec.task_rows.size() == 6 ? i : a.spec.task_rows[i]];
+    for (int i : r.witness.cols) cols += (cols.empty() ? "" : " ") + a.spec.joints[i].name;
+    o.line("generic rank " + std::to_string(r.rank) + ", proven exactly: the " + std::to_string(r.rank) + "x" +
+           std::to_string(r.rank) + " minor on rows [" + rows + "] and joints [" + cols +
+           "] is nonzero at a rational configuration, and J has rank " + std::to_string(r.rank) +
+           " there (" + std::to_string(r.nonzero_minors) + " of the " + std::to_string(r.minors) +
+           " minors of that size are not identically zero).");
+    for (auto& m : r.null_motion) o.line(bullet + m);
+    if (!r.locked.empty()) {
+      o.heading("Locked-joint determinants (6x6 sub-arms)");
+      o.line("lock joint k and the remaining six joints form a square arm; its det is the 6x6 minor without column k:");
+      for (const auto& lj : r.locked) {
+        std::vector<SingularCondition> cs = lj.conditions;
+        o.code("lock " + a.spec.joints[lj.joint].name + ": det = " + product(lj.det, cs));
+      }
+    }
+    o.heading("Where the rank drops below " + std::to_string(r.rank));
+    if (r.common_factors.empty())
+      o.line("the " + std::to_string(r.rank) + "x" + std::to_string(r.rank) +
+             " minors share no factor: no rank-drop surface; the rank drops only on sets of codimension >= 2.");
+    std::vector<std::vector<std::string>> t;
+    int k = 1;
+    for (const auto& d : r.drops) {
+      std::string cond;
+      for (const auto& c : d.conditions) cond += (cond.empty() ? "" : " and ") + c.text;
+      t.push_back({std::to_string(k++), cond, std::to_string(d.rank), d.cls, d.source});
+    }
+    if (!t.empty()) o.table({"#", "rank drops where", "rank", "class", "found by"}, t);
+    o.line("");
+    o.line("search: " + r.search_statement + ".");
+  }
+  bool any_limits = false;
+  for (const auto& j : a.spec.joints) any_limits |= j.limits.has_value();
+  if (any_limits) {
+    o.heading("Joint limits (workspace boundary, not factors of det J)");
+    for (const auto& j : a.spec.joints)
+      if (j.limits)
+        o.line(bullet + j.name + " = " + fmt_double(j.limits->first) + " or " + j.name + " = " +
+               fmt_double(j.limits->second) + (j.type == JointType::Prismatic ? " m" : " rad") + ": boundary");
+  }
   return o.s;
 }
 

@@ -64,6 +64,9 @@ struct RobotSpec {
   std::vector<JointSpec> joints;
   std::vector<int> task_rows;  // indices into kTaskRowNames, in the spec's order
   std::string source_text;     // the file's bytes, for hashing
+  // Problems that do not stop the analysis (a parameter defined but never used, say), each a
+  // complete line "FILE:LINE:COL: warning: ..."; the CLI prints them on stderr.
+  std::vector<std::string> warnings;
 
   const ParameterSpec* find_parameter(const std::string& n) const {
     for (const auto& p : parameters)

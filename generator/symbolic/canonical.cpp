@@ -98,6 +98,7 @@ std::string print_polynomial(const Ring& ring, const ex& polynomial, Notation n)
 std::string print_factor(const Ring& ring, const ex& factor, int power, Notation n) {
   auto terms = canonical_terms(ring, factor);
   std::string s = print_polynomial(ring, factor, n);
+  if (terms.empty()) return s;
   bool atom = terms.size() == 1 && terms[0].coeff == 1 && terms[0].symbols.size() == 1 &&
               terms[0].symbols[0].second == 1;
   bool number = terms.size() == 1 && terms[0].symbols.empty() && terms[0].coeff.is_integer();

@@ -80,7 +80,11 @@ ex primitive_part(const Ring& ring, const ex& e, numeric& content) {
 RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   RingFactorization out;
   const ex poly = ring.reduce(input);
-  if (poly.is_zero()) return out;
+  if (poly.is_zero()) {  // identically zero: one factor 0, so that sign * product is still right
+    out.factors = {{0, 1}};
+    out.verified = true;
+    return out;
+  }
 
   std::vector<HalfAnglePair> pairs;
   ex pt = poly;

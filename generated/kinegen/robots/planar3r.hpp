@@ -212,6 +212,80 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[17] = kg_zero + 1.0;
 }
 
+// forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.
+template <class S>
+void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
+  using std::cos;
+  using std::sin;
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S kg_zero = q[0] * 0.0;
+  const S t0 = c1 * p.L1;
+  const S t1 = p.L1 * s1;
+  const S t2 = s1 * s2;
+  const S t3 = c1 * c2;
+  const S t4 = t3 - t2;
+  const S t5 = c1 * s2;
+  const S t6 = c2 * s1;
+  const S t7 = t5 + t6;
+  const S t8 = p.L2 * t4;
+  const S t9 = t0 + t8;
+  const S t10 = p.L2 * t7;
+  const S t11 = t1 + t10;
+  const S t12 = s3 * t7;
+  const S t13 = c3 * t4;
+  const S t14 = t13 - t12;
+  const S t15 = s3 * t4;
+  const S t16 = c3 * t7;
+  const S t17 = t15 + t16;
+  const S t18 = p.L3 * t14;
+  const S t19 = t18 + t9;
+  const S t20 = p.L3 * t17;
+  const S t21 = t11 + t20;
+  const S t22 = t19 - t0;
+  const S t23 = t21 - t1;
+  const S t24 = t19 - t9;
+  const S t25 = t21 - t11;
+  T[0] = t14;
+  T[1] = t17;
+  T[2] = kg_zero;
+  T[3] = kg_zero;
+  T[4] = -t17;
+  T[5] = t14;
+  T[6] = kg_zero;
+  T[7] = kg_zero;
+  T[8] = kg_zero;
+  T[9] = kg_zero;
+  T[10] = kg_zero + 1.0;
+  T[11] = kg_zero;
+  T[12] = t19;
+  T[13] = t21;
+  T[14] = kg_zero;
+  T[15] = kg_zero + 1.0;
+  J[0] = -t21;
+  J[1] = t19;
+  J[2] = kg_zero;
+  J[3] = kg_zero;
+  J[4] = kg_zero;
+  J[5] = kg_zero + 1.0;
+  J[6] = -t23;
+  J[7] = t22;
+  J[8] = kg_zero;
+  J[9] = kg_zero;
+  J[10] = kg_zero;
+  J[11] = kg_zero + 1.0;
+  J[12] = -t25;
+  J[13] = t24;
+  J[14] = kg_zero;
+  J[15] = kg_zero;
+  J[16] = kg_zero;
+  J[17] = kg_zero + 1.0;
+}
+
 // The factors of det J in the order `kinegen analyze` prints them.
 inline constexpr int num_singular_factors = 3;
 

@@ -1,0 +1,51 @@
+# Benchmarks (KINEGEN_BUILD_BENCH=ON). Timing is never a test: bench/run_eval.py and
+# bench/generation_bench.py run them and write the tables of bench/RESULTS.md. The only ctest
+# here is a smoke test that the benchmark binary runs at all.
+find_package(benchmark REQUIRED)
+# orocos_kdl ships no imported target, only a library name and include dirs.
+find_package(orocos_kdl REQUIRED)
+include(CheckCXXCompilerFlag)
+
+add_executable(kinegen_kinematics_bench kinematics_bench.cpp)
+target_include_directories(kinegen_kinematics_bench PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+target_include_directories(kinegen_kinematics_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(kinegen_kinematics_bench PRIVATE kinegen::runtime benchmark::benchmark ${orocos_kdl_LIBRARIES})
+target_compile_options(kinegen_kinematics_bench PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" kinegen_bench_config)
+set(kinegen_bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${kinegen_bench_config}}")
+string(STRIP "${kinegen_bench_flags}" kinegen_bench_flags)
+target_compile_definitions(kinegen_kinematics_bench PRIVATE KINEGEN_BENCH_CXX_FLAGS="${kinegen_bench_flags}")
+
+# Double-precision SIMD batches need a vector sin/cos: glibc's libmvec, called directly from
+# translation units built for AVX2 / AVX-512 (run only where the CPU has them).
+find_library(KINEGEN_LIBMVEC NAMES mvec libmvec.so.1)
+check_cxx_compiler_flag("-mavx2 -mfma" KINEGEN_HAVE_MAVX2)
+check_cxx_compiler_flag("-mavx512f" KINEGEN_HAVE_MAVX512F)
+if(KINEGEN_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(KINEGEN_HAVE_MAVX2)
+    target_sources(kinegen_kinematics_bench PRIVATE batch_mvec_avx2.cpp)
+    set_source_files_properties(batch_mvec_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+    target_compile_definitions(kinegen_kinematics_bench PRIVATE KINEGEN_BENCH_MVEC_AVX2=1)
+  endif()
+  if(KINEGEN_HAVE_MAVX512F)
+    target_sources(kinegen_kinematics_bench PRIVATE batch_mvec_avx512.cpp)
+    set_source_files_properties(batch_mvec_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+    target_compile_definitions(kinegen_kinematics_bench PRIVATE KINEGEN_BENCH_MVEC_AVX512=1)
+  endif()
+  target_link_libraries(kinegen_kinematics_bench PRIVATE ${KINEGEN_LIBMVEC})
+endif()
+
+# Generation time in process, per phase (driven by bench/generation_bench.py).
+add_executable(kinegen_generation_bench generation_bench.cpp)
+target_link_libraries(kinegen_generation_bench PRIVATE kinegen_core)
+target_compile_options(kinegen_generation_bench PRIVATE ${KINEGEN_WARNINGS})
+
+# Smoke test: the benchmark binary builds and every benchmark runs once, briefly.
+if(KINEGEN_BUILD_TESTS)
+  add_test(NAME bench_smoke
+    COMMAND kinegen_kinematics_bench --benchmark_min_time=0.001 --benchmark_format=csv)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+endif()
+
+# Another developer's IK benchmark plugs in here.
+include(${CMAKE_CURRENT_SOURCE_DIR}/ik_bench.cmake OPTIONAL)

@@ -1,0 +1,339 @@
+#include "analysis/rank_analysis.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "symbolic/canonical.hpp"
+#include "symbolic/determinant.hpp"
+#include "symbolic/factorization.hpp"
+
+namespace kinegen {
+
+using namespace GiNaC;
+
+namespace {
+
+void subsets(int n, int k, std::vector<std::vector<int>>& out) {
+  std::vector<int> cur;
+  std::function<void(int)> rec = [&](int start) {
+    if (static_cast<int>(cur.size()) == k) {
+      out.push_back(cur);
+      return;
+    }
+    for (int i = start; i < n; ++i) {
+      cur.push_back(i);
+      rec(i + 1);
+      cur.pop_back();
+    }
+  };
+  rec(0);
+}
+
+SymMatrix rows_of(const SymMatrix& m, const std::vector<int>& rows) {
+  SymMatrix out;
+  for (int r : rows) out.push_back(m[r]);
+  return out;
+}
+
+using Kind = JointValue::Kind;
+
+Statement value_statement(const Ring& ring, int joint, const std::vector<Kind>& kinds) {
+  const std::string& q = ring.joints()[joint].name;
+  auto has = [&](Kind k) { return std::find(kinds.begin(), kinds.end(), k) != kinds.end(); };
+  if (has(Kind::ZeroExtension)) return {q + " = 0 (zero extension)", q, q + " = 0"};
+  if (kinds.size() == 2 && has(Kind::Zero) && has(Kind::Pi))
+    return {q + " in {0, pi}", "sin(" + q + ")", q + " \\in \\{0, \\pi\\}"};
+  if (kinds.size() == 2 && has(Kind::HalfPi) && has(Kind::MinusHalfPi))
+    return {q + " = +-pi/2", "cos(" + q + ")", q + " = \\pm\\pi/2"};
+  switch (kinds.front()) {
+    case Kind::Zero: return {q + " = 0", "1 - cos(" + q + ")", q + " = 0"};
+    case Kind::Pi: return {q + " = pi", "1 + cos(" + q + ")", q + " = \\pi"};
+    case Kind::HalfPi: return {q + " = pi/2", "1 - sin(" + q + ")", q + " = \\pi/2"};
+    default: return {q + " = -pi/2", "1 + sin(" + q + ")", q + " = -\\pi/2"};
+  }
+}
+
+double kind_value(Kind k) {
+  switch (k) {
+    case Kind::Zero: return 0;
+    case Kind::Pi: return M_PI;
+    case Kind::HalfPi: return M_PI / 2;
+    case Kind::MinusHalfPi: return -M_PI / 2;
+    case Kind::ZeroExtension: return 0;
+  }
+  return 0;
+}
+
+// Exact rank on the set where `values` hold, at two random rational points of the rest.
+int rank_on(const Ring& ring, const SymMatrix& J, const std::vector<JointValue>& values, std::mt19937_64& rng) {
+  exmap fixed = substitution(ring, values);
+  int r = 0;
+  for (int k = 0; k < 2; ++k) r = std::max(r, exact_rank(J, random_rational_point(ring, rng, fixed)).rank);
+  return r;
+}
+
+std::vector<std::string> explain_null_space(const Ring& ring, const SymMatrix& J, int rank) {
+  const int n = J.empty() ? 0 : static_cast<int>(J[0].size());
+  if (rank >= n) return {};
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-M_PI, M_PI);
+  std::vector<double> q(n);
+  for (int i = 0; i < n; ++i) q[i] = ring.joints()[i].type == JointType::Revolute ? u(rng) : 0.2;
+  Eigen::MatrixXd M(J.size(), n);
+  for (size_t r = 0; r < J.size(); ++r)
+    for (int c = 0; c < n; ++c) M(r, c) = ring.evaluate(J[r][c], q);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  lu.setThreshold(1e-9);
+  Eigen::MatrixXd N = lu.kernel();  // n x k
+  // Reduced row echelon form of N^T gives a sparse basis of the null space.
+  Eigen::MatrixXd B = N.transpose();
+  int lead = 0;
+  for (int r = 0; r < B.rows() && lead < n; ++r, ++lead) {
+    int p = r;
+    while (lead < n) {
+      B.col(lead).tail(B.rows() - r).cwiseAbs().maxCoeff(&p);
+      p += r;
+      if (std::fabs(B(p, lead)) > 1e-9) break;
+      ++lead;
+    }
+    if (lead >= n) break;
+    B.row(p).swap(B.row(r));
+    B.row(r) /= B(r, lead);
+    for (int i = 0; i < B.rows(); ++i)
+      if (i != r) B.row(i) -= B(i, lead) * B.row(r);
+  }
+  std::vector<std::string> out;
+  for (int r = 0; r < B.rows(); ++r) {
+    std::vector<int> nz;
+    for (int c = 0; c < n; ++c)
+      if (std::fabs(B(r, c)) > 1e-7) nz.push_back(c);
+    if (nz.size() == 2 && std::fabs(std::fabs(B(r, nz[0])) - std::fabs(B(r, nz[1]))) < 1e-7) {
+      const auto& a = ring.joints()[nz[0]].name;
+      const auto& b = ring.joints()[nz[1]].name;
+      // (1, -1) in the null space: the two columns are equal, so the joints do the same thing.
+      const bool equal_columns = B(r, nz[0]) * B(r, nz[1]) < 0;
+      out.push_back(equal_columns
+                        ? a + " and " + b + " move the arm the same way (equal columns of J): " + a +
+                              "' = -" + b + "' leaves the tool still"
+                        : a + " and " + b + " move the arm in opposite ways: " + a + "' = " + b +
+                              "' leaves the tool still");
+    } else {
+      std::string js, v;
+      for (int c : nz) {
+        js += (js.empty() ? "" : ", ") + ring.joints()[c].name;
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.3g", v.empty() ? "" : ", ", B(r, c));
+        v += buf;
+      }
+      out.push_back("a self-motion of joints " + js + " (velocities proportional to " + v +
+                    " at a sample configuration) leaves the tool still");
+    }
+  }
+  return out;
+}
+
+int numeric_rank_at(const Ring& ring, const SymMatrix& J, const std::vector<double>& q) {
+  Eigen::MatrixXd M(J.size(), J.empty() ? 0 : J[0].size());
+  for (Eigen::Index r = 0; r < M.rows(); ++r)
+    for (Eigen::Index c = 0; c < M.cols(); ++c) M(r, c) = ring.evaluate(J[r][c], q);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
+  const auto& s = svd.singularValues();
+  int rank = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) rank += s[i] > 1e-9 * std::max(1.0, s[0]);
+  return rank;
+}
+
+}  // namespace
+
+RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const JointRoles& roles) {
+  RankAnalysis ra;
+  ra.rank = rank;
+  const int m = static_cast<int>(J.size()), n = J.empty() ? 0 : static_cast<int>(J[0].size());
+  std::mt19937_64 rng(2718);
+  for (int k = 0; k < 3 && ra.witness.rank < rank; ++k) ra.witness = exact_rank(J, random_rational_point(ring, rng));
+  ra.null_motion = explain_null_space(ring, J, rank);
+  if (rank == 0) return ra;
+
+  // Every r x r minor, factored; the factors all of them share (with their least power).
+  std::vector<std::vector<int>> R, C;
+  subsets(m, rank, R);
+  subsets(n, rank, C);
+  bool first = true;
+  std::vector<RingFactor> common;
+  const bool locked_joints = m == 6 && n > 6 && rank == 6;
+  for (const auto& cols : C)
+    for (const auto& rows : R) {
+      ++ra.minors;
+      ex minor = determinant_of_columns(ring, rows_of(J, rows), cols);
+      if (minor.is_zero() && locked_joints) {
+        LockedJoint lj;
+        for (int j = 0; j < n; ++j)
+          if (std::find(cols.begin(), cols.end(), j) == cols.end()) lj.joint = j;
+        lj.det = factor_in_ring(ring, minor);
+        lj.conditions.push_back(describe_factor(ring, lj.det.factors[0], roles, 99));
+        ra.locked.push_back(std::move(lj));
+      }
+      if (minor.is_zero()) continue;
+      ++ra.nonzero_minors;
+      if (!locked_joints && !first && common.empty()) continue;  // nothing left to share
+      RingFactorization f = factor_in_ring(ring, minor);
+      if (locked_joints) {
+        LockedJoint lj;
+        for (int j = 0; j < n; ++j)
+          if (std::find(cols.begin(), cols.end(), j) == cols.end()) lj.joint = j;
+        lj.det = f;
+        uint64_t seed = 100 + lj.joint;
+        for (const auto& g : f.factors) lj.conditions.push_back(describe_factor(ring, g, roles, seed++));
+        ra.locked.push_back(std::move(lj));
+      }
+      std::vector<RingFactor> joint_factors;
+      for (const auto& g : f.factors)
+        if (ring.has_joint_symbols(g.expr)) joint_factors.push_back(g);
+      if (first) {
+        common = joint_factors;
+        first = false;
+      } else {
+        std::vector<RingFactor> keep;
+        for (const auto& c : common)
+          for (const auto& g : joint_factors)
+            if (c.expr.is_equal(g.expr)) keep.push_back({c.expr, std::min(c.power, g.power)});
+        common = keep;
+      }
+    }
+  uint64_t seed = 500;
+  for (const auto& c : common) {
+    SingularCondition sc = describe_factor(ring, {c.expr, 1}, roles, seed++);
+    RankDrop d;
+    d.conditions.push_back(sc.solution.statement);
+    d.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
+    d.source = "common factor of the minors";
+    d.cls = sc.cls;
+    d.sample = sc.sample;
+    d.rank = d.sample.empty() ? rank - 1 : numeric_rank_at(ring, J, d.sample);
+    ra.common_factors.push_back(sc);
+    ra.drops.push_back(d);
+  }
+
+  // Conjunctions of up to three simple joint values on distinct joints.
+  std::vector<JointValue> atoms;
+  for (int j = 0; j < n; ++j) {
+    if (ring.joints()[j].type == JointType::Prismatic) {
+      atoms.push_back({j, Kind::ZeroExtension});
+    } else {
+      for (Kind k : {Kind::Zero, Kind::Pi, Kind::HalfPi, Kind::MinusHalfPi}) atoms.push_back({j, k});
+    }
+  }
+  auto covered_by_common = [&](const JointValue& a) {
+    for (const auto& c : ra.common_factors)
+      if (c.solution.kind == SolutionSet::Kind::JointValues && c.solution.joint == a.joint)
+        for (double v : c.solution.values)
+          if (std::fabs(std::remainder(v - kind_value(a.kind), 2 * M_PI)) < 1e-12) return true;
+    return false;
+  };
+  const int max_size = n <= 7 ? 3 : 2;
+  std::vector<std::vector<JointValue>> found;
+  std::vector<int> found_rank;
+  auto contains_found = [&](const std::vector<JointValue>& cand) {
+    for (const auto& f : found) {
+      bool all = true;
+      for (const auto& a : f)
+        all &= std::any_of(cand.begin(), cand.end(), [&](const JointValue& b) { return b.joint == a.joint && b.kind == a.kind; });
+      if (all) return true;
+    }
+    return false;
+  };
+  std::vector<JointValue> cur;
+  std::function<void(size_t, int)> search = [&](size_t start, int size) {
+    if (static_cast<int>(cur.size()) == size) {
+      if (contains_found(cur)) return;
+      int r = rank_on(ring, J, cur, rng);
+      if (r < rank) {
+        found.push_back(cur);
+        found_rank.push_back(r);
+      }
+      return;
+    }
+    for (size_t i = start; i < atoms.size(); ++i) {
+      if (covered_by_common(atoms[i])) continue;
+      if (std::any_of(cur.begin(), cur.end(), [&](const JointValue& b) { return b.joint == atoms[i].joint; })) continue;
+      cur.push_back(atoms[i]);
+      search(i + 1, size);
+      cur.pop_back();
+    }
+  };
+  for (int size = 1; size <= max_size; ++size) search(0, size);
+
+  // Merge conjunctions that differ only in q = 0 / q = pi (or +-pi/2) of one joint.
+  struct Conj {
+    std::map<int, std::vector<Kind>> per_joint;
+    int rank;
+  };
+  std::vector<Conj> conjs;
+  for (size_t i = 0; i < found.size(); ++i) {
+    Conj c{{}, found_rank[i]};
+    for (const auto& a : found[i]) c.per_joint[a.joint] = {a.kind};
+    conjs.push_back(c);
+  }
+  auto pair_of = [](Kind a, Kind b) {
+    return (a == Kind::Zero && b == Kind::Pi) || (a == Kind::Pi && b == Kind::Zero) ||
+           (a == Kind::HalfPi && b == Kind::MinusHalfPi) || (a == Kind::MinusHalfPi && b == Kind::HalfPi);
+  };
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < conjs.size() && !merged; ++i)
+      for (size_t k = i + 1; k < conjs.size() && !merged; ++k) {
+        auto& A = conjs[i].per_joint;
+        auto& B = conjs[k].per_joint;
+        if (A.size() != B.size()) continue;
+        int differ = -1, ndiff = 0;
+        bool same_joints = true;
+        for (auto& [j, ks] : A) {
+          auto it = B.find(j);
+          if (it == B.end()) { same_joints = false; break; }
+          if (it->second != ks) differ = j, ++ndiff;
+        }
+        if (!same_joints || ndiff != 1) continue;
+        if (A[differ].size() != 1 || B[differ].size() != 1 || !pair_of(A[differ][0], B[differ][0])) continue;
+        A[differ].push_back(B[differ][0]);
+        std::sort(A[differ].begin(), A[differ].end());
+        conjs[i].rank = std::min(conjs[i].rank, conjs[k].rank);
+        conjs.erase(conjs.begin() + k);
+        merged = true;
+      }
+  }
+  std::uniform_real_distribution<double> u(-M_PI, M_PI);
+  for (const auto& c : conjs) {
+    RankDrop d;
+    d.source = "joint-value search";
+    d.rank = c.rank;
+    std::vector<int> js;
+    for (const auto& [j, ks] : c.per_joint) {
+      Statement s = value_statement(ring, j, ks);
+      d.conditions.push_back(s);
+      d.plain.push_back(s.plain);
+      d.value_sets.push_back(ks);
+      d.values.push_back({j, ks.front()});
+      js.push_back(j);
+    }
+    const bool wrist = !roles.wrist.empty() && std::all_of(js.begin(), js.end(), [&](int j) {
+      return std::find(roles.wrist.begin(), roles.wrist.end(), j) != roles.wrist.end();
+    });
+    d.cls = wrist ? "wrist" : "other";
+    d.sample.resize(n);
+    for (int j = 0; j < n; ++j) d.sample[j] = ring.joints()[j].type == JointType::Revolute ? u(rng) : 0.2;
+    for (const auto& v : d.values) d.sample[v.joint] = kind_value(v.kind);
+    ra.drops.push_back(d);
+  }
+  ra.search_statement =
+      "searched every conjunction of up to " + std::to_string(max_size) +
+      " simple joint values on distinct joints (revolute q in {0, pi/2, pi, -pi/2}, prismatic q = 0), "
+      "exactly (rank over Q at random rational points of the other joints); rank drops that need "
+      "other special values, or more joints at special values at once, are not covered by this search";
+  return ra;
+}
+
+}  // namespace kinegen

@@ -1,0 +1,34 @@
+# A separate small project: the libFuzzer target over the spec parser and the lowering.
+# Built with clang only (-fsanitize=fuzzer,address,undefined); tests/CMakeLists.txt builds and
+# runs it from ctest when clang++ is available, or configure it by hand:
+#   cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ && ninja -C build-fuzz
+cmake_minimum_required(VERSION 3.25)
+project(kinegen_fuzz LANGUAGES CXX)
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "the fuzz target needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+get_filename_component(KINEGEN_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(yaml-cpp REQUIRED)
+
+set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+add_executable(spec_fuzzer
+  fuzz_spec.cpp
+  ${KINEGEN_ROOT}/generator/spec/spec_parser.cpp
+  ${KINEGEN_ROOT}/generator/symbolic/ring.cpp
+  ${KINEGEN_ROOT}/generator/symbolic/canonical.cpp
+  ${KINEGEN_ROOT}/generator/symbolic/chain.cpp
+  ${KINEGEN_ROOT}/generator/symbolic/kinematics.cpp)
+target_include_directories(spec_fuzzer PRIVATE ${KINEGEN_ROOT}/generator)
+target_compile_options(spec_fuzzer PRIVATE ${sanitizers} -Wall -Wextra)
+target_link_options(spec_fuzzer PRIVATE ${sanitizers})
+target_link_libraries(spec_fuzzer PRIVATE PkgConfig::GINAC yaml-cpp)

@@ -1,0 +1,142 @@
+// `kinegen plot` and `kinegen analyze --plots` as a user runs them: files written, and every kind of
+// bad input refused with exit status 2 and a message that says what is wrong.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/robots.hpp"
+
+namespace kinegen::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int status;
+  std::string err;
+};
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string tmpl = (fs::temp_directory_path() / "kinegen-plot-XXXXXX").string();
+    path = mkdtemp(tmpl.data());
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(KINEGEN_EXE) + " " + args + " 2>&1 >/dev/null";
+  Run r{0, {}};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, {}};
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.err.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(PlotCli, WritesSvgAndCsv) {
+  TempDir t;
+  const fs::path svg = t.path / "ur5.svg", csv = t.path / "ur5.csv";
+  const Run r = run("plot " + robot_path("ur5") + " --x q3 --y q5 --fix q1=0,q2=-90deg,q4=0,q6=0 --resolution 50 -o " +
+                    svg.string() + " --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string s = slurp(svg);
+  EXPECT_NE(s.find("<svg"), std::string::npos);
+  EXPECT_NE(s.find("ur5: det J over q3 and q5"), std::string::npos);
+  EXPECT_NE(s.find("q2 = −90°"), std::string::npos);
+  const std::string c = slurp(csv);
+  EXPECT_EQ(c.substr(0, c.find('\n')), "q3_rad,q5_rad,det");
+  EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), 1 + 50 * 50);
+  // Same input, same bytes.
+  const fs::path svg2 = t.path / "again.svg";
+  ASSERT_EQ(run("plot " + robot_path("ur5") + " --x q3 --y q5 --fix q1=0,q2=-90deg,q4=0,q6=0 --resolution 50 -o " +
+                svg2.string()).status, 0);
+  EXPECT_EQ(slurp(svg2), s);
+  // The second example of the issue.
+  const fs::path contour = t.path / "contour.svg";
+  ASSERT_EQ(run("plot " + robot_path("ur5") + " --x q2 --y q3 --measure sigma_min --style contour --resolution 60 -o " +
+                contour.string()).status, 0);
+  EXPECT_NE(slurp(contour).find("class=\"contour\""), std::string::npos);
+}
+
+TEST(PlotCli, BadInputExitsTwoWithAClearMessage) {
+  TempDir t;
+  const std::string out = " -o " + (t.path / "x.svg").string();
+  const std::string ur5 = robot_path("ur5");
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"plot " + ur5 + " --x q7 --y q3" + out, "unknown joint 'q7' in --x; the joints of ur5 are q1, q2, q3, q4, q5, q6"},
+      {"plot " + ur5 + " --x q3 --y theta" + out, "unknown joint 'theta' in --y"},
+      {"plot " + ur5 + " --x q3 --y q3" + out, "--x and --y both name q3"},
+      {"plot " + ur5 + " --x q3" + out, "plot needs --x JOINT and --y JOINT"},
+      {"plot " + ur5 + " --x q3 --y q5", "plot needs -o FILE.svg"},
+      {"plot --x q3 --y q5" + out, "no spec file given"},
+      {"plot " + ur5 + " --x q3 --y q5 --measure volume" + out, "--measure must be det, abs_det, sigma_min"},
+      {"plot " + ur5 + " --x q3 --y q5 --style 3d" + out, "--style must be heatmap, contour or both"},
+      {"plot " + ur5 + " --x q3 --y q5 --resolution 3" + out, "--resolution needs a whole number from 8 to 2000"},
+      {"plot " + ur5 + " --x q3 --y q5 --resolution lots" + out, "--resolution needs a whole number"},
+      {"plot " + ur5 + " --x q3 --y q5 --fix q9=0" + out, "unknown joint 'q9' in --fix"},
+      {"plot " + ur5 + " --x q3 --y q5 --fix q3=0" + out, "q3 is plotted (--x); it cannot also be fixed"},
+      {"plot " + ur5 + " --x q3 --y q5 --fix q2=ninety" + out, "--fix q2: 'ninety' is not an angle"},
+      {"plot " + ur5 + " --x q3 --y q5 --fix q2" + out, "--fix takes JOINT=VALUE items"},
+      {"plot " + ur5 + " --x q3 --y q5 --fix q2=0,q2=1" + out, "--fix gives q2 twice"},
+      {"plot " + ur5 + " --x q3 --y q5 --x-range 1:0" + out, "--x-range needs LO < HI"},
+      {"plot " + ur5 + " --x q3 --y q5 --y-range 0" + out, "--y-range takes LO:HI"},
+      {"plot " + ur5 + " --x q3 --y q5 --frobnicate" + out, "unknown option '--frobnicate'"},
+      {"plot " + robot_path("seed_rrrrrp") + " --x q3 --y q5 --measure det" + out,
+       "det J is identically zero for seed_rrrrrp"},
+      {"plot " + robot_path("iiwa7") + " --x q2 --y q4 --measure det" + out, "needs a square Jacobian"},
+      {"plot /nonexistent/robot.yaml --x q1 --y q2" + out, "/nonexistent/robot.yaml"},
+  };
+  for (const auto& c : cases) {
+    const Run r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(t.path / "x.svg"));
+  const Run det = run("plot " + robot_path("seed_rrrrrp") + " --x q3 --y q5 --measure det" + out);
+  EXPECT_NE(det.err.find("--measure sigma_min"), std::string::npos);
+  EXPECT_NE(det.err.find("--measure manipulability"), std::string::npos);
+}
+
+TEST(PlotCli, AnalyzeWritesOnePicturePerPair) {
+  TempDir t;
+  const fs::path seed = t.path / "seed", ur5 = t.path / "ur5";
+  ASSERT_EQ(run("analyze --quiet " + robot_path("seed_rrrrrp") + " --plots " + seed.string()).status, 0);
+  // The paper's two views of its arm.
+  for (const char* f : {"seed_rrrrrp_q3_q5.svg", "seed_rrrrrp_q3_q4.svg"}) {
+    ASSERT_TRUE(fs::exists(seed / f)) << f;
+    EXPECT_NE(slurp(seed / f).find("σ₅(J)"), std::string::npos) << "det J = 0: the measure is sigma_5";
+  }
+  EXPECT_FALSE(fs::exists(seed / "seed_rrrrrp_q1_q2.svg"));
+  ASSERT_EQ(run("analyze --quiet " + robot_path("ur5") + " --plots " + ur5.string()).status, 0);
+  for (const char* f : {"ur5_q2_q3.svg", "ur5_q2_q4.svg", "ur5_q3_q4.svg", "ur5_q3_q5.svg"}) {
+    ASSERT_TRUE(fs::exists(ur5 / f)) << f;
+    const std::string s = slurp(ur5 / f);
+    EXPECT_NE(s.find("det J over"), std::string::npos);
+    EXPECT_EQ(s.find("the whole view is singular"), std::string::npos) << f << ": fixed joints were not moved off a singularity";
+  }
+}
+
+}  // namespace
+}  // namespace kinegen::test

@@ -1,0 +1,168 @@
+// Rank-deficient, non-square and block-decoupled analyses against the numeric reference.
+#include <gtest/gtest.h>
+#include <kinegen/runtime/measures.hpp>
+#include <kinegen/runtime/reference.hpp>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "analysis/analysis.hpp"
+#include "support/robots.hpp"
+#include "symbolic/numeric_eval.hpp"
+
+namespace kinegen::test {
+namespace {
+
+int rank_of(const Eigen::MatrixXd& J) { return runtime::numeric_rank(J, 1e-9); }
+
+double product(const NumericEvaluator& ev, const RingFactorization& f, const std::vector<double>& q) {
+  auto slots = ev.slots(q);
+  double x = f.sign;
+  for (const auto& g : f.factors) x *= std::pow(NumericEvaluator::eval(ev.compile(g.expr), slots), g.power);
+  return x;
+}
+
+// The seed arms: on a grid with 0, +-pi/2, pi for every revolute joint, the reported rank-drop
+// conditions hold exactly where the numeric rank is below the generic rank.
+class SeedArmGrid : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SeedArmGrid, RankDropConditionsHoldExactlyWhereNumericRankDrops) {
+  NumericRobot robot = numeric_robot(GetParam());
+  Analysis a = analyze(robot.spec, {true});
+  ASSERT_TRUE(a.identically_singular);
+  ASSERT_TRUE(a.rank_drop.has_value());
+  const int r = a.generic_rank;
+  NumericEvaluator ev(*a.ring);
+  std::vector<NumericEvaluator::Compiled> common;
+  for (const auto& c : a.rank_drop->common_factors) common.push_back(ev.compile(c.factor.expr));
+  const int n = robot.spec.dof();
+  std::vector<std::vector<double>> values(n);
+  for (int j = 0; j < n; ++j)
+    values[j] = robot.spec.joints[j].type == JointType::Revolute
+                    ? std::vector<double>{0, M_PI / 2, M_PI, -M_PI / 2, 0.7311, -2.0417}
+                    : std::vector<double>{0, 0.137};
+  auto predicted = [&](const std::vector<double>& q) {
+    auto slots = ev.slots(q);
+    for (const auto& c : common)
+      if (std::fabs(NumericEvaluator::eval(c, slots)) < 1e-9) return true;
+    for (const auto& d : a.rank_drop->drops) {
+      if (d.source != "joint-value search") continue;
+      bool all = true;
+      for (size_t i = 0; i < d.values.size(); ++i) {
+        const int j = d.values[i].joint;
+        bool any = false;
+        for (auto k : d.value_sets[i]) {
+          double v = k == JointValue::Kind::Zero || k == JointValue::Kind::ZeroExtension ? 0
+                     : k == JointValue::Kind::Pi                                           ? M_PI
+                     : k == JointValue::Kind::HalfPi                                       ? M_PI / 2
+                                                                                           : -M_PI / 2;
+          any |= std::fabs(std::remainder(q[j] - v, 2 * M_PI)) < 1e-12;
+        }
+        all &= any;
+      }
+      if (all) return true;
+    }
+    return false;
+  };
+  std::vector<double> q(n);
+  std::vector<size_t> idx(n, 0);
+  int points = 0, drops = 0, mismatches = 0;
+  for (;;) {
+    for (int j = 0; j < n; ++j) q[j] = values[j][idx[j]];
+    const bool numeric_drop =
+        rank_of(runtime::task_jacobian(robot.table(), q.data(), robot.spec.task_rows)) < r;
+    const bool pred = predicted(q);
+    ++points;
+    drops += numeric_drop;
+    if (numeric_drop != pred && mismatches++ < 5)
+      ADD_FAILURE() << "numeric rank drop " << numeric_drop << " but predicted " << pred << " at q = ["
+                    << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4] << " " << q[5] << "]";
+    int j = 0;
+    while (j < n && ++idx[j] == values[j].size()) idx[j++] = 0;
+    if (j == n) break;
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << points << " grid points (" << drops << " rank drops)";
+  EXPECT_GT(drops, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seed, SeedArmGrid, ::testing::Values("seed_rrrrrr", "seed_rrrrrp"));
+
+class RankAnalysisAll : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RankAnalysisAll, EveryRankDropSampleLosesRankAndWitnessIsNonzero) {
+  NumericRobot robot = numeric_robot(GetParam());
+  Analysis a = analyze(robot.spec, {true});
+  if (!a.rank_drop) GTEST_SKIP() << "square and generically full rank: see the det factor tests";
+  const auto& w = a.rank_drop->witness;
+  EXPECT_EQ(w.rank, a.generic_rank);
+  int checked = 0;
+  for (const auto& d : a.rank_drop->drops) {
+    ASSERT_FALSE(d.sample.empty());
+    Eigen::MatrixXd J = runtime::task_jacobian(robot.table(), d.sample.data(), robot.spec.task_rows);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+    EXPECT_LT(svd.singularValues()[a.generic_rank - 1], 1e-9) << d.plain[0];
+    EXPECT_LT(rank_of(J), a.generic_rank);
+    EXPECT_EQ(rank_of(J), d.rank) << d.plain[0];
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST_P(RankAnalysisAll, BlocksMultiplyToDetWhereTheWristIsSpherical) {
+  NumericRobot robot = numeric_robot(GetParam());
+  Analysis a = analyze(robot.spec, {true});
+  if (!a.blocks) GTEST_SKIP() << "not a 6x6 arm";
+  NumericEvaluator ev(*a.ring);
+  std::mt19937_64 rng(21);
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    auto q = robot.random_q(rng);
+    const double ref = runtime::determinant(runtime::jacobian(robot.table(), q.data()));
+    const double prod = product(ev, a.blocks->det_J11, q) * product(ev, a.blocks->det_J22, q);
+    worst = std::max(worst, std::fabs(prod - ref) / (1 + std::fabs(ref)));
+  }
+  // The claim printed either way is checked numerically.
+  if (a.blocks->product_equals_det) {
+    EXPECT_LT(worst, 1e-10);
+  } else {
+    EXPECT_GT(worst, 1e-6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, RankAnalysisAll, ::testing::ValuesIn(robot_names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(BlockDecoupling, SphericalWristsAreRecognisedAndUr5IsNot) {
+  for (std::string r : {"puma560", "rx90", "stanford"}) {
+    Analysis a = analyze(parse_robot_spec_file(robot_path(r)), {true});
+    ASSERT_TRUE(a.blocks) << r;
+    EXPECT_TRUE(a.blocks->spherical_wrist) << r;
+    EXPECT_TRUE(a.blocks->product_equals_det) << r;
+  }
+  Analysis ur5 = analyze(parse_robot_spec_file(robot_path("ur5")), {true});
+  ASSERT_TRUE(ur5.blocks);
+  EXPECT_FALSE(ur5.blocks->spherical_wrist);
+}
+
+TEST(RedundantArm, LockedJointDeterminantsEqualTheNumericMinors) {
+  NumericRobot robot = numeric_robot("iiwa7");
+  Analysis a = analyze(robot.spec, {true});
+  ASSERT_TRUE(a.rank_drop);
+  ASSERT_EQ(a.rank_drop->locked.size(), 7u);
+  NumericEvaluator ev(*a.ring);
+  std::mt19937_64 rng(4);
+  for (int k = 0; k < 200; ++k) {
+    auto q = robot.random_q(rng);
+    Eigen::MatrixXd J = runtime::jacobian(robot.table(), q.data());
+    for (const auto& lj : a.rank_drop->locked) {
+      Eigen::MatrixXd M(6, 6);
+      for (int c = 0, m = 0; c < 7; ++c)
+        if (c != lj.joint) M.col(m++) = J.col(c);
+      const double ref = M.determinant();
+      ASSERT_NEAR(product(ev, lj.det, q), ref, 1e-10 * (1 + std::fabs(ref))) << "lock " << lj.joint + 1;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace kinegen::test
