@@ -6,7 +6,9 @@ find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 include(CheckCXXCompilerFlag)
 
-add_executable(kinegen_kinematics_bench kinematics_bench.cpp)
+# bench_robots.cpp first: where inline code is compiled in several objects, the linker keeps the
+# first copy, and that one must be the one built without -mavx2/-mavx512f.
+add_executable(kinegen_kinematics_bench bench_robots.cpp kinematics_bench.cpp)
 target_include_directories(kinegen_kinematics_bench PRIVATE ${PROJECT_SOURCE_DIR}/generated)
 target_include_directories(kinegen_kinematics_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(kinegen_kinematics_bench PRIVATE kinegen::runtime benchmark::benchmark ${orocos_kdl_LIBRARIES})
@@ -34,6 +36,14 @@ if(KINEGEN_LIBMVEC AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   endif()
   target_link_libraries(kinegen_kinematics_bench PRIVATE ${KINEGEN_LIBMVEC})
 endif()
+
+# Instructions per call under callgrind (driven by bench/instruction_counts.py): deterministic,
+# unlike times on a shared machine.
+add_executable(kinegen_instruction_counts bench_robots.cpp instruction_counts.cpp)
+target_include_directories(kinegen_instruction_counts PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+target_include_directories(kinegen_instruction_counts SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(kinegen_instruction_counts PRIVATE kinegen::runtime ${orocos_kdl_LIBRARIES})
+target_compile_options(kinegen_instruction_counts PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
 
 # Generation time in process, per phase (driven by bench/generation_bench.py).
 add_executable(kinegen_generation_bench generation_bench.cpp)

@@ -23,7 +23,7 @@ namespace kinegen::bench {
 inline constexpr int kConfigs = 1024;
 
 // kConfigs random configurations of a table, row-major (kConfigs x dof), within the spec's limits
-// where it has them. Defined in kinematics_bench.cpp (plain flags), deterministic per table.
+// where it has them. Defined in bench_robots.cpp (plain flags), deterministic per table.
 const std::vector<double>& configurations(const char* robot, const kinegen::runtime::DhTable& table,
                                           const bool* has_limits, const double (*limits)[2]);
 

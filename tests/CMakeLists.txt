@@ -41,3 +41,8 @@ if(EXISTS ${KINEGEN_CONTRACT_CHECK})
     COMMAND /usr/bin/python3 ${KINEGEN_CONTRACT_CHECK} --kinegen $<TARGET_FILE:kinegen> ${KINEGEN_ROBOT_SPECS}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# An installed kinegen used from another project (find_package + kinegen_generate).
+add_test(NAME consumer_project
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_project -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_project_test.cmake)

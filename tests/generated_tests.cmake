@@ -1,5 +1,6 @@
 # One test executable per committed generated robot, and a check that generated/ is exactly what
 # the generator makes from robots/ today.
+find_program(KINEGEN_CLANGXX NAMES clang++ clang++-14)
 file(GLOB kinegen_generated_headers ${PROJECT_SOURCE_DIR}/generated/kinegen/robots/*_spec.hpp)
 list(SORT kinegen_generated_headers)
 foreach(spec_header ${kinegen_generated_headers})
@@ -14,9 +15,18 @@ foreach(spec_header ${kinegen_generated_headers})
   configure_file(generated_robot_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp @ONLY)
   add_executable(generated_${ROBOT}_test ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp)
   target_include_directories(generated_${ROBOT}_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
-  target_link_libraries(generated_${ROBOT}_test PRIVATE kinegen::runtime GTest::gtest_main)
+  target_link_libraries(generated_${ROBOT}_test PRIVATE kinegen::runtime GTest::gtest_main ${orocos_kdl_LIBRARIES})
+  target_include_directories(generated_${ROBOT}_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_compile_options(generated_${ROBOT}_test PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
   gtest_discover_tests(generated_${ROBOT}_test)
+  # The same code, every scalar type, under clang++ with -Wpedantic -Werror as well.
+  if(KINEGEN_CLANGXX)
+    add_test(NAME generated_${ROBOT}_compiles_with_clang
+      COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+              -I${PROJECT_SOURCE_DIR}/generated -I${PROJECT_SOURCE_DIR}/runtime/include
+              -isystem /usr/include/eigen3
+              ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp)
+  endif()
 endforeach()
 
 add_test(NAME generated_files_are_fresh

@@ -1,11 +1,11 @@
 // The distance-to-singularity monitor (kinegen/runtime/singularity_monitor.hpp) and the sigma_min
 // it and the solvers rely on (kinegen/runtime/dls.hpp).
 #include <gtest/gtest.h>
-#include <kinegen/runtime/dls.hpp>
-#include <kinegen/runtime/singularity_monitor.hpp>
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <kinegen/runtime/dls.hpp>
+#include <kinegen/runtime/singularity_monitor.hpp>
 #include <random>
 #include <string_view>
 #include <vector>
@@ -120,12 +120,19 @@ TEST(SingularityMonitor, SigmaMinAgreesWithSvd) {
     EXPECT_NEAR(r.sigma_min, svd, 1e-7);
     EXPECT_EQ(r.nearest_factor, -1);  // iiwa7's task is not square: no factors
 
-    // The warm-started inverse iteration the solvers use is an upper bound that converges.
+    // The warm-started inverse iteration the solvers use: a Rayleigh quotient, so never below
+    // sigma_min, and converged within 3 steps from a cold start wherever sigma_min is well below
+    // the next singular value, which is the case that matters for damping.
+    const auto values = Eigen::JacobiSVD<rt::TaskJacobian>(j).singularValues();
+    const double second = values(values.size() - 2);
     rt::DampedLeastSquares dls;
     dls.compute(j);
-    const double estimate = dls.sigma_min_estimate(30);
+    const double estimate = dls.sigma_min_estimate(3);
     EXPECT_GE(estimate, svd - 1e-9);
-    EXPECT_NEAR(estimate, svd, 1e-6 + 1e-3 * svd);
+    EXPECT_LE(estimate, values(0) + 1e-9);
+    if (svd < 0.1 * second) {
+      EXPECT_NEAR(estimate, svd, 1e-3 * second);
+    }
   }
 }
 

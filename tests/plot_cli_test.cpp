@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int status;
   std::string err;
 };
@@ -32,9 +32,9 @@ struct TempDir {
   }
 };
 
-Run run(const std::string& args) {
+CliRun run(const std::string& args) {
   const std::string cmd = std::string(KINEGEN_EXE) + " " + args + " 2>&1 >/dev/null";
-  Run r{0, {}};
+  CliRun r{0, {}};
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {-1, {}};
   std::array<char, 4096> buf;
@@ -55,7 +55,7 @@ std::string slurp(const fs::path& p) {
 TEST(PlotCli, WritesSvgAndCsv) {
   TempDir t;
   const fs::path svg = t.path / "ur5.svg", csv = t.path / "ur5.csv";
-  const Run r = run("plot " + robot_path("ur5") + " --x q3 --y q5 --fix q1=0,q2=-90deg,q4=0,q6=0 --resolution 50 -o " +
+  const CliRun r = run("plot " + robot_path("ur5") + " --x q3 --y q5 --fix q1=0,q2=-90deg,q4=0,q6=0 --resolution 50 -o " +
                     svg.string() + " --csv " + csv.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string s = slurp(svg);
@@ -109,12 +109,12 @@ TEST(PlotCli, BadInputExitsTwoWithAClearMessage) {
       {"plot /nonexistent/robot.yaml --x q1 --y q2" + out, "/nonexistent/robot.yaml"},
   };
   for (const auto& c : cases) {
-    const Run r = run(c.args);
+    const CliRun r = run(c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
   }
   EXPECT_FALSE(fs::exists(t.path / "x.svg"));
-  const Run det = run("plot " + robot_path("seed_rrrrrp") + " --x q3 --y q5 --measure det" + out);
+  const CliRun det = run("plot " + robot_path("seed_rrrrrp") + " --x q3 --y q5 --measure det" + out);
   EXPECT_NE(det.err.find("--measure sigma_min"), std::string::npos);
   EXPECT_NE(det.err.find("--measure manipulability"), std::string::npos);
 }

@@ -160,15 +160,18 @@ void expect_curves_on_minimum(const Analysis& a, const plot::PlotResult& r, XMLD
         const double ui = (p[0] - v.x_lo) / hx, vj = (p[1] - v.y_lo) / hy;
         const bool on_x_line = std::fabs(ui - std::round(ui)) < 1e-6, on_y_line = std::fabs(vj - std::round(vj)) < 1e-6;
         EXPECT_TRUE(on_x_line || on_y_line) << "vertex off the grid lines: " << ui << ", " << vj;
-        // Along the grid line through the vertex, the measure is at a local minimum there.
+        // Along the grid line through the vertex, the measure is at a local minimum there: no
+        // larger than at the two nodes around it (up to 1e-9 of the maximum, for a node that lies
+        // on another singular curve, as the range ends q = +-pi often do).
+        const double slack = 1e-9 * smax;
         if (on_y_line) {
           const double lo = v.x_lo + std::floor(ui) * hx, hi = lo + hx;
-          EXPECT_LE(s, sigma(lo, p[1]) + 1e-15);
-          EXPECT_LE(s, sigma(std::min(hi, v.x_hi), p[1]) + 1e-15);
+          EXPECT_LE(s, sigma(lo, p[1]) + slack);
+          EXPECT_LE(s, sigma(std::min(hi, v.x_hi), p[1]) + slack);
         } else {
           const double lo = v.y_lo + std::floor(vj) * hy, hi = lo + hy;
-          EXPECT_LE(s, sigma(p[0], lo) + 1e-15);
-          EXPECT_LE(s, sigma(p[0], std::min(hi, v.y_hi)) + 1e-15);
+          EXPECT_LE(s, sigma(p[0], lo) + slack);
+          EXPECT_LE(s, sigma(p[0], std::min(hi, v.y_hi)) + slack);
         }
         ++checked;
       }
@@ -461,7 +464,7 @@ TEST(PlotSvg, HeatmapPixelsAreTheColourMapOfTheGrid) {
       }
   }
   // The writer's deflate on awkward input: long runs, no repeats, empty.
-  for (const std::string s : {std::string(100000, 'a'), std::string("abcabcabcabcabcxyz"), std::string()}) {
+  for (const std::string& s : {std::string(100000, 'a'), std::string("abcabcabcabcabcxyz"), std::string()}) {
     EXPECT_EQ(inflate_fixed(plot::zlib_compress(s)), s);
   }
 }
@@ -471,7 +474,7 @@ TEST(PlotSvg, SelfContainedValidXmlForEveryMeasureAndStyle) {
   for (plot::Measure m : {plot::Measure::Det, plot::Measure::AbsDet, plot::Measure::SigmaMin,
                           plot::Measure::Manipulability, plot::Measure::Condition})
     for (plot::Style st : {plot::Style::Heatmap, plot::Style::Contour, plot::Style::Both}) {
-      auto req = request(a, "q2", "q3", {}, m, 48);
+      auto req = request(a, "q2", "q3", {{"q5", 0.6}}, m, 48);  // q5 = 0 would make the whole view singular
       req.style = st;
       const auto r = plot::make_plot(a, req);
       XMLDocument doc;
@@ -483,19 +486,27 @@ TEST(PlotSvg, SelfContainedValidXmlForEveryMeasureAndStyle) {
         EXPECT_NE(name, "foreignObject");
         for (const char* attr : {"href", "xlink:href"}) {
           const char* h = e->Attribute(attr);
-          if (h) EXPECT_TRUE(std::string(h).rfind("data:", 0) == 0 || h[0] == '#') << h;
+          if (h) {
+            EXPECT_TRUE(std::string(h).rfind("data:", 0) == 0 || h[0] == '#') << h;
+          }
         }
         for (const tinyxml2::XMLAttribute* at = e->FirstAttribute(); at; at = at->Next()) {
           const std::string v = at->Value();
-          if (v.find("url(") != std::string::npos) EXPECT_EQ(v.find("url(#"), v.find("url(")) << v;
+          if (v.find("url(") != std::string::npos) {
+            EXPECT_EQ(v.find("url(#"), v.find("url(")) << v;
+          }
           EXPECT_NE(std::string(at->Name()).rfind("on", 0), 0u) << "event handler attribute " << at->Name();
         }
         if (name == "image") ++images;
         if (name == "g" && e->Attribute("class") && std::string(e->Attribute("class")) == "contour") ++contours;
-        if (name == "style") EXPECT_EQ(std::string(e->GetText() ? e->GetText() : "").find("@"), std::string::npos);
+        if (name == "style") {
+          EXPECT_EQ(std::string(e->GetText() ? e->GetText() : "").find("@"), std::string::npos);
+        }
       });
       EXPECT_EQ(images, st == plot::Style::Contour ? 0 : 1);
-      if (st != plot::Style::Heatmap) EXPECT_GT(contours, 0);
+      if (st != plot::Style::Heatmap) {
+        EXPECT_GT(contours, 0);
+      }
       // Title names the robot, the measure and the fixed joints; axes in degrees.
       const std::string title = by_id(doc, "title")->GetText();
       EXPECT_NE(title.find("puma560"), std::string::npos);

@@ -64,6 +64,9 @@ CodeValue CodeBuilder::add(const CodeValue& a, const CodeValue& b) {
   if (a.is_zero()) return b;
   if (b.is_zero()) return a;
   if (a.kind == K::Number && b.kind == K::Number) return num(a.number + b.number);
+  // x - x is a structural zero (a wrist centre's offset from itself, say): fold it, so that the
+  // products it would feed fold too.
+  if (a.kind == K::Symbol && b.kind == K::Symbol && a.code == b.code && a.negated != b.negated) return num(0);
   const bool an = a.kind == K::Number ? a.number < 0 : a.negated;
   const bool bn = b.kind == K::Number ? b.number < 0 : b.negated;
   std::string x = operand(a), y = operand(b);
