@@ -13,8 +13,17 @@ target_include_directories(kinegen_kinematics_bench PRIVATE ${PROJECT_SOURCE_DIR
 target_include_directories(kinegen_kinematics_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(kinegen_kinematics_bench PRIVATE kinegen::runtime benchmark::benchmark ${orocos_kdl_LIBRARIES})
 target_compile_options(kinegen_kinematics_bench PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
+# KINEGEN_BENCH_NATIVE: build the evaluation benchmark for this CPU (-march=native), to show what
+# the generated code gains from AVX/FMA; KDL stays the distribution's generic build.
+option(KINEGEN_BENCH_NATIVE "Build kinegen_kinematics_bench with -march=native" OFF)
+if(KINEGEN_BENCH_NATIVE)
+  target_compile_options(kinegen_kinematics_bench PRIVATE -march=native)
+endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" kinegen_bench_config)
 set(kinegen_bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${kinegen_bench_config}}")
+if(KINEGEN_BENCH_NATIVE)
+  string(APPEND kinegen_bench_flags " -march=native")
+endif()
 string(STRIP "${kinegen_bench_flags}" kinegen_bench_flags)
 target_compile_definitions(kinegen_kinematics_bench PRIVATE KINEGEN_BENCH_CXX_FLAGS="${kinegen_bench_flags}")
 

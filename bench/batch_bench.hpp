@@ -28,10 +28,16 @@ std::vector<S> batch_configurations() {
   return out;
 }
 
+template <class Robot, int Lanes>
+struct BatchDims {
+  static constexpr int n = Robot::dof, batches = kConfigs / Lanes;
+  static_assert((batches & (batches - 1)) == 0, "batch count must be a power of two");
+};
+
 template <class Robot, class S, int Lanes>
 void register_batch(const std::string& type) {
-  constexpr int n = Robot::dof, batches = kConfigs / Lanes;
-  static_assert((batches & (batches - 1)) == 0, "batch count must be a power of two");
+  // A type, not constexpr locals: Clang 14 wants constexpr locals captured by the lambdas below.
+  using D = BatchDims<Robot, Lanes>;
   const std::string base = std::string(Robot::name) + "/batch/" + type + "/";
   auto finish = [](benchmark::State& state) {
     state.counters["lanes"] = Lanes;
@@ -40,10 +46,10 @@ void register_batch(const std::string& type) {
   benchmark::RegisterBenchmark((base + "forward_and_jacobian").c_str(), [finish](benchmark::State& state) {
     const std::vector<S> qs = batch_configurations<Robot, S, Lanes>();
     const typename Robot::Params p{};
-    S T[16], J[6 * n];
+    S T[16], J[6 * D::n];
     unsigned k = 0;
     for (auto _ : state) {
-      const S* q = &qs[(k++ & (batches - 1)) * n];
+      const S* q = &qs[(k++ & (D::batches - 1)) * D::n];
       Robot::forward_and_jacobian(q, p, T, J);
       benchmark::DoNotOptimize(T);
       benchmark::DoNotOptimize(J);
@@ -57,7 +63,7 @@ void register_batch(const std::string& type) {
     S T[16];
     unsigned k = 0;
     for (auto _ : state) {
-      const S* q = &qs[(k++ & (batches - 1)) * n];
+      const S* q = &qs[(k++ & (D::batches - 1)) * D::n];
       Robot::forward(q, p, T);
       benchmark::DoNotOptimize(T);
       benchmark::ClobberMemory();
@@ -70,7 +76,7 @@ void register_batch(const std::string& type) {
       const typename Robot::Params p{};
       unsigned k = 0;
       for (auto _ : state) {
-        const S* q = &qs[(k++ & (batches - 1)) * n];
+        const S* q = &qs[(k++ & (D::batches - 1)) * D::n];
         S d = Robot::det_jacobian(q, p);
         benchmark::DoNotOptimize(d);
       }
@@ -79,13 +85,13 @@ void register_batch(const std::string& type) {
   }
   benchmark::RegisterBenchmark((base + "sincos_floor").c_str(), [finish](benchmark::State& state) {
     const std::vector<S> qs = batch_configurations<Robot, S, Lanes>();
-    S out[2 * n];
+    S out[2 * D::n];
     unsigned k = 0;
     for (auto _ : state) {
-      const S* q = &qs[(k++ & (batches - 1)) * n];
+      const S* q = &qs[(k++ & (D::batches - 1)) * D::n];
       using std::cos;
       using std::sin;
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < D::n; ++i) {
         out[2 * i] = sin(q[i]);
         out[2 * i + 1] = cos(q[i]);
       }

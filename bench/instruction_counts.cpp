@@ -29,31 +29,39 @@ namespace rt = kinegen::runtime;
 
 volatile double sink;
 
+// noipa (GCC): no inlining, and no identical-code folding or constant propagation across the
+// wrappers either, so that each robot's wrapper is its own function with its own count.
+#if defined(__clang__)
+#define KG_MEASURED __attribute__((noinline))
+#else
+#define KG_MEASURED __attribute__((noipa))
+#endif
+
 template <class Robot>
 struct Counted {
   using P = typename Robot::Params;
   static constexpr int n = Robot::dof;
 
-  __attribute__((noinline)) static void gen_forward(const double* q, const P& p, double* T) { Robot::forward(q, p, T); }
-  __attribute__((noinline)) static void gen_jacobian(const double* q, const P& p, double* J) { Robot::jacobian(q, p, J); }
-  __attribute__((noinline)) static void gen_forward_and_jacobian(const double* q, const P& p, double* T, double* J) {
+  KG_MEASURED static void gen_forward(const double* q, const P& p, double* T) { Robot::forward(q, p, T); }
+  KG_MEASURED static void gen_jacobian(const double* q, const P& p, double* J) { Robot::jacobian(q, p, J); }
+  KG_MEASURED static void gen_forward_and_jacobian(const double* q, const P& p, double* T, double* J) {
     Robot::forward_and_jacobian(q, p, T, J);
   }
-  __attribute__((noinline)) static double gen_det(const double* q, const P& p) { return Robot::det_jacobian(q, p); }
-  __attribute__((noinline)) static void floor_sincos(const double* q, double* out) {
+  KG_MEASURED static double gen_det(const double* q, const P& p) { return Robot::det_jacobian(q, p); }
+  KG_MEASURED static void floor_sincos(const double* q, double* out) {
     for (int i = 0; i < n; ++i) {
       const double s = std::sin(q[i]), c = std::cos(q[i]);
       out[2 * i] = s;
       out[2 * i + 1] = c;
     }
   }
-  __attribute__((noinline)) static void kdl_forward_and_jacobian(KDL::ChainFkSolverPos_recursive& fk,
+  KG_MEASURED static void kdl_forward_and_jacobian(KDL::ChainFkSolverPos_recursive& fk,
                                                                  KDL::ChainJntToJacSolver& jac, const KDL::JntArray& q,
                                                                  KDL::Frame& f, KDL::Jacobian& J) {
     fk.JntToCart(q, f);
     jac.JntToJac(q, J);
   }
-  __attribute__((noinline)) static void reference_forward_and_jacobian(const double* q, double* out) {
+  KG_MEASURED static void reference_forward_and_jacobian(const double* q, double* out) {
     const Eigen::Matrix4d T = rt::forward(Robot::table(), q);
     const Eigen::MatrixXd J = rt::jacobian(Robot::table(), q);
     out[0] = T(0, 3) + J(0, 0);

@@ -99,8 +99,8 @@ struct EigenDh {
 
 template <class Robot>
 struct RegisterScalar {
+  static constexpr int n = Robot::dof;  // a member, not a local: Clang 14 would want it captured
   void operator()() const {
-    constexpr int n = Robot::dof;
     const std::string base = std::string(Robot::name) + "/";
 
     // --- generated -------------------------------------------------------------------------

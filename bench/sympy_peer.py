@@ -45,8 +45,11 @@ def load_spec(path):
         return yaml.safe_load(f)
 
 
-def sympy_det(spec, queue):
-    """Child process: sends (step, seconds) as each step ends, then ('done', summary)."""
+def sympy_det(spec, queue, cpu_cap):
+    """Child process: sends (step, seconds) as each step ends, then ('done', summary). The kernel
+    ends it (SIGXCPU) once it has used cpu_cap seconds of CPU."""
+    import resource
+    resource.setrlimit(resource.RLIMIT_CPU, (int(cpu_cap), int(cpu_cap) + 5))
     import sympy as sp
 
     params = {name: sp.Symbol(name, real=True) for name in (spec.get("parameters") or {})}
@@ -125,20 +128,34 @@ def sympy_det(spec, queue):
                         "total_cpu": time.process_time() - cpu0, "total_wall": time.monotonic() - wall0}))
 
 
-def run_sympy(spec, cap):
+def child_cpu(pid):
+    """utime + stime of a live process, in seconds (from /proc)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return None
+
+
+def run_sympy(spec, cap, wall_cap):
+    """Returns (steps, summary or None, wall s, CPU s used)."""
     ctx = mp.get_context("fork")
     queue = ctx.Queue()
-    p = ctx.Process(target=sympy_det, args=(spec, queue))
+    p = ctx.Process(target=sympy_det, args=(spec, queue, cap))
     t0 = time.monotonic()
+    before = os.times()
     p.start()
-    steps, summary = [], None
+    steps, summary, cpu = [], None, None
     while True:
-        left = cap - (time.monotonic() - t0)
-        if left <= 0:
+        if time.monotonic() - t0 > wall_cap:
             break
         try:
-            msg = queue.get(timeout=min(left, 1.0))
+            msg = queue.get(timeout=1.0)
         except Exception:
+            c = child_cpu(p.pid)
+            if c is not None:
+                cpu = c
             if not p.is_alive() and queue.empty():
                 break
             continue
@@ -149,9 +166,15 @@ def run_sympy(spec, cap):
         print(f"    sympy {spec['name']}: {msg[0]} done, {msg[1]:.2f} s CPU", file=sys.stderr)
     wall = time.monotonic() - t0
     if p.is_alive():
+        c = child_cpu(p.pid)
+        cpu = c if c is not None else cpu
         p.kill()
     p.join()
-    return steps, summary, wall
+    after = os.times()
+    reaped = after.children_user - before.children_user + after.children_system - before.children_system
+    if reaped > 0:
+        cpu = reaped
+    return steps, summary, wall, cpu
 
 
 def kinegen_time(kinegen, spec_path, reps):
@@ -171,13 +194,15 @@ def kinegen_time(kinegen, spec_path, reps):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--kinegen", default=os.path.join(ROOT, "build-bench", "generator", "kinegen"))
-    ap.add_argument("--cap", type=float, default=300, help="seconds per robot for SymPy")
+    ap.add_argument("--cap", type=float, default=300, help="CPU seconds per robot for SymPy")
+    ap.add_argument("--wall-cap", type=float, default=0, help="wall seconds per robot (default 4 x --cap)")
     ap.add_argument("--reps", type=int, default=5, help="kinegen repetitions (median)")
     ap.add_argument("robots", nargs="*", default=["puma560", "ur5"])
     args = ap.parse_args()
     ensure_sympy()
     import sympy
-    print(f"SymPy {sympy.__version__}, Python {sys.version.split()[0]}, cap {args.cap:.0f} s per robot.\n")
+    print(f"SymPy {sympy.__version__}, Python {sys.version.split()[0]}; cap {args.cap:.0f} s CPU "
+          f"({args.wall_cap or 4 * args.cap:.0f} s wall) per robot.\n")
     print("| robot | SymPy steps (CPU s) | SymPy total | kinegen analyze (wall / CPU s) | SymPy / kinegen (CPU) | "
           "SymPy det checks |")
     print("| --- | --- | ---: | ---: | ---: | --- |")
@@ -185,7 +210,7 @@ def main():
         path = os.path.join(ROOT, "robots", f"{name}.yaml")
         spec = load_spec(path)
         kw, kc = kinegen_time(args.kinegen, path, args.reps)
-        steps, summary, wall = run_sympy(spec, args.cap)
+        steps, summary, wall, cpu = run_sympy(spec, args.cap, args.wall_cap or 4 * args.cap)
         st = "; ".join(f"{s} {c:.2f}" for s, c, _ in steps)
         if summary:
             total = summary["total_cpu"]
@@ -197,8 +222,10 @@ def main():
         else:
             done_cpu = sum(c for _, c, _ in steps)
             where = ["forward kinematics", "Jacobian", "det", "numeric check", "simplify", "factor"][len(steps)]
-            tot_s = f"> {args.cap:.0f} s wall (capped in {where}; {done_cpu:.1f} s CPU before it)"
-            ratio = f"> {args.cap / kw:,.0f}× (wall)"
+            used = cpu if cpu is not None else 0.0
+            tot_s = (f"did not finish: stopped in {where} after {used:.0f} s CPU ({wall:.0f} s wall; "
+                     f"{done_cpu:.1f} s CPU before {where})")
+            ratio = f"> {used / kc:,.0f}×"
             chk = "–"
         print(f"| {name} | {st} | {tot_s} | {kw:.3f} / {kc:.3f} | {ratio} | {chk} |")
         sys.stdout.flush()

@@ -9,7 +9,9 @@ add_library(kinegen_core STATIC
   symbolic/angle_sums.cpp
   symbolic/numeric_eval.cpp
   symbolic/exact_rank.cpp
+  symbolic/velocity.cpp
   analysis/progress.cpp
+  analysis/budget.cpp
   analysis/singular_conditions.cpp
   analysis/analysis.cpp
   analysis/rank_analysis.cpp

@@ -22,6 +22,7 @@ kinegen_test(symbolic_core_test symbolic_core_test.cpp)
 kinegen_test(known_determinants_test known_determinants_test.cpp)
 kinegen_test(cli_determinism_test cli_determinism_test.cpp)
 kinegen_test(rank_analysis_test rank_analysis_test.cpp)
+kinegen_test(velocity_test velocity_test.cpp)
 add_dependencies(cli_determinism_test kinegen)
 kinegen_test(plot_svg_test plot_svg_test.cpp)
 target_link_libraries(plot_svg_test PRIVATE tinyxml2)
@@ -46,3 +47,13 @@ endif()
 add_test(NAME consumer_project
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_project -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_project_test.cmake)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/ik_tests.cmake)
+
+# Bad input and faults (issue 7): the bad-spec catalogue and the analysis limits through the real
+# binary, output faults (unwritable target, killed generator), and the spec fuzzer (label fuzz).
+kinegen_test(bad_specs_test bad_specs_test.cpp)
+add_dependencies(bad_specs_test kinegen)
+kinegen_test(output_faults_test output_faults_test.cpp)
+add_dependencies(output_faults_test kinegen)
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)

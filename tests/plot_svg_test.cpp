@@ -241,14 +241,25 @@ TEST(PlotSvg, SeedArmRankDropCurves) {
   ASSERT_FALSE(parsed_curves(doc).empty());
   expect_curves_on_minimum(a, r, doc, "seed_rrrrrp", 5);
   // The paper's (q3, q5) view at q4 = 0 lies inside the rank-drop set: the picture says so.
-  const auto r2 = plot::make_plot(a, request(a, "q3", "q5"));
+  auto req2 = request(a, "q3", "q5", {{"q4", 0}});
+  const auto r2 = plot::make_plot(a, req2);
   ASSERT_EQ(r2.curves.size(), 1u);
   EXPECT_TRUE(r2.curves[0].everywhere);
+  EXPECT_TRUE(r2.singular_view);
   for (double s : r2.grid.v) EXPECT_LT(s, 1e-9);
+  XMLDocument doc2;
+  parse(doc2, r2.svg);
+  EXPECT_NE(r2.svg.find("the whole view is singular"), std::string::npos);
   // At q4 = 30 deg it does not, and sigma_5 is bounded away from zero.
   const auto r3 = plot::make_plot(a, request(a, "q3", "q5", {{"q4", M_PI / 6}}));
   EXPECT_TRUE(r3.curves.empty());
   EXPECT_GT(r3.min, 1e-3);
+  // Left unset, q4 is moved off the rank-drop set by itself, and the picture says so.
+  const auto r4 = plot::make_plot(a, request(a, "q3", "q5"));
+  EXPECT_FALSE(r4.singular_view);
+  EXPECT_DOUBLE_EQ(r4.view.q[3], M_PI / 6);
+  EXPECT_DOUBLE_EQ(r4.view.q[0], 0);
+  EXPECT_NE(r4.moved_note.find("q4"), std::string::npos) << r4.moved_note;
 }
 
 TEST(PlotSvg, SeedRrrrrrNeedsTwoConditions) {

@@ -101,6 +101,8 @@ std::string Analysis::pose_name(int pose) const {
 }
 
 Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
+  const Budget budget(opt.max_seconds, opt.max_terms);  // checked in the long loops and between phases
+  const Budget::Scope budget_scope(budget);
   Progress progress(opt.quiet);
   Analysis a;
   a.spec = spec;
@@ -111,17 +113,20 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
   a.chain = lower_to_chain(spec, ring);
   a.frames = link_frames(ring, a.chain);
 
+  budget_check("forward kinematics");
   progress.phase("Jacobian");
   a.jacobian = base_jacobian(ring, a.chain);
   const SymMatrix task = select_rows(a.jacobian, spec.task_rows);
   a.square = task.size() == static_cast<size_t>(spec.dof());
 
+  budget_check("Jacobian");
   progress.phase("generic rank");
   std::mt19937_64 rng(12345);
   for (int k = 0; k < 3; ++k) a.generic_rank = std::max(a.generic_rank, exact_rank_at_random_point(ring, task, rng));
 
   a.roles = joint_roles(ring);
   if (a.square) {
+    budget_check("generic rank");
     progress.phase("determinant");
     a.det_frame = choose_determinant_frame(ring, a.chain, spec.task_rows);
     a.det = determinant(ring, a.det_frame.J);
@@ -129,6 +134,7 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
     if (!a.identically_singular) {
       progress.phase("factoring");
       a.factorization = factor_in_ring(ring, a.det);
+      budget_check("factoring");
       progress.phase("conditions");
       uint64_t seed = 1;
       for (const auto& f : a.factorization.factors)

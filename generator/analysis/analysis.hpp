@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/block_decoupling.hpp"
+#include "analysis/budget.hpp"  // AnalysisLimitError
 #include "analysis/progress.hpp"
 #include "analysis/rank_analysis.hpp"
 #include "analysis/singular_conditions.hpp"
@@ -20,14 +21,10 @@ namespace kinegen {
 struct AnalysisOptions {
   bool quiet = false;
   double max_seconds = 0;  // 0: no limit. Past it the analysis stops with AnalysisLimitError.
-  long max_terms = 0;      // 0: no limit on the size of intermediate expressions
+  long max_terms = 0;      // terms per intermediate expression; 0: kDefaultMaxTerms (never unlimited)
   bool print_timings = false;  // phase timings on stderr
 };
 
-// An analysis stopped at a configured limit; the message says what to do instead.
-struct AnalysisLimitError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct Analysis {
   RobotSpec spec;

@@ -1,5 +1,6 @@
 #include "cli/commands.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,7 +18,7 @@ namespace {
 
 struct Parsed {
   std::string spec, output, format = "text", plots_dir;
-  bool quiet = false, frames = false, timings = false;
+  bool quiet = false, frames = false, timings = false, velocities = false;
   double max_seconds = 0;
   long max_terms = 0;
 };
@@ -42,6 +43,7 @@ Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
     };
     if (a == "--quiet" || a == "-q") p.quiet = true;
     else if (allow_format && a == "--frames") p.frames = true;
+    else if (allow_format && a == "--velocities") p.velocities = true;
     else if (allow_format && a == "--format") p.format = value();
     else if (allow_format && a == "--plots") p.plots_dir = value();
     else if (a == "--timings") p.timings = true;
@@ -55,6 +57,21 @@ Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
   }
   if (p.spec.empty()) throw UsageError("no spec file given");
   return p;
+}
+
+// The spec's warnings (unused parameters, ...) on stderr, even with --quiet: they point at typos.
+RobotSpec read_spec(const std::string& path) {
+  RobotSpec spec = parse_robot_spec_file(path);
+  for (const auto& w : spec.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  return spec;
+}
+
+// analyze() under a hard deadline a little past --max-seconds: the budget checks stop it at the
+// limit, the watchdog ends the process (status 3) if one GiNaC call runs on past it.
+Analysis analyze_within_limits(const RobotSpec& spec, const AnalysisOptions& o) {
+  const double grace = o.max_seconds > 0 ? std::max(1.0, 0.1 * o.max_seconds) : 0;
+  Watchdog watchdog(o.max_seconds > 0 ? o.max_seconds + grace : 0, 3);
+  return analyze(spec, o);
 }
 
 AnalysisOptions options_of(const Parsed& p) {
@@ -76,9 +93,9 @@ int analyze(const std::vector<std::string>& args) {
   else if (p.format == "latex") f = ReportFormat::Latex;
   else if (p.format == "json") f = ReportFormat::Json;
   else throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
-  RobotSpec spec = parse_robot_spec_file(p.spec);
-  Analysis a = analyze(spec, options_of(p));
-  std::string out = render_report(a, f, {p.frames});
+  RobotSpec spec = read_spec(p.spec);
+  Analysis a = analyze_within_limits(spec, options_of(p));
+  std::string out = render_report(a, f, {p.frames, p.velocities});
   if (!p.plots_dir.empty()) write_analysis_plots(a, p.plots_dir);
   if (p.output.empty()) std::fwrite(out.data(), 1, out.size(), stdout);
   else write_file_atomically(p.output, out);
@@ -88,14 +105,16 @@ int analyze(const std::vector<std::string>& args) {
 int generate(const std::vector<std::string>& args) {
   Parsed p = parse_args(args, false);
   if (p.output.empty()) throw UsageError("generate needs -o DIR");
-  RobotSpec spec = parse_robot_spec_file(p.spec);
-  Analysis a = analyze(spec, options_of(p));
+  RobotSpec spec = read_spec(p.spec);
+  Analysis a = analyze_within_limits(spec, options_of(p));
   auto files = emit_robot_files(a);
   // Everything is rendered before anything is written; each file is renamed into place whole.
   namespace fs = std::filesystem;
   for (auto& [rel, content] : files) {
     fs::path path = fs::path(p.output) / rel;
-    fs::create_directories(path.parent_path());
+    std::error_code ec;
+    fs::create_directories(path.parent_path(), ec);
+    if (ec) throw OutputError("cannot create the directory '" + path.parent_path().string() + "': " + ec.message());
     write_file_atomically(path.string(), content);
   }
   return 0;

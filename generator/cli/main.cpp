@@ -1,4 +1,5 @@
-// kinegen: verbs analyze and generate. Exit codes: 0 success, 2 bad input or usage, 1 internal error.
+// kinegen: verbs analyze and generate. Exit codes: 0 success, 2 bad input or usage, 1 internal or
+// output error, 3 analysis stopped at --max-seconds / --max-terms.
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -6,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/budget.hpp"
+#include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "spec/spec_error.hpp"
 #include "version.hpp"
@@ -14,12 +17,14 @@ namespace {
 
 const char* kUsage =
     "usage:\n"
-    "  kinegen analyze SPEC [--format text|markdown|latex|json] [--frames] [--quiet] [-o FILE]\n"
-    "                  [--plots DIR] [--timings] [--max-seconds S] [--max-terms N]\n"
-    "  kinegen generate SPEC -o DIR [--quiet]\n"
+    "  kinegen analyze SPEC [--format text|markdown|latex|json] [--frames] [--velocities] [--quiet]\n"
+    "                  [-o FILE] [--plots DIR] [--timings] [--max-seconds S] [--max-terms N]\n"
+    "  kinegen generate SPEC -o DIR [--quiet] [--max-seconds S] [--max-terms N]\n"
     "  kinegen plot SPEC --x Q --y Q [--fix q1=0,q2=-90deg] [--measure M] [--style S] -o FILE.svg\n"
     "  kinegen --version\n"
-    "exit status: 0 success, 2 bad input or usage, 1 internal error\n";
+    "exit status: 0 success, 1 internal error or output not writable, 2 bad input or usage,\n"
+    "  3 analysis stopped at --max-seconds or --max-terms (default --max-terms 200000; give\n"
+    "  parameters numeric values or choose fewer task_rows)\n";
 
 }  // namespace
 
@@ -33,6 +38,7 @@ int main(int argc, char** argv) {
     std::printf("kinegen %s\n", kinegen::kKinegenVersion);
     return 0;
   }
+  kinegen::install_output_signal_cleanup();
   try {
     const std::string verb = args[0];
     std::vector<std::string> rest(args.begin() + 1, args.end());
@@ -47,6 +53,12 @@ int main(int argc, char** argv) {
   } catch (const kinegen::SpecError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
+  } catch (const kinegen::AnalysisLimitError& e) {
+    std::fprintf(stderr, "kinegen: %s\n", e.what());
+    return 3;
+  } catch (const kinegen::OutputError& e) {
+    std::fprintf(stderr, "kinegen: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kinegen: internal error: %s\n", e.what());
     return 1;

@@ -39,10 +39,24 @@ int positive_int(const std::string& opt, const std::string& v, int lo, int hi) {
                    "; found '" + v + "'");
 }
 
+const char* kPlotUsage =
+    "usage: kinegen plot SPEC --x JOINT --y JOINT -o FILE.svg [options]\n"
+    "  --fix q1=0,q2=-90deg      values of other joints (radians, 90deg, pi/2; prismatic: 0.1, 100mm);\n"
+    "                            unset joints are 0 (or mid-limits), moved to 30deg where 0 would make\n"
+    "                            the whole view singular\n"
+    "  --measure M               det (default where det J exists), abs_det, sigma_min (default\n"
+    "                            otherwise), manipulability, condition (log scale)\n"
+    "  --style S                 heatmap (default), contour, both\n"
+    "  --resolution N[xM]        grid nodes per axis, 8..2000 (default 200)\n"
+    "  --x-range LO:HI, --y-range LO:HI\n"
+    "                            default: the joint's limits, else -pi..pi (prismatic: -1..1 m)\n"
+    "  --csv FILE                also write the grid: x,y,value per node (radians / metres)\n"
+    "  --timings                 phase timings on stderr\n";
+
 struct Args {
   std::string spec, output, csv, x, y, measure, style = "heatmap", resolution, x_range, y_range;
   std::vector<std::string> fix;
-  bool timings = false;
+  bool timings = false, help = false;
 };
 
 Args parse(const std::vector<std::string>& args) {
@@ -59,6 +73,10 @@ Args parse(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
       return args[++i];
     };
+    if (a == "--help" || a == "-h") {
+      p.help = true;
+      return p;
+    }
     if (a == "--x") p.x = value();
     else if (a == "--y") p.y = value();
     else if (a == "--fix") p.fix.push_back(value());
@@ -77,7 +95,7 @@ Args parse(const std::vector<std::string>& args) {
   }
   if (p.spec.empty()) throw UsageError("plot: no spec file given");
   if (p.x.empty() || p.y.empty()) throw UsageError("plot needs --x JOINT and --y JOINT (the two joints to vary)");
-  if (p.output.empty()) throw UsageError("plot needs -o FILE.svg");
+  if (p.output.empty()) throw UsageError("plot needs -o FILE.svg (kinegen plot --help lists the options)");
   return p;
 }
 
@@ -85,6 +103,10 @@ Args parse(const std::vector<std::string>& args) {
 
 int plot(const std::vector<std::string>& args) {
   const Args p = parse(args);
+  if (p.help) {
+    std::fputs(kPlotUsage, stdout);
+    return 0;
+  }
   try {
     // Everything about the arguments is checked before the analysis runs.
     plot::PlotRequest req;
@@ -136,6 +158,7 @@ int plot(const std::vector<std::string>& args) {
     opt.quiet = true;
     Analysis a = analyze(spec, opt);
     const plot::PlotResult r = plot::make_plot(a, req);
+    if (!r.moved_note.empty()) std::fprintf(stderr, "kinegen: note: %s\n", r.moved_note.c_str());
     write_file_atomically(p.output, r.svg);
     if (req.csv) write_file_atomically(p.csv, r.csv);
     if (p.timings) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <optional>
 #include <set>
 
 #include "cli/atomic_file.hpp"
@@ -103,29 +104,7 @@ std::vector<std::string> write_analysis_plots(Analysis& a, const std::string& di
     plot::PlotRequest req;
     req.x = x;
     req.y = y;
-    plot::PlotResult r = plot::make_plot(a, req);
-    // At the default fixed values (mostly 0) a whole view can be singular (q5 = 0 makes s5 vanish
-    // everywhere): such a picture shows nothing, so the joints responsible are moved once, to 30
-    // degrees (prismatic: into the middle of the limits, else 0.2 m).
-    std::vector<int> move;
-    for (const auto& c : r.curves) {
-      if (!c.everywhere) continue;
-      if (c.joints.empty())
-        for (int j = 0; j < a.spec.dof(); ++j) move.push_back(j);
-      else
-        move.insert(move.end(), c.joints.begin(), c.joints.end());
-    }
-    bool moved = false;
-    req.fixed.resize(a.spec.dof());
-    for (int j : move) {
-      if (j == x || j == y || req.fixed[j]) continue;
-      const auto& js = a.spec.joints[j];
-      req.fixed[j] = js.type == JointType::Revolute
-                         ? M_PI / 6
-                         : (js.limits ? 0.5 * (js.limits->first + js.limits->second) : 0.2);
-      moved = true;
-    }
-    if (moved) r = plot::make_plot(a, req);
+    const plot::PlotResult r = plot::make_plot(a, req);  // moves unset joints off a singular view
     const std::string path = (fs::path(dir) / (file_part(a.spec.name) + "_" + file_part(a.spec.joints[x].name) + "_" +
                                                file_part(a.spec.joints[y].name) + ".svg"))
                                  .string();

@@ -136,7 +136,9 @@ std::pair<double, double> default_range(const JointSpec& j) {
   return j.type == JointType::Revolute ? std::make_pair(-M_PI, M_PI) : std::make_pair(-1.0, 1.0);
 }
 
-PlotResult make_plot(Analysis& a, const PlotRequest& req) {
+namespace {
+
+PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
   const RobotSpec& spec = a.spec;
@@ -249,6 +251,7 @@ PlotResult make_plot(Analysis& a, const PlotRequest& req) {
   // The singular curves.
   const bool regular = a.square && !a.identically_singular;
   r.curves = regular ? factor_curves(a, ev) : rank_drop_curves(a, ev, Jv, rank);
+  r.singular_view = std::any_of(r.curves.begin(), r.curves.end(), [](const Curve& c) { return c.everywhere; });
   auto t3 = clock::now();
 
   // Words.
@@ -295,6 +298,8 @@ PlotResult make_plot(Analysis& a, const PlotRequest& req) {
   } else {
     r.notes.push_back("lines: det J = 0, from the factored determinant");
   }
+  if (r.singular_view)
+    r.notes.push_back("the whole view is singular at these fixed values: the measure is zero up to rounding, its colours are noise");
   if (std::any_of(capped_rows.begin(), capped_rows.end(), [](char c) { return c; }))
     r.notes.push_back("condition numbers above 1e15 (numerically singular) are shown as 1e15");
   r.svg = render_svg(r, spec, req.style, text);
@@ -317,6 +322,69 @@ PlotResult make_plot(Analysis& a, const PlotRequest& req) {
                {"singular curves", secs(t3 - t2)},
                {"svg", secs(t4 - t3)},
                {"csv", secs(clock::now() - t4)}};
+  return r;
+}
+
+
+bool whole_view_singular(const PlotResult& r, std::vector<int>* joints) {
+  bool any = false;
+  for (const auto& c : r.curves)
+    if (c.everywhere) {
+      any = true;
+      if (joints) joints->insert(joints->end(), c.joints.begin(), c.joints.end());
+    }
+  return any;
+}
+
+double moved_value(const JointSpec& j) {
+  return j.type == JointType::Revolute ? M_PI / 6 : (j.limits ? 0.5 * (j.limits->first + j.limits->second) : 0.2);
+}
+
+}  // namespace
+
+PlotResult make_plot(Analysis& a, const PlotRequest& req) {
+  PlotResult r = make_plot_at(a, req);
+  const int n = a.spec.dof();
+  auto is_set = [&](int j) { return j < static_cast<int>(req.fixed.size()) && req.fixed[j].has_value(); };
+  std::vector<int> culprits;
+  if (!req.avoid_singular_view || !whole_view_singular(r, &culprits)) return r;
+  // At the default values (mostly 0) of the joints the user did not fix, the whole view lies in
+  // a singular set (q5 = 0 makes s5 vanish everywhere): such a picture shows rounding noise. The
+  // joints responsible are moved off it, to 30 degrees (prismatic: the middle of the limits, else
+  // 0.2 m); where they are not known (a rank drop on the whole view), the first single joint that
+  // helps. Joints the user fixed are never moved.
+  std::vector<int> movable;
+  for (int j = 0; j < n; ++j)
+    if (j != req.x && j != req.y && !is_set(j)) movable.push_back(j);
+  auto with = [&](const std::vector<int>& js) {
+    PlotRequest q = req;
+    q.fixed.resize(n);
+    for (int j : js) q.fixed[j] = moved_value(a.spec.joints[j]);
+    return q;
+  };
+  std::vector<std::vector<int>> tries;
+  std::vector<int> known;
+  for (int j : culprits)
+    if (std::find(movable.begin(), movable.end(), j) != movable.end() &&
+        std::find(known.begin(), known.end(), j) == known.end())
+      known.push_back(j);
+  if (!known.empty()) tries.push_back(known);
+  for (int j : movable) tries.push_back({j});
+  if (movable.size() > 1) tries.push_back(movable);
+  for (const auto& js : tries) {
+    PlotResult t = make_plot_at(a, with(js));
+    if (whole_view_singular(t, nullptr)) continue;
+    std::string names, was;
+    for (int j : js) {
+      names += (names.empty() ? "" : ", ") + a.spec.joints[j].name;
+      was += (was.empty() ? "" : ", ") + a.spec.joints[j].name + " = " +
+             format_joint_value(default_joint_value(a.spec.joints[j]), a.spec.joints[j].type);
+    }
+    t.moved_note = "not fixed by the user: " + names + "; at " + was +
+                   " the whole view is singular, so the picture is drawn off that set (--fix to choose)";
+    t.notes.push_back(t.moved_note);
+    return t;
+  }
   return r;
 }
 

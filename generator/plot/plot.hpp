@@ -41,6 +41,9 @@ struct PlotRequest {
   Style style = Style::Heatmap;
   int nx = 200, ny = 200;
   bool csv = false;
+  // Joints left unset whose default value puts the whole view inside a singular set are moved off
+  // it (the result's moved_note says so); explicitly fixed joints are never moved.
+  bool avoid_singular_view = true;
 };
 
 // One singular set drawn on the picture.
@@ -64,6 +67,8 @@ struct PlotResult {
   int rank = 0;               // the generic rank the measure refers to
   std::vector<Curve> curves;
   std::vector<std::string> notes;  // printed under the picture
+  bool singular_view = false;      // a factor or the rank drop holds on the whole view
+  std::string moved_note;          // set where unset joints were moved off a singular view
   std::vector<std::pair<std::string, double>> timings;  // seconds
 };
 

@@ -114,7 +114,7 @@ std::string format_number(double v, int digits) {
   char buf[64];
   if (a >= 1e-3 && a < 1e5) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return minus_sign(buf);
+    if (std::string(buf).find('e') == std::string::npos) return minus_sign(buf);
   }
   std::snprintf(buf, sizeof buf, "%.*e", std::max(0, digits - 2), v);
   std::string s = buf;
@@ -272,7 +272,7 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
       o += "<line x1=\"" + num(kFx) + "\" y1=\"" + num(py(t / ys)) + "\" x2=\"" + num(kFx + kFw) + "\" y2=\"" +
            num(py(t / ys)) + "\" stroke=\"#e4e4e4\" stroke-width=\"1\"/>\n";
   }
-  if (style != Style::Heatmap) {
+  if (style != Style::Heatmap && !r.singular_view) {  // contours of rounding noise would mean nothing
     const bool logs = scale.kind == ColourScale::Kind::Log;
     GridValues g = r.grid;
     if (logs)

@@ -50,6 +50,28 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
            c.solution.statement.latex + "$ & " + c.cls + " \\\\\n";
     s += "\\end{tabular}\n";
   }
+  auto product = [&](const RingFactorization& f, const std::vector<SingularCondition>& cs) {
+    std::vector<RingFactor> shown;
+    for (auto& c : cs) shown.push_back({c.display, c.factor.power});
+    return print_product(ring, f.sign, shown, Notation::Latex);
+  };
+  if (a.blocks) {
+    s += "\\[ \\det J_{11} = " + product(a.blocks->det_J11, a.blocks->J11_conditions) +
+         ", \\qquad \\det J_{22} = " + product(a.blocks->det_J22, a.blocks->J22_conditions) + " \\]\n";
+    s += tex_escape(std::string(a.blocks->spherical_wrist ? "Spherical wrist: " : "Not a spherical wrist: ") +
+                    a.blocks->wrist_reason) + ".\n";
+  }
+  if (a.rank_drop) {
+    s += "\\paragraph{Rank.} Generic rank " + std::to_string(a.rank_drop->rank) + ". The rank drops where:\n\\begin{itemize}\n";
+    for (const auto& d : a.rank_drop->drops) {
+      std::string c;
+      for (const auto& x : d.conditions) c += (c.empty() ? "" : " \\wedge ") + x.latex;
+      s += "\\item $" + c + "$ (rank " + std::to_string(d.rank) + ")\n";
+    }
+    s += "\\end{itemize}\n";
+    for (const auto& lj : a.rank_drop->locked)
+      s += "\\[ \\det J_{\\hat{" + std::to_string(lj.joint + 1) + "}} = " + product(lj.det, lj.conditions) + " \\]\n";
+  }
   return s;
 }
 

@@ -12,6 +12,7 @@ enum class ReportFormat { Text, Markdown, Latex, Json };
 
 struct ReportOptions {
   bool all_frames = false;  // every T_0^i, not only T_0^n
+  bool velocities = false;  // omega_i and v_i per link by velocity propagation
 };
 
 std::string render_report(Analysis& a, ReportFormat f, const ReportOptions& o = {});

@@ -4,6 +4,7 @@
 #include "report/report.hpp"
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
+#include "symbolic/velocity.hpp"
 
 namespace kinegen::report_detail {
 
@@ -81,6 +82,20 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
   for (size_t i = first; i < a.frames.size(); ++i) {
     o.line("T_0^" + std::to_string(i + 1) + ":");
     print_transform(a, o, a.frames[i]);
+  }
+
+  if (opt.velocities) {
+    o.heading("Velocity propagation (each link's velocity in its own frame; qi' = dqi/dt)");
+    VelocityPropagation vp = propagate_velocities(ring, a.chain);
+    static const char* axis[3] = {"x", "y", "z"};
+    for (size_t i = 0; i < vp.links.size(); ++i) {
+      const std::string f = std::to_string(i + 1);
+      for (int k = 0; k < 3; ++k) o.code("w" + f + "_" + axis[k] + " = " + entry(a, vp.links[i].omega[k]));
+      for (int k = 0; k < 3; ++k) o.code("v" + f + "_" + axis[k] + " = " + entry(a, vp.links[i].v[k]));
+    }
+    o.line("tool twist in the base frame (equals J * q', checked exactly in normal form by the tests):");
+    static const char* rows6[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    for (int r = 0; r < 6; ++r) o.code(std::string(rows6[r]) + " = " + entry(a, vp.tool_twist[r]));
   }
 
   o.heading("Geometric Jacobian (base frame, tool origin; rows vx vy vz wx wy wz)");

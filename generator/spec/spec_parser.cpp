@@ -92,11 +92,12 @@ SourcePos pos_of(const YAML::Node& n) {
   return {m.line + 1, m.column + 1};
 }
 
+// "a mapping", "a list", "an empty value", "a value": what was found instead.
 std::string kind(const YAML::Node& n) {
-  if (n.IsMap()) return "mapping";
-  if (n.IsSequence()) return "list";
-  if (n.IsNull()) return "empty value";
-  return "value";
+  if (n.IsMap()) return "a mapping";
+  if (n.IsSequence()) return "a list";
+  if (n.IsNull()) return "an empty value";
+  return "a value";
 }
 
 int edit_distance(const std::string& a, const std::string& b) {
@@ -314,6 +315,15 @@ std::string generated_clash(const std::string& n) {
   return "";
 }
 
+// A name like `name` that passes the checks, for "rename it (e.g. ...)".
+std::string suggested_name(const std::string& name) {
+  std::string s;
+  for (char c : name)
+    if (!(c == '_' && (s.empty() || s.back() == '_'))) s += c;
+  if (s.empty() || !(is_alpha(s[0]))) s = "x" + s;
+  return s == name || cpp_keywords().count(s) || !generated_clash(s).empty() || is_standard_macro(s) ? s + "_1" : s;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 enum class Field { A, Alpha, D, Theta, Limit };
@@ -339,7 +349,7 @@ class Parser {
   std::string scalar(const YAML::Node& n, const std::string& field, const std::string& valid,
                      std::size_t max_chars = kMaxValueChars) const {
     if (n.IsNull()) fail(n, field + " has no value; expected " + valid);
-    if (!n.IsScalar()) fail(n, field + " must be a single value (" + valid + "); found a " + kind(n));
+    if (!n.IsScalar()) fail(n, field + " must be a single value (" + valid + "); found " + kind(n));
     const std::string& s = n.Scalar();
     if (s.size() > max_chars)
       fail(n, field + " is " + std::to_string(s.size()) + " characters long; expected " + valid +
@@ -362,7 +372,7 @@ class Parser {
       for (const auto& kv : n) {
         ++visited_;
         if (!kv.first.IsScalar())
-          fail(kv.first, where + ": a key must be a plain name such as 'type'; found a " +
+          fail(kv.first, where + ": a key must be a plain name such as 'type'; found " +
                              kind(kv.first) + " as a key");
         const std::string& k = kv.first.Scalar();
         auto [it, fresh] = seen.emplace(k, pos_of(kv.first));
@@ -403,7 +413,7 @@ class Parser {
     if (!is_identifier(name))
       fail(n, what + " must be an identifier (letters, digits and '_', not starting with a digit); "
                      "found '" + name + "'");
-    const std::string rename = "; rename it (e.g. '" + name + "_1')";
+    const std::string rename = "; rename it (e.g. '" + suggested_name(name) + "')";
     if (cpp_keywords().count(name))
       fail(n, what + " '" + name + "' is a C++ keyword, and names become identifiers in the "
                      "generated C++ code" + rename);
@@ -552,12 +562,18 @@ class Parser {
       numeric k = 1;
       if (!before.empty()) {
         const std::string m = before.back() == '*' ? trim(before.substr(0, before.size() - 1)) : "";
-        ok = all_digits(m) && m.size() <= 6;
+        ok = all_digits(m);
+        if (ok && m.size() > 6)
+          fail(n, field + ": the multiple of pi in '" + raw + "' is too large; write the angle within one "
+                      "or two turns (e.g. 2*pi)");
         if (ok) k = numeric(m.c_str());
       }
       if (ok && !after.empty()) {
         const std::string d = after[0] == '/' ? trim(after.substr(1)) : "";
-        ok = all_digits(d) && d.size() <= 6;
+        ok = all_digits(d);
+        if (ok && d.size() > 6)
+          fail(n, field + ": the divisor of pi in '" + raw + "' is too large (at most 6 digits); write "
+                      "such a small angle as a number in radians");
         if (ok) {
           const numeric den(d.c_str());
           if (den.is_zero()) fail(n, field + ": division by zero in '" + raw + "'");
@@ -617,7 +633,7 @@ class Parser {
   void parse_parameters(const YAML::Node& ps) {
     if (ps.IsNull()) return;  // "parameters:" with nothing under it
     if (!ps.IsMap())
-      fail(ps, "parameters must be a mapping of names to values (e.g. 'a2: 0.4318'); found a " + kind(ps));
+      fail(ps, "parameters must be a mapping of names to values (e.g. 'a2: 0.4318'); found " + kind(ps));
     for (const auto& kv : ps) {
       ParameterSpec p;
       p.name = kv.first.Scalar();
@@ -646,7 +662,7 @@ class Parser {
   void parse_joints(const YAML::Node& js) {
     if (!js.IsSequence())
       fail(js, "joints must be a list of DH rows (one '- {type: revolute, a: ..., alpha: ..., d: ..., "
-               "theta: ...}' per joint); found a " + kind(js));
+               "theta: ...}' per joint); found " + kind(js));
     if (js.size() == 0) fail(js, "joints is empty; a robot needs at least one joint");
     if (js.size() > static_cast<std::size_t>(kMaxJoints))
       fail(js, "at most " + std::to_string(kMaxJoints) + " joints are supported (the symbolic "
@@ -665,7 +681,7 @@ class Parser {
     for (const auto& j : js) {
       const std::string where = "joint " + std::to_string(i + 1);
       if (!j.IsMap())
-        fail(j, where + " must be a mapping {type, a, alpha, d, theta}; found a " + kind(j));
+        fail(j, where + " must be a mapping {type, a, alpha, d, theta}; found " + kind(j));
       check_keys(j, {"type", "name", "a", "alpha", "d", "theta", "limits"}, where);
       JointSpec jt;
       jt.pos = pos_of(j);
@@ -695,7 +711,7 @@ class Parser {
         const std::string unit = jt.type == JointType::Revolute ? "angles, e.g. [-170deg, 170deg]"
                                                                 : "metres, e.g. [0, 0.2]";
         if (!l.IsSequence())
-          fail(l, where + ": 'limits' must be a list of two values [lo, hi] in " + unit + "; found a " + kind(l));
+          fail(l, where + ": 'limits' must be a list of two values [lo, hi] in " + unit + "; found " + kind(l));
         if (l.size() != 2)
           fail(l, where + ": 'limits' must be a list of two values [lo, hi] in " + unit + "; found " +
                       std::to_string(l.size()) + " value" + (l.size() == 1 ? "" : "s"));
@@ -714,7 +730,7 @@ class Parser {
   void parse_task_rows(const YAML::Node& tr) {
     const std::string what = "task_rows must be a list of rows drawn from " + std::string(kRowList) +
                              " (e.g. [vx, vy, wz])";
-    if (!tr.IsSequence()) fail(tr, what + "; found a " + kind(tr));
+    if (!tr.IsSequence()) fail(tr, what + "; found " + kind(tr));
     if (tr.size() == 0) fail(tr, "task_rows is empty; list the rows to analyse (" + std::string(kRowList) +
                                      ") or leave task_rows out for all six");
     if (tr.size() > 6)
@@ -756,7 +772,7 @@ RobotSpec Parser::parse(const std::string& text) {
   if (!root || root.IsNull())
     throw SpecError(file_, {}, "the file is empty; expected a robot spec (name: ..., joints: [...])");
   if (!root.IsMap())
-    fail(root, "a robot spec must be a mapping with keys name, joints, ...; found a " + kind(root) +
+    fail(root, "a robot spec must be a mapping with keys name, joints, ...; found " + kind(root) +
                    (root.IsScalar() ? " ('" + root.Scalar().substr(0, 40) + "')" : ""));
   scan(root, 0, "robot spec");
   check_keys(root, {"name", "convention", "parameters", "joints", "task_rows", "description"}, "robot spec");

@@ -2,6 +2,8 @@
 
 #include <unordered_map>
 
+#include "analysis/budget.hpp"
+
 namespace kinegen {
 
 using namespace GiNaC;
@@ -26,11 +28,15 @@ struct Laplace {
       const ex& a = m[row][cols[c]];
       if (!a.is_zero()) {
         ex sub = minor(row + 1, mask & ~(1u << c));
-        if (!sub.is_zero()) terms.push_back(ring.reduce(sign * a * sub));
+        if (!sub.is_zero()) {
+          terms.push_back(ring.reduce(sign * a * sub));
+          budget_check("determinant", terms.back());  // --max-seconds / --max-terms
+        }
       }
       sign = -sign;
     }
     ex r = terms.empty() ? ex(0) : ring.reduce(add(terms));
+    budget_check("determinant", r);
     memo.emplace(mask, r);
     return r;
   }

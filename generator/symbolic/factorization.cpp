@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "analysis/budget.hpp"
 #include "symbolic/canonical.hpp"
 
 namespace kinegen {
@@ -104,7 +105,9 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
       items.push_back({f.op(0), ex_to<numeric>(f.op(1)).to_int()});
     else items.push_back({f, 1});
   };
+  budget_check("factoring", pt);  // factor() itself cannot be interrupted: check its input first
   const ex fac = factor(pt);
+  budget_check("factoring");
   if (is_a<mul>(fac))
     for (size_t i = 0; i < fac.nops(); ++i) collect(fac.op(i));
   else collect(fac);

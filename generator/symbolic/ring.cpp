@@ -31,16 +31,18 @@ Ring::Ring(const RobotSpec& spec) {
   for (int i = 0; i < spec.dof(); ++i) {
     const auto& js = spec.joints[i];
     JointVariable v{js.type, js.name, symbol("c" + std::to_string(i + 1)),
-                    symbol("s" + std::to_string(i + 1)), symbol(js.name)};
+                    symbol("s" + std::to_string(i + 1)), symbol(js.name), symbol(js.name + "d")};
+    name_symbol(v.qd, {js.name + "'", js.name + "d", "\\dot{" + (default_names ? "q}_{" + std::to_string(i + 1) + "}" : js.name + "}"),
+                       5000 + i});
     const std::string idx = default_names ? std::to_string(i + 1) : js.name;
     const std::string tidx = default_names ? idx : "(" + idx + ")";
     if (js.type == JointType::Revolute) {
-      name_symbol(v.c, {"c" + tidx, "cos(" + js.name + ")", "c_{" + idx + "}", 1000 + 10 * i});
-      name_symbol(v.s, {"s" + tidx, "sin(" + js.name + ")", "s_{" + idx + "}", 1000 + 10 * i + 1});
+      name_symbol(v.c, {"c" + tidx, "cos(" + js.name + ")", "c_{" + idx + "}", 1000 + 100 * i});
+      name_symbol(v.s, {"s" + tidx, "sin(" + js.name + ")", "s_{" + idx + "}", 1000 + 100 * i + 1});
       trig_.push_back({v.c, v.s, i, {}, 0});
     } else {
       std::string latex = default_names ? "q_{" + idx + "}" : js.name;
-      name_symbol(v.q, {js.name, js.name, latex, 1000 + 10 * i + 2});
+      name_symbol(v.q, {js.name, js.name, latex, 1000 + 100 * i + 2});
     }
     joints_.push_back(v);
   }
@@ -107,9 +109,10 @@ const TrigPair& Ring::angle_sum_pair(const std::vector<int>& js) {
   std::string arg;
   for (int j : js) arg += (arg.empty() ? "" : "+") + joints_[j].name;
   symbol c("c" + idx), s("s" + idx);
-  const int rank = 1000 + 10 * js.front() + 5 + static_cast<int>(js.size());
-  name_symbol(c, {"c" + idx, "cos(" + arg + ")", "c_{" + idx + "}", rank * 10 + 3});
-  name_symbol(s, {"s" + idx, "sin(" + arg + ")", "s_{" + idx + "}", rank * 10 + 4});
+  // Just after the first joint's own symbols: c2 < s2 < c23 < s23 < c234 < ... < c3
+  const int rank = 1000 + 100 * js.front() + 10 + 2 * static_cast<int>(js.size());
+  name_symbol(c, {"c" + idx, "cos(" + arg + ")", "c_{" + idx + "}", rank});
+  name_symbol(s, {"s" + idx, "sin(" + arg + ")", "s_{" + idx + "}", rank + 1});
   trig_.push_back({c, s, -1, js, 0});
   sum_pair_index_[js] = static_cast<int>(trig_.size()) - 1;
   return trig_.back();

@@ -37,6 +37,7 @@ struct JointVariable {
   std::string name;
   symbol c, s;  // revolute
   symbol q;     // prismatic: the variable itself
+  symbol qd;    // the joint rate dq/dt (velocity propagation)
 };
 
 class Ring {

@@ -188,8 +188,6 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S t11 = t1 + t10;
   const S t19 = t9 - t0;
   const S t20 = t11 - t1;
-  const S t21 = t9 - t9;
-  const S t22 = t11 - t11;
   J[0] = -t11;
   J[1] = t9;
   J[2] = kg_zero;
@@ -208,8 +206,8 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[15] = kg_zero;
   J[16] = kg_zero;
   J[17] = kg_zero;
-  J[18] = t22;
-  J[19] = -t21;
+  J[18] = kg_zero;
+  J[19] = kg_zero;
   J[20] = kg_zero;
   J[21] = kg_zero;
   J[22] = kg_zero;
@@ -249,8 +247,6 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S t18 = p.d4 + q[2];
   const S t19 = t9 - t0;
   const S t20 = t11 - t1;
-  const S t21 = t9 - t9;
-  const S t22 = t11 - t11;
   T[0] = t14;
   T[1] = t17;
   T[2] = kg_zero;
@@ -285,8 +281,8 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[15] = kg_zero;
   J[16] = kg_zero;
   J[17] = kg_zero;
-  J[18] = t22;
-  J[19] = -t21;
+  J[18] = kg_zero;
+  J[19] = kg_zero;
   J[20] = kg_zero;
   J[21] = kg_zero;
   J[22] = kg_zero;

@@ -120,7 +120,7 @@ class IkSolver {
     if (!q.allFinite()) throw std::invalid_argument("IkSolver::solve: non-finite start");
 
     std::mt19937_64 rng(options_.seed);
-    Attempt best;
+    Attempt best{q, inf(), false};  // kept only if no attempt gives a finite error
     IkResult result;
     for (int attempt = 0; attempt <= options_.max_restarts; ++attempt) {
       if (attempt > 0) {
@@ -135,7 +135,7 @@ class IkSolver {
     }
     // Nothing reached the target: it is probably out of reach, and the caller is owed the nearest
     // pose, so the best attempt continues without the stall rule that cut it short.
-    if (!best.within && best.q.size() > 0) {
+    if (!best.within) {
       const Attempt a = run(target, best.q, result.iterations, /*patient=*/true);
       if (a.error < best.error) best = a;
     }
@@ -276,8 +276,8 @@ class IkSolver {
   }
 
   void finish(const Eigen::Matrix4d& target, Attempt best, IkResult& result) const {
-    if (!best.q.size()) best.q = JointVector::Zero(dof_);  // unreachable: every attempt runs
-    // Free revolute joints are reported in (-pi, pi]: the same pose, and comparable across solves.
+    project(best.q);
+    // Free revolute joints are reported in [-pi, pi]: the same pose, and comparable across solves.
     const DhTable table = monitor_.robot().table();
     for (int i = 0; i < dof_; ++i) {
       const auto [lo, hi] = limits_[static_cast<std::size_t>(i)];

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -88,7 +89,10 @@ class SingularityMonitor {
     return reading;
   }
 
-  double scale(int i) const { return scales_.at(static_cast<std::size_t>(i)); }
+  double scale(int i) const {
+    if (i < 0 || i >= num_factors) throw std::out_of_range("SingularityMonitor: no such factor");
+    return scales_[static_cast<std::size_t>(i)];
+  }
 
   std::string_view name(int i) const {
     if constexpr (requires {

@@ -1,0 +1,249 @@
+// IK benchmark: kinegen's IkSolver (runtime/ik.hpp over the generated code) against Orocos KDL's
+// ChainIkSolverPos_LMA, on the same targets (FK of random configurations within the limits) and
+// the same starts (random configurations), both judged by the same residual on the generated FK:
+// solved = position error < 1e-10 m and rotation error < 1e-10 rad (and, looser, < 1e-6).
+//
+// First prints a table over --trials solves per robot (default 10,000; the figure), then
+// runs the Google Benchmark timings, which cycle through the first 1024 of the same pairs.
+//
+//   kinegen_ik_bench [--trials=N] [benchmark flags]
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
+#include <kinegen/runtime/ik.hpp>
+#include <kinegen/runtime/kdl_chain.hpp>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ik_robots.hpp"
+
+namespace {
+
+namespace rt = kinegen::runtime;
+using namespace kinegen::test::ik;
+
+constexpr double kTolerance = 1e-10;
+// KDL's LMA cannot meet 1e-10 rad (see the note in bench/RESULTS.md), so a looser figure too.
+constexpr double kLooseTolerance = 1e-6;
+
+struct Problem {
+  Eigen::Matrix4d target;
+  std::vector<double> start;
+};
+
+template <class R>
+std::vector<Problem> problems(int n) {
+  const rt::JointLimits ranges = rt::sampling_ranges(R::table(), R::limits());
+  std::mt19937_64 rng(20260101);  // the seed of tests/ik_solver_test.cpp
+  std::vector<Problem> out;
+  for (int k = 0; k < n; ++k) {
+    const std::vector<double> q = rt::random_configuration(R::table(), rng, ranges);
+    Problem p{Eigen::Matrix4d::Identity(), rt::random_configuration(R::table(), rng, ranges)};
+    R::forward(q.data(), p.target.data());
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+struct Outcome {
+  bool solved = false;        // residual < kTolerance
+  bool solved_loose = false;  // residual < kLooseTolerance
+  bool within_limits = true;
+  int iterations = 0;
+  int restarts = 0;
+};
+
+// The one judge for both solvers: the generated FK at the returned configuration.
+template <class R>
+Outcome judge(const Eigen::Matrix4d& target, const double* q) {
+  Eigen::Matrix4d t;
+  R::forward(q, t.data());
+  const rt::Twist e = rt::pose_error(target, t);
+  Outcome o;
+  const double position = e.head<3>().norm(), rotation = e.tail<3>().norm();
+  o.solved = position < kTolerance && rotation < kTolerance;
+  o.solved_loose = position < kLooseTolerance && rotation < kLooseTolerance;
+  const rt::JointLimits lim = R::limits();
+  for (int i = 0; i < R::dof; ++i) {
+    if (q[i] < lim[static_cast<std::size_t>(i)].first ||
+        q[i] > lim[static_cast<std::size_t>(i)].second) {
+      o.within_limits = false;
+    }
+  }
+  return o;
+}
+
+template <class R>
+class Kinegen {
+ public:
+  explicit Kinegen(int max_restarts) : ik_(R{}, options(max_restarts)) {}
+  Outcome solve(const Problem& p) const {
+    const rt::IkResult r = ik_.solve(p.target, p.start.data());
+    Outcome o = judge<R>(p.target, r.q.data());
+    o.iterations = r.iterations;
+    o.restarts = r.restarts;
+    return o;
+  }
+
+ private:
+  static rt::IkOptions options(int max_restarts) {
+    rt::IkOptions o;
+    o.max_restarts = max_restarts;
+    return o;
+  }
+  rt::IkSolver<R> ik_;
+};
+
+// KDL's Levenberg-Marquardt, with unit task weights (its default weighs rotation by 0.01) and
+// eps = 1e-10 on the weighted error norm, so that it stops where the judge would accept; its
+// default 500 iterations. It has no joint limits and no restarts.
+template <class R>
+class KdlLma {
+ public:
+  KdlLma()
+      : chain_(rt::kdl_chain(R::table())),
+        solver_(std::make_unique<KDL::ChainIkSolverPos_LMA>(
+            chain_, Eigen::Matrix<double, 6, 1>::Ones(), kTolerance, 500)),
+        start_(R::dof),
+        out_(R::dof) {}
+  Outcome solve(const Problem& p) {
+    for (int i = 0; i < R::dof; ++i) start_(i) = p.start[static_cast<std::size_t>(i)];
+    KDL::Frame goal;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) goal.M(r, c) = p.target(r, c);
+      goal.p(r) = p.target(r, 3);
+    }
+    solver_->CartToJnt(start_, goal, out_);
+    Outcome o = judge<R>(p.target, out_.data.data());
+    o.iterations = solver_->lastNrOfIter;
+    return o;
+  }
+
+ private:
+  KDL::Chain chain_;  // before the solver, which keeps a reference to it
+  std::unique_ptr<KDL::ChainIkSolverPos_LMA> solver_;
+  KDL::JntArray start_, out_;
+};
+
+template <class Solver>
+void table_row(const char* robot, const char* solver_name, Solver& solver,
+               const std::vector<Problem>& ps) {
+  int solved = 0, loose = 0, outside = 0;
+  long iterations = 0, restarts = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const Problem& p : ps) {
+    const Outcome o = solver.solve(p);
+    solved += o.solved;
+    loose += o.solved_loose;
+    outside += o.solved_loose && !o.within_limits;
+    iterations += o.iterations;
+    restarts += o.restarts;
+  }
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+      static_cast<double>(ps.size());
+  const double n = static_cast<double>(ps.size());
+  std::printf("| %-9s | %-26s | %7.2f%% | %7.2f%% | %7d | %10.1f | %8.3f | %8.1f |\n", robot,
+              solver_name, 100.0 * solved / n, 100.0 * loose / n, outside, iterations / n,
+              restarts / n, us);
+}
+
+template <class R>
+void table(int trials) {
+  const std::vector<Problem> ps = problems<R>(trials);
+  const char* name = R::name.data();
+  Kinegen<R> with(20), without(0);
+  KdlLma<R> kdl;
+  table_row(name, "kinegen (20 restarts)", with, ps);
+  table_row(name, "kinegen (no restarts)", without, ps);
+  table_row(name, "KDL ChainIkSolverPos_LMA", kdl, ps);
+}
+
+template <class Solver, class R>
+void bm_solve(benchmark::State& state, Solver& solver) {
+  const std::vector<Problem> ps = problems<R>(1024);
+  std::size_t k = 0;
+  double solved = 0, loose = 0, iterations = 0, n = 0;
+  for (auto _ : state) {
+    const Outcome o = solver.solve(ps[k]);
+    benchmark::DoNotOptimize(o);
+    solved += o.solved;
+    loose += o.solved_loose;
+    iterations += o.iterations;
+    ++n;
+    k = (k + 1) % ps.size();
+  }
+  state.counters["solved_1e-10"] = n > 0 ? solved / n : 0.0;
+  state.counters["solved_1e-6"] = n > 0 ? loose / n : 0.0;
+  state.counters["iterations"] = n > 0 ? iterations / n : 0.0;
+}
+
+template <class R>
+void register_robot() {
+  const std::string name(R::name);
+  benchmark::RegisterBenchmark(("ik/kinegen_restarts/" + name).c_str(), [](benchmark::State& s) {
+    Kinegen<R> solver(20);
+    bm_solve<Kinegen<R>, R>(s, solver);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(("ik/kinegen_single/" + name).c_str(), [](benchmark::State& s) {
+    Kinegen<R> solver(0);
+    bm_solve<Kinegen<R>, R>(s, solver);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(("ik/kdl_lma/" + name).c_str(), [](benchmark::State& s) {
+    KdlLma<R> solver;
+    bm_solve<KdlLma<R>, R>(s, solver);
+  })->Unit(benchmark::kMicrosecond);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int trials = 10000;
+  std::vector<char*> rest{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--trials=", 9) == 0) {
+      trials = std::atoi(argv[i] + 9);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  if (trials > 0) {
+    std::printf(
+        "%d trials per robot. Residuals by the generated FK at the returned q; 'outside' = "
+        "within 1e-6 but outside the joint limits.\n\n",
+        trials);
+    std::printf(
+        "| robot     | solver                     | < 1e-10  | < 1e-6   | outside | iterations "
+        "| restarts | us/solve |\n");
+    std::printf(
+        "|-----------|----------------------------|---------:|---------:|--------:|-----------:"
+        "|---------:|---------:|\n");
+    table<Ur5>(trials);
+    table<Puma560>(trials);
+    table<Rx90>(trials);
+    table<Stanford>(trials);
+    table<Iiwa7>(trials);
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  register_robot<Ur5>();
+  register_robot<Puma560>();
+  register_robot<Rx90>();
+  register_robot<Stanford>();
+  register_robot<Iiwa7>();
+  int bargc = static_cast<int>(rest.size());
+  benchmark::Initialize(&bargc, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

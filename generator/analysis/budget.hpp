@@ -1,0 +1,79 @@
+// How long and how large the symbolic analysis may grow (--max-seconds, --max-terms).
+//
+// analyze() opens a Budget::Scope; the long loops (Laplace expansion, factoring) and the phase
+// boundaries call budget_check(), which throws AnalysisLimitError once a limit is passed. Without
+// an open scope the checks do nothing, so the symbolic functions stay usable on their own.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <chrono>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace kinegen {
+
+// An analysis stopped at a configured limit; the message says what to do instead.
+struct AnalysisLimitError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Intermediate expressions past this many terms stop the analysis unless --max-terms says
+// otherwise: the largest determinant of the shipped robots has a few hundred terms, and a
+// million-term GiNaC expression takes gigabytes.
+inline constexpr long kDefaultMaxTerms = 200000;
+
+class Budget {
+ public:
+  // max_seconds <= 0: no time limit; max_terms <= 0: kDefaultMaxTerms.
+  Budget(double max_seconds, long max_terms);
+
+  void check_time(const char* phase) const;
+  void check_terms(std::size_t terms, const char* phase) const;
+  double elapsed_seconds() const;
+  double max_seconds() const { return max_seconds_; }
+  long max_terms() const { return max_terms_; }
+
+  // The budget of the analysis running on this thread, if any.
+  static const Budget* current();
+  class Scope {
+   public:
+    explicit Scope(const Budget& b);
+    ~Scope();
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+   private:
+    const Budget* previous_;
+  };
+
+ private:
+  double max_seconds_;
+  long max_terms_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Checks the current budget, if any: time, and (with e) the size of e.
+void budget_check(const char* phase);
+void budget_check(const char* phase, const GiNaC::ex& e);
+
+// The message for a limit that was hit, with what to do about it.
+std::string budget_advice();
+
+// A hard wall-clock deadline for code that cannot check the budget itself (one GiNaC factor()
+// call, say): past `seconds` it prints the limit message on stderr and ends the process with
+// `exit_status`. Only for the CLI, around the analysis, before any output file is written.
+class Watchdog {
+ public:
+  Watchdog(double seconds, int exit_status);  // seconds <= 0: does nothing
+  ~Watchdog();
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+
+ private:
+  struct State;
+  State* state_ = nullptr;
+};
+
+}  // namespace kinegen

@@ -1,0 +1,45 @@
+# Runs the spec fuzzer for a bounded time (ctest fuzz_spec_run), seeded from robots/ and
+# tests/bad_specs/, and fails if it finds a crash, a leak, a timeout or an out-of-memory input.
+#   cmake -DFUZZER=... -DSOURCE_DIR=... -DWORK=... -DSECONDS=60 -P run_fuzz.cmake
+foreach(v FUZZER SOURCE_DIR WORK SECONDS)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "run_fuzz.cmake: -D${v}=... is required")
+  endif()
+endforeach()
+set(corpus ${WORK}/corpus)
+set(artifacts ${WORK}/artifacts)
+file(REMOVE_RECURSE ${artifacts})
+file(MAKE_DIRECTORY ${corpus} ${artifacts})
+# Seeds: the shipped robots, the bad-spec catalogue and the crash regressions. The corpus the
+# fuzzer grows in ${corpus} is kept between runs (it lives in the build directory).
+file(GLOB seeds ${SOURCE_DIR}/robots/*.yaml ${SOURCE_DIR}/tests/bad_specs/*.yaml
+     ${SOURCE_DIR}/tests/fuzz/regressions/*)
+foreach(s ${seeds})
+  if(NOT IS_DIRECTORY ${s})
+    get_filename_component(n ${s} NAME)
+    configure_file(${s} ${corpus}/seed-${n} COPYONLY)
+  endif()
+endforeach()
+execute_process(
+  COMMAND ${CMAKE_COMMAND} -E env LSAN_OPTIONS=suppressions=${SOURCE_DIR}/tests/fuzz/lsan.supp
+          UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+          ${FUZZER} -max_total_time=${SECONDS} -dict=${SOURCE_DIR}/tests/fuzz/spec.dict -max_len=4096
+          -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${artifacts}/ ${corpus}
+  RESULT_VARIABLE rc
+  OUTPUT_VARIABLE out ERROR_VARIABLE out)
+string(REGEX MATCH "stat::number_of_executed_units: *[0-9]+" execs "${out}")
+string(REGEX MATCHALL "cov: [0-9]+ ft: [0-9]+" cov "${out}")
+list(LENGTH cov n)
+if(n GREATER 0)
+  math(EXPR last "${n} - 1")
+  list(GET cov ${last} cov)
+endif()
+message(STATUS "spec fuzzer: ${SECONDS} s, ${execs}, ${cov}")
+file(GLOB found ${artifacts}/*)
+if(NOT rc EQUAL 0 OR found)
+  message("${out}")
+  message(FATAL_ERROR "the spec fuzzer found a problem (exit ${rc}); reproduce with\n"
+                      "  ${FUZZER} <artifact>\nartifacts: ${found}\n"
+                      "Fix it, and add the input to tests/bad_specs/ (with its expected message) "
+                      "or to tests/fuzz/regressions/.")
+endif()

@@ -1,0 +1,23 @@
+# Runtime IK, singularity monitor and resolved-rate tests; include()d at the end of
+# tests/CMakeLists.txt. They build on the committed generated headers and the runtime only.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(kinegen_ik_test name)
+  add_executable(${name} ${CMAKE_CURRENT_LIST_DIR}/${name}.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/generated
+                                             ${CMAKE_CURRENT_LIST_DIR})
+  target_link_libraries(${name} PRIVATE kinegen::runtime GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${KINEGEN_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+kinegen_ik_test(ik_solver_test)
+kinegen_ik_test(ik_singularity_monitor_test)
+kinegen_ik_test(ik_resolved_rate_test)
+
+# The fallback factor names in ik_robots.hpp against the analyzer's output.
+kinegen_ik_test(ik_factor_names_test)
+target_compile_definitions(ik_factor_names_test PRIVATE
+  KINEGEN_EXE="$<TARGET_FILE:kinegen>" KINEGEN_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+add_dependencies(ik_factor_names_test kinegen)

@@ -1,0 +1,181 @@
+// Faults while writing output: an unwritable target, a generator killed mid-run, and no file
+// written outside the paths given. The previously generated files must stay byte-identical.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "support/cli_run.hpp"
+
+namespace kinegen::test {
+namespace {
+
+const fs::path kSource = KINEGEN_SOURCE_DIR;
+const auto quote = shell_quote;
+
+// The PUMA 560 under another name, with a2 as given: quick to generate, and a different a2 gives
+// different bytes in the same files.
+std::string fast_spec(const std::string& a2) {
+  std::string s = read_file(kSource / "robots" / "puma560.yaml");
+  s.replace(s.find("name: puma560"), 13, "name: faultarm");
+  s.replace(s.find("a2: 0.4318"), 10, "a2: " + a2);
+  return s;
+}
+
+// The same name, but fully symbolic with twists that are not multiples of 90 degrees: the
+// analysis runs for many seconds (it ends at the term limit, status 3, if it is not killed).
+const char* kSlowSpec =
+    "name: faultarm\nparameters:\n"
+    "  a1: 0.11\n  a2: 0.43\n  a3: 0.07\n  a4: 0.05\n  a5: 0.03\n  a6: 0.02\n"
+    "  d1: 0.35\n  d2: 0.13\n  d3: 0.09\n  d4: 0.41\n  d5: 0.06\n  d6: 0.08\n  tw: 0.3\n"
+    "joints:\n"
+    "  - {type: revolute, a: a1, alpha: tw, d: d1, theta: 0}\n"
+    "  - {type: revolute, a: a2, alpha: -tw, d: d2, theta: 0}\n"
+    "  - {type: revolute, a: a3, alpha: tw, d: d3, theta: 0}\n"
+    "  - {type: revolute, a: a4, alpha: -tw, d: d4, theta: 0}\n"
+    "  - {type: revolute, a: a5, alpha: tw, d: d5, theta: 0}\n"
+    "  - {type: revolute, a: a6, alpha: -tw, d: d6, theta: 0}\n";
+
+std::string generate_args(const fs::path& spec, const fs::path& out) {
+  return "generate --quiet " + quote(spec.string()) + " -o " + quote(out.string());
+}
+
+bool has_temporaries(const std::map<std::string, std::string>& snap) {
+  for (const auto& [rel, bytes] : snap)
+    if (fs::path(rel).filename().string().find(".tmp.") != std::string::npos) return true;
+  return false;
+}
+
+TEST(OutputFaults, UnwritableTargetDirectoryLeavesPreviousFilesByteIdentical) {
+  const std::string prefix = unprivileged_prefix();
+  if (prefix == "-") GTEST_SKIP() << "running as root without setpriv: cannot make a directory unwritable";
+  TempDir w;
+  fs::permissions(w.path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                              fs::perms::others_read | fs::perms::others_exec);
+  write_file(w.path / "v1.yaml", fast_spec("0.4318"));
+  write_file(w.path / "v2.yaml", fast_spec("0.5"));
+  const fs::path out = w.path / "out";
+  ASSERT_EQ(run_kinegen(generate_args(w.path / "v1.yaml", out)).status, 0);
+  const auto before = snapshot(out);
+  ASSERT_EQ(before.size(), 4u);  // kinegen/, kinegen/robots/, the two headers
+  const fs::path robots = out / "kinegen" / "robots";
+  fs::permissions(robots, fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
+                  fs::perm_options::remove);
+
+  const CliResult r = run_kinegen(generate_args(w.path / "v2.yaml", out), kSource, prefix);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(first_line(r.err), "kinegen: cannot write a temporary file in the directory of '" +
+                                   (robots / "faultarm.hpp").string() + "': Permission denied");
+  EXPECT_EQ(snapshot(out), before);
+
+  // The change would have shown: the same run into a writable directory gives other bytes.
+  ASSERT_EQ(run_kinegen(generate_args(w.path / "v2.yaml", w.path / "other")).status, 0);
+  EXPECT_NE(read_file(w.path / "other" / "kinegen" / "robots" / "faultarm.hpp"),
+            before.at("kinegen/robots/faultarm.hpp"));
+}
+
+TEST(OutputFaults, TargetThatIsAFileIsAnOutputErrorAndTouchesNothing) {
+  TempDir w;
+  write_file(w.path / "v1.yaml", fast_spec("0.4318"));
+  write_file(w.path / "out", "not a directory\n");
+  const auto before = snapshot(w.path);
+  const CliResult r = run_kinegen(generate_args(w.path / "v1.yaml", w.path / "out"));
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(first_line(r.err).rfind("kinegen: cannot create the directory '" + (w.path / "out").string(), 0), 0u)
+      << r.err;
+  EXPECT_EQ(snapshot(w.path), before);
+}
+
+// Kills a run of `spec` into `out` with `sig` after `delay`; true if it was still running then.
+bool kill_run(const fs::path& spec, const fs::path& out, int sig, std::chrono::milliseconds delay) {
+  const pid_t pid = spawn_kinegen({"generate", "--quiet", spec.string(), "-o", out.string()});
+  std::this_thread::sleep_for(delay);
+  int st = 0;
+  const bool running = waitpid(pid, &st, WNOHANG) == 0;
+  if (running) {
+    kill(pid, sig);
+    waitpid(pid, &st, 0);
+  }
+  return running;
+}
+
+TEST(OutputFaults, KilledGeneratorLeavesPreviousFilesByteIdentical) {
+  TempDir w;
+  write_file(w.path / "v1.yaml", fast_spec("0.4318"));
+  write_file(w.path / "slow.yaml", kSlowSpec);
+  const fs::path out = w.path / "out";
+  ASSERT_EQ(run_kinegen(generate_args(w.path / "v1.yaml", out)).status, 0);
+  const auto before = snapshot(out);
+  for (int sig : {SIGKILL, SIGTERM, SIGINT})
+    for (int ms : {100, 400, 1200}) {
+      EXPECT_TRUE(kill_run(w.path / "slow.yaml", out, sig, std::chrono::milliseconds(ms)))
+          << "the slow spec finished within " << ms << " ms: the test would not kill anything";
+      EXPECT_EQ(snapshot(out), before) << "signal " << sig << " after " << ms << " ms";
+    }
+}
+
+// Killed at random moments of a quick run, including while it writes: every target file is
+// either the previous version or the new one, whole. A SIGKILL can leave a hidden temporary
+// (".NAME.tmp.PID"); the next successful run removes it.
+TEST(OutputFaults, KillAtAnyMomentNeverLeavesAPartialFile) {
+  TempDir w;
+  write_file(w.path / "v1.yaml", fast_spec("0.4318"));
+  write_file(w.path / "v2.yaml", fast_spec("0.5"));
+  ASSERT_EQ(run_kinegen(generate_args(w.path / "v1.yaml", w.path / "old")).status, 0);
+  ASSERT_EQ(run_kinegen(generate_args(w.path / "v2.yaml", w.path / "new")).status, 0);
+  const auto old_files = snapshot(w.path / "old"), new_files = snapshot(w.path / "new");
+  // How long a run takes here, to spread the kills over it.
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_kinegen(generate_args(w.path / "v2.yaml", w.path / "timing")).status, 0);
+  const auto run_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> delay(0, static_cast<int>(run_ms.count()) + 20);
+  const fs::path out = w.path / "out";
+  for (int k = 0; k < 12; ++k) {
+    fs::remove_all(out);
+    fs::copy(w.path / "old", out, fs::copy_options::recursive);
+    kill_run(w.path / "v2.yaml", out, SIGKILL, std::chrono::milliseconds(delay(rng)));
+    for (const auto& [rel, bytes] : snapshot(out)) {
+      if (fs::path(rel).filename().string().find(".tmp.") != std::string::npos) continue;
+      ASSERT_TRUE(old_files.count(rel)) << "unexpected file " << rel;
+      EXPECT_TRUE(bytes == old_files.at(rel) || bytes == new_files.at(rel)) << rel << " is neither version";
+    }
+  }
+  ASSERT_EQ(run_kinegen(generate_args(w.path / "v2.yaml", out)).status, 0);
+  EXPECT_FALSE(has_temporaries(snapshot(out)));
+  EXPECT_EQ(snapshot(out), new_files);
+}
+
+TEST(OutputFaults, WritesOnlyThePathsGiven) {
+  TempDir w;
+  for (const char* d : {"specs", "cwd", "home", "tmp", "reports"}) fs::create_directory(w.path / d);
+  write_file(w.path / "specs" / "arm.yaml", read_file(kSource / "robots" / "ur5.yaml"));
+  const std::string env = "env HOME=" + quote((w.path / "home").string()) +
+                          " TMPDIR=" + quote((w.path / "tmp").string()) + " ";
+  const fs::path spec = w.path / "specs" / "arm.yaml";
+  EXPECT_EQ(run_kinegen(generate_args(spec, w.path / "out"), w.path / "cwd", env).status, 0);
+  EXPECT_EQ(run_kinegen("analyze --quiet --format json " + quote(spec.string()) + " -o " +
+                            quote((w.path / "reports" / "ur5.json").string()),
+                        w.path / "cwd", env)
+                .status,
+            0);
+  std::vector<std::string> files;
+  for (const auto& [rel, bytes] : snapshot(w.path)) files.push_back(rel);
+  const std::vector<std::string> expected = {"cwd/",
+                                             "home/",
+                                             "out/",
+                                             "out/kinegen/",
+                                             "out/kinegen/robots/",
+                                             "out/kinegen/robots/ur5.hpp",
+                                             "out/kinegen/robots/ur5_spec.hpp",
+                                             "reports/",
+                                             "reports/ur5.json",
+                                             "specs/",
+                                             "specs/arm.yaml",
+                                             "tmp/"};
+  EXPECT_EQ(files, expected);
+}
+
+}  // namespace
+}  // namespace kinegen::test
