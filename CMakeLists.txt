@@ -51,6 +51,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kinegenConfig.cmake
 if(KINEGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(examples)
 endif()
 if(KINEGEN_BUILD_BENCH)
   add_subdirectory(bench)

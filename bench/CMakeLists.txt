@@ -62,7 +62,7 @@ target_compile_options(kinegen_generation_bench PRIVATE ${KINEGEN_WARNINGS})
 # Smoke test: the benchmark binary builds and every benchmark runs once, briefly.
 if(KINEGEN_BUILD_TESTS)
   add_test(NAME bench_smoke
-    COMMAND kinegen_kinematics_bench --benchmark_min_time=0.001 --benchmark_format=csv)
+    COMMAND kinegen_kinematics_bench --benchmark_min_time=0.01)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 endif()
 

@@ -62,8 +62,9 @@ TEST(BadSpecCatalogue, HasAtLeastFortyCasesEachWithAnExplanation) {
   EXPECT_GE(names.size(), 40u);
   for (const auto& n : names) {
     const fs::path spec = kCatalogue / (n + ".yaml");
-    if (fs::is_regular_file(spec) && n != "empty" && n != "utf16" && n != "nul_byte")
+    if (fs::is_regular_file(spec) && n != "empty" && n != "utf16" && n != "nul_byte") {
       EXPECT_EQ(read_file(spec).rfind("# bad spec:", 0), 0u) << n << ".yaml should say what is wrong with it";
+    }
   }
 }
 
@@ -142,14 +143,14 @@ const char* kLarge = "name: large\nparameters:\n"
 
 TEST(AnalysisLimits, MaxTermsStopsWithStatus3AndSaysWhatToDo) {
   TempDir dir;
-  const fs::path spec = dir.path / "large.yaml";
-  std::ofstream(spec) << kLarge;
-  const CliResult r = run_kinegen("generate --quiet --max-terms 300 " + quote(spec.string()) + " -o " +
-                            quote((dir.path / "gen").string()));
+  // The PUMA 560's determinant minors reach 15 terms or so.
+  const CliResult r = run_kinegen("generate --quiet --max-terms 10 robots/puma560.yaml -o " +
+                                  quote((dir.path / "gen").string()));
   EXPECT_EQ(r.status, 3) << r.err;
   const std::string line = first_line(r.err);
-  EXPECT_EQ(line.rfind("kinegen: analysis stopped in phase '", 0), 0u) << line;
-  EXPECT_NE(line.find("more than --max-terms 300"), std::string::npos) << line;
+  EXPECT_EQ(line.rfind("kinegen: analysis stopped in phase 'determinant': an intermediate expression has ", 0), 0u)
+      << line;
+  EXPECT_NE(line.find("more than --max-terms 10"), std::string::npos) << line;
   EXPECT_NE(line.find("give link parameters numeric values"), std::string::npos) << line;
   EXPECT_NE(line.find("task_rows"), std::string::npos) << line;
   EXPECT_FALSE(fs::exists(dir.path / "gen"));

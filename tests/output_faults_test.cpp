@@ -150,13 +150,13 @@ TEST(OutputFaults, KillAtAnyMomentNeverLeavesAPartialFile) {
 TEST(OutputFaults, WritesOnlyThePathsGiven) {
   TempDir w;
   for (const char* d : {"specs", "cwd", "home", "tmp", "reports"}) fs::create_directory(w.path / d);
-  write_file(w.path / "specs" / "arm.yaml", read_file(kSource / "robots" / "ur5.yaml"));
+  write_file(w.path / "specs" / "arm.yaml", read_file(kSource / "robots" / "planar3r.yaml"));
   const std::string env = "env HOME=" + quote((w.path / "home").string()) +
                           " TMPDIR=" + quote((w.path / "tmp").string()) + " ";
   const fs::path spec = w.path / "specs" / "arm.yaml";
   EXPECT_EQ(run_kinegen(generate_args(spec, w.path / "out"), w.path / "cwd", env).status, 0);
   EXPECT_EQ(run_kinegen("analyze --quiet --format json " + quote(spec.string()) + " -o " +
-                            quote((w.path / "reports" / "ur5.json").string()),
+                            quote((w.path / "reports" / "planar3r.json").string()),
                         w.path / "cwd", env)
                 .status,
             0);
@@ -167,10 +167,10 @@ TEST(OutputFaults, WritesOnlyThePathsGiven) {
                                              "out/",
                                              "out/kinegen/",
                                              "out/kinegen/robots/",
-                                             "out/kinegen/robots/ur5.hpp",
-                                             "out/kinegen/robots/ur5_spec.hpp",
+                                             "out/kinegen/robots/planar3r.hpp",
+                                             "out/kinegen/robots/planar3r_spec.hpp",
                                              "reports/",
-                                             "reports/ur5.json",
+                                             "reports/planar3r.json",
                                              "specs/",
                                              "specs/arm.yaml",
                                              "tmp/"};

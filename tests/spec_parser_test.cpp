@@ -67,7 +67,7 @@ TEST(SpecParser, DecimalsAreExactAndWithinWhatTheGeneratedCodeHolds) {
   EXPECT_EQ(*parse_exact_decimal("5."), numeric(5));
   EXPECT_EQ(*parse_exact_decimal("1e6"), numeric(1000000));
   EXPECT_EQ(*parse_exact_decimal("0e99999999999999"), numeric(0));
-  EXPECT_EQ(*parse_exact_decimal("123456789012345"), numeric(123456789012345L));  // 15 digits
+  EXPECT_EQ(*parse_exact_decimal("0.123456789012345"), numeric(123456789012345L, 1000000000000000L));  // 15 digits
   EXPECT_EQ(*parse_exact_decimal("1e-12"), numeric(1, 1000000000000L));
   for (const char* bad : {"1.5e6", "1e7", "1e-13", "1234567890123456", "0.43180000000000001",
                           "1e99999999999999999999", "1e-99999999999999999999", "nan", ".nan", ".inf",

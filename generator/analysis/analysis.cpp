@@ -1,5 +1,7 @@
 #include "analysis/analysis.hpp"
 
+#include "symbolic/exact_rank.hpp"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
@@ -122,7 +124,7 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
   budget_check("Jacobian");
   progress.phase("generic rank");
   std::mt19937_64 rng(12345);
-  for (int k = 0; k < 3; ++k) a.generic_rank = std::max(a.generic_rank, exact_rank_at_random_point(ring, task, rng));
+  for (int k = 0; k < 3; ++k) a.generic_rank = std::max(a.generic_rank, exact_rank(task, random_rational_point(ring, rng)).rank);
 
   a.roles = joint_roles(ring);
   if (a.square) {

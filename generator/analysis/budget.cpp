@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
@@ -79,17 +80,19 @@ struct Watchdog::State {
   std::thread thread;
 };
 
-Watchdog::Watchdog(double seconds, int exit_status) {
-  if (seconds <= 0) return;
+Watchdog::Watchdog(double limit, double grace, int exit_status) {
+  if (limit <= 0) return;
+  const double seconds = limit + std::max(grace, 0.0);
   state_ = new State;
   State* s = state_;
-  s->thread = std::thread([s, seconds, exit_status] {
+  s->thread = std::thread([s, limit, seconds, exit_status] {
     std::unique_lock<std::mutex> lock(s->m);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     if (s->cv.wait_until(lock, deadline, [s] { return s->done; })) return;
     // The analysis is stuck inside one long computation: leave now. Nothing has been written yet.
     const std::string msg = "kinegen: analysis stopped after " + seconds_text(seconds) +
-                            " s (--max-seconds): " + budget_advice() + " (--max-seconds)\n";
+                            " s, inside one long computation (--max-seconds " + seconds_text(limit) +
+                            "): " + budget_advice() + " (--max-seconds)\n";
     [[maybe_unused]] ssize_t n = ::write(2, msg.data(), msg.size());
     ::_exit(exit_status);
   });

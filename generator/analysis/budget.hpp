@@ -62,11 +62,12 @@ void budget_check(const char* phase, const GiNaC::ex& e);
 std::string budget_advice();
 
 // A hard wall-clock deadline for code that cannot check the budget itself (one GiNaC factor()
-// call, say): past `seconds` it prints the limit message on stderr and ends the process with
-// `exit_status`. Only for the CLI, around the analysis, before any output file is written.
+// call, say): past the limit and a grace period it prints the limit message on stderr and ends
+// the process with `exit_status`. Only for the CLI, around the analysis, before any output file is written.
 class Watchdog {
  public:
-  Watchdog(double seconds, int exit_status);  // seconds <= 0: does nothing
+  // Fires `grace` seconds after `limit` (the --max-seconds value); limit <= 0: does nothing.
+  Watchdog(double limit, double grace, int exit_status);
   ~Watchdog();
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;

@@ -69,8 +69,7 @@ RobotSpec read_spec(const std::string& path) {
 // analyze() under a hard deadline a little past --max-seconds: the budget checks stop it at the
 // limit, the watchdog ends the process (status 3) if one GiNaC call runs on past it.
 Analysis analyze_within_limits(const RobotSpec& spec, const AnalysisOptions& o) {
-  const double grace = o.max_seconds > 0 ? std::max(1.0, 0.1 * o.max_seconds) : 0;
-  Watchdog watchdog(o.max_seconds > 0 ? o.max_seconds + grace : 0, 3);
+  Watchdog watchdog(o.max_seconds, std::max(1.0, 0.1 * o.max_seconds), 3);
   return analyze(spec, o);
 }
 

@@ -14,6 +14,12 @@ std::string CodeBuilder::literal(double x) {
   return s;
 }
 
+std::string CodeBuilder::quote(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return q + "\"";
+}
+
 std::string CodeBuilder::operand(const CodeValue& v) {
   return v.kind == CodeValue::Kind::Number ? literal(std::fabs(v.number)) : v.code;
 }

@@ -37,6 +37,7 @@ class CodeBuilder {
   int additions() const { return adds_; }
 
   static std::string literal(double x);
+  static std::string quote(const std::string& s);  // a C++ string literal
 
  private:
   CodeValue temp(const std::string& expr, bool scalar, bool negated);

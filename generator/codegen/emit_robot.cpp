@@ -282,11 +282,76 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     h += "// forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.\n";
     h += render_function(a, "void forward_and_jacobian(const S* q, const Params& p, S* T, S* J)", b, out) + "\n";
   }
+  {  // twist by link-by-link velocity propagation (the paper's method), base frame, tool origin
+    CodeBuilder b;
+    Lowering low(ring, b);
+    CodeValue w[3] = {CodeBuilder::num(0), CodeBuilder::num(0), CodeBuilder::num(0)};
+    CodeValue v[3] = {CodeBuilder::num(0), CodeBuilder::num(0), CodeBuilder::num(0)};
+    CPose P = identity();
+    for (const auto& e : a.chain.ops) {
+      const CodeValue rate = e.joint >= 0 ? CodeBuilder::sym("qd[" + std::to_string(e.joint) + "]", false)
+                                          : CodeBuilder::num(0);
+      if (e.kind == Kind::Rz || e.kind == Kind::Rx) {
+        // omega' = R^T (omega + qd z); v' = R^T v
+        CodeValue c = low.value(e.c), sn = low.value(e.s);
+        w[2] = b.add(w[2], rate);
+        const int i = e.kind == Kind::Rz ? 0 : 1, j = i + 1;
+        for (CodeValue* x : {w, v}) {
+          CodeValue xi = b.add(b.mul(c, x[i]), b.mul(sn, x[j]));
+          CodeValue xj = b.sub(b.mul(c, x[j]), b.mul(sn, x[i]));
+          x[i] = xi, x[j] = xj;
+        }
+      } else {
+        // v' = v + omega x p (+ qd z for a prismatic joint), p along x or z
+        CodeValue len = low.value(e.length);
+        if (e.kind == Kind::Tx) {
+          v[1] = b.add(v[1], b.mul(w[2], len));
+          v[2] = b.sub(v[2], b.mul(w[1], len));
+        } else {
+          v[0] = b.add(v[0], b.mul(w[1], len));
+          v[1] = b.sub(v[1], b.mul(w[0], len));
+          v[2] = b.add(v[2], rate);
+        }
+      }
+      P = apply(b, low, P, e);
+    }
+    std::vector<std::string> out;
+    for (int r = 0; r < 3; ++r) {
+      CodeValue vr = CodeBuilder::num(0), wr = CodeBuilder::num(0);
+      for (int k = 0; k < 3; ++k) {
+        vr = b.add(vr, b.mul(P.R[r][k], v[k]));
+        wr = b.add(wr, b.mul(P.R[r][k], w[k]));
+      }
+      out.push_back("v[" + std::to_string(r) + "] = " + b.as_output(vr) + ";");
+      out.push_back("v[" + std::to_string(3 + r) + "] = " + b.as_output(wr) + ";");
+    }
+    std::sort(out.begin(), out.end());
+    h += "// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating angular and\n"
+         "// linear velocity link by link; equals J(q) * qd.\n";
+    h += render_function(a, "void twist(const S* q, const S* qd, const Params& p, S* v)", b, out) + "\n";
+  }
   if (a.square) {
     const auto& fs = a.factorization.factors;
     const int nf = a.identically_singular ? 0 : static_cast<int>(fs.size());
     h += "// The factors of det J in the order `kinegen analyze` prints them.\n";
     h += "inline constexpr int num_singular_factors = " + std::to_string(nf) + ";\n\n";
+    // Names and classes of the factors, as `kinegen analyze` prints them (functions: the
+    // seed arms have none, and a zero-length array is not C++).
+    auto string_switch = [&](const std::string& fn, const std::vector<std::string>& v) {
+      std::string f = "inline constexpr const char* " + fn + "(int i) {\n  constexpr const char* names[] = {";
+      for (size_t k = 0; k < v.size(); ++k) f += (k ? ", " : "") + CodeBuilder::quote(v[k]);
+      f += std::string(v.empty() ? "\"\"" : "") + "};\n  return i >= 0 && i < " + std::to_string(v.size()) +
+           " ? names[i] : \"\";\n}\n";
+      return f;
+    };
+    std::vector<std::string> texts, classes;
+    if (!a.identically_singular)
+      for (const auto& c : a.conditions) {
+        texts.push_back(print_polynomial(ring, c.display, Notation::Text));
+        classes.push_back(c.cls);
+      }
+    h += string_switch("singular_factor_name", texts) + string_switch("singular_factor_class", classes) + "\n";
+
     CodeBuilder b;
     Lowering low(ring, b);
     std::vector<CodeValue> vals;

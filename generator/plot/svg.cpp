@@ -1,6 +1,7 @@
 #include "plot/svg.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -82,6 +83,36 @@ CurveStyle style_of(const std::string& cls) {
   if (cls == "elbow") return {"9 5"};
   if (cls == "shoulder") return {"2.5 3.5"};
   return {"12 4 3 4"};
+}
+
+// Douglas-Peucker: drops the vertices of a contour line that are within tol pixels of the line
+// through their neighbours (contours only; singular-curve vertices are all kept).
+std::vector<std::array<double, 2>> simplify(const std::vector<std::array<double, 2>>& p, double tol) {
+  if (p.size() < 3) return p;
+  std::vector<char> keep(p.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<size_t, size_t>> stack{{0, p.size() - 1}};
+  while (!stack.empty()) {
+    auto [a, b] = stack.back();
+    stack.pop_back();
+    const double dx = p[b][0] - p[a][0], dy = p[b][1] - p[a][1], len = std::hypot(dx, dy);
+    double worst = -1;
+    size_t at = a;
+    for (size_t k = a + 1; k < b; ++k) {
+      const double d = len > 0 ? std::fabs(dy * (p[k][0] - p[a][0]) - dx * (p[k][1] - p[a][1])) / len
+                               : std::hypot(p[k][0] - p[a][0], p[k][1] - p[a][1]);
+      if (d > worst) worst = d, at = k;
+    }
+    if (worst > tol) {
+      keep[at] = 1;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  std::vector<std::array<double, 2>> out;
+  for (size_t k = 0; k < p.size(); ++k)
+    if (keep[k]) out.push_back(p[k]);
+  return out;
 }
 
 std::string truncate(const std::string& s, size_t n) {
@@ -287,9 +318,11 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
       o += "<g class=\"contour\" data-level=\"" + exact(level) + "\" stroke=\"" + stroke + "\" stroke-width=\"" + width +
            "\" stroke-opacity=\"" + opacity + "\">\n";
       for (const auto& line : contour_lines(g, logs ? std::log10(level) : level)) {
+        std::vector<std::array<double, 2>> pts;
+        for (const auto& q : line) pts.push_back({gx(q[0]), gy(q[1])});
+        pts = simplify(pts, 0.2);
         o += "<polyline points=\"";
-        for (size_t k = 0; k < line.size(); ++k)
-          o += (k ? " " : "") + num(gx(line[k][0])) + "," + num(gy(line[k][1]));
+        for (size_t k = 0; k < pts.size(); ++k) o += (k ? " " : "") + num(pts[k][0]) + "," + num(pts[k][1]);
         o += "\"/>\n";
       }
       o += "</g>\n";

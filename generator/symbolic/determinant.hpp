@@ -13,8 +13,5 @@ ex determinant(const Ring& ring, const SymMatrix& m);
 // Determinant of the square submatrix on `cols` (all rows of m).
 ex determinant_of_columns(const Ring& ring, const SymMatrix& m, const std::vector<int>& cols);
 
-// Exact rank over Q at a random rational point of the ring (every (c, s) pair on the unit circle,
-// prismatic variables rational, parameters at their exact defaults). Deterministic given the seed.
-int exact_rank_at_random_point(const Ring& ring, const SymMatrix& m, std::mt19937_64& rng);
 
 }  // namespace kinegen

@@ -1,5 +1,7 @@
 #include "symbolic/kinematics.hpp"
 
+#include "analysis/budget.hpp"
+
 #include <set>
 
 namespace kinegen {
@@ -116,6 +118,7 @@ DeterminantFrame choose_determinant_frame(const Ring& ring, const Chain& chain,
   for (int f : candidates) {
     auto rel = poses_relative_to(ring, chain, f);
     for (int p : candidates) {
+      budget_check("determinant");  // --max-seconds: 169 candidates on a 6R arm
       SymMatrix J = jacobian_about(ring, chain, rel, p);
       size_t t = term_count(J);
       if (first || t < best.terms) {

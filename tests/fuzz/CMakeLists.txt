@@ -27,7 +27,8 @@ add_executable(spec_fuzzer
   ${KINEGEN_ROOT}/generator/symbolic/ring.cpp
   ${KINEGEN_ROOT}/generator/symbolic/canonical.cpp
   ${KINEGEN_ROOT}/generator/symbolic/chain.cpp
-  ${KINEGEN_ROOT}/generator/symbolic/kinematics.cpp)
+  ${KINEGEN_ROOT}/generator/symbolic/kinematics.cpp
+  ${KINEGEN_ROOT}/generator/analysis/budget.cpp)
 target_include_directories(spec_fuzzer PRIVATE ${KINEGEN_ROOT}/generator)
 target_compile_options(spec_fuzzer PRIVATE ${sanitizers} -Wall -Wextra)
 target_link_options(spec_fuzzer PRIVATE ${sanitizers})

@@ -289,8 +289,69 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[23] = kg_zero + -1.0;
 }
 
+// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating angular and
+// linear velocity link by link; equals J(q) * qd.
+template <class S>
+void twist(const S* q, const S* qd, const Params& p, S* v) {
+  using std::cos;
+  using std::sin;
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c4 = cos(q[3]);
+  const S s4 = sin(q[3]);
+  const S kg_zero = q[0] * 0.0;
+  const S t0 = p.L1 * qd[0];
+  const S t3 = qd[0] + qd[1];
+  const S t4 = s2 * t0;
+  const S t5 = c2 * t0;
+  const S t6 = s1 * s2;
+  const S t7 = c1 * c2;
+  const S t8 = t7 - t6;
+  const S t9 = c1 * s2;
+  const S t10 = c2 * s1;
+  const S t11 = t10 + t9;
+  const S t12 = p.L2 * t3;
+  const S t13 = t12 + t5;
+  const S t18 = qd[3] - t3;
+  const S t19 = s4 * t13;
+  const S t20 = c4 * t4;
+  const S t21 = t20 - t19;
+  const S t22 = s4 * t4;
+  const S t23 = c4 * t13;
+  const S t24 = t22 + t23;
+  const S t25 = s4 * t11;
+  const S t26 = c4 * t8;
+  const S t27 = t25 + t26;
+  const S t28 = s4 * t8;
+  const S t29 = c4 * t11;
+  const S t30 = t29 - t28;
+  const S t32 = t21 * t27;
+  const S t33 = t24 * t30;
+  const S t34 = t32 - t33;
+  const S t35 = t21 * t30;
+  const S t36 = t24 * t27;
+  const S t37 = t35 + t36;
+  v[0] = t34;
+  v[1] = t37;
+  v[2] = -qd[2];
+  v[3] = kg_zero;
+  v[4] = kg_zero;
+  v[5] = -t18;
+}
+
 // The factors of det J in the order `kinegen analyze` prints them.
 inline constexpr int num_singular_factors = 3;
+
+inline constexpr const char* singular_factor_name(int i) {
+  constexpr const char* names[] = {"L1", "L2", "s2"};
+  return i >= 0 && i < 3 ? names[i] : "";
+}
+inline constexpr const char* singular_factor_class(int i) {
+  constexpr const char* names[] = {"parameter", "parameter", "elbow"};
+  return i >= 0 && i < 3 ? names[i] : "";
+}
 
 // Values of the factors of det J (empty where det J vanishes identically).
 template <class S>

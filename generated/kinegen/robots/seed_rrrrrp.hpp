@@ -595,8 +595,154 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[35] = kg_zero;
 }
 
+// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating angular and
+// linear velocity link by link; equals J(q) * qd.
+template <class S>
+void twist(const S* q, const S* qd, const Params& p, S* v) {
+  using std::cos;
+  using std::sin;
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S c4 = cos(q[3]);
+  const S s4 = sin(q[3]);
+  const S c5 = cos(q[4]);
+  const S s5 = sin(q[4]);
+  const S t0 = qd[0] + qd[1];
+  const S t1 = s1 * s2;
+  const S t2 = c1 * c2;
+  const S t3 = t2 - t1;
+  const S t4 = c1 * s2;
+  const S t5 = c2 * s1;
+  const S t6 = t4 + t5;
+  const S t7 = s3 * t0;
+  const S t8 = c3 * t0;
+  const S t9 = c3 * t3;
+  const S t10 = s3 * t3;
+  const S t11 = c3 * t6;
+  const S t12 = s3 * t6;
+  const S t13 = p.L1 * qd[2];
+  const S t14 = p.L1 * t8;
+  const S t19 = qd[2] + qd[3];
+  const S t20 = s4 * t8;
+  const S t21 = c4 * t7;
+  const S t22 = t20 + t21;
+  const S t23 = s4 * t7;
+  const S t24 = c4 * t8;
+  const S t25 = t24 - t23;
+  const S t26 = s4 * t13;
+  const S t27 = c4 * t13;
+  const S t28 = s4 * t10;
+  const S t29 = c4 * t9;
+  const S t30 = t29 - t28;
+  const S t31 = s4 * t9;
+  const S t32 = c4 * t10;
+  const S t33 = t31 + t32;
+  const S t34 = s4 * t12;
+  const S t35 = c4 * t11;
+  const S t36 = t35 - t34;
+  const S t37 = s4 * t11;
+  const S t38 = c4 * t12;
+  const S t39 = t37 + t38;
+  const S t40 = c3 * s4;
+  const S t41 = c4 * s3;
+  const S t42 = t40 + t41;
+  const S t43 = s3 * s4;
+  const S t44 = c3 * c4;
+  const S t45 = t44 - t43;
+  const S t46 = p.L2 * t19;
+  const S t47 = t27 + t46;
+  const S t48 = p.L2 * t25;
+  const S t49 = t14 + t48;
+  const S t56 = qd[4] + t19;
+  const S t57 = s5 * t25;
+  const S t58 = c5 * t22;
+  const S t59 = t57 + t58;
+  const S t60 = s5 * t22;
+  const S t61 = c5 * t25;
+  const S t62 = t61 - t60;
+  const S t63 = s5 * t47;
+  const S t64 = c5 * t26;
+  const S t65 = t63 + t64;
+  const S t66 = s5 * t26;
+  const S t67 = c5 * t47;
+  const S t68 = t67 - t66;
+  const S t69 = s5 * t33;
+  const S t70 = c5 * t30;
+  const S t71 = t70 - t69;
+  const S t72 = s5 * t30;
+  const S t73 = c5 * t33;
+  const S t74 = t72 + t73;
+  const S t75 = s5 * t39;
+  const S t76 = c5 * t36;
+  const S t77 = t76 - t75;
+  const S t78 = s5 * t36;
+  const S t79 = c5 * t39;
+  const S t80 = t78 + t79;
+  const S t81 = s5 * t45;
+  const S t82 = c5 * t42;
+  const S t83 = t81 + t82;
+  const S t84 = s5 * t42;
+  const S t85 = c5 * t45;
+  const S t86 = t85 - t84;
+  const S t87 = p.L3 * t56;
+  const S t88 = t68 + t87;
+  const S t89 = p.L3 * t62;
+  const S t90 = t49 + t89;
+  const S t97 = p.L4 + q[5];
+  const S t98 = t62 * t97;
+  const S t99 = t65 + t98;
+  const S t100 = t59 * t97;
+  const S t101 = t88 - t100;
+  const S t102 = qd[5] - t90;
+  const S t107 = t71 * t99;
+  const S t108 = t59 * t71;
+  const S t109 = t102 * t6;
+  const S t110 = t107 + t109;
+  const S t111 = t56 * t6;
+  const S t112 = t108 + t111;
+  const S t113 = t101 * t74;
+  const S t114 = t110 - t113;
+  const S t115 = t62 * t74;
+  const S t116 = t112 - t115;
+  const S t117 = t77 * t99;
+  const S t118 = t59 * t77;
+  const S t119 = t102 * t3;
+  const S t120 = t117 - t119;
+  const S t121 = t3 * t56;
+  const S t122 = t118 - t121;
+  const S t123 = t101 * t80;
+  const S t124 = t120 - t123;
+  const S t125 = t62 * t80;
+  const S t126 = t122 - t125;
+  const S t127 = t83 * t99;
+  const S t128 = t59 * t83;
+  const S t129 = t101 * t86;
+  const S t130 = t127 + t129;
+  const S t131 = t62 * t86;
+  const S t132 = t128 + t131;
+  v[0] = t114;
+  v[1] = t124;
+  v[2] = t130;
+  v[3] = t116;
+  v[4] = t126;
+  v[5] = t132;
+}
+
 // The factors of det J in the order `kinegen analyze` prints them.
 inline constexpr int num_singular_factors = 0;
+
+inline constexpr const char* singular_factor_name(int i) {
+  constexpr const char* names[] = {""};
+  return i >= 0 && i < 0 ? names[i] : "";
+}
+inline constexpr const char* singular_factor_class(int i) {
+  constexpr const char* names[] = {""};
+  return i >= 0 && i < 0 ? names[i] : "";
+}
 
 // Values of the factors of det J (empty where det J vanishes identically).
 template <class S>

@@ -661,8 +661,185 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[35] = kg_zero;
 }
 
+// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating angular and
+// linear velocity link by link; equals J(q) * qd.
+template <class S>
+void twist(const S* q, const S* qd, const Params& p, S* v) {
+  using std::cos;
+  using std::sin;
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S c4 = cos(q[3]);
+  const S s4 = sin(q[3]);
+  const S c5 = cos(q[4]);
+  const S s5 = sin(q[4]);
+  const S c6 = cos(q[5]);
+  const S s6 = sin(q[5]);
+  const S t0 = qd[0] + qd[1];
+  const S t1 = s1 * s2;
+  const S t2 = c1 * c2;
+  const S t3 = t2 - t1;
+  const S t4 = c1 * s2;
+  const S t5 = c2 * s1;
+  const S t6 = t4 + t5;
+  const S t7 = s3 * t0;
+  const S t8 = c3 * t0;
+  const S t9 = c3 * t3;
+  const S t10 = s3 * t3;
+  const S t11 = c3 * t6;
+  const S t12 = s3 * t6;
+  const S t13 = p.L1 * qd[2];
+  const S t14 = p.L1 * t8;
+  const S t19 = qd[2] + qd[3];
+  const S t20 = s4 * t8;
+  const S t21 = c4 * t7;
+  const S t22 = t20 + t21;
+  const S t23 = s4 * t7;
+  const S t24 = c4 * t8;
+  const S t25 = t24 - t23;
+  const S t26 = s4 * t13;
+  const S t27 = c4 * t13;
+  const S t28 = s4 * t10;
+  const S t29 = c4 * t9;
+  const S t30 = t29 - t28;
+  const S t31 = s4 * t9;
+  const S t32 = c4 * t10;
+  const S t33 = t31 + t32;
+  const S t34 = s4 * t12;
+  const S t35 = c4 * t11;
+  const S t36 = t35 - t34;
+  const S t37 = s4 * t11;
+  const S t38 = c4 * t12;
+  const S t39 = t37 + t38;
+  const S t40 = c3 * s4;
+  const S t41 = c4 * s3;
+  const S t42 = t40 + t41;
+  const S t43 = s3 * s4;
+  const S t44 = c3 * c4;
+  const S t45 = t44 - t43;
+  const S t46 = p.L2 * t19;
+  const S t47 = t27 + t46;
+  const S t48 = p.L2 * t25;
+  const S t49 = t14 + t48;
+  const S t56 = qd[4] + t19;
+  const S t57 = s5 * t25;
+  const S t58 = c5 * t22;
+  const S t59 = t57 + t58;
+  const S t60 = s5 * t22;
+  const S t61 = c5 * t25;
+  const S t62 = t61 - t60;
+  const S t63 = s5 * t47;
+  const S t64 = c5 * t26;
+  const S t65 = t63 + t64;
+  const S t66 = s5 * t26;
+  const S t67 = c5 * t47;
+  const S t68 = t67 - t66;
+  const S t69 = s5 * t33;
+  const S t70 = c5 * t30;
+  const S t71 = t70 - t69;
+  const S t72 = s5 * t30;
+  const S t73 = c5 * t33;
+  const S t74 = t72 + t73;
+  const S t75 = s5 * t39;
+  const S t76 = c5 * t36;
+  const S t77 = t76 - t75;
+  const S t78 = s5 * t36;
+  const S t79 = c5 * t39;
+  const S t80 = t78 + t79;
+  const S t81 = s5 * t45;
+  const S t82 = c5 * t42;
+  const S t83 = t81 + t82;
+  const S t84 = s5 * t42;
+  const S t85 = c5 * t45;
+  const S t86 = t85 - t84;
+  const S t87 = p.L3 * t56;
+  const S t88 = t68 + t87;
+  const S t89 = p.L3 * t62;
+  const S t90 = t49 + t89;
+  const S t97 = qd[5] + t56;
+  const S t98 = s6 * t62;
+  const S t99 = c6 * t59;
+  const S t100 = t98 + t99;
+  const S t101 = s6 * t59;
+  const S t102 = c6 * t62;
+  const S t103 = t102 - t101;
+  const S t104 = s6 * t88;
+  const S t105 = c6 * t65;
+  const S t106 = t104 + t105;
+  const S t107 = s6 * t65;
+  const S t108 = c6 * t88;
+  const S t109 = t108 - t107;
+  const S t110 = s6 * t74;
+  const S t111 = c6 * t71;
+  const S t112 = t111 - t110;
+  const S t113 = s6 * t71;
+  const S t114 = c6 * t74;
+  const S t115 = t113 + t114;
+  const S t116 = s6 * t80;
+  const S t117 = c6 * t77;
+  const S t118 = t117 - t116;
+  const S t119 = s6 * t77;
+  const S t120 = c6 * t80;
+  const S t121 = t119 + t120;
+  const S t122 = s6 * t86;
+  const S t123 = c6 * t83;
+  const S t124 = t122 + t123;
+  const S t125 = s6 * t83;
+  const S t126 = c6 * t86;
+  const S t127 = t126 - t125;
+  const S t128 = p.L4 * t103;
+  const S t129 = t106 + t128;
+  const S t130 = p.L4 * t100;
+  const S t131 = t109 - t130;
+  const S t136 = t112 * t129;
+  const S t137 = t100 * t112;
+  const S t138 = t6 * t90;
+  const S t139 = t136 - t138;
+  const S t140 = t6 * t97;
+  const S t141 = t137 + t140;
+  const S t142 = t115 * t131;
+  const S t143 = t139 - t142;
+  const S t144 = t103 * t115;
+  const S t145 = t141 - t144;
+  const S t146 = t118 * t129;
+  const S t147 = t100 * t118;
+  const S t148 = t3 * t90;
+  const S t149 = t146 + t148;
+  const S t150 = t3 * t97;
+  const S t151 = t147 - t150;
+  const S t152 = t121 * t131;
+  const S t153 = t149 - t152;
+  const S t154 = t103 * t121;
+  const S t155 = t151 - t154;
+  const S t156 = t124 * t129;
+  const S t157 = t100 * t124;
+  const S t158 = t127 * t131;
+  const S t159 = t156 + t158;
+  const S t160 = t103 * t127;
+  const S t161 = t157 + t160;
+  v[0] = t143;
+  v[1] = t153;
+  v[2] = t159;
+  v[3] = t145;
+  v[4] = t155;
+  v[5] = t161;
+}
+
 // The factors of det J in the order `kinegen analyze` prints them.
 inline constexpr int num_singular_factors = 0;
+
+inline constexpr const char* singular_factor_name(int i) {
+  constexpr const char* names[] = {""};
+  return i >= 0 && i < 0 ? names[i] : "";
+}
+inline constexpr const char* singular_factor_class(int i) {
+  constexpr const char* names[] = {""};
+  return i >= 0 && i < 0 ? names[i] : "";
+}
 
 // Values of the factors of det J (empty where det J vanishes identically).
 template <class S>

@@ -598,8 +598,176 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[35] = -t42;
 }
 
+// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating angular and
+// linear velocity link by link; equals J(q) * qd.
+template <class S>
+void twist(const S* q, const S* qd, const Params& p, S* v) {
+  using std::cos;
+  using std::sin;
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c4 = cos(q[3]);
+  const S s4 = sin(q[3]);
+  const S c5 = cos(q[4]);
+  const S s5 = sin(q[4]);
+  const S c6 = cos(q[5]);
+  const S s6 = sin(q[5]);
+  const S t0 = qd[0] * s2;
+  const S t1 = c2 * qd[0];
+  const S t2 = c1 * c2;
+  const S t3 = c1 * s2;
+  const S t4 = c2 * s1;
+  const S t5 = s1 * s2;
+  const S t6 = p.d2 * t1;
+  const S t7 = p.d2 * t0;
+  const S t10 = q[2] * qd[1];
+  const S t11 = t10 - t6;
+  const S t12 = q[2] * t0;
+  const S t13 = qd[2] - t7;
+  const S t19 = qd[3] + t1;
+  const S t20 = qd[1] * s4;
+  const S t21 = c4 * t0;
+  const S t22 = t20 - t21;
+  const S t23 = s4 * t0;
+  const S t24 = c4 * qd[1];
+  const S t25 = t23 + t24;
+  const S t26 = s4 * t12;
+  const S t27 = c4 * t11;
+  const S t28 = t26 + t27;
+  const S t29 = s4 * t11;
+  const S t30 = c4 * t12;
+  const S t31 = t30 - t29;
+  const S t32 = s1 * s4;
+  const S t33 = c4 * t2;
+  const S t34 = t33 - t32;
+  const S t35 = s4 * t2;
+  const S t36 = c4 * s1;
+  const S t37 = t35 + t36;
+  const S t38 = c1 * s4;
+  const S t39 = c4 * t4;
+  const S t40 = t38 + t39;
+  const S t41 = s4 * t4;
+  const S t42 = c1 * c4;
+  const S t43 = t42 - t41;
+  const S t44 = c4 * s2;
+  const S t45 = s2 * s4;
+  const S t46 = qd[4] + t25;
+  const S t47 = s5 * t19;
+  const S t48 = c5 * t22;
+  const S t49 = t48 - t47;
+  const S t50 = s5 * t22;
+  const S t51 = c5 * t19;
+  const S t52 = t50 + t51;
+  const S t53 = s5 * t13;
+  const S t54 = c5 * t28;
+  const S t55 = t54 - t53;
+  const S t56 = s5 * t28;
+  const S t57 = c5 * t13;
+  const S t58 = t56 + t57;
+  const S t59 = s5 * t3;
+  const S t60 = c5 * t34;
+  const S t61 = t60 - t59;
+  const S t62 = s5 * t34;
+  const S t63 = c5 * t3;
+  const S t64 = t62 + t63;
+  const S t65 = s5 * t5;
+  const S t66 = c5 * t40;
+  const S t67 = t66 - t65;
+  const S t68 = s5 * t40;
+  const S t69 = c5 * t5;
+  const S t70 = t68 + t69;
+  const S t71 = c2 * s5;
+  const S t72 = c5 * t44;
+  const S t73 = t71 + t72;
+  const S t74 = s5 * t44;
+  const S t75 = c2 * c5;
+  const S t76 = t74 - t75;
+  const S t77 = qd[5] + t52;
+  const S t78 = s6 * t46;
+  const S t79 = c6 * t49;
+  const S t80 = t78 + t79;
+  const S t81 = s6 * t49;
+  const S t82 = c6 * t46;
+  const S t83 = t82 - t81;
+  const S t84 = s6 * t31;
+  const S t85 = c6 * t55;
+  const S t86 = t84 + t85;
+  const S t87 = s6 * t55;
+  const S t88 = c6 * t31;
+  const S t89 = t88 - t87;
+  const S t90 = s6 * t37;
+  const S t91 = c6 * t61;
+  const S t92 = t91 - t90;
+  const S t93 = s6 * t61;
+  const S t94 = c6 * t37;
+  const S t95 = t93 + t94;
+  const S t96 = s6 * t43;
+  const S t97 = c6 * t67;
+  const S t98 = t96 + t97;
+  const S t99 = s6 * t67;
+  const S t100 = c6 * t43;
+  const S t101 = t100 - t99;
+  const S t102 = s6 * t45;
+  const S t103 = c6 * t73;
+  const S t104 = t102 - t103;
+  const S t105 = s6 * t73;
+  const S t106 = c6 * t45;
+  const S t107 = t105 + t106;
+  const S t108 = p.d6 * t83;
+  const S t109 = t108 + t86;
+  const S t110 = p.d6 * t80;
+  const S t111 = t89 - t110;
+  const S t118 = t109 * t92;
+  const S t119 = t80 * t92;
+  const S t120 = t111 * t95;
+  const S t121 = t118 - t120;
+  const S t122 = t83 * t95;
+  const S t123 = t119 - t122;
+  const S t124 = t58 * t64;
+  const S t125 = t121 + t124;
+  const S t126 = t64 * t77;
+  const S t127 = t123 + t126;
+  const S t128 = t109 * t98;
+  const S t129 = t80 * t98;
+  const S t130 = t101 * t111;
+  const S t131 = t128 + t130;
+  const S t132 = t101 * t83;
+  const S t133 = t129 + t132;
+  const S t134 = t58 * t70;
+  const S t135 = t131 + t134;
+  const S t136 = t70 * t77;
+  const S t137 = t133 + t136;
+  const S t138 = t104 * t109;
+  const S t139 = t104 * t80;
+  const S t140 = t107 * t111;
+  const S t141 = t138 + t140;
+  const S t142 = t107 * t83;
+  const S t143 = t139 + t142;
+  const S t144 = t58 * t76;
+  const S t145 = t141 - t144;
+  const S t146 = t76 * t77;
+  const S t147 = t143 - t146;
+  v[0] = t125;
+  v[1] = t135;
+  v[2] = t145;
+  v[3] = t127;
+  v[4] = t137;
+  v[5] = t147;
+}
+
 // The factors of det J in the order `kinegen analyze` prints them.
 inline constexpr int num_singular_factors = 3;
+
+inline constexpr const char* singular_factor_name(int i) {
+  constexpr const char* names[] = {"s2", "q3", "s5"};
+  return i >= 0 && i < 3 ? names[i] : "";
+}
+inline constexpr const char* singular_factor_class(int i) {
+  constexpr const char* names[] = {"shoulder", "elbow", "wrist"};
+  return i >= 0 && i < 3 ? names[i] : "";
+}
 
 // Values of the factors of det J (empty where det J vanishes identically).
 template <class S>

@@ -1,0 +1,4 @@
+# bad spec: no joints
+name: arm
+parameters:
+  a2: 0.4

@@ -1,0 +1,2 @@
+# bad spec: nothing but comments
+# name: arm

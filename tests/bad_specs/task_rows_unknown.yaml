@@ -1,0 +1,10 @@
+# bad spec: an unknown task row
+name: arm
+parameters:
+  a2: 0.4
+  d4: 0.3
+joints:
+  - {type: revolute, a: 0, alpha: 90deg, d: 0, theta: 0}
+  - {type: revolute, a: a2, alpha: 0, d: 0, theta: 0}
+  - {type: revolute, a: 0, alpha: 90deg, d: d4, theta: 0}
+task_rows: [vx, vy, vq]

@@ -1,0 +1,3 @@
+# bad spec: a list instead of a mapping
+- name: arm
+- joints: []

@@ -1,0 +1,2 @@
+# bad spec: a plain value instead of a mapping
+just some text

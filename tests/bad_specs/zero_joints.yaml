@@ -1,0 +1,3 @@
+# bad spec: an empty joint list
+name: arm
+joints: []
