@@ -18,6 +18,10 @@ target_compile_options(kinegen_kinematics_bench PRIVATE ${KINEGEN_WARNINGS} -Wpe
 option(KINEGEN_BENCH_NATIVE "Build kinegen_kinematics_bench with -march=native" OFF)
 if(KINEGEN_BENCH_NATIVE)
   target_compile_options(kinegen_kinematics_bench PRIVATE -march=native)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 false positive inside avx512fintrin.h (_mm512_undefined_pd) when Eigen uses AVX-512.
+    target_compile_options(kinegen_kinematics_bench PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" kinegen_bench_config)
 set(kinegen_bench_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${kinegen_bench_config}}")

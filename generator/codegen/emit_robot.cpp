@@ -338,11 +338,11 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     // Names and classes of the factors, as `kinegen analyze` prints them (functions: the
     // seed arms have none, and a zero-length array is not C++).
     auto string_switch = [&](const std::string& fn, const std::vector<std::string>& v) {
-      std::string f = "inline constexpr const char* " + fn + "(int i) {\n  constexpr const char* names[] = {";
+      std::string f = "inline constexpr const char* " + fn + "(int i) {\n";
+      if (v.empty()) return f + "  (void)i;\n  return \"\";\n}\n";
+      f += "  constexpr const char* names[] = {";
       for (size_t k = 0; k < v.size(); ++k) f += (k ? ", " : "") + CodeBuilder::quote(v[k]);
-      f += std::string(v.empty() ? "\"\"" : "") + "};\n  return i >= 0 && i < " + std::to_string(v.size()) +
-           " ? names[i] : \"\";\n}\n";
-      return f;
+      return f + "};\n  return i >= 0 && i < " + std::to_string(v.size()) + " ? names[i] : \"\";\n}\n";
     };
     std::vector<std::string> texts, classes;
     if (!a.identically_singular)

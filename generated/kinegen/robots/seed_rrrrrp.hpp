@@ -736,12 +736,12 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
 inline constexpr int num_singular_factors = 0;
 
 inline constexpr const char* singular_factor_name(int i) {
-  constexpr const char* names[] = {""};
-  return i >= 0 && i < 0 ? names[i] : "";
+  (void)i;
+  return "";
 }
 inline constexpr const char* singular_factor_class(int i) {
-  constexpr const char* names[] = {""};
-  return i >= 0 && i < 0 ? names[i] : "";
+  (void)i;
+  return "";
 }
 
 // Values of the factors of det J (empty where det J vanishes identically).
