@@ -105,8 +105,8 @@ def main():
     P(f"Machine: {ctx.get('num_cpus')} CPUs ({cpu_model()}), {ctx.get('host_name')}, "
       f"load average at start {ctx.get('load_avg')}  ")
     P(f"Compiler: GCC {ctx.get('compiler')}, flags `{ctx.get('cxx_flags')}` (batch TUs add `-mavx2 -mfma` / "
-      f"`-mavx512f`); {ctx.get('configurations')} configurations cycled; libbenchmark {ctx.get('library_version', '')} "
-      f"(Debian's, built as {ctx.get('library_build_type')}).  ")
+      f"`-mavx512f`); {ctx.get('configurations')} configurations cycled; libbenchmark built as "
+      f"{ctx.get('library_build_type')}.  ")
     P("Figures: median CPU time per call over the repetitions, ns.\n")
 
     P("### Per call, scalar double (median CPU ns)\n")
