@@ -87,18 +87,19 @@ std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, cons
     out.wrist_reason = "joints 4 to 6 are not all revolute";
   }
 
-  // About the wrist centre where there is one; else about the tool origin, where a user computes
-  // the blocks by hand. A change of frame multiplies each block by a rotation (det 1), so the
-  // frame with the fewest terms gives the same block determinants, cheaper.
-  const int point = wrist_pose ? *wrist_pose : chain.tool_pose();
-  (void)det_frame;
-  DeterminantFrame chosen;
-  bool first = true;
-  for (int f : candidates) {
-    auto rel = poses_relative_to(ring, chain, f);
-    SymMatrix J = jacobian_about(ring, chain, rel, point);
-    size_t t = term_count(J);
-    if (first || t < chosen.terms) chosen = {f, point, t, std::move(J)}, first = false;
+  // About the wrist centre where there is one (the frame with the fewest terms: a change of frame
+  // multiplies each block by a rotation, det 1). Otherwise in the frame and about the point the
+  // determinant was computed in: about the tool origin the blocks of a general arm are too large
+  // to factor in reasonable time, and they do not multiply to det J anywhere.
+  DeterminantFrame chosen = det_frame;
+  if (wrist_pose) {
+    bool first = true;
+    for (int f : candidates) {
+      auto rel = poses_relative_to(ring, chain, f);
+      SymMatrix J = jacobian_about(ring, chain, rel, *wrist_pose);
+      size_t t = term_count(J);
+      if (first || t < chosen.terms) chosen = {f, *wrist_pose, t, std::move(J)}, first = false;
+    }
   }
   if (wrist_pose) {
     bool upper_right_zero = true;
