@@ -169,19 +169,8 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     for (const auto& rows : R) {
       ++ra.minors;
       ex minor = determinant_of_columns(ring, rows_of(J, rows), cols);
-      if (minor.is_zero() && locked_joints) {
-        LockedJoint lj;
-        for (int j = 0; j < n; ++j)
-          if (std::find(cols.begin(), cols.end(), j) == cols.end()) lj.joint = j;
-        lj.det = factor_in_ring(ring, minor);
-        lj.conditions.push_back(describe_factor(ring, lj.det.factors[0], roles, 99));
-        ra.locked.push_back(std::move(lj));
-      }
-      if (minor.is_zero()) continue;
-      ++ra.nonzero_minors;
-      if (!locked_joints && !first && common.empty()) continue;  // nothing left to share
-      RingFactorization f = factor_in_ring(ring, minor);
-      if (locked_joints) {
+      // n > 6: every 6x6 minor is a locked-joint determinant, identically zero ones included.
+      auto add_locked = [&](const RingFactorization& f) {
         LockedJoint lj;
         for (int j = 0; j < n; ++j)
           if (std::find(cols.begin(), cols.end(), j) == cols.end()) lj.joint = j;
@@ -189,7 +178,13 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
         uint64_t seed = 100 + lj.joint;
         for (const auto& g : f.factors) lj.conditions.push_back(describe_factor(ring, g, roles, seed++));
         ra.locked.push_back(std::move(lj));
-      }
+      };
+      if (minor.is_zero() && locked_joints) add_locked(factor_in_ring(ring, minor));
+      if (minor.is_zero()) continue;
+      ++ra.nonzero_minors;
+      if (!locked_joints && !first && common.empty()) continue;  // nothing left to share
+      RingFactorization f = factor_in_ring(ring, minor);
+      if (locked_joints) add_locked(f);
       std::vector<RingFactor> joint_factors;
       for (const auto& g : f.factors)
         if (ring.has_joint_symbols(g.expr)) joint_factors.push_back(g);
