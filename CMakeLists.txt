@@ -20,6 +20,11 @@ set(KINEGEN_WARNINGS -Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports -Wrestrict false positives inside std::string concatenation (GCC bug 105329).
   list(APPEND KINEGEN_WARNINGS -Wno-restrict)
+  if(KINEGEN_SANITIZE)
+    # Under -fsanitize=address GCC 12 reports -Wmaybe-uninitialized false positives inside
+    # std::regex and std::function (GCC bug 105616); the unsanitized -Werror build keeps the check.
+    list(APPEND KINEGEN_WARNINGS -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(KINEGEN_WERROR)
   list(APPEND KINEGEN_WARNINGS -Werror)

@@ -43,20 +43,21 @@ void register_batch(const std::string& type) {
     state.counters["lanes"] = Lanes;
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * Lanes);
   };
-  benchmark::RegisterBenchmark((base + "forward_and_jacobian").c_str(), [finish](benchmark::State& state) {
-    const std::vector<S> qs = batch_configurations<Robot, S, Lanes>();
-    const typename Robot::Params p{};
-    S T[16], J[6 * D::n];
-    unsigned k = 0;
-    for (auto _ : state) {
-      const S* q = &qs[(k++ & (D::batches - 1)) * D::n];
-      Robot::forward_and_jacobian(q, p, T, J);
-      benchmark::DoNotOptimize(T);
-      benchmark::DoNotOptimize(J);
-      benchmark::ClobberMemory();
-    }
-    finish(state);
-  });
+  benchmark::RegisterBenchmark((base + "forward_and_jacobian").c_str(),
+                               [finish](benchmark::State& state) {
+                                 const std::vector<S> qs = batch_configurations<Robot, S, Lanes>();
+                                 const typename Robot::Params p{};
+                                 S T[16], J[6 * D::n];
+                                 unsigned k = 0;
+                                 for (auto _ : state) {
+                                   const S* q = &qs[(k++ & (D::batches - 1)) * D::n];
+                                   Robot::forward_and_jacobian(q, p, T, J);
+                                   benchmark::DoNotOptimize(T);
+                                   benchmark::DoNotOptimize(J);
+                                   benchmark::ClobberMemory();
+                                 }
+                                 finish(state);
+                               });
   benchmark::RegisterBenchmark((base + "forward").c_str(), [finish](benchmark::State& state) {
     const std::vector<S> qs = batch_configurations<Robot, S, Lanes>();
     const typename Robot::Params p{};
@@ -71,17 +72,18 @@ void register_batch(const std::string& type) {
     finish(state);
   });
   if constexpr (Robot::square) {
-    benchmark::RegisterBenchmark((base + "det_jacobian").c_str(), [finish](benchmark::State& state) {
-      const std::vector<S> qs = batch_configurations<Robot, S, Lanes>();
-      const typename Robot::Params p{};
-      unsigned k = 0;
-      for (auto _ : state) {
-        const S* q = &qs[(k++ & (D::batches - 1)) * D::n];
-        S d = Robot::det_jacobian(q, p);
-        benchmark::DoNotOptimize(d);
-      }
-      finish(state);
-    });
+    benchmark::RegisterBenchmark(
+        (base + "det_jacobian").c_str(), [finish](benchmark::State& state) {
+          const std::vector<S> qs = batch_configurations<Robot, S, Lanes>();
+          const typename Robot::Params p{};
+          unsigned k = 0;
+          for (auto _ : state) {
+            const S* q = &qs[(k++ & (D::batches - 1)) * D::n];
+            S d = Robot::det_jacobian(q, p);
+            benchmark::DoNotOptimize(d);
+          }
+          finish(state);
+        });
   }
   benchmark::RegisterBenchmark((base + "sincos_floor").c_str(), [finish](benchmark::State& state) {
     const std::vector<S> qs = batch_configurations<Robot, S, Lanes>();

@@ -11,8 +11,8 @@ namespace kinegen::bench {
 
 namespace rt = kinegen::runtime;
 
-const std::vector<double>& configurations(const char* robot, const rt::DhTable& table, const bool* has_limits,
-                                          const double (*limits)[2]) {
+const std::vector<double>& configurations(const char* robot, const rt::DhTable& table,
+                                          const bool* has_limits, const double (*limits)[2]) {
   static std::map<std::string, std::vector<double>> cache;
   auto it = cache.find(robot);
   if (it != cache.end()) return it->second;

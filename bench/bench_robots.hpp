@@ -12,7 +12,6 @@
 #include <kinegen/robots/seed_rrrrrp_spec.hpp>
 #include <kinegen/robots/ur5.hpp>
 #include <kinegen/robots/ur5_spec.hpp>
-
 #include <kinegen/runtime/dh_table.hpp>
 #include <string>
 #include <vector>
@@ -27,56 +26,59 @@ inline constexpr int kConfigs = 1024;
 const std::vector<double>& configurations(const char* robot, const kinegen::runtime::DhTable& table,
                                           const bool* has_limits, const double (*limits)[2]);
 
-#define KINEGEN_BENCH_ROBOT_COMMON(NAME)                                                          \
-  static constexpr const char* name = #NAME;                                                      \
-  static constexpr int dof = kinegen::robots::NAME::dof;                                          \
-  using Params = kinegen::robots::NAME::Params;                                                   \
+#define KINEGEN_BENCH_ROBOT_COMMON(NAME)                                                         \
+  static constexpr const char* name = #NAME;                                                     \
+  static constexpr int dof = kinegen::robots::NAME::dof;                                         \
+  using Params = kinegen::robots::NAME::Params;                                                  \
   static const kinegen::runtime::DhTable& table() { return kinegen::robots::NAME::spec::table; } \
-  static const std::vector<double>& configs() {                                                   \
-    return configurations(#NAME, kinegen::robots::NAME::spec::table,                              \
-                          kinegen::robots::NAME::spec::has_limits,                                \
-                          kinegen::robots::NAME::spec::limits);                                   \
-  }                                                                                               \
-  static std::vector<int> task_rows() {                                                           \
-    return {std::begin(kinegen::robots::NAME::task_rows), std::end(kinegen::robots::NAME::task_rows)}; \
-  }                                                                                               \
-  template <class S>                                                                              \
-  static void forward(const S* q, const Params& p, S* T) {                                        \
-    kinegen::robots::NAME::forward(q, p, T);                                                      \
-  }                                                                                               \
-  template <class S>                                                                              \
-  static void jacobian(const S* q, const Params& p, S* J) {                                       \
-    kinegen::robots::NAME::jacobian(q, p, J);                                                     \
-  }                                                                                               \
-  template <class S>                                                                              \
-  static void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {                     \
-    kinegen::robots::NAME::forward_and_jacobian(q, p, T, J);                                      \
+  static const std::vector<double>& configs() {                                                  \
+    return configurations(#NAME, kinegen::robots::NAME::spec::table,                             \
+                          kinegen::robots::NAME::spec::has_limits,                               \
+                          kinegen::robots::NAME::spec::limits);                                  \
+  }                                                                                              \
+  static std::vector<int> task_rows() {                                                          \
+    return {std::begin(kinegen::robots::NAME::task_rows),                                        \
+            std::end(kinegen::robots::NAME::task_rows)};                                         \
+  }                                                                                              \
+  template <class S>                                                                             \
+  static void forward(const S* q, const Params& p, S* T) {                                       \
+    kinegen::robots::NAME::forward(q, p, T);                                                     \
+  }                                                                                              \
+  template <class S>                                                                             \
+  static void jacobian(const S* q, const Params& p, S* J) {                                      \
+    kinegen::robots::NAME::jacobian(q, p, J);                                                    \
+  }                                                                                              \
+  template <class S>                                                                             \
+  static void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {                    \
+    kinegen::robots::NAME::forward_and_jacobian(q, p, T, J);                                     \
   }
 
-#define KINEGEN_BENCH_ROBOT_SQUARE(NAME)                                      \
-  struct NAME##_robot {                                                       \
-    KINEGEN_BENCH_ROBOT_COMMON(NAME)                                          \
-    static constexpr bool square = true;                                      \
+#define KINEGEN_BENCH_ROBOT_SQUARE(NAME)                                            \
+  struct NAME##_robot {                                                             \
+    KINEGEN_BENCH_ROBOT_COMMON(NAME)                                                \
+    static constexpr bool square = true;                                            \
     static constexpr int num_factors = kinegen::robots::NAME::num_singular_factors; \
-    template <class S>                                                        \
-    static S det_jacobian(const S* q, const Params& p) {                      \
-      return kinegen::robots::NAME::det_jacobian(q, p);                       \
-    }                                                                         \
-    template <class S>                                                        \
-    static void singular_factors(const S* q, const Params& p, S* f) {         \
-      kinegen::robots::NAME::singular_factors(q, p, f);                       \
-    }                                                                         \
+    template <class S>                                                              \
+    static S det_jacobian(const S* q, const Params& p) {                            \
+      return kinegen::robots::NAME::det_jacobian(q, p);                             \
+    }                                                                               \
+    template <class S>                                                              \
+    static void singular_factors(const S* q, const Params& p, S* f) {               \
+      kinegen::robots::NAME::singular_factors(q, p, f);                             \
+    }                                                                               \
   };
 
-#define KINEGEN_BENCH_ROBOT_NONSQUARE(NAME) \
-  struct NAME##_robot {                     \
-    KINEGEN_BENCH_ROBOT_COMMON(NAME)        \
-    static constexpr bool square = false;   \
-    static constexpr int num_factors = 0;   \
-    template <class S>                      \
-    static S det_jacobian(const S*, const Params&) { return S(0); } \
-    template <class S>                      \
-    static void singular_factors(const S*, const Params&, S*) {}    \
+#define KINEGEN_BENCH_ROBOT_NONSQUARE(NAME)                      \
+  struct NAME##_robot {                                          \
+    KINEGEN_BENCH_ROBOT_COMMON(NAME)                             \
+    static constexpr bool square = false;                        \
+    static constexpr int num_factors = 0;                        \
+    template <class S>                                           \
+    static S det_jacobian(const S*, const Params&) {             \
+      return S(0);                                               \
+    }                                                            \
+    template <class S>                                           \
+    static void singular_factors(const S*, const Params&, S*) {} \
   };
 
 KINEGEN_BENCH_ROBOT_SQUARE(seed_rrrrrp)

@@ -82,14 +82,21 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--reps") reps = std::max(1, std::atoi(value().c_str()));
-    else if (a == "--fkj-only") fkj_only = true;
-    else if (a == "--max-seconds") max_seconds = std::atof(value().c_str());
-    else if (a == "--emit-dir") emit_dir = value();
-    else specs.push_back(a);
+    if (a == "--reps")
+      reps = std::max(1, std::atoi(value().c_str()));
+    else if (a == "--fkj-only")
+      fkj_only = true;
+    else if (a == "--max-seconds")
+      max_seconds = std::atof(value().c_str());
+    else if (a == "--emit-dir")
+      emit_dir = value();
+    else
+      specs.push_back(a);
   }
   if (specs.empty()) {
-    std::fprintf(stderr, "usage: %s [--reps N] [--fkj-only] [--max-seconds S] [--emit-dir DIR] SPEC...\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s [--reps N] [--fkj-only] [--max-seconds S] [--emit-dir DIR] SPEC...\n",
+                 argv[0]);
     return 2;
   }
   int status = 0;

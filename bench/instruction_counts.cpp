@@ -42,12 +42,19 @@ struct Counted {
   using P = typename Robot::Params;
   static constexpr int n = Robot::dof;
 
-  KG_MEASURED static void gen_forward(const double* q, const P& p, double* T) { Robot::forward(q, p, T); }
-  KG_MEASURED static void gen_jacobian(const double* q, const P& p, double* J) { Robot::jacobian(q, p, J); }
-  KG_MEASURED static void gen_forward_and_jacobian(const double* q, const P& p, double* T, double* J) {
+  KG_MEASURED static void gen_forward(const double* q, const P& p, double* T) {
+    Robot::forward(q, p, T);
+  }
+  KG_MEASURED static void gen_jacobian(const double* q, const P& p, double* J) {
+    Robot::jacobian(q, p, J);
+  }
+  KG_MEASURED static void gen_forward_and_jacobian(const double* q, const P& p, double* T,
+                                                   double* J) {
     Robot::forward_and_jacobian(q, p, T, J);
   }
-  KG_MEASURED static double gen_det(const double* q, const P& p) { return Robot::det_jacobian(q, p); }
+  KG_MEASURED static double gen_det(const double* q, const P& p) {
+    return Robot::det_jacobian(q, p);
+  }
   KG_MEASURED static void floor_sincos(const double* q, double* out) {
     for (int i = 0; i < n; ++i) {
       const double s = std::sin(q[i]), c = std::cos(q[i]);
@@ -56,8 +63,9 @@ struct Counted {
     }
   }
   KG_MEASURED static void kdl_forward_and_jacobian(KDL::ChainFkSolverPos_recursive& fk,
-                                                                 KDL::ChainJntToJacSolver& jac, const KDL::JntArray& q,
-                                                                 KDL::Frame& f, KDL::Jacobian& J) {
+                                                   KDL::ChainJntToJacSolver& jac,
+                                                   const KDL::JntArray& q, KDL::Frame& f,
+                                                   KDL::Jacobian& J) {
     fk.JntToCart(q, f);
     jac.JntToJac(q, J);
   }

@@ -47,7 +47,8 @@ constexpr unsigned kMask = kConfigs - 1;
 template <int N>
 struct EigenDh {
   explicit EigenDh(const rt::DhTable& t) : table(t) {
-    for (int i = 0; i < N; ++i) ca[i] = std::cos(t.rows[i].alpha), sa[i] = std::sin(t.rows[i].alpha);
+    for (int i = 0; i < N; ++i)
+      ca[i] = std::cos(t.rows[i].alpha), sa[i] = std::sin(t.rows[i].alpha);
   }
   const rt::DhTable& table;
   double ca[N], sa[N];  // the constant twists' cosines and sines, computed once
@@ -64,9 +65,9 @@ struct EigenDh {
           0, sa, ca, d,                      //
           0, 0, 0, 1;
     } else {
-      m << ct, -st, 0, r.a,                    //
-          st * ca, ct * ca, -sa, -sa * d,      //
-          st * sa, ct * sa, ca, ca * d,        //
+      m << ct, -st, 0, r.a,                //
+          st * ca, ct * ca, -sa, -sa * d,  //
+          st * sa, ct * sa, ca, ca * d,    //
           0, 0, 0, 1;
     }
     return m;
@@ -77,7 +78,8 @@ struct EigenDh {
     for (int i = 0; i < N; ++i) T = T * link(i, q[i]);
   }
 
-  void forward_and_jacobian(const double* q, Eigen::Matrix4d& T, Eigen::Matrix<double, 6, N>& J) const {
+  void forward_and_jacobian(const double* q, Eigen::Matrix4d& T,
+                            Eigen::Matrix<double, 6, N>& J) const {
     std::array<Eigen::Matrix4d, N + 1> f;
     f[0].setIdentity();
     for (int i = 0; i < N; ++i) f[i + 1] = f[i] * link(i, q[i]);
@@ -115,64 +117,69 @@ struct RegisterScalar {
         benchmark::ClobberMemory();
       }
     });
-    benchmark::RegisterBenchmark((base + "generated/jacobian").c_str(), [](benchmark::State& state) {
-      const std::vector<double>& qs = Robot::configs();
-      const typename Robot::Params p{};
-      double J[6 * n];
-      unsigned k = 0;
-      for (auto _ : state) {
-        Robot::jacobian(&qs[(k++ & kMask) * n], p, J);
-        benchmark::DoNotOptimize(J);
-        benchmark::ClobberMemory();
-      }
-    });
-    benchmark::RegisterBenchmark((base + "generated/forward+jacobian").c_str(), [](benchmark::State& state) {
-      const std::vector<double>& qs = Robot::configs();
-      const typename Robot::Params p{};
-      double T[16], J[6 * n];
-      unsigned k = 0;
-      for (auto _ : state) {
-        const double* q = &qs[(k++ & kMask) * n];
-        Robot::forward(q, p, T);
-        Robot::jacobian(q, p, J);
-        benchmark::DoNotOptimize(T);
-        benchmark::DoNotOptimize(J);
-        benchmark::ClobberMemory();
-      }
-    });
-    benchmark::RegisterBenchmark((base + "generated/forward_and_jacobian").c_str(), [](benchmark::State& state) {
-      const std::vector<double>& qs = Robot::configs();
-      const typename Robot::Params p{};
-      double T[16], J[6 * n];
-      unsigned k = 0;
-      for (auto _ : state) {
-        Robot::forward_and_jacobian(&qs[(k++ & kMask) * n], p, T, J);
-        benchmark::DoNotOptimize(T);
-        benchmark::DoNotOptimize(J);
-        benchmark::ClobberMemory();
-      }
-    });
+    benchmark::RegisterBenchmark((base + "generated/jacobian").c_str(),
+                                 [](benchmark::State& state) {
+                                   const std::vector<double>& qs = Robot::configs();
+                                   const typename Robot::Params p{};
+                                   double J[6 * n];
+                                   unsigned k = 0;
+                                   for (auto _ : state) {
+                                     Robot::jacobian(&qs[(k++ & kMask) * n], p, J);
+                                     benchmark::DoNotOptimize(J);
+                                     benchmark::ClobberMemory();
+                                   }
+                                 });
+    benchmark::RegisterBenchmark((base + "generated/forward+jacobian").c_str(),
+                                 [](benchmark::State& state) {
+                                   const std::vector<double>& qs = Robot::configs();
+                                   const typename Robot::Params p{};
+                                   double T[16], J[6 * n];
+                                   unsigned k = 0;
+                                   for (auto _ : state) {
+                                     const double* q = &qs[(k++ & kMask) * n];
+                                     Robot::forward(q, p, T);
+                                     Robot::jacobian(q, p, J);
+                                     benchmark::DoNotOptimize(T);
+                                     benchmark::DoNotOptimize(J);
+                                     benchmark::ClobberMemory();
+                                   }
+                                 });
+    benchmark::RegisterBenchmark((base + "generated/forward_and_jacobian").c_str(),
+                                 [](benchmark::State& state) {
+                                   const std::vector<double>& qs = Robot::configs();
+                                   const typename Robot::Params p{};
+                                   double T[16], J[6 * n];
+                                   unsigned k = 0;
+                                   for (auto _ : state) {
+                                     Robot::forward_and_jacobian(&qs[(k++ & kMask) * n], p, T, J);
+                                     benchmark::DoNotOptimize(T);
+                                     benchmark::DoNotOptimize(J);
+                                     benchmark::ClobberMemory();
+                                   }
+                                 });
     if constexpr (Robot::square) {
-      benchmark::RegisterBenchmark((base + "generated/det_jacobian").c_str(), [](benchmark::State& state) {
-        const std::vector<double>& qs = Robot::configs();
-        const typename Robot::Params p{};
-        unsigned k = 0;
-        for (auto _ : state) {
-          double d = Robot::det_jacobian(&qs[(k++ & kMask) * n], p);
-          benchmark::DoNotOptimize(d);
-        }
-      });
-      benchmark::RegisterBenchmark((base + "generated/singular_factors").c_str(), [](benchmark::State& state) {
-        const std::vector<double>& qs = Robot::configs();
-        const typename Robot::Params p{};
-        double f[Robot::num_factors > 0 ? Robot::num_factors : 1];
-        unsigned k = 0;
-        for (auto _ : state) {
-          Robot::singular_factors(&qs[(k++ & kMask) * n], p, f);
-          benchmark::DoNotOptimize(f);
-          benchmark::ClobberMemory();
-        }
-      });
+      benchmark::RegisterBenchmark((base + "generated/det_jacobian").c_str(),
+                                   [](benchmark::State& state) {
+                                     const std::vector<double>& qs = Robot::configs();
+                                     const typename Robot::Params p{};
+                                     unsigned k = 0;
+                                     for (auto _ : state) {
+                                       double d = Robot::det_jacobian(&qs[(k++ & kMask) * n], p);
+                                       benchmark::DoNotOptimize(d);
+                                     }
+                                   });
+      benchmark::RegisterBenchmark((base + "generated/singular_factors").c_str(),
+                                   [](benchmark::State& state) {
+                                     const std::vector<double>& qs = Robot::configs();
+                                     const typename Robot::Params p{};
+                                     double f[Robot::num_factors > 0 ? Robot::num_factors : 1];
+                                     unsigned k = 0;
+                                     for (auto _ : state) {
+                                       Robot::singular_factors(&qs[(k++ & kMask) * n], p, f);
+                                       benchmark::DoNotOptimize(f);
+                                       benchmark::ClobberMemory();
+                                     }
+                                   });
     }
 
     // --- the floor: dof sin/cos pairs on the same inputs --------------------------------------
@@ -219,7 +226,8 @@ struct RegisterScalar {
         const std::vector<double>& q = Robot::configs();
         for (int c = 0; c < kConfigs; ++c) {
           KDL::JntArray a(n);
-          for (int i = 0; i < n; ++i) a(static_cast<unsigned>(i)) = q[static_cast<size_t>(c * n + i)];
+          for (int i = 0; i < n; ++i)
+            a(static_cast<unsigned>(i)) = q[static_cast<size_t>(c * n + i)];
           qs.push_back(a);
         }
       }
@@ -244,34 +252,36 @@ struct RegisterScalar {
         benchmark::ClobberMemory();
       }
     });
-    benchmark::RegisterBenchmark((base + "kdl/forward+jacobian").c_str(), [](benchmark::State& state) {
-      Kdl kdl;
-      KDL::Frame f;
-      KDL::Jacobian J(n);
-      unsigned k = 0;
-      for (auto _ : state) {
-        const KDL::JntArray& q = kdl.qs[k++ & kMask];
-        kdl.fk.JntToCart(q, f);
-        kdl.jac.JntToJac(q, J);
-        benchmark::DoNotOptimize(f);
-        benchmark::DoNotOptimize(J.data.data());
-        benchmark::ClobberMemory();
-      }
-    });
+    benchmark::RegisterBenchmark((base + "kdl/forward+jacobian").c_str(),
+                                 [](benchmark::State& state) {
+                                   Kdl kdl;
+                                   KDL::Frame f;
+                                   KDL::Jacobian J(n);
+                                   unsigned k = 0;
+                                   for (auto _ : state) {
+                                     const KDL::JntArray& q = kdl.qs[k++ & kMask];
+                                     kdl.fk.JntToCart(q, f);
+                                     kdl.jac.JntToJac(q, J);
+                                     benchmark::DoNotOptimize(f);
+                                     benchmark::DoNotOptimize(J.data.data());
+                                     benchmark::ClobberMemory();
+                                   }
+                                 });
     if constexpr (Robot::square) {
-      benchmark::RegisterBenchmark((base + "kdl/det_jacobian").c_str(), [](benchmark::State& state) {
-        Kdl kdl;
-        KDL::Jacobian J(n);
-        const std::vector<int> rows = Robot::task_rows();
-        Eigen::Matrix<double, n, n> m;
-        unsigned k = 0;
-        for (auto _ : state) {
-          kdl.jac.JntToJac(kdl.qs[k++ & kMask], J);
-          for (int r = 0; r < n; ++r) m.row(r) = J.data.row(rows[static_cast<size_t>(r)]);
-          double d = Eigen::PartialPivLU<Eigen::Matrix<double, n, n>>(m).determinant();
-          benchmark::DoNotOptimize(d);
-        }
-      });
+      benchmark::RegisterBenchmark(
+          (base + "kdl/det_jacobian").c_str(), [](benchmark::State& state) {
+            Kdl kdl;
+            KDL::Jacobian J(n);
+            const std::vector<int> rows = Robot::task_rows();
+            Eigen::Matrix<double, n, n> m;
+            unsigned k = 0;
+            for (auto _ : state) {
+              kdl.jac.JntToJac(kdl.qs[k++ & kMask], J);
+              for (int r = 0; r < n; ++r) m.row(r) = J.data.row(rows[static_cast<size_t>(r)]);
+              double d = Eigen::PartialPivLU<Eigen::Matrix<double, n, n>>(m).determinant();
+              benchmark::DoNotOptimize(d);
+            }
+          });
     }
 
     // --- the runtime's numeric reference (deliberately naive) ---------------------------------
@@ -284,37 +294,41 @@ struct RegisterScalar {
         benchmark::ClobberMemory();
       }
     });
-    benchmark::RegisterBenchmark((base + "reference/jacobian").c_str(), [](benchmark::State& state) {
-      const std::vector<double>& qs = Robot::configs();
-      unsigned k = 0;
-      for (auto _ : state) {
-        Eigen::MatrixXd J = rt::jacobian(Robot::table(), &qs[(k++ & kMask) * n]);
-        benchmark::DoNotOptimize(J.data());
-        benchmark::ClobberMemory();
-      }
-    });
-    benchmark::RegisterBenchmark((base + "reference/forward+jacobian").c_str(), [](benchmark::State& state) {
-      const std::vector<double>& qs = Robot::configs();
-      unsigned k = 0;
-      for (auto _ : state) {
-        const double* q = &qs[(k++ & kMask) * n];
-        Eigen::Matrix4d T = rt::forward(Robot::table(), q);
-        Eigen::MatrixXd J = rt::jacobian(Robot::table(), q);
-        benchmark::DoNotOptimize(T.data());
-        benchmark::DoNotOptimize(J.data());
-        benchmark::ClobberMemory();
-      }
-    });
+    benchmark::RegisterBenchmark(
+        (base + "reference/jacobian").c_str(), [](benchmark::State& state) {
+          const std::vector<double>& qs = Robot::configs();
+          unsigned k = 0;
+          for (auto _ : state) {
+            Eigen::MatrixXd J = rt::jacobian(Robot::table(), &qs[(k++ & kMask) * n]);
+            benchmark::DoNotOptimize(J.data());
+            benchmark::ClobberMemory();
+          }
+        });
+    benchmark::RegisterBenchmark((base + "reference/forward+jacobian").c_str(),
+                                 [](benchmark::State& state) {
+                                   const std::vector<double>& qs = Robot::configs();
+                                   unsigned k = 0;
+                                   for (auto _ : state) {
+                                     const double* q = &qs[(k++ & kMask) * n];
+                                     Eigen::Matrix4d T = rt::forward(Robot::table(), q);
+                                     Eigen::MatrixXd J = rt::jacobian(Robot::table(), q);
+                                     benchmark::DoNotOptimize(T.data());
+                                     benchmark::DoNotOptimize(J.data());
+                                     benchmark::ClobberMemory();
+                                   }
+                                 });
     if constexpr (Robot::square) {
-      benchmark::RegisterBenchmark((base + "reference/det_jacobian").c_str(), [](benchmark::State& state) {
-        const std::vector<double>& qs = Robot::configs();
-        const std::vector<int> rows = Robot::task_rows();
-        unsigned k = 0;
-        for (auto _ : state) {
-          double d = rt::determinant(rt::task_jacobian(Robot::table(), &qs[(k++ & kMask) * n], rows));
-          benchmark::DoNotOptimize(d);
-        }
-      });
+      benchmark::RegisterBenchmark(
+          (base + "reference/det_jacobian").c_str(), [](benchmark::State& state) {
+            const std::vector<double>& qs = Robot::configs();
+            const std::vector<int> rows = Robot::task_rows();
+            unsigned k = 0;
+            for (auto _ : state) {
+              double d =
+                  rt::determinant(rt::task_jacobian(Robot::table(), &qs[(k++ & kMask) * n], rows));
+              benchmark::DoNotOptimize(d);
+            }
+          });
     }
 
     // --- plain fixed-size Eigen DH (hand-written comparison point) ----------------------------
@@ -329,19 +343,20 @@ struct RegisterScalar {
         benchmark::ClobberMemory();
       }
     });
-    benchmark::RegisterBenchmark((base + "eigen_dh/forward+jacobian").c_str(), [](benchmark::State& state) {
-      const std::vector<double>& qs = Robot::configs();
-      const EigenDh<n> dh(Robot::table());
-      Eigen::Matrix4d T;
-      Eigen::Matrix<double, 6, n> J;
-      unsigned k = 0;
-      for (auto _ : state) {
-        dh.forward_and_jacobian(&qs[(k++ & kMask) * n], T, J);
-        benchmark::DoNotOptimize(T.data());
-        benchmark::DoNotOptimize(J.data());
-        benchmark::ClobberMemory();
-      }
-    });
+    benchmark::RegisterBenchmark((base + "eigen_dh/forward+jacobian").c_str(),
+                                 [](benchmark::State& state) {
+                                   const std::vector<double>& qs = Robot::configs();
+                                   const EigenDh<n> dh(Robot::table());
+                                   Eigen::Matrix4d T;
+                                   Eigen::Matrix<double, 6, n> J;
+                                   unsigned k = 0;
+                                   for (auto _ : state) {
+                                     dh.forward_and_jacobian(&qs[(k++ & kMask) * n], T, J);
+                                     benchmark::DoNotOptimize(T.data());
+                                     benchmark::DoNotOptimize(J.data());
+                                     benchmark::ClobberMemory();
+                                   }
+                                 });
   }
 };
 

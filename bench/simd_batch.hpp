@@ -68,26 +68,18 @@ struct Batch {
 
  private:
 #if defined(__AVX2__)
-  static V vsin(V x)
-    requires(W == 4)
-  {
+  static V vsin(V x) requires(W == 4) {
     return reinterpret_cast<V>(_ZGVdN4v_sin(reinterpret_cast<__m256d>(x)));
   }
-  static V vcos(V x)
-    requires(W == 4)
-  {
+  static V vcos(V x) requires(W == 4) {
     return reinterpret_cast<V>(_ZGVdN4v_cos(reinterpret_cast<__m256d>(x)));
   }
 #endif
 #if defined(__AVX512F__)
-  static V vsin(V x)
-    requires(W == 8)
-  {
+  static V vsin(V x) requires(W == 8) {
     return reinterpret_cast<V>(_ZGVeN8v_sin(reinterpret_cast<__m512d>(x)));
   }
-  static V vcos(V x)
-    requires(W == 8)
-  {
+  static V vcos(V x) requires(W == 8) {
     return reinterpret_cast<V>(_ZGVeN8v_cos(reinterpret_cast<__m512d>(x)));
   }
 #endif

@@ -22,6 +22,7 @@ add_library(kinegen_core STATIC
   report/json_report.cpp
   codegen/code_builder.cpp
   codegen/emit_robot.cpp
+  cli/analysis_run.cpp
   cli/atomic_file.cpp
   cli/commands.cpp
   cli/plot_command.cpp
@@ -39,6 +40,11 @@ target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eige
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
 find_package(Threads REQUIRED)
 target_link_libraries(kinegen_core PUBLIC Threads::Threads)
+if(KINEGEN_SANITIZE)
+  # An INTERFACE source: compiled into each program that links kinegen_core (a definition inside
+  # the static library would never be pulled in, nothing refers to it).
+  target_sources(kinegen_core INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/util/sanitizer_defaults.cpp>)
+endif()
 
 add_executable(kinegen cli/main.cpp)
 add_executable(kinegen::kinegen ALIAS kinegen)

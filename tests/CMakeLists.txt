@@ -43,6 +43,32 @@ if(EXISTS ${KINEGEN_CONTRACT_CHECK})
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
+# The sanitizer build proves its sanitizers are live: each canary must be reported.
+if(KINEGEN_SANITIZE)
+  add_executable(sanitizer_canary sanitizer_canary.cpp)
+  target_compile_options(sanitizer_canary PRIVATE ${KINEGEN_WARNINGS})
+  set(canaries "heap-overflow|AddressSanitizer: heap-buffer-overflow"
+               "signed-overflow|runtime error: signed integer overflow"
+               "leak|LeakSanitizer: detected memory leaks")
+  foreach(c ${canaries})
+    string(REPLACE "|" ";" c "${c}")
+    list(GET c 0 mode)
+    list(GET c 1 report)
+    add_test(NAME sanitizer_reports_${mode} COMMAND sanitizer_canary ${mode})
+    set_tests_properties(sanitizer_reports_${mode} PROPERTIES PASS_REGULAR_EXPRESSION "${report}")
+  endforeach()
+endif()
+
+# Every hand-written source as clang-format writes it (scripts/install-deps installs clang-format).
+find_program(KINEGEN_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(KINEGEN_CLANG_FORMAT)
+  add_test(NAME format_check
+    COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${KINEGEN_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
+else()
+  message(STATUS "kinegen: no clang-format, so no format_check test")
+endif()
+
 # An installed kinegen used from another project (find_package + kinegen_generate).
 add_test(NAME consumer_project
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "support/cli_run.hpp"
+#include "support/slow_spec.hpp"
 
 namespace kinegen::test {
 namespace {
@@ -41,14 +42,14 @@ TEST_P(BadSpec, ExitsWithStatus2TheExpectedMessageAndNoOutput) {
   const std::string expected = first_line(read_file(kCatalogue / (name + ".expected")));
   ASSERT_FALSE(expected.empty()) << name << ".expected is empty";
   TempDir out;
-  const CliResult r = run_kinegen("generate " + quote("tests/bad_specs/" + name + ".yaml") + " -o " +
-                            quote((out.path / "gen").string()));
+  const CliResult r = run_kinegen("generate " + quote("tests/bad_specs/" + name + ".yaml") +
+                                  " -o " + quote((out.path / "gen").string()));
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(first_line(r.err), expected);
   EXPECT_TRUE(out.empty()) << "kinegen created output for a bad spec";
   // analyze agrees, and writes no report.
-  const CliResult a = run_kinegen("analyze --quiet " + quote("tests/bad_specs/" + name + ".yaml") + " -o " +
-                            quote((out.path / "report.txt").string()));
+  const CliResult a = run_kinegen("analyze --quiet " + quote("tests/bad_specs/" + name + ".yaml") +
+                                  " -o " + quote((out.path / "report.txt").string()));
   EXPECT_EQ(a.status, 2);
   EXPECT_EQ(first_line(a.err), expected);
   EXPECT_TRUE(out.empty());
@@ -63,28 +64,33 @@ TEST(BadSpecCatalogue, HasAtLeastFortyCasesEachWithAnExplanation) {
   for (const auto& n : names) {
     const fs::path spec = kCatalogue / (n + ".yaml");
     if (fs::is_regular_file(spec) && n != "empty" && n != "utf16" && n != "nul_byte") {
-      EXPECT_EQ(read_file(spec).rfind("# bad spec:", 0), 0u) << n << ".yaml should say what is wrong with it";
+      EXPECT_EQ(read_file(spec).rfind("# bad spec:", 0), 0u)
+          << n << ".yaml should say what is wrong with it";
     }
   }
 }
 
-const char* kGood = "name: arm\nparameters:\n  a2: 0.4\njoints:\n"
-                    "  - {type: revolute, a: 0, alpha: 90deg, d: 0, theta: 0}\n"
-                    "  - {type: revolute, a: a2, alpha: 0, d: 0, theta: 0}\n";
+const char* kGood =
+    "name: arm\nparameters:\n  a2: 0.4\njoints:\n"
+    "  - {type: revolute, a: 0, alpha: 90deg, d: 0, theta: 0}\n"
+    "  - {type: revolute, a: a2, alpha: 0, d: 0, theta: 0}\n";
 
 TEST(BadSpecBuilt, UnreadableFile) {
   const std::string prefix = unprivileged_prefix();
-  if (prefix == "-") GTEST_SKIP() << "running as root without setpriv: cannot make a file unreadable";
+  if (prefix == "-")
+    GTEST_SKIP() << "running as root without setpriv: cannot make a file unreadable";
   TempDir dir;
   fs::permissions(dir.path, fs::perms::all);  // 0777: the unprivileged user may enter and write
   const fs::path spec = dir.path / "unreadable.yaml";
   std::ofstream(spec) << kGood;
   fs::permissions(spec, fs::perms::none);
-  const CliResult r = run_kinegen("generate " + quote(spec.string()) + " -o " + quote((dir.path / "gen").string()),
-                            kSource, prefix);
+  const CliResult r =
+      run_kinegen("generate " + quote(spec.string()) + " -o " + quote((dir.path / "gen").string()),
+                  kSource, prefix);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(first_line(r.err),
-            spec.string() + ": cannot open the robot spec: permission denied (the file is not readable)");
+  EXPECT_EQ(
+      first_line(r.err),
+      spec.string() + ": cannot open the robot spec: permission denied (the file is not readable)");
   EXPECT_FALSE(fs::exists(dir.path / "gen"));
 }
 
@@ -97,11 +103,13 @@ TEST(BadSpecBuilt, OversizedFileIsRefusedBeforeParsing) {
     for (int i = 0; i < 10000; ++i) out << "  0123456789012345678901234567890123456789\n";
   }
   const auto bytes = fs::file_size(spec);
-  const CliResult r = run_kinegen("generate " + quote(spec.string()) + " -o " + quote((dir.path / "gen").string()));
+  const CliResult r =
+      run_kinegen("generate " + quote(spec.string()) + " -o " + quote((dir.path / "gen").string()));
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(first_line(r.err), spec.string() + ": the file is " + std::to_string(bytes) +
-                                   " bytes; a robot spec may be at most 262144 bytes (real ones are a "
-                                   "few kB): is this the right file?");
+  EXPECT_EQ(first_line(r.err),
+            spec.string() + ": the file is " + std::to_string(bytes) +
+                " bytes; a robot spec may be at most 262144 bytes (real ones are a "
+                "few kB): is this the right file?");
   EXPECT_FALSE(fs::exists(dir.path / "gen"));
 }
 
@@ -120,26 +128,15 @@ TEST(SpecWarnings, UnusedParameterIsAWarningNotAnError) {
                          "  - {type: revolute, a: a2, alpha: 0, d: 0, theta: 0}\n";
   const CliResult r = run_kinegen("analyze --quiet " + quote(spec.string()));
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(first_line(r.err), spec.string() + ":4:3: warning: parameter 'L9' is defined but not used by any joint");
+  EXPECT_EQ(first_line(r.err),
+            spec.string() + ":4:3: warning: parameter 'L9' is defined but not used by any joint");
   // generate prints it too, and still writes its files.
-  const CliResult g = run_kinegen("generate --quiet " + quote(spec.string()) + " -o " + quote((dir.path / "gen").string()));
+  const CliResult g = run_kinegen("generate --quiet " + quote(spec.string()) + " -o " +
+                                  quote((dir.path / "gen").string()));
   EXPECT_EQ(g.status, 0) << g.err;
   EXPECT_EQ(first_line(g.err), first_line(r.err));
   EXPECT_TRUE(fs::exists(dir.path / "gen" / "kinegen" / "robots" / "warn.hpp"));
 }
-
-// A fully symbolic 6R arm with a twist that is not a multiple of 90 degrees: its determinant is
-// far larger than anything in robots/.
-const char* kLarge = "name: large\nparameters:\n"
-                     "  a1: 0.11\n  a2: 0.43\n  a3: 0.07\n  a4: 0.05\n  a5: 0.03\n  a6: 0.02\n"
-                     "  d1: 0.35\n  d2: 0.13\n  d3: 0.09\n  d4: 0.41\n  d5: 0.06\n  d6: 0.08\n  tw: 0.3\n"
-                     "joints:\n"
-                     "  - {type: revolute, a: a1, alpha: tw, d: d1, theta: 0}\n"
-                     "  - {type: revolute, a: a2, alpha: -tw, d: d2, theta: 0}\n"
-                     "  - {type: revolute, a: a3, alpha: tw, d: d3, theta: 0}\n"
-                     "  - {type: revolute, a: a4, alpha: -tw, d: d4, theta: 0}\n"
-                     "  - {type: revolute, a: a5, alpha: tw, d: d5, theta: 0}\n"
-                     "  - {type: revolute, a: a6, alpha: -tw, d: d6, theta: 0}\n";
 
 TEST(AnalysisLimits, MaxTermsStopsWithStatus3AndSaysWhatToDo) {
   TempDir dir;
@@ -148,7 +145,10 @@ TEST(AnalysisLimits, MaxTermsStopsWithStatus3AndSaysWhatToDo) {
                                   quote((dir.path / "gen").string()));
   EXPECT_EQ(r.status, 3) << r.err;
   const std::string line = first_line(r.err);
-  EXPECT_EQ(line.rfind("kinegen: analysis stopped in phase 'determinant': an intermediate expression has ", 0), 0u)
+  EXPECT_EQ(
+      line.rfind(
+          "kinegen: analysis stopped in phase 'determinant': an intermediate expression has ", 0),
+      0u)
       << line;
   EXPECT_NE(line.find("more than --max-terms 10"), std::string::npos) << line;
   EXPECT_NE(line.find("give link parameters numeric values"), std::string::npos) << line;
@@ -159,7 +159,7 @@ TEST(AnalysisLimits, MaxTermsStopsWithStatus3AndSaysWhatToDo) {
 TEST(AnalysisLimits, MaxSecondsStopsWithStatus3InBoundedTime) {
   TempDir dir;
   const fs::path spec = dir.path / "large.yaml";
-  std::ofstream(spec) << kLarge;
+  std::ofstream(spec) << slow_symbolic_6r_spec("large");
   const auto t0 = std::chrono::steady_clock::now();
   const CliResult r = run_kinegen("analyze --quiet --max-seconds 0.5 " + quote(spec.string()));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -172,7 +172,8 @@ TEST(AnalysisLimits, MaxSecondsStopsWithStatus3InBoundedTime) {
 TEST(AnalysisLimits, UsageDocumentsStatus3) {
   const CliResult r = run_kinegen("");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("3 analysis stopped at --max-seconds or --max-terms"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("3 analysis stopped at --max-seconds or --max-terms"), std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The singular-factor names in tests/ik_robots.hpp are a copy of what `kinegen analyze` prints;
-// this keeps the copy honest until the generated headers carry the names themselves.
+// The committed generated headers name det J's factors (singular_factor_name) exactly as
+// `kinegen analyze` prints them: the IK and monitor tests report singularities by those names.
 #include <gtest/gtest.h>
 
 #include <array>

@@ -1,8 +1,4 @@
 // Robot traits over the committed generated headers, for the IK, monitor and resolved-rate tests.
-//
-// The factor names are a local fallback copied from `kinegen analyze --format json` ("text" of
-// each factor, in order) until the generator emits singular_factor_names[];
-// ik_factor_names_test checks them against the analyzer so that they cannot drift.
 #pragma once
 
 #include <iterator>
@@ -50,35 +46,34 @@ namespace kinegen::test::ik {
             std::end(kinegen::robots::NAME::task_rows)};                                     \
   }
 
-// Square-task robots also have det J's factors.
-#define KINEGEN_IK_ROBOT_FACTORS(NAME, ...)                                                \
+// Square-task robots also have det J's factors, named as `kinegen analyze` prints them.
+#define KINEGEN_IK_ROBOT_FACTORS(NAME)                                                     \
   static constexpr int num_singular_factors = kinegen::robots::NAME::num_singular_factors; \
   static void singular_factors(const double* q, double* f) {                               \
     kinegen::robots::NAME::singular_factors(q, kinegen::robots::NAME::Params{}, f);        \
   }                                                                                        \
-  static constexpr std::string_view factor_names[] = {"", __VA_ARGS__};                    \
-  static std::string_view singular_factor_name(int i) { return factor_names[i + 1]; }      \
-  static_assert(std::size(factor_names) == 1 + num_singular_factors,                       \
-                "fallback names out of step with the generated factors");
+  static std::string_view singular_factor_name(int i) {                                    \
+    return kinegen::robots::NAME::singular_factor_name(i);                                 \
+  }
 
 struct Iiwa7 {
   KINEGEN_IK_ROBOT_COMMON(iiwa7)
 };
 struct Planar3r {
   KINEGEN_IK_ROBOT_COMMON(planar3r)
-  KINEGEN_IK_ROBOT_FACTORS(planar3r, "L1", "L2", "s2")
+  KINEGEN_IK_ROBOT_FACTORS(planar3r)
 };
 struct Puma560 {
   KINEGEN_IK_ROBOT_COMMON(puma560)
-  KINEGEN_IK_ROBOT_FACTORS(puma560, "a2", "d4*c3 + a3*s3", "s5", "a2*c2 + a3*c23 - d4*s23")
+  KINEGEN_IK_ROBOT_FACTORS(puma560)
 };
 struct Rx90 {
   KINEGEN_IK_ROBOT_COMMON(rx90)
-  KINEGEN_IK_ROBOT_FACTORS(rx90, "D3", "RL4", "c3", "s5", "D3*c2 + RL4*s23")
+  KINEGEN_IK_ROBOT_FACTORS(rx90)
 };
 struct Scara {
   KINEGEN_IK_ROBOT_COMMON(scara)
-  KINEGEN_IK_ROBOT_FACTORS(scara, "L1", "L2", "s2")
+  KINEGEN_IK_ROBOT_FACTORS(scara)
 };
 // The seed arms are singular everywhere (det J == 0 identically): no factors to name.
 struct SeedRrrrrp {
@@ -89,11 +84,11 @@ struct SeedRrrrrr {
 };
 struct Stanford {
   KINEGEN_IK_ROBOT_COMMON(stanford)
-  KINEGEN_IK_ROBOT_FACTORS(stanford, "s2", "q3", "s5")
+  KINEGEN_IK_ROBOT_FACTORS(stanford)
 };
 struct Ur5 {
   KINEGEN_IK_ROBOT_COMMON(ur5)
-  KINEGEN_IK_ROBOT_FACTORS(ur5, "a2", "a3", "s3", "s5", "a2*c2 + a3*c23 + d5*s234")
+  KINEGEN_IK_ROBOT_FACTORS(ur5)
 };
 
 #undef KINEGEN_IK_ROBOT_COMMON

@@ -16,7 +16,7 @@ kinegen_ik_test(ik_solver_test)
 kinegen_ik_test(ik_singularity_monitor_test)
 kinegen_ik_test(ik_resolved_rate_test)
 
-# The fallback factor names in ik_robots.hpp against the analyzer's output.
+# The generated headers' factor names against the analyzer's output.
 kinegen_ik_test(ik_factor_names_test)
 target_compile_definitions(ik_factor_names_test PRIVATE
   KINEGEN_EXE="$<TARGET_FILE:kinegen>" KINEGEN_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")

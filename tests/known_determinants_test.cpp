@@ -20,7 +20,8 @@ symtab table_for(const Ring& ring) {
   const auto& js = ring.joints();
   for (size_t i = 0; i < js.size(); ++i)
     if (js[i].type == JointType::Prismatic) t[js[i].name] = js[i].q;
-  std::function<void(std::string, ex, ex, size_t)> sums = [&](std::string idx, ex c, ex s, size_t next) {
+  std::function<void(std::string, ex, ex, size_t)> sums = [&](std::string idx, ex c, ex s,
+                                                              size_t next) {
     if (!idx.empty()) {
       t["c" + idx] = expand(c);
       t["s" + idx] = expand(s);
@@ -28,8 +29,10 @@ symtab table_for(const Ring& ring) {
     for (size_t j = next; j < js.size() && j < 9; ++j) {
       if (js[j].type != JointType::Revolute) continue;
       ex cj = js[j].c, sj = js[j].s;
-      if (idx.empty()) sums(std::to_string(j + 1), cj, sj, j + 1);
-      else sums(idx + std::to_string(j + 1), c * cj - s * sj, s * cj + c * sj, j + 1);
+      if (idx.empty())
+        sums(std::to_string(j + 1), cj, sj, j + 1);
+      else
+        sums(idx + std::to_string(j + 1), c * cj - s * sj, s * cj + c * sj, j + 1);
     }
   };
   sums("", 1, 0, 0);

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "support/cli_run.hpp"
+#include "support/slow_spec.hpp"
 
 namespace kinegen::test {
 namespace {
@@ -23,20 +24,6 @@ std::string fast_spec(const std::string& a2) {
   return s;
 }
 
-// The same name, but fully symbolic with twists that are not multiples of 90 degrees: the
-// analysis runs for many seconds (it ends at the term limit, status 3, if it is not killed).
-const char* kSlowSpec =
-    "name: faultarm\nparameters:\n"
-    "  a1: 0.11\n  a2: 0.43\n  a3: 0.07\n  a4: 0.05\n  a5: 0.03\n  a6: 0.02\n"
-    "  d1: 0.35\n  d2: 0.13\n  d3: 0.09\n  d4: 0.41\n  d5: 0.06\n  d6: 0.08\n  tw: 0.3\n"
-    "joints:\n"
-    "  - {type: revolute, a: a1, alpha: tw, d: d1, theta: 0}\n"
-    "  - {type: revolute, a: a2, alpha: -tw, d: d2, theta: 0}\n"
-    "  - {type: revolute, a: a3, alpha: tw, d: d3, theta: 0}\n"
-    "  - {type: revolute, a: a4, alpha: -tw, d: d4, theta: 0}\n"
-    "  - {type: revolute, a: a5, alpha: tw, d: d5, theta: 0}\n"
-    "  - {type: revolute, a: a6, alpha: -tw, d: d6, theta: 0}\n";
-
 std::string generate_args(const fs::path& spec, const fs::path& out) {
   return "generate --quiet " + quote(spec.string()) + " -o " + quote(out.string());
 }
@@ -49,7 +36,8 @@ bool has_temporaries(const std::map<std::string, std::string>& snap) {
 
 TEST(OutputFaults, UnwritableTargetDirectoryLeavesPreviousFilesByteIdentical) {
   const std::string prefix = unprivileged_prefix();
-  if (prefix == "-") GTEST_SKIP() << "running as root without setpriv: cannot make a directory unwritable";
+  if (prefix == "-")
+    GTEST_SKIP() << "running as root without setpriv: cannot make a directory unwritable";
   TempDir w;
   fs::permissions(w.path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                               fs::perms::others_read | fs::perms::others_exec);
@@ -82,7 +70,9 @@ TEST(OutputFaults, TargetThatIsAFileIsAnOutputErrorAndTouchesNothing) {
   const auto before = snapshot(w.path);
   const CliResult r = run_kinegen(generate_args(w.path / "v1.yaml", w.path / "out"));
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_EQ(first_line(r.err).rfind("kinegen: cannot create the directory '" + (w.path / "out").string(), 0), 0u)
+  EXPECT_EQ(first_line(r.err).rfind(
+                "kinegen: cannot create the directory '" + (w.path / "out").string(), 0),
+            0u)
       << r.err;
   EXPECT_EQ(snapshot(w.path), before);
 }
@@ -103,7 +93,7 @@ bool kill_run(const fs::path& spec, const fs::path& out, int sig, std::chrono::m
 TEST(OutputFaults, KilledGeneratorLeavesPreviousFilesByteIdentical) {
   TempDir w;
   write_file(w.path / "v1.yaml", fast_spec("0.4318"));
-  write_file(w.path / "slow.yaml", kSlowSpec);
+  write_file(w.path / "slow.yaml", slow_symbolic_6r_spec("faultarm"));
   const fs::path out = w.path / "out";
   ASSERT_EQ(run_kinegen(generate_args(w.path / "v1.yaml", out)).status, 0);
   const auto before = snapshot(out);
@@ -128,7 +118,8 @@ TEST(OutputFaults, KillAtAnyMomentNeverLeavesAPartialFile) {
   // How long a run takes here, to spread the kills over it.
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(run_kinegen(generate_args(w.path / "v2.yaml", w.path / "timing")).status, 0);
-  const auto run_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0);
+  const auto run_ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0);
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> delay(0, static_cast<int>(run_ms.count()) + 20);
   const fs::path out = w.path / "out";
@@ -139,7 +130,8 @@ TEST(OutputFaults, KillAtAnyMomentNeverLeavesAPartialFile) {
     for (const auto& [rel, bytes] : snapshot(out)) {
       if (fs::path(rel).filename().string().find(".tmp.") != std::string::npos) continue;
       ASSERT_TRUE(old_files.count(rel)) << "unexpected file " << rel;
-      EXPECT_TRUE(bytes == old_files.at(rel) || bytes == new_files.at(rel)) << rel << " is neither version";
+      EXPECT_TRUE(bytes == old_files.at(rel) || bytes == new_files.at(rel))
+          << rel << " is neither version";
     }
   }
   ASSERT_EQ(run_kinegen(generate_args(w.path / "v2.yaml", out)).status, 0);

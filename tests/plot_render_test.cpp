@@ -12,6 +12,7 @@
 #include "analysis/analysis.hpp"
 #include "plot/plot.hpp"
 #include "plot/svg.hpp"
+#include "support/cli_run.hpp"
 #include "support/robots.hpp"
 
 namespace kinegen::test {
@@ -33,34 +34,17 @@ std::string find_chromium() {
   return {};
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 uint32_t be32(const std::string& s, size_t at) {
-  return (static_cast<uint32_t>(static_cast<unsigned char>(s[at])) << 24) | (static_cast<unsigned char>(s[at + 1]) << 16) |
+  return (static_cast<uint32_t>(static_cast<unsigned char>(s[at])) << 24) |
+         (static_cast<unsigned char>(s[at + 1]) << 16) |
          (static_cast<unsigned char>(s[at + 2]) << 8) | static_cast<unsigned char>(s[at + 3]);
 }
 
-// A scratch directory removed at the end of the test.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "kinegen-render-XXXXXX").string();
-    path = mkdtemp(tmpl.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 TEST(PlotRender, HeadlessChromiumRendersTheSvg) {
   const std::string chromium = find_chromium();
-  if (chromium.empty()) GTEST_SKIP() << "Chromium is not installed (Debian package 'chromium'; scripts/install-deps installs it): rendering check skipped";
+  if (chromium.empty())
+    GTEST_SKIP() << "Chromium is not installed (Debian package 'chromium'; scripts/install-deps "
+                    "installs it): rendering check skipped";
   AnalysisOptions o;
   o.quiet = true;
   Analysis a = analyze(parse_robot_spec_file(robot_path("ur5")), o);
@@ -73,18 +57,23 @@ TEST(PlotRender, HeadlessChromiumRendersTheSvg) {
   const plot::PlotResult r = plot::make_plot(a, req);
 
   TempDir tmp;
-  const fs::path svg = tmp.path / "ur5.svg", png = tmp.path / "ur5.png", profile = tmp.path / "profile";
+  const fs::path svg = tmp.path / "ur5.svg", png = tmp.path / "ur5.png",
+                 profile = tmp.path / "profile";
   std::ofstream(svg, std::ios::binary) << r.svg;
   // The picture's size, from the SVG itself.
   const auto wpos = r.svg.find("width=\""), hpos = r.svg.find("height=\"");
   const int W = std::stoi(r.svg.substr(wpos + 7)), H = std::stoi(r.svg.substr(hpos + 8));
-  const std::string cmd = "'" + chromium + "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-                          "--disable-background-networking --disable-component-update --disable-sync "
-                          "--hide-scrollbars --user-data-dir='" + profile.string() + "' --screenshot='" + png.string() +
-                          "' --window-size=" + std::to_string(W) + "," + std::to_string(H) + " 'file://" + svg.string() +
-                          "' >'" + (tmp.path / "log").string() + "' 2>&1";
+  const std::string cmd =
+      "'" + chromium +
+      "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync "
+      "--hide-scrollbars --user-data-dir='" +
+      profile.string() + "' --screenshot='" + png.string() +
+      "' --window-size=" + std::to_string(W) + "," + std::to_string(H) + " 'file://" +
+      svg.string() + "' >'" + (tmp.path / "log").string() + "' 2>&1";
   const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(fs::exists(png)) << "chromium exit " << status << ":\n" << read_file(tmp.path / "log");
+  ASSERT_TRUE(fs::exists(png)) << "chromium exit " << status << ":\n"
+                               << read_file(tmp.path / "log");
   const std::string bytes = read_file(png);
   ASSERT_GT(bytes.size(), 33u);
   ASSERT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
@@ -95,38 +84,43 @@ TEST(PlotRender, HeadlessChromiumRendersTheSvg) {
   // the project's dependencies). Prints "distinct_colours non_white_fraction r g b" where r g b is
   // the pixel at the centre of the heat map's cell (i, j) chosen below.
   const int i = 30, j = 70;
-  const double cx = 92 + 480.0 * i / (req.nx - 1), cy = 100 + 480.0 * (1 - static_cast<double>(j) / (req.ny - 1));
+  const double cx = 92 + 480.0 * i / (req.nx - 1),
+               cy = 100 + 480.0 * (1 - static_cast<double>(j) / (req.ny - 1));
   const fs::path script = tmp.path / "pixels.py";
-  std::ofstream(script) << "import struct, sys, zlib\n"
-                           "d = open(sys.argv[1], 'rb').read()\n"
-                           "i = 8; idat = b''\n"
-                           "while i < len(d):\n"
-                           "    n, = struct.unpack('>I', d[i:i+4]); t = d[i+4:i+8]\n"
-                           "    if t == b'IHDR': w, h, bd, ct = struct.unpack('>IIBB', d[i+8:i+18])\n"
-                           "    if t == b'IDAT': idat += d[i+8:i+8+n]\n"
-                           "    i += 12 + n\n"
-                           "bpp = {2: 3, 6: 4}[ct]; raw = zlib.decompress(idat); stride = w * bpp\n"
-                           "rows = []; prev = bytearray(stride)\n"
-                           "for y in range(h):\n"
-                           "    f = raw[y*(stride+1)]; line = bytearray(raw[y*(stride+1)+1:(y+1)*(stride+1)])\n"
-                           "    for x in range(stride):\n"
-                           "        a = line[x-bpp] if x >= bpp else 0; b = prev[x]; c = prev[x-bpp] if x >= bpp else 0\n"
-                           "        if f == 1: line[x] = (line[x] + a) & 255\n"
-                           "        elif f == 2: line[x] = (line[x] + b) & 255\n"
-                           "        elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255\n"
-                           "        elif f == 4:\n"
-                           "            p = a + b - c; pa, pb, pc = abs(p-a), abs(p-b), abs(p-c)\n"
-                           "            line[x] = (line[x] + (a if pa <= pb and pa <= pc else (b if pb <= pc else c))) & 255\n"
-                           "    rows.append(bytes(line)); prev = line\n"
-                           "cols = set(); nonwhite = 0\n"
-                           "for y in range(0, h, 2):\n"
-                           "    for x in range(0, w, 2):\n"
-                           "        px = rows[y][x*bpp:x*bpp+3]; cols.add(px); nonwhite += px != b'\\xff\\xff\\xff'\n"
-                           "X, Y = int(sys.argv[2]), int(sys.argv[3]); p = rows[Y][X*bpp:X*bpp+3]\n"
-                           "print(len(cols), nonwhite / ((h//2) * (w//2)), p[0], p[1], p[2])\n";
+  std::ofstream(script)
+      << "import struct, sys, zlib\n"
+         "d = open(sys.argv[1], 'rb').read()\n"
+         "i = 8; idat = b''\n"
+         "while i < len(d):\n"
+         "    n, = struct.unpack('>I', d[i:i+4]); t = d[i+4:i+8]\n"
+         "    if t == b'IHDR': w, h, bd, ct = struct.unpack('>IIBB', d[i+8:i+18])\n"
+         "    if t == b'IDAT': idat += d[i+8:i+8+n]\n"
+         "    i += 12 + n\n"
+         "bpp = {2: 3, 6: 4}[ct]; raw = zlib.decompress(idat); stride = w * bpp\n"
+         "rows = []; prev = bytearray(stride)\n"
+         "for y in range(h):\n"
+         "    f = raw[y*(stride+1)]; line = bytearray(raw[y*(stride+1)+1:(y+1)*(stride+1)])\n"
+         "    for x in range(stride):\n"
+         "        a = line[x-bpp] if x >= bpp else 0; b = prev[x]; c = prev[x-bpp] if x >= bpp "
+         "else 0\n"
+         "        if f == 1: line[x] = (line[x] + a) & 255\n"
+         "        elif f == 2: line[x] = (line[x] + b) & 255\n"
+         "        elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255\n"
+         "        elif f == 4:\n"
+         "            p = a + b - c; pa, pb, pc = abs(p-a), abs(p-b), abs(p-c)\n"
+         "            line[x] = (line[x] + (a if pa <= pb and pa <= pc else (b if pb <= pc else "
+         "c))) & 255\n"
+         "    rows.append(bytes(line)); prev = line\n"
+         "cols = set(); nonwhite = 0\n"
+         "for y in range(0, h, 2):\n"
+         "    for x in range(0, w, 2):\n"
+         "        px = rows[y][x*bpp:x*bpp+3]; cols.add(px); nonwhite += px != b'\\xff\\xff\\xff'\n"
+         "X, Y = int(sys.argv[2]), int(sys.argv[3]); p = rows[Y][X*bpp:X*bpp+3]\n"
+         "print(len(cols), nonwhite / ((h//2) * (w//2)), p[0], p[1], p[2])\n";
   const fs::path out = tmp.path / "pixels.txt";
-  const std::string py = "python3 '" + script.string() + "' '" + png.string() + "' " + std::to_string(static_cast<int>(cx)) +
-                         " " + std::to_string(static_cast<int>(cy)) + " >'" + out.string() + "' 2>&1";
+  const std::string py = "python3 '" + script.string() + "' '" + png.string() + "' " +
+                         std::to_string(static_cast<int>(cx)) + " " +
+                         std::to_string(static_cast<int>(cy)) + " >'" + out.string() + "' 2>&1";
   if (std::system(py.c_str()) != 0) {
     // Without Python the file size still tells a rendered heat map from a blank page.
     EXPECT_GT(bytes.size(), 20000u) << "python3 unavailable; a blank page would be a few kB";

@@ -36,7 +36,8 @@ struct Fixed {
   double value;
 };
 
-plot::PlotRequest request(const Analysis& a, const std::string& x, const std::string& y, std::vector<Fixed> fixed = {},
+plot::PlotRequest request(const Analysis& a, const std::string& x, const std::string& y,
+                          std::vector<Fixed> fixed = {},
                           std::optional<plot::Measure> m = std::nullopt, int res = 120) {
   plot::PlotRequest r;
   r.x = plot::find_joint(a.spec, x, "--x");
@@ -87,7 +88,8 @@ std::vector<ParsedCurve> parsed_curves(XMLDocument& doc) {
   XMLElement* area = by_id(doc, "plot-area");
   EXPECT_NE(area, nullptr);
   const auto frame = numbers(area->Attribute("data-frame"));
-  const auto xr = numbers(area->Attribute("data-x-range")), yr = numbers(area->Attribute("data-y-range"));
+  const auto xr = numbers(area->Attribute("data-x-range")),
+             yr = numbers(area->Attribute("data-y-range"));
   EXPECT_EQ(frame.size(), 4u);
   std::vector<ParsedCurve> out;
   for_each_element(by_id(doc, "singular-curves")->FirstChildElement(), [&](XMLElement* g) {
@@ -116,7 +118,9 @@ struct Reference {
   Eigen::MatrixXd J(const std::vector<double>& q) const {
     return runtime::task_jacobian(robot.table(), q.data(), robot.spec.task_rows);
   }
-  Eigen::VectorXd sv(const std::vector<double>& q) const { return Eigen::JacobiSVD<Eigen::MatrixXd>(J(q)).singularValues(); }
+  Eigen::VectorXd sv(const std::vector<double>& q) const {
+    return Eigen::JacobiSVD<Eigen::MatrixXd>(J(q)).singularValues();
+  }
 };
 
 struct Csv {
@@ -141,8 +145,8 @@ Csv parse_csv(const std::string& text) {
 // Checks every vertex of every curve: the reference sigma_r there is below 1e-6 of its largest
 // value on the grid, and no larger than at the two neighbouring nodes of the grid line the vertex
 // lies on (every marching-squares vertex lies on a grid line).
-void expect_curves_on_minimum(const Analysis& a, const plot::PlotResult& r, XMLDocument& doc, const std::string& robot,
-                              int rank) {
+void expect_curves_on_minimum(const Analysis& a, const plot::PlotResult& r, XMLDocument& doc,
+                              const std::string& robot, int rank) {
   Reference ref(robot);
   const plot::View& v = r.view;
   auto sigma = [&](double x, double y) { return ref.sv(v.config(x, y))(rank - 1); };
@@ -158,7 +162,8 @@ void expect_curves_on_minimum(const Analysis& a, const plot::PlotResult& r, XMLD
         const double s = sigma(p[0], p[1]);
         EXPECT_LT(s, 1e-6 * smax) << c.cls << " curve at (" << p[0] << ", " << p[1] << ")";
         const double ui = (p[0] - v.x_lo) / hx, vj = (p[1] - v.y_lo) / hy;
-        const bool on_x_line = std::fabs(ui - std::round(ui)) < 1e-6, on_y_line = std::fabs(vj - std::round(vj)) < 1e-6;
+        const bool on_x_line = std::fabs(ui - std::round(ui)) < 1e-6,
+                   on_y_line = std::fabs(vj - std::round(vj)) < 1e-6;
         EXPECT_TRUE(on_x_line || on_y_line) << "vertex off the grid lines: " << ui << ", " << vj;
         // Along the grid line through the vertex, the measure is at a local minimum there: no
         // larger than at the two nodes around it (up to 1e-9 of the maximum, for a node that lies
@@ -190,11 +195,14 @@ void parse(XMLDocument& doc, const std::string& svg) {
   ASSERT_STREQ(doc.RootElement()->Name(), "svg");
 }
 
-bool contains(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
 
 TEST(PlotSvg, Ur5CurvesLieWhereSigmaMinIsMinimal) {
   Analysis a = analysis_of("ur5");
-  const auto r = plot::make_plot(a, request(a, "q3", "q5", {{"q1", 0}, {"q2", -M_PI / 2}, {"q4", 0}, {"q6", 0}}));
+  const auto r = plot::make_plot(
+      a, request(a, "q3", "q5", {{"q1", 0}, {"q2", -M_PI / 2}, {"q4", 0}, {"q6", 0}}));
   XMLDocument doc;
   parse(doc, r.svg);
   const auto cls = classes(doc);
@@ -206,12 +214,14 @@ TEST(PlotSvg, Ur5CurvesLieWhereSigmaMinIsMinimal) {
   Reference ref("ur5");
   for (const auto& c : parsed_curves(doc))
     for (const auto& line : c.lines)
-      for (const auto& p : line) EXPECT_LT(std::fabs(runtime::determinant(ref.J(r.view.config(p[0], p[1])))), 1e-6 * r.max);
+      for (const auto& p : line)
+        EXPECT_LT(std::fabs(runtime::determinant(ref.J(r.view.config(p[0], p[1])))), 1e-6 * r.max);
 }
 
 TEST(PlotSvg, Ur5ImplicitShoulderCurveOverQ2Q3) {
   Analysis a = analysis_of("ur5");
-  const auto r = plot::make_plot(a, request(a, "q2", "q3", {{"q4", M_PI / 6}, {"q5", M_PI / 3}}, plot::Measure::SigmaMin));
+  const auto r = plot::make_plot(
+      a, request(a, "q2", "q3", {{"q4", M_PI / 6}, {"q5", M_PI / 3}}, plot::Measure::SigmaMin));
   XMLDocument doc;
   parse(doc, r.svg);
   const auto cls = classes(doc);
@@ -276,8 +286,10 @@ TEST(PlotSvg, SeedRrrrrrNeedsTwoConditions) {
 
 TEST(PlotSvg, NonSquareIiwaAndPrismaticStanford) {
   Analysis iiwa = analysis_of("iiwa7");
-  EXPECT_THROW(plot::make_plot(iiwa, request(iiwa, "q2", "q4", {}, plot::Measure::Det, 40)), plot::PlotError);
-  const auto r = plot::make_plot(iiwa, request(iiwa, "q2", "q4", {{"q3", 0}, {"q5", 0}, {"q6", 0.5}}, std::nullopt, 60));
+  EXPECT_THROW(plot::make_plot(iiwa, request(iiwa, "q2", "q4", {}, plot::Measure::Det, 40)),
+               plot::PlotError);
+  const auto r = plot::make_plot(
+      iiwa, request(iiwa, "q2", "q4", {{"q3", 0}, {"q5", 0}, {"q6", 0.5}}, std::nullopt, 60));
   EXPECT_EQ(r.measure, plot::Measure::SigmaMin);
   XMLDocument doc;
   parse(doc, r.svg);
@@ -322,13 +334,24 @@ TEST(PlotSvg, ColourBarRangeIsTheGridMinAndMax) {
       const Eigen::VectorXd s = ref.sv(q);
       double want = 0;
       switch (m) {
-        case plot::Measure::Det: want = runtime::determinant(J); break;
-        case plot::Measure::AbsDet: want = std::fabs(runtime::determinant(J)); break;
-        case plot::Measure::SigmaMin: want = s(5); break;
-        case plot::Measure::Manipulability: want = s.prod(); break;
-        case plot::Measure::Condition: want = std::min(1e15, s(0) / s(5)); break;
+        case plot::Measure::Det:
+          want = runtime::determinant(J);
+          break;
+        case plot::Measure::AbsDet:
+          want = std::fabs(runtime::determinant(J));
+          break;
+        case plot::Measure::SigmaMin:
+          want = s(5);
+          break;
+        case plot::Measure::Manipulability:
+          want = s.prod();
+          break;
+        case plot::Measure::Condition:
+          want = std::min(1e15, s(0) / s(5));
+          break;
       }
-      const double tol = m == plot::Measure::Condition ? 1e-6 * want : 1e-9 * std::max(1e-3, std::fabs(r.max));
+      const double tol =
+          m == plot::Measure::Condition ? 1e-6 * want : 1e-9 * std::max(1e-3, std::fabs(r.max));
       EXPECT_NEAR(row[2], want, tol) << plot::measure_name(m) << " at " << row[0] << ", " << row[1];
     }
   }
@@ -339,7 +362,8 @@ std::string inflate_fixed(const std::string& z) {
   size_t bit = 16;  // after the zlib header
   auto get = [&](int n) {
     uint32_t v = 0;
-    for (int i = 0; i < n; ++i, ++bit) v |= ((static_cast<unsigned char>(z[bit / 8]) >> (bit % 8)) & 1u) << i;
+    for (int i = 0; i < n; ++i, ++bit)
+      v |= ((static_cast<unsigned char>(z[bit / 8]) >> (bit % 8)) & 1u) << i;
     return v;
   };
   auto code = [&](int n) {
@@ -347,10 +371,15 @@ std::string inflate_fixed(const std::string& z) {
     for (int i = 0; i < n; ++i) v = (v << 1) | get(1);
     return v;
   };
-  static const int lb[29] = {3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-  static const int le[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-  static const int db[30] = {1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129, 193, 257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-  static const int de[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+  static const int lb[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                             31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+  static const int le[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                             2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+  static const int db[30] = {1,    2,    3,    4,    5,    7,    9,    13,    17,    25,
+                             33,   49,   65,   97,   129,  193,  257,  385,   513,   769,
+                             1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+  static const int de[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
+                             6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
   std::string out;
   bool last = false;
   while (!last) {
@@ -367,15 +396,21 @@ std::string inflate_fixed(const std::string& z) {
     while (true) {
       uint32_t c = code(7);
       int sym;
-      if (c <= 23) sym = 256 + static_cast<int>(c);
+      if (c <= 23)
+        sym = 256 + static_cast<int>(c);
       else {
         c = (c << 1) | get(1);
-        if (c >= 0x30 && c <= 0xbf) sym = static_cast<int>(c - 0x30);
-        else if (c >= 0xc0 && c <= 0xc7) sym = 280 + static_cast<int>(c - 0xc0);
-        else sym = 144 + static_cast<int>(((c << 1) | get(1)) - 0x190);
+        if (c >= 0x30 && c <= 0xbf)
+          sym = static_cast<int>(c - 0x30);
+        else if (c >= 0xc0 && c <= 0xc7)
+          sym = 280 + static_cast<int>(c - 0xc0);
+        else
+          sym = 144 + static_cast<int>(((c << 1) | get(1)) - 0x190);
       }
-      if (sym < 256) out.push_back(static_cast<char>(sym));
-      else if (sym == 256) break;
+      if (sym < 256)
+        out.push_back(static_cast<char>(sym));
+      else if (sym == 256)
+        break;
       else {
         const int li = sym - 257;
         const int len = lb[li] + static_cast<int>(get(le[li]));
@@ -394,12 +429,18 @@ std::string base64_decode(const std::string& s) {
   int n = 0;
   for (char c : s) {
     int v;
-    if (c >= 'A' && c <= 'Z') v = c - 'A';
-    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') v = c - '0' + 52;
-    else if (c == '+') v = 62;
-    else if (c == '/') v = 63;
-    else continue;
+    if (c >= 'A' && c <= 'Z')
+      v = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      v = c - '0' + 52;
+    else if (c == '+')
+      v = 62;
+    else if (c == '/')
+      v = 63;
+    else
+      continue;
     acc = (acc << 6) | static_cast<uint32_t>(v);
     n += 6;
     if (n >= 8) {
@@ -411,7 +452,8 @@ std::string base64_decode(const std::string& s) {
 }
 
 uint32_t be32(const std::string& s, size_t at) {
-  return (static_cast<uint32_t>(static_cast<unsigned char>(s[at])) << 24) | (static_cast<unsigned char>(s[at + 1]) << 16) |
+  return (static_cast<uint32_t>(static_cast<unsigned char>(s[at])) << 24) |
+         (static_cast<unsigned char>(s[at + 1]) << 16) |
          (static_cast<unsigned char>(s[at + 2]) << 8) | static_cast<unsigned char>(s[at + 3]);
 }
 
@@ -422,7 +464,8 @@ std::vector<uint8_t> decode_png(const std::string& png, int& w, int& h) {
   for (size_t at = 8; at + 12 <= png.size();) {
     const uint32_t len = be32(png, at);
     const std::string type = png.substr(at + 4, 4);
-    if (type == "IHDR") w = static_cast<int>(be32(png, at + 8)), h = static_cast<int>(be32(png, at + 12));
+    if (type == "IHDR")
+      w = static_cast<int>(be32(png, at + 8)), h = static_cast<int>(be32(png, at + 12));
     if (type == "IDAT") idat += png.substr(at + 8, len);
     at += 12 + len;
   }
@@ -436,14 +479,18 @@ std::vector<uint8_t> decode_png(const std::string& png, int& w, int& h) {
       const int a = x >= 3 ? px[y * stride + x - 3] : 0, b = y > 0 ? px[(y - 1) * stride + x] : 0,
                 c = (x >= 3 && y > 0) ? px[(y - 1) * stride + x - 3] : 0;
       int pred = 0;
-      if (type == 1) pred = a;
-      else if (type == 2) pred = b;
-      else if (type == 3) pred = (a + b) / 2;
+      if (type == 1)
+        pred = a;
+      else if (type == 2)
+        pred = b;
+      else if (type == 3)
+        pred = (a + b) / 2;
       else if (type == 4) {
         const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
         pred = (pa <= pb && pa <= pc) ? a : (pb <= pc ? b : c);
       }
-      px[y * stride + x] = static_cast<uint8_t>(static_cast<unsigned char>(raw[y * (stride + 1) + 1 + x]) + pred);
+      px[y * stride + x] =
+          static_cast<uint8_t>(static_cast<unsigned char>(raw[y * (stride + 1) + 1 + x]) + pred);
     }
   }
   return px;
@@ -475,7 +522,8 @@ TEST(PlotSvg, HeatmapPixelsAreTheColourMapOfTheGrid) {
       }
   }
   // The writer's deflate on awkward input: long runs, no repeats, empty.
-  for (const std::string& s : {std::string(100000, 'a'), std::string("abcabcabcabcabcxyz"), std::string()}) {
+  for (const std::string& s :
+       {std::string(100000, 'a'), std::string("abcabcabcabcabcxyz"), std::string()}) {
     EXPECT_EQ(inflate_fixed(plot::zlib_compress(s)), s);
   }
 }
@@ -485,7 +533,8 @@ TEST(PlotSvg, SelfContainedValidXmlForEveryMeasureAndStyle) {
   for (plot::Measure m : {plot::Measure::Det, plot::Measure::AbsDet, plot::Measure::SigmaMin,
                           plot::Measure::Manipulability, plot::Measure::Condition})
     for (plot::Style st : {plot::Style::Heatmap, plot::Style::Contour, plot::Style::Both}) {
-      auto req = request(a, "q2", "q3", {{"q5", 0.6}}, m, 48);  // q5 = 0 would make the whole view singular
+      auto req = request(a, "q2", "q3", {{"q5", 0.6}}, m,
+                         48);  // q5 = 0 would make the whole view singular
       req.style = st;
       const auto r = plot::make_plot(a, req);
       XMLDocument doc;
@@ -506,10 +555,12 @@ TEST(PlotSvg, SelfContainedValidXmlForEveryMeasureAndStyle) {
           if (v.find("url(") != std::string::npos) {
             EXPECT_EQ(v.find("url(#"), v.find("url(")) << v;
           }
-          EXPECT_NE(std::string(at->Name()).rfind("on", 0), 0u) << "event handler attribute " << at->Name();
+          EXPECT_NE(std::string(at->Name()).rfind("on", 0), 0u)
+              << "event handler attribute " << at->Name();
         }
         if (name == "image") ++images;
-        if (name == "g" && e->Attribute("class") && std::string(e->Attribute("class")) == "contour") ++contours;
+        if (name == "g" && e->Attribute("class") && std::string(e->Attribute("class")) == "contour")
+          ++contours;
         if (name == "style") {
           EXPECT_EQ(std::string(e->GetText() ? e->GetText() : "").find("@"), std::string::npos);
         }
@@ -553,7 +604,8 @@ TEST(PlotSvg, JointValuesAndNames) {
   EXPECT_DOUBLE_EQ(parse_joint_value("0.25", R, "t"), 0.25);
   EXPECT_DOUBLE_EQ(parse_joint_value("100mm", P, "t"), 0.1);
   EXPECT_DOUBLE_EQ(parse_joint_value("0.3m", P, "t"), 0.3);
-  for (const char* bad : {"", "abc", "90degs", "pi/0", "1.2.3"}) EXPECT_THROW(parse_joint_value(bad, R, "t"), plot::PlotError) << bad;
+  for (const char* bad : {"", "abc", "90degs", "pi/0", "1.2.3"})
+    EXPECT_THROW(parse_joint_value(bad, R, "t"), plot::PlotError) << bad;
   EXPECT_THROW(parse_joint_value("90deg", P, "t"), plot::PlotError);
   const RobotSpec ur5 = parse_robot_spec_file(robot_path("ur5"));
   EXPECT_EQ(plot::find_joint(ur5, "q4", "--x"), 3);
@@ -569,7 +621,8 @@ TEST(PlotSvg, JointValuesAndNames) {
 TEST(PlotSvg, AnalysisPlotPairs) {
   auto names = [](Analysis& a) {
     std::vector<std::string> out;
-    for (auto [x, y] : analysis_plot_pairs(a)) out.push_back(a.spec.joints[x].name + "," + a.spec.joints[y].name);
+    for (auto [x, y] : analysis_plot_pairs(a))
+      out.push_back(a.spec.joints[x].name + "," + a.spec.joints[y].name);
     return out;
   };
   Analysis seed = analysis_of("seed_rrrrrp");
@@ -590,8 +643,10 @@ TEST(PlotSvg, FourHundredSquaredIsFast) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = plot::make_plot(a, req);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("400 x 400 %s plot of ur5: %.3f s (grid %.3f s)\n", plot::measure_name(m).c_str(), s, r.timings[1].second);
-    EXPECT_LT(s, 10.0);  // the figure is ~0.1-0.4 s; only a gross regression fails on a loaded machine
+    std::printf("400 x 400 %s plot of ur5: %.3f s (grid %.3f s)\n", plot::measure_name(m).c_str(),
+                s, r.timings[1].second);
+    EXPECT_LT(s,
+              10.0);  // the figure is ~0.1-0.4 s; only a gross regression fails on a loaded machine
   }
 }
 

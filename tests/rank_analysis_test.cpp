@@ -1,9 +1,9 @@
 // Rank-deficient, non-square and block-decoupled analyses against the numeric reference.
 #include <gtest/gtest.h>
-#include <kinegen/runtime/measures.hpp>
-#include <kinegen/runtime/reference.hpp>
 
 #include <Eigen/Dense>
+#include <kinegen/runtime/measures.hpp>
+#include <kinegen/runtime/reference.hpp>
 #include <random>
 
 #include "analysis/analysis.hpp"
@@ -15,10 +15,12 @@ namespace {
 
 int rank_of(const Eigen::MatrixXd& J) { return runtime::numeric_rank(J, 1e-9); }
 
-double product(const NumericEvaluator& ev, const RingFactorization& f, const std::vector<double>& q) {
+double product(const NumericEvaluator& ev, const RingFactorization& f,
+               const std::vector<double>& q) {
   auto slots = ev.slots(q);
   double x = f.sign;
-  for (const auto& g : f.factors) x *= std::pow(NumericEvaluator::eval(ev.compile(g.expr), slots), g.power);
+  for (const auto& g : f.factors)
+    x *= std::pow(NumericEvaluator::eval(ev.compile(g.expr), slots), g.power);
   return x;
 }
 
@@ -53,9 +55,9 @@ TEST_P(SeedArmGrid, RankDropConditionsHoldExactlyWhereNumericRankDrops) {
         bool any = false;
         for (auto k : d.value_sets[i]) {
           double v = k == JointValue::Kind::Zero || k == JointValue::Kind::ZeroExtension ? 0
-                     : k == JointValue::Kind::Pi                                           ? M_PI
-                     : k == JointValue::Kind::HalfPi                                       ? M_PI / 2
-                                                                                           : -M_PI / 2;
+                     : k == JointValue::Kind::Pi                                         ? M_PI
+                     : k == JointValue::Kind::HalfPi                                     ? M_PI / 2
+                                                     : -M_PI / 2;
           any |= std::fabs(std::remainder(q[j] - v, 2 * M_PI)) < 1e-12;
         }
         all &= any;
@@ -75,8 +77,9 @@ TEST_P(SeedArmGrid, RankDropConditionsHoldExactlyWhereNumericRankDrops) {
     ++points;
     drops += numeric_drop;
     if (numeric_drop != pred && mismatches++ < 5)
-      ADD_FAILURE() << "numeric rank drop " << numeric_drop << " but predicted " << pred << " at q = ["
-                    << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4] << " " << q[5] << "]";
+      ADD_FAILURE() << "numeric rank drop " << numeric_drop << " but predicted " << pred
+                    << " at q = [" << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " "
+                    << q[4] << " " << q[5] << "]";
     int j = 0;
     while (j < n && ++idx[j] == values[j].size()) idx[j++] = 0;
     if (j == n) break;
@@ -98,7 +101,8 @@ TEST_P(RankAnalysisAll, EveryRankDropSampleLosesRankAndWitnessIsNonzero) {
   int checked = 0;
   for (const auto& d : a.rank_drop->drops) {
     ASSERT_FALSE(d.sample.empty());
-    Eigen::MatrixXd J = runtime::task_jacobian(robot.table(), d.sample.data(), robot.spec.task_rows);
+    Eigen::MatrixXd J =
+        runtime::task_jacobian(robot.table(), d.sample.data(), robot.spec.task_rows);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
     EXPECT_LT(svd.singularValues()[a.generic_rank - 1], 1e-9) << d.plain[0];
     EXPECT_LT(rank_of(J), a.generic_rank);
@@ -159,7 +163,8 @@ TEST(RedundantArm, LockedJointDeterminantsEqualTheNumericMinors) {
       for (int c = 0, m = 0; c < 7; ++c)
         if (c != lj.joint) M.col(m++) = J.col(c);
       const double ref = M.determinant();
-      ASSERT_NEAR(product(ev, lj.det, q), ref, 1e-10 * (1 + std::fabs(ref))) << "lock " << lj.joint + 1;
+      ASSERT_NEAR(product(ev, lj.det, q), ref, 1e-10 * (1 + std::fabs(ref)))
+          << "lock " << lj.joint + 1;
     }
   }
 }

@@ -1,10 +1,11 @@
+#include "spec/spec_parser.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
 
 #include "spec/spec_error.hpp"
-#include "spec/spec_parser.hpp"
 
 namespace kinegen {
 namespace {
@@ -53,7 +54,8 @@ TEST(SpecParser, ErrorsNameFileLineColumnFieldAndWhatIsValid) {
   EXPECT_NE(error_of(bad).find("did you mean 'prismatic'"), std::string::npos);
   EXPECT_NE(error_of("name: x\n").find("missing 'joints'"), std::string::npos);
   EXPECT_NE(error_of("").find("empty"), std::string::npos);
-  EXPECT_NE(error_of("name: x\njoints:\n  - {type: revolute, a: L9}\n").find("parameter 'L9' is not defined"),
+  EXPECT_NE(error_of("name: x\njoints:\n  - {type: revolute, a: L9}\n")
+                .find("parameter 'L9' is not defined"),
             std::string::npos);
   EXPECT_NE(error_of("name: x\njoints: [{type: revolute}]\ntask_rows: [vx, vx]\n").find("repeated"),
             std::string::npos);
@@ -67,11 +69,30 @@ TEST(SpecParser, DecimalsAreExactAndWithinWhatTheGeneratedCodeHolds) {
   EXPECT_EQ(*parse_exact_decimal("5."), numeric(5));
   EXPECT_EQ(*parse_exact_decimal("1e6"), numeric(1000000));
   EXPECT_EQ(*parse_exact_decimal("0e99999999999999"), numeric(0));
-  EXPECT_EQ(*parse_exact_decimal("0.123456789012345"), numeric(123456789012345L, 1000000000000000L));  // 15 digits
+  EXPECT_EQ(*parse_exact_decimal("0.123456789012345"),
+            numeric(123456789012345L, 1000000000000000L));  // 15 digits
   EXPECT_EQ(*parse_exact_decimal("1e-12"), numeric(1, 1000000000000L));
-  for (const char* bad : {"1.5e6", "1e7", "1e-13", "1234567890123456", "0.43180000000000001",
-                          "1e99999999999999999999", "1e-99999999999999999999", "nan", ".nan", ".inf",
-                          "-.inf", "inf", "1e", "e3", ".", "", "-", "0x10", "1,5", "1 000", "1.2.3"})
+  for (const char* bad : {"1.5e6",
+                          "1e7",
+                          "1e-13",
+                          "1234567890123456",
+                          "0.43180000000000001",
+                          "1e99999999999999999999",
+                          "1e-99999999999999999999",
+                          "nan",
+                          ".nan",
+                          ".inf",
+                          "-.inf",
+                          "inf",
+                          "1e",
+                          "e3",
+                          ".",
+                          "",
+                          "-",
+                          "0x10",
+                          "1,5",
+                          "1 000",
+                          "1.2.3"})
     EXPECT_FALSE(parse_exact_decimal(bad)) << bad;
 }
 
@@ -85,7 +106,7 @@ TEST(SpecParser, AnglesAreReducedToOneTurnButLimitsAreKeptAsWritten) {
   EXPECT_EQ(s.joints[0].theta.number, GiNaC::numeric(1, 2));
   EXPECT_DOUBLE_EQ(s.joints[0].limits->second, 340 * M_PI / 180);
   EXPECT_EQ(s.joints[1].alpha.number, GiNaC::numeric(-4, 9));  // 1e6 deg = 2777 turns + 280 deg
-  EXPECT_EQ(s.joints[1].theta.number, GiNaC::numeric(1));       // -pi is pi
+  EXPECT_EQ(s.joints[1].theta.number, GiNaC::numeric(1));      // -pi is pi
   EXPECT_DOUBLE_EQ(s.joints[1].limits->first, -2 * M_PI);
 }
 
@@ -95,12 +116,13 @@ TEST(SpecParser, UnusedParametersAreWarningsWithTheirPosition) {
       "  - {type: prismatic, a: a2, limits: [0, lim]}\n",
       "x.yaml");
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_EQ(s.warnings[0], "x.yaml:4:3: warning: parameter 'L9' is defined but not used by any joint");
+  EXPECT_EQ(s.warnings[0],
+            "x.yaml:4:3: warning: parameter 'L9' is defined but not used by any joint");
 }
 
 TEST(SpecParser, ShippedRobotsHaveNoWarnings) {
-  for (const char* r : {"iiwa7", "planar3r", "puma560", "rx90", "scara", "seed_rrrrrp", "seed_rrrrrr",
-                        "stanford", "ur5"}) {
+  for (const char* r : {"iiwa7", "planar3r", "puma560", "rx90", "scara", "seed_rrrrrp",
+                        "seed_rrrrrr", "stanford", "ur5"}) {
     RobotSpec s = parse_robot_spec_file(std::string(KINEGEN_ROBOTS_DIR) + "/" + r + ".yaml");
     EXPECT_TRUE(s.warnings.empty()) << r << ": " << (s.warnings.empty() ? "" : s.warnings[0]);
   }
@@ -120,7 +142,9 @@ TEST(SpecParser, NamesEndingInDegOrContainingPiAreParameters) {
 
 TEST(SpecParser, AliasesAreExpandedOnlyUpToTheNodeLimit) {
   // A few aliases are fine ...
-  EXPECT_EQ(parse_robot_spec_text("name: x\njoints: [&r {type: revolute, a: 0}, *r]\n", "ok.yaml").dof(), 2);
+  EXPECT_EQ(
+      parse_robot_spec_text("name: x\njoints: [&r {type: revolute, a: 0}, *r]\n", "ok.yaml").dof(),
+      2);
   // ... a billion nodes are refused quickly, without expanding them.
   std::string text = "name: x\ndescription: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
   for (int i = 1; i < 9; ++i) {
@@ -142,10 +166,12 @@ TEST(SpecParser, FileErrors) {
     }
     return std::string();
   };
-  EXPECT_EQ(file_error("/nonexistent/robot.yaml"), "/nonexistent/robot.yaml: cannot open the robot spec: no such file");
+  EXPECT_EQ(file_error("/nonexistent/robot.yaml"),
+            "/nonexistent/robot.yaml: cannot open the robot spec: no such file");
   EXPECT_EQ(file_error(KINEGEN_ROBOTS_DIR),
-            std::string(KINEGEN_ROBOTS_DIR) + ": is a directory, not a robot spec file (give a .yaml file such as "
-                                              "robots/ur5.yaml)");
+            std::string(KINEGEN_ROBOTS_DIR) +
+                ": is a directory, not a robot spec file (give a .yaml file such as "
+                "robots/ur5.yaml)");
   EXPECT_EQ(file_error(""), "kinegen: the spec path is empty");
 }
 

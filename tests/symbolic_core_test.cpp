@@ -1,8 +1,8 @@
 // The symbolic core against the runtime's independent numeric reference, for every robot.
 #include <gtest/gtest.h>
+
 #include <kinegen/runtime/measures.hpp>
 #include <kinegen/runtime/reference.hpp>
-
 #include <random>
 
 #include "analysis/analysis.hpp"
@@ -44,7 +44,8 @@ TEST_P(SymbolicCore, ForwardKinematicsAndJacobianMatchReference) {
     for (int i = 0; i < n; ++i)
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 4; ++c)
-          eT = std::max(eT, std::fabs(NumericEvaluator::eval(T[i][4 * r + c], slots) - frames[i](r, c)));
+          eT = std::max(
+              eT, std::fabs(NumericEvaluator::eval(T[i][4 * r + c], slots) - frames[i](r, c)));
     auto Jr = runtime::jacobian(robot.table(), q.data());
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < n; ++c)
@@ -97,12 +98,14 @@ TEST_P(SymbolicCore, ProductOfFactorsEqualsNumericDeterminant) {
     auto slots = ev.slots(q);
     double got = analysis.factorization.sign;
     for (size_t i = 0; i < fs.size(); ++i)
-      got *= std::pow(NumericEvaluator::eval(fs[i], slots), analysis.factorization.factors[i].power);
+      got *=
+          std::pow(NumericEvaluator::eval(fs[i], slots), analysis.factorization.factors[i].power);
     double ref = runtime::determinant(ref_task_jacobian(q));
     pairs.emplace_back(got, ref);
     scale = std::max(scale, std::fabs(ref));
   }
-  for (auto [got, ref] : pairs) ASSERT_NEAR(got, ref, 1e-10 * std::max(std::fabs(ref), 1e-3 * scale));
+  for (auto [got, ref] : pairs)
+    ASSERT_NEAR(got, ref, 1e-10 * std::max(std::fabs(ref), 1e-3 * scale));
 }
 
 TEST_P(SymbolicCore, EverySolutionSetIsSingular) {

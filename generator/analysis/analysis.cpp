@@ -1,11 +1,11 @@
 #include "analysis/analysis.hpp"
 
-#include "symbolic/exact_rank.hpp"
-
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <random>
+
+#include "symbolic/exact_rank.hpp"
 
 namespace kinegen {
 
@@ -67,11 +67,13 @@ std::vector<std::string> explain_structure(const Ring& ring, const Chain& chain,
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       if (revolute(i) && revolute(j) && coincident(i, j))
-        out.push_back("the axes of joints " + names(ring, {i, j}) +
-                      " coincide: columns " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-                      " of J are identical, so " + names(ring, {i, j}) + " move the arm the same way");
+        out.push_back("the axes of joints " + names(ring, {i, j}) + " coincide: columns " +
+                      std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+                      " of J are identical, so " + names(ring, {i, j}) +
+                      " move the arm the same way");
       if (!revolute(i) && !revolute(j) && parallel(i, j))
-        out.push_back("prismatic joints " + names(ring, {i, j}) + " slide along parallel axes: their columns of J are equal");
+        out.push_back("prismatic joints " + names(ring, {i, j}) +
+                      " slide along parallel axes: their columns of J are equal");
     }
   std::vector<bool> grouped(n, false);
   for (int i = 0; i < n; ++i) {
@@ -81,7 +83,8 @@ std::vector<std::string> explain_structure(const Ring& ring, const Chain& chain,
       if (revolute(j) && parallel(i, j)) g.push_back(j);
     for (int j : g) grouped[j] = true;
     if (g.size() > 3)
-      out.push_back(std::to_string(g.size()) + " revolute axes are parallel (joints " + names(ring, g) +
+      out.push_back(std::to_string(g.size()) + " revolute axes are parallel (joints " +
+                    names(ring, g) +
                     "): parallel axes contribute at most 3 independent motions (one rotation, two "
                     "translations)");
   }
@@ -103,7 +106,8 @@ std::string Analysis::pose_name(int pose) const {
 }
 
 Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
-  const Budget budget(opt.max_seconds, opt.max_terms);  // checked in the long loops and between phases
+  const Budget budget(opt.max_seconds,
+                      opt.max_terms);  // checked in the long loops and between phases
   const Budget::Scope budget_scope(budget);
   Progress progress(opt.quiet);
   Analysis a;
@@ -124,7 +128,9 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
   budget_check("Jacobian");
   progress.phase("generic rank");
   std::mt19937_64 rng(12345);
-  for (int k = 0; k < 3; ++k) a.generic_rank = std::max(a.generic_rank, exact_rank(task, random_rational_point(ring, rng)).rank);
+  for (int k = 0; k < 3; ++k)
+    a.generic_rank =
+        std::max(a.generic_rank, exact_rank(task, random_rational_point(ring, rng)).rank);
 
   a.roles = joint_roles(ring);
   if (a.square) {
@@ -154,14 +160,17 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
   }
   if (!a.square || a.identically_singular) {
     progress.phase("rank drop");
-    const SymMatrix& J = a.square ? a.det_frame.J
-                                  : (task.size() == 6 ? choose_determinant_frame(ring, a.chain, spec.task_rows).J : task);
+    const SymMatrix& J =
+        a.square
+            ? a.det_frame.J
+            : (task.size() == 6 ? choose_determinant_frame(ring, a.chain, spec.task_rows).J : task);
     a.rank_drop = analyze_rank_drop(ring, J, a.generic_rank, a.roles);
   }
   progress.finish();
   a.timings = progress.timings();
   if (opt.print_timings)
-    for (const auto& [phase, seconds] : a.timings) std::fprintf(stderr, "kinegen: phase %-20s %9.3f ms\n", phase.c_str(), seconds * 1e3);
+    for (const auto& [phase, seconds] : a.timings)
+      std::fprintf(stderr, "kinegen: phase %-20s %9.3f ms\n", phase.c_str(), seconds * 1e3);
   return a;
 }
 

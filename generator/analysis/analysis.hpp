@@ -21,10 +21,9 @@ namespace kinegen {
 struct AnalysisOptions {
   bool quiet = false;
   double max_seconds = 0;  // 0: no limit. Past it the analysis stops with AnalysisLimitError.
-  long max_terms = 0;      // terms per intermediate expression; 0: kDefaultMaxTerms (never unlimited)
+  long max_terms = 0;  // terms per intermediate expression; 0: kDefaultMaxTerms (never unlimited)
   bool print_timings = false;  // phase timings on stderr
 };
-
 
 struct Analysis {
   RobotSpec spec;
@@ -44,7 +43,7 @@ struct Analysis {
   std::optional<BlockAnalysis> blocks;        // 6x6 arms: det J11, det J22, spherical wrist
   std::optional<RankAnalysis> rank_drop;      // non-square or identically singular task J
   std::vector<std::pair<std::string, double>> timings;
-  std::string pose_name(int pose) const;      // "frame 3", "tool frame", "joint 4 axis frame"
+  std::string pose_name(int pose) const;  // "frame 3", "tool frame", "joint 4 axis frame"
 };
 
 Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt = {});

@@ -39,7 +39,8 @@ SymMatrix block(const SymMatrix& J, int r0, int c0) {
 }  // namespace
 
 std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, const ex& det,
-                                            const DeterminantFrame& det_frame, const JointRoles& roles) {
+                                            const DeterminantFrame& det_frame,
+                                            const JointRoles& roles) {
   const int n = static_cast<int>(chain.joint_op.size());
   if (n != 6) return std::nullopt;
   BlockAnalysis out;
@@ -62,7 +63,8 @@ std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, cons
       std::vector<double> q(6);
       for (auto& x : q) x = u(rng);
       auto eval3 = [&](const std::array<ex, 3>& v) {
-        return Eigen::Vector3d(ring.evaluate(v[0], q), ring.evaluate(v[1], q), ring.evaluate(v[2], q));
+        return Eigen::Vector3d(ring.evaluate(v[0], q), ring.evaluate(v[1], q),
+                               ring.evaluate(v[2], q));
       };
       std::vector<Line> L;
       for (int j = 3; j < 6; ++j) {
@@ -80,9 +82,11 @@ std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, cons
         it = (eval3(base[*it].p) - *c).norm() < 1e-9 ? std::next(it) : at_centre.erase(it);
     }
     if (meets && !at_centre.empty()) wrist_pose = *at_centre.begin();
-    out.wrist_reason = meets ? (wrist_pose ? "the axes of joints 4, 5 and 6 meet in one point, the wrist centre"
-                                           : "the axes of joints 4, 5 and 6 meet in one point, but no frame origin is there")
-                             : "the axes of joints 4, 5 and 6 do not meet in one point";
+    out.wrist_reason =
+        meets ? (wrist_pose ? "the axes of joints 4, 5 and 6 meet in one point, the wrist centre"
+                            : "the axes of joints 4, 5 and 6 meet in one point, but no frame "
+                              "origin is there")
+              : "the axes of joints 4, 5 and 6 do not meet in one point";
   } else {
     out.wrist_reason = "joints 4 to 6 are not all revolute";
   }
@@ -116,8 +120,10 @@ std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, cons
   out.det_J22 = factor_in_ring(ring, d22);
   out.product_equals_det = ring.reduce(d11 * d22 - det).is_zero();
   uint64_t seed = 300;
-  for (const auto& f : out.det_J11.factors) out.J11_conditions.push_back(describe_factor(ring, f, roles, seed++));
-  for (const auto& f : out.det_J22.factors) out.J22_conditions.push_back(describe_factor(ring, f, roles, seed++));
+  for (const auto& f : out.det_J11.factors)
+    out.J11_conditions.push_back(describe_factor(ring, f, roles, seed++));
+  for (const auto& f : out.det_J22.factors)
+    out.J22_conditions.push_back(describe_factor(ring, f, roles, seed++));
   return out;
 }
 

@@ -12,8 +12,8 @@ namespace kinegen {
 
 struct BlockAnalysis {
   bool spherical_wrist = false;
-  std::string wrist_reason;  // why it is, or is not, spherical
-  int frame = 0, point = 0;  // pose indices the blocks are taken in
+  std::string wrist_reason;            // why it is, or is not, spherical
+  int frame = 0, point = 0;            // pose indices the blocks are taken in
   RingFactorization det_J11, det_J22;  // linear rows x joints 1-3; angular rows x joints 4-6
   std::vector<SingularCondition> J11_conditions, J22_conditions;
   bool product_equals_det = false;  // det J11 * det J22 == det J in normal form
@@ -21,6 +21,7 @@ struct BlockAnalysis {
 
 // For 6-joint arms with all six task rows; nullopt otherwise.
 std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, const ex& det,
-                                            const DeterminantFrame& det_frame, const JointRoles& roles);
+                                            const DeterminantFrame& det_frame,
+                                            const JointRoles& roles);
 
 }  // namespace kinegen

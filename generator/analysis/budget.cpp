@@ -1,7 +1,5 @@
 #include "analysis/budget.hpp"
 
-#include "symbolic/kinematics.hpp"  // term_count
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +7,8 @@
 #include <cstdio>
 #include <mutex>
 #include <thread>
+
+#include "symbolic/kinematics.hpp"  // term_count
 
 namespace kinegen {
 
@@ -43,9 +43,11 @@ void Budget::check_time(const char* phase) const {
   if (max_seconds_ <= 0) return;
   const double t = elapsed_seconds();
   if (t > max_seconds_)
-    throw AnalysisLimitError("analysis stopped after " + seconds_text(t) + " s in phase '" + phase +
-                             "' (--max-seconds " + seconds_text(max_seconds_) + "): " + budget_advice() +
-                             " (--max-seconds)");
+    throw AnalysisLimitError(
+        "analysis stopped after " + seconds_text(t) + " s in phase '" + phase +
+        "' (--max-seconds " + seconds_text(max_seconds_) +
+        (max_seconds_ == kDefaultMaxSeconds ? ", the default; 0 for no limit" : "") +
+        "): " + budget_advice() + " (--max-seconds)");
 }
 
 void Budget::check_terms(std::size_t terms, const char* phase) const {
@@ -91,8 +93,8 @@ Watchdog::Watchdog(double limit, double grace, int exit_status) {
     if (s->cv.wait_until(lock, deadline, [s] { return s->done; })) return;
     // The analysis is stuck inside one long computation: leave now. Nothing has been written yet.
     const std::string msg = "kinegen: analysis stopped after " + seconds_text(seconds) +
-                            " s, inside one long computation (--max-seconds " + seconds_text(limit) +
-                            "): " + budget_advice() + " (--max-seconds)\n";
+                            " s, inside one long computation (--max-seconds " +
+                            seconds_text(limit) + "): " + budget_advice() + " (--max-seconds)\n";
     [[maybe_unused]] ssize_t n = ::write(2, msg.data(), msg.size());
     ::_exit(exit_status);
   });

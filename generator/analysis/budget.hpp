@@ -24,6 +24,11 @@ struct AnalysisLimitError : std::runtime_error {
 // million-term GiNaC expression takes gigabytes.
 inline constexpr long kDefaultMaxTerms = 200000;
 
+// The command line's time limit unless --max-seconds says otherwise (0: none). The shipped robots
+// take under a second; without a default, a fully symbolic general 6R arm inside somebody's build
+// (kinegen_generate) would run on without end instead of failing with advice.
+inline constexpr double kDefaultMaxSeconds = 600;
+
 class Budget {
  public:
   // max_seconds <= 0: no time limit; max_terms <= 0: kDefaultMaxTerms.
@@ -63,7 +68,8 @@ std::string budget_advice();
 
 // A hard wall-clock deadline for code that cannot check the budget itself (one GiNaC factor()
 // call, say): past the limit and a grace period it prints the limit message on stderr and ends
-// the process with `exit_status`. Only for the CLI, around the analysis, before any output file is written.
+// the process with `exit_status`. Only for the CLI, around the analysis, before any output file is
+// written.
 class Watchdog {
  public:
   // Fires `grace` seconds after `limit` (the --max-seconds value); limit <= 0: does nothing.

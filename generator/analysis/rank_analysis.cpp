@@ -50,29 +50,40 @@ Statement value_statement(const Ring& ring, int joint, const std::vector<Kind>& 
   if (kinds.size() == 2 && has(Kind::HalfPi) && has(Kind::MinusHalfPi))
     return {q + " = +-pi/2", "cos(" + q + ")", q + " = \\pm\\pi/2"};
   switch (kinds.front()) {
-    case Kind::Zero: return {q + " = 0", "1 - cos(" + q + ")", q + " = 0"};
-    case Kind::Pi: return {q + " = pi", "1 + cos(" + q + ")", q + " = \\pi"};
-    case Kind::HalfPi: return {q + " = pi/2", "1 - sin(" + q + ")", q + " = \\pi/2"};
-    default: return {q + " = -pi/2", "1 + sin(" + q + ")", q + " = -\\pi/2"};
+    case Kind::Zero:
+      return {q + " = 0", "1 - cos(" + q + ")", q + " = 0"};
+    case Kind::Pi:
+      return {q + " = pi", "1 + cos(" + q + ")", q + " = \\pi"};
+    case Kind::HalfPi:
+      return {q + " = pi/2", "1 - sin(" + q + ")", q + " = \\pi/2"};
+    default:
+      return {q + " = -pi/2", "1 + sin(" + q + ")", q + " = -\\pi/2"};
   }
 }
 
 double kind_value(Kind k) {
   switch (k) {
-    case Kind::Zero: return 0;
-    case Kind::Pi: return M_PI;
-    case Kind::HalfPi: return M_PI / 2;
-    case Kind::MinusHalfPi: return -M_PI / 2;
-    case Kind::ZeroExtension: return 0;
+    case Kind::Zero:
+      return 0;
+    case Kind::Pi:
+      return M_PI;
+    case Kind::HalfPi:
+      return M_PI / 2;
+    case Kind::MinusHalfPi:
+      return -M_PI / 2;
+    case Kind::ZeroExtension:
+      return 0;
   }
   return 0;
 }
 
 // Exact rank on the set where `values` hold, at two random rational points of the rest.
-int rank_on(const Ring& ring, const SymMatrix& J, const std::vector<JointValue>& values, std::mt19937_64& rng) {
+int rank_on(const Ring& ring, const SymMatrix& J, const std::vector<JointValue>& values,
+            std::mt19937_64& rng) {
   exmap fixed = substitution(ring, values);
   int r = 0;
-  for (int k = 0; k < 2; ++k) r = std::max(r, exact_rank(J, random_rational_point(ring, rng, fixed)).rank);
+  for (int k = 0; k < 2; ++k)
+    r = std::max(r, exact_rank(J, random_rational_point(ring, rng, fixed)).rank);
   return r;
 }
 
@@ -116,11 +127,11 @@ std::vector<std::string> explain_null_space(const Ring& ring, const SymMatrix& J
       const auto& b = ring.joints()[nz[1]].name;
       // (1, -1) in the null space: the two columns are equal, so the joints do the same thing.
       const bool equal_columns = B(r, nz[0]) * B(r, nz[1]) < 0;
-      out.push_back(equal_columns
-                        ? a + " and " + b + " move the arm the same way (equal columns of J): " + a +
-                              "' = -" + b + "' leaves the tool still"
-                        : a + " and " + b + " move the arm in opposite ways: " + a + "' = " + b +
-                              "' leaves the tool still");
+      out.push_back(equal_columns ? a + " and " + b +
+                                        " move the arm the same way (equal columns of J): " + a +
+                                        "' = -" + b + "' leaves the tool still"
+                                  : a + " and " + b + " move the arm in opposite ways: " + a +
+                                        "' = " + b + "' leaves the tool still");
     } else {
       std::string js, v;
       for (int c : nz) {
@@ -154,7 +165,8 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   ra.rank = rank;
   const int m = static_cast<int>(J.size()), n = J.empty() ? 0 : static_cast<int>(J[0].size());
   std::mt19937_64 rng(2718);
-  for (int k = 0; k < 3 && ra.witness.rank < rank; ++k) ra.witness = exact_rank(J, random_rational_point(ring, rng));
+  for (int k = 0; k < 3 && ra.witness.rank < rank; ++k)
+    ra.witness = exact_rank(J, random_rational_point(ring, rng));
   ra.null_motion = explain_null_space(ring, J, rank);
   if (rank == 0) return ra;
 
@@ -176,7 +188,8 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
           if (std::find(cols.begin(), cols.end(), j) == cols.end()) lj.joint = j;
         lj.det = f;
         uint64_t seed = 100 + lj.joint;
-        for (const auto& g : f.factors) lj.conditions.push_back(describe_factor(ring, g, roles, seed++));
+        for (const auto& g : f.factors)
+          lj.conditions.push_back(describe_factor(ring, g, roles, seed++));
         ra.locked.push_back(std::move(lj));
       };
       if (minor.is_zero() && locked_joints) add_locked(factor_in_ring(ring, minor));
@@ -219,7 +232,8 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     if (ring.joints()[j].type == JointType::Prismatic) {
       atoms.push_back({j, Kind::ZeroExtension});
     } else {
-      for (Kind k : {Kind::Zero, Kind::Pi, Kind::HalfPi, Kind::MinusHalfPi}) atoms.push_back({j, k});
+      for (Kind k : {Kind::Zero, Kind::Pi, Kind::HalfPi, Kind::MinusHalfPi})
+        atoms.push_back({j, k});
     }
   }
   auto covered_by_common = [&](const JointValue& a) {
@@ -236,7 +250,9 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     for (const auto& f : found) {
       bool all = true;
       for (const auto& a : f)
-        all &= std::any_of(cand.begin(), cand.end(), [&](const JointValue& b) { return b.joint == a.joint && b.kind == a.kind; });
+        all &= std::any_of(cand.begin(), cand.end(), [&](const JointValue& b) {
+          return b.joint == a.joint && b.kind == a.kind;
+        });
       if (all) return true;
     }
     return false;
@@ -254,7 +270,9 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     }
     for (size_t i = start; i < atoms.size(); ++i) {
       if (covered_by_common(atoms[i])) continue;
-      if (std::any_of(cur.begin(), cur.end(), [&](const JointValue& b) { return b.joint == atoms[i].joint; })) continue;
+      if (std::any_of(cur.begin(), cur.end(),
+                      [&](const JointValue& b) { return b.joint == atoms[i].joint; }))
+        continue;
       cur.push_back(atoms[i]);
       search(i + 1, size);
       cur.pop_back();
@@ -275,7 +293,8 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   }
   auto pair_of = [](Kind a, Kind b) {
     return (a == Kind::Zero && b == Kind::Pi) || (a == Kind::Pi && b == Kind::Zero) ||
-           (a == Kind::HalfPi && b == Kind::MinusHalfPi) || (a == Kind::MinusHalfPi && b == Kind::HalfPi);
+           (a == Kind::HalfPi && b == Kind::MinusHalfPi) ||
+           (a == Kind::MinusHalfPi && b == Kind::HalfPi);
   };
   for (bool merged = true; merged;) {
     merged = false;
@@ -288,11 +307,15 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
         bool same_joints = true;
         for (auto& [j, ks] : A) {
           auto it = B.find(j);
-          if (it == B.end()) { same_joints = false; break; }
+          if (it == B.end()) {
+            same_joints = false;
+            break;
+          }
           if (it->second != ks) differ = j, ++ndiff;
         }
         if (!same_joints || ndiff != 1) continue;
-        if (A[differ].size() != 1 || B[differ].size() != 1 || !pair_of(A[differ][0], B[differ][0])) continue;
+        if (A[differ].size() != 1 || B[differ].size() != 1 || !pair_of(A[differ][0], B[differ][0]))
+          continue;
         A[differ].push_back(B[differ][0]);
         std::sort(A[differ].begin(), A[differ].end());
         conjs[i].rank = std::min(conjs[i].rank, conjs[k].rank);
@@ -319,15 +342,18 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     });
     d.cls = wrist ? "wrist" : "other";
     d.sample.resize(n);
-    for (int j = 0; j < n; ++j) d.sample[j] = ring.joints()[j].type == JointType::Revolute ? u(rng) : 0.2;
+    for (int j = 0; j < n; ++j)
+      d.sample[j] = ring.joints()[j].type == JointType::Revolute ? u(rng) : 0.2;
     for (const auto& v : d.values) d.sample[v.joint] = kind_value(v.kind);
     ra.drops.push_back(d);
   }
   ra.search_statement =
       "searched every conjunction of up to " + std::to_string(max_size) +
-      " simple joint values on distinct joints (revolute q in {0, pi/2, pi, -pi/2}, prismatic q = 0), "
+      " simple joint values on distinct joints (revolute q in {0, pi/2, pi, -pi/2}, prismatic q = "
+      "0), "
       "exactly (rank over Q at random rational points of the other joints); rank drops that need "
-      "other special values, or more joints at special values at once, are not covered by this search";
+      "other special values, or more joints at special values at once, are not covered by this "
+      "search";
   return ra;
 }
 

@@ -19,9 +19,10 @@ struct RankDrop {
   int rank = 0;                       // exact rank on that set (at a random rational point of it)
   std::string source;                 // "common factor of the minors" | "joint-value search"
   std::string cls;
-  std::vector<double> sample;         // a configuration on the set
-  std::vector<JointValue> values;     // joint-value search: the conjunction (one value per joint)
-  std::vector<std::vector<JointValue::Kind>> value_sets;  // per conjunction entry: the merged values
+  std::vector<double> sample;      // a configuration on the set
+  std::vector<JointValue> values;  // joint-value search: the conjunction (one value per joint)
+  std::vector<std::vector<JointValue::Kind>>
+      value_sets;  // per conjunction entry: the merged values
 };
 
 struct LockedJoint {  // n > 6: the square sub-arm with one joint locked

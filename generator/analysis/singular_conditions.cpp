@@ -92,7 +92,8 @@ SolutionSet solve(const Ring& ring, const ex& f) {
         if (E.is_zero()) {
           out.statement = {q + " = 0 (zero extension)", q + " = 0", qtex + " = 0"};
         } else {
-          out.statement = {q + " = " + to_string(sol), q + " = " + to_string(sol), qtex + " = " + to_string(sol)};
+          out.statement = {q + " = " + to_string(sol), q + " = " + to_string(sol),
+                           qtex + " = " + to_string(sol)};
         }
         return out;
       }
@@ -112,23 +113,27 @@ SolutionSet solve(const Ring& ring, const ex& f) {
         }
         Statement a = poly_statement(ring, A), b = poly_statement(ring, B);
         Statement ma = poly_statement(ring, -A);
-        const double av = at_defaults(ring, A), bv = at_defaults(ring, B), evv = at_defaults(ring, E);
+        const double av = at_defaults(ring, A), bv = at_defaults(ring, B),
+                     evv = at_defaults(ring, E);
         if (E.is_zero()) {
           const double q0 = std::atan2(-av, bv);
           out.values = {wrap(q0), wrap(q0 + M_PI)};
-          out.statement = {q + " = atan2(" + ma.text + ", " + b.text + ") mod pi  [" + fmt_angle(out.values[0]) + "]",
-                           q + " = atan2(" + ma.plain + ", " + b.plain + ") mod pi",
-                           qtex + " = \\operatorname{atan2}(" + ma.latex + ", " + b.latex + ") \\bmod \\pi"};
+          out.statement = {
+              q + " = atan2(" + ma.text + ", " + b.text + ") mod pi  [" + fmt_angle(out.values[0]) +
+                  "]",
+              q + " = atan2(" + ma.plain + ", " + b.plain + ") mod pi",
+              qtex + " = \\operatorname{atan2}(" + ma.latex + ", " + b.latex + ") \\bmod \\pi"};
           return out;
         }
         Statement me = poly_statement(ring, -E);
         const double R = std::hypot(av, bv);
-        const std::string t = q + " = atan2(" + b.text + ", " + a.text + ") +- acos((" + me.text + ")/sqrt((" +
-                              a.text + ")^2 + (" + b.text + ")^2))";
-        const std::string p = q + " = atan2(" + b.plain + ", " + a.plain + ") +- acos((" + me.plain +
-                              ")/sqrt((" + a.plain + ")^2 + (" + b.plain + ")^2))";
-        const std::string l = qtex + " = \\operatorname{atan2}(" + b.latex + ", " + a.latex + ") \\pm \\arccos\\frac{" +
-                              me.latex + "}{\\sqrt{(" + a.latex + ")^2 + (" + b.latex + ")^2}}";
+        const std::string t = q + " = atan2(" + b.text + ", " + a.text + ") +- acos((" + me.text +
+                              ")/sqrt((" + a.text + ")^2 + (" + b.text + ")^2))";
+        const std::string p = q + " = atan2(" + b.plain + ", " + a.plain + ") +- acos((" +
+                              me.plain + ")/sqrt((" + a.plain + ")^2 + (" + b.plain + ")^2))";
+        const std::string l = qtex + " = \\operatorname{atan2}(" + b.latex + ", " + a.latex +
+                              ") \\pm \\arccos\\frac{" + me.latex + "}{\\sqrt{(" + a.latex +
+                              ")^2 + (" + b.latex + ")^2}}";
         if (std::fabs(evv) <= R) {
           const double phi = std::atan2(bv, av), w = std::acos(-evv / R);
           out.values = {wrap(phi + w), wrap(phi - w)};
@@ -149,13 +154,15 @@ SolutionSet solve(const Ring& ring, const ex& f) {
 }
 
 // A configuration on the zero set: random other joints, then a sign change along one joint.
-std::vector<double> sample_on(const Ring& ring, const ex& f, const SolutionSet& sol, uint64_t seed) {
+std::vector<double> sample_on(const Ring& ring, const ex& f, const SolutionSet& sol,
+                              uint64_t seed) {
   const int n = static_cast<int>(ring.joints().size());
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ang(-M_PI, M_PI), ext(0.05, 0.5);
   auto random_q = [&] {
     std::vector<double> q(n);
-    for (int i = 0; i < n; ++i) q[i] = ring.joints()[i].type == JointType::Revolute ? ang(rng) : ext(rng);
+    for (int i = 0; i < n; ++i)
+      q[i] = ring.joints()[i].type == JointType::Revolute ? ang(rng) : ext(rng);
     return q;
   };
   if (sol.kind == SolutionSet::Kind::JointValues && !sol.values.empty()) {
@@ -182,8 +189,10 @@ std::vector<double> sample_on(const Ring& ring, const ex& f, const SolutionSet& 
         double a = x0, b = x1, ga = g0;
         for (int it = 0; it < 80; ++it) {
           double m = 0.5 * (a + b), gm = g(m);
-          if ((ga <= 0) == (gm <= 0)) a = m, ga = gm;
-          else b = m;
+          if ((ga <= 0) == (gm <= 0))
+            a = m, ga = gm;
+          else
+            b = m;
         }
         q[j] = 0.5 * (a + b);
         return q;
@@ -205,12 +214,13 @@ JointRoles joint_roles(const Ring& ring) {
 }
 
 std::string JointRoles::describe(const Ring& ring) const {
-  std::string s = "wrist = depends only on the last three joints (" +
-                  (wrist.empty() ? std::string("none: fewer than six joints") : joint_list(ring, wrist)) +
-                  "); shoulder = involves the second joint but not the first nor only wrist joints "
-                  "(six or more joints); elbow = only arm joints after the first (fewer than six "
-                  "joints: any arm joint after the first); parameter = link parameters only (a design "
-                  "degeneracy); other = everything else";
+  std::string s =
+      "wrist = depends only on the last three joints (" +
+      (wrist.empty() ? std::string("none: fewer than six joints") : joint_list(ring, wrist)) +
+      "); shoulder = involves the second joint but not the first nor only wrist joints "
+      "(six or more joints); elbow = only arm joints after the first (fewer than six "
+      "joints: any arm joint after the first); parameter = link parameters only (a design "
+      "degeneracy); other = everything else";
   return s;
 }
 
@@ -241,7 +251,8 @@ SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRo
     c.class_rule = "involves the first joint";
   } else if (n >= 6 && std::find(js.begin(), js.end(), 1) != js.end()) {
     c.cls = "shoulder";
-    c.class_rule = "involves the second joint (" + joint_list(ring, js) + "): where the wrist meets the first axis";
+    c.class_rule = "involves the second joint (" + joint_list(ring, js) +
+                   "): where the wrist meets the first axis";
   } else if (std::any_of(js.begin(), js.end(), in_wrist)) {
     c.cls = "other";
     c.class_rule = "mixes arm and wrist joints " + joint_list(ring, js);

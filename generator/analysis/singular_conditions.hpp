@@ -15,16 +15,16 @@ struct Statement {  // one statement in each output notation
 
 struct SolutionSet {
   enum class Kind { Never, JointValues, Implicit, Always } kind = Kind::Never;
-  int joint = -1;                     // JointValues: which joint
-  std::vector<double> values;         // JointValues: the joint's values at the default parameters
-  Statement statement;                // "q5 in {0, pi}", "never, unless a2 = 0", "implicit surface"
+  int joint = -1;              // JointValues: which joint
+  std::vector<double> values;  // JointValues: the joint's values at the default parameters
+  Statement statement;         // "q5 in {0, pi}", "never, unless a2 = 0", "implicit surface"
 };
 
 struct SingularCondition {
   RingFactor factor;
-  ex display;                // factor with angle sums, for printing (equal to factor.expr)
-  std::string cls;           // constant | parameter | wrist | elbow | shoulder | other
-  std::string class_rule;    // the rule that gave the class, in words
+  ex display;              // factor with angle sums, for printing (equal to factor.expr)
+  std::string cls;         // constant | parameter | wrist | elbow | shoulder | other
+  std::string class_rule;  // the rule that gave the class, in words
   SolutionSet solution;
   std::vector<double> sample;  // a singular configuration (empty where there is none)
 };

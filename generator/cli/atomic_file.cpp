@@ -46,13 +46,17 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
   namespace fs = std::filesystem;
   const std::string prefix = "." + filename + ".tmp.";
   std::error_code ec;
-  for (fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec), end; !ec && it != end; it.increment(ec)) {
+  for (fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
     const std::string n = it->path().filename().string();
     if (n.rfind(prefix, 0) != 0) continue;
     const std::string digits = n.substr(prefix.size());
-    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
     const pid_t pid = static_cast<pid_t>(std::stol(digits));
-    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH)
+      continue;  // alive, or not ours to judge
     ::unlink(it->path().c_str());
   }
 }
@@ -62,7 +66,8 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
 void write_file_atomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  if (target.filename().empty()) throw OutputError("cannot write '" + path + "': it names a directory");
+  if (target.filename().empty())
+    throw OutputError("cannot write '" + path + "': it names a directory");
   // An existing device or pipe (-o /dev/stdout) is written directly: there is nothing to replace.
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {

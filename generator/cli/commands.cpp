@@ -1,16 +1,15 @@
 #include "cli/commands.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "analysis/analysis.hpp"
+#include "cli/analysis_run.hpp"
 #include "cli/atomic_file.hpp"
 #include "codegen/emit_robot.hpp"
 #include "plot/analysis_plots.hpp"
 #include "report/report.hpp"
-#include "spec/spec_parser.hpp"
 
 namespace kinegen::cli {
 
@@ -19,19 +18,8 @@ namespace {
 struct Parsed {
   std::string spec, output, format = "text", plots_dir;
   bool quiet = false, frames = false, timings = false, velocities = false;
-  double max_seconds = 0;
-  long max_terms = 0;
+  Limits limits;
 };
-
-double number_arg(const std::string& opt, const std::string& v) {
-  try {
-    size_t used = 0;
-    double x = std::stod(v, &used);
-    if (used == v.size() && x >= 0) return x;
-  } catch (const std::exception&) {
-  }
-  throw UsageError(opt + " needs a non-negative number; found '" + v + "'");
-}
 
 Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
   Parsed p;
@@ -41,43 +29,37 @@ Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
       if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
       return args[++i];
     };
-    if (a == "--quiet" || a == "-q") p.quiet = true;
-    else if (allow_format && a == "--frames") p.frames = true;
-    else if (allow_format && a == "--velocities") p.velocities = true;
-    else if (allow_format && a == "--format") p.format = value();
-    else if (allow_format && a == "--plots") p.plots_dir = value();
-    else if (a == "--timings") p.timings = true;
-    else if (a == "--max-seconds") p.max_seconds = number_arg(a, value());
-    else if (a == "--max-terms") p.max_terms = static_cast<long>(number_arg(a, value()));
-    else if (allow_format && a.rfind("--format=", 0) == 0) p.format = a.substr(9);
-    else if (a == "-o" || a == "--output") p.output = value();
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
-    else if (p.spec.empty()) p.spec = a;
-    else throw UsageError("more than one spec file given ('" + p.spec + "', '" + a + "')");
+    if (a == "--quiet" || a == "-q")
+      p.quiet = true;
+    else if (allow_format && a == "--frames")
+      p.frames = true;
+    else if (allow_format && a == "--velocities")
+      p.velocities = true;
+    else if (allow_format && a == "--format")
+      p.format = value();
+    else if (allow_format && a == "--plots")
+      p.plots_dir = value();
+    else if (a == "--timings")
+      p.timings = true;
+    else if (parse_limit_option(args, i, p.limits)) {
+    } else if (allow_format && a.rfind("--format=", 0) == 0)
+      p.format = a.substr(9);
+    else if (a == "-o" || a == "--output")
+      p.output = value();
+    else if (!a.empty() && a[0] == '-')
+      throw UsageError("unknown option '" + a + "'");
+    else if (p.spec.empty())
+      p.spec = a;
+    else
+      throw UsageError("more than one spec file given ('" + p.spec + "', '" + a + "')");
   }
   if (p.spec.empty()) throw UsageError("no spec file given");
   return p;
 }
 
-// The spec's warnings (unused parameters, ...) on stderr, even with --quiet: they point at typos.
-RobotSpec read_spec(const std::string& path) {
-  RobotSpec spec = parse_robot_spec_file(path);
-  for (const auto& w : spec.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-  return spec;
-}
-
-// analyze() under a hard deadline a little past --max-seconds: the budget checks stop it at the
-// limit, the watchdog ends the process (status 3) if one GiNaC call runs on past it.
-Analysis analyze_within_limits(const RobotSpec& spec, const AnalysisOptions& o) {
-  Watchdog watchdog(o.max_seconds, std::max(1.0, 0.1 * o.max_seconds), 3);
-  return analyze(spec, o);
-}
-
 AnalysisOptions options_of(const Parsed& p) {
   AnalysisOptions o;
   o.quiet = p.quiet;
-  o.max_seconds = p.max_seconds;
-  o.max_terms = p.max_terms;
   o.print_timings = p.timings;
   return o;
 }
@@ -87,17 +69,24 @@ AnalysisOptions options_of(const Parsed& p) {
 int analyze(const std::vector<std::string>& args) {
   Parsed p = parse_args(args, true);
   ReportFormat f;
-  if (p.format == "text") f = ReportFormat::Text;
-  else if (p.format == "markdown" || p.format == "md") f = ReportFormat::Markdown;
-  else if (p.format == "latex") f = ReportFormat::Latex;
-  else if (p.format == "json") f = ReportFormat::Json;
-  else throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
+  if (p.format == "text")
+    f = ReportFormat::Text;
+  else if (p.format == "markdown" || p.format == "md")
+    f = ReportFormat::Markdown;
+  else if (p.format == "latex")
+    f = ReportFormat::Latex;
+  else if (p.format == "json")
+    f = ReportFormat::Json;
+  else
+    throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
   RobotSpec spec = read_spec(p.spec);
-  Analysis a = analyze_within_limits(spec, options_of(p));
+  Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   std::string out = render_report(a, f, {p.frames, p.velocities});
   if (!p.plots_dir.empty()) write_analysis_plots(a, p.plots_dir);
-  if (p.output.empty()) std::fwrite(out.data(), 1, out.size(), stdout);
-  else write_file_atomically(p.output, out);
+  if (p.output.empty())
+    std::fwrite(out.data(), 1, out.size(), stdout);
+  else
+    write_file_atomically(p.output, out);
   return 0;
 }
 
@@ -105,7 +94,7 @@ int generate(const std::vector<std::string>& args) {
   Parsed p = parse_args(args, false);
   if (p.output.empty()) throw UsageError("generate needs -o DIR");
   RobotSpec spec = read_spec(p.spec);
-  Analysis a = analyze_within_limits(spec, options_of(p));
+  Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   auto files = emit_robot_files(a);
   // Everything is rendered before anything is written; each file is renamed into place whole.
   namespace fs = std::filesystem;
@@ -113,7 +102,9 @@ int generate(const std::vector<std::string>& args) {
     fs::path path = fs::path(p.output) / rel;
     std::error_code ec;
     fs::create_directories(path.parent_path(), ec);
-    if (ec) throw OutputError("cannot create the directory '" + path.parent_path().string() + "': " + ec.message());
+    if (ec)
+      throw OutputError("cannot create the directory '" + path.parent_path().string() +
+                        "': " + ec.message());
     write_file_atomically(path.string(), content);
   }
   return 0;

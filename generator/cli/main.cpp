@@ -17,14 +17,15 @@ namespace {
 
 const char* kUsage =
     "usage:\n"
-    "  kinegen analyze SPEC [--format text|markdown|latex|json] [--frames] [--velocities] [--quiet]\n"
+    "  kinegen analyze SPEC [--format text|markdown|latex|json] [--frames] [--velocities] "
+    "[--quiet]\n"
     "                  [-o FILE] [--plots DIR] [--timings] [--max-seconds S] [--max-terms N]\n"
     "  kinegen generate SPEC -o DIR [--quiet] [--max-seconds S] [--max-terms N]\n"
     "  kinegen plot SPEC --x Q --y Q [--fix q1=0,q2=-90deg] [--measure M] [--style S] -o FILE.svg\n"
     "  kinegen --version\n"
     "exit status: 0 success, 1 internal error or output not writable, 2 bad input or usage,\n"
-    "  3 analysis stopped at --max-seconds or --max-terms (default --max-terms 200000; give\n"
-    "  parameters numeric values or choose fewer task_rows)\n";
+    "  3 analysis stopped at --max-seconds or --max-terms (defaults --max-seconds 600, 0 for no\n"
+    "  limit, and --max-terms 200000; give parameters numeric values or choose fewer task_rows)\n";
 
 }  // namespace
 

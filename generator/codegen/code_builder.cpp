@@ -1,10 +1,10 @@
 #include "codegen/code_builder.hpp"
 
-#include "util/shortest_double.hpp"
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+
+#include "util/shortest_double.hpp"
 
 namespace kinegen {
 
@@ -25,8 +25,10 @@ std::string CodeBuilder::operand(const CodeValue& v) {
 }
 
 CodeValue CodeBuilder::neg(CodeValue a) const {
-  if (a.kind == CodeValue::Kind::Number) a.number = -a.number;
-  else a.negated = !a.negated;
+  if (a.kind == CodeValue::Kind::Number)
+    a.number = -a.number;
+  else
+    a.negated = !a.negated;
   return a;
 }
 
@@ -38,7 +40,8 @@ CodeValue CodeBuilder::temp(const std::string& expr, bool scalar, bool negated) 
   } else {
     name = "t" + std::to_string(next_++);
     cse_.emplace(expr, name);
-    lines_.push_back(std::string("const ") + (scalar ? "double " : "S ") + name + " = " + expr + ";");
+    lines_.push_back(std::string("const ") + (scalar ? "double " : "S ") + name + " = " + expr +
+                     ";");
   }
   CodeValue v = sym(name, scalar);
   v.negated = negated;
@@ -72,7 +75,8 @@ CodeValue CodeBuilder::add(const CodeValue& a, const CodeValue& b) {
   if (a.kind == K::Number && b.kind == K::Number) return num(a.number + b.number);
   // x - x is a structural zero (a wrist centre's offset from itself, say): fold it, so that the
   // products it would feed fold too.
-  if (a.kind == K::Symbol && b.kind == K::Symbol && a.code == b.code && a.negated != b.negated) return num(0);
+  if (a.kind == K::Symbol && b.kind == K::Symbol && a.code == b.code && a.negated != b.negated)
+    return num(0);
   const bool an = a.kind == K::Number ? a.number < 0 : a.negated;
   const bool bn = b.kind == K::Number ? b.number < 0 : b.negated;
   std::string x = operand(a), y = operand(b);

@@ -10,8 +10,8 @@ namespace kinegen {
 
 struct CodeValue {
   enum class Kind { Number, Symbol } kind = Kind::Number;
-  double number = 0;   // Number
-  std::string code;    // Symbol: a variable name or p.<param>
+  double number = 0;  // Number
+  std::string code;   // Symbol: a variable name or p.<param>
   bool negated = false;
   bool scalar = false;  // Symbol depends on parameters only: a double, not S
   bool is_zero() const { return kind == Kind::Number && number == 0; }

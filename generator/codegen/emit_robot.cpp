@@ -1,12 +1,12 @@
 #include "codegen/emit_robot.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <algorithm>
-#include <cctype>
-#include <string_view>
 #include <set>
+#include <string_view>
 
 #include "codegen/code_builder.hpp"
 #include "symbolic/canonical.hpp"
@@ -108,12 +108,14 @@ std::vector<CPose> poses(CodeBuilder& b, Lowering& low, const Chain& ch) {
 }
 
 // Output statements for a pose as a column-major 4x4 at array[offset..offset+15].
-std::vector<std::string> pose_outputs(CodeBuilder& b, const CPose& T, const std::string& array, int offset) {
+std::vector<std::string> pose_outputs(CodeBuilder& b, const CPose& T, const std::string& array,
+                                      int offset) {
   std::vector<std::string> out;
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) {
       const int k = offset + 4 * c + r;
-      std::string v = r == 3 ? (c == 3 ? "kg_zero + 1.0" : "kg_zero") : b.as_output(c < 3 ? T.R[r][c] : T.p[r]);
+      std::string v =
+          r == 3 ? (c == 3 ? "kg_zero + 1.0" : "kg_zero") : b.as_output(c < 3 ? T.R[r][c] : T.p[r]);
       if (r == 3) b.as_output(CodeBuilder::num(0));
       out.push_back(array + "[" + std::to_string(k) + "] = " + v + ";");
     }
@@ -121,8 +123,8 @@ std::vector<std::string> pose_outputs(CodeBuilder& b, const CPose& T, const std:
 }
 
 // Output statements for the geometric Jacobian (base frame, tool origin), 6 x dof column-major.
-std::vector<std::string> jacobian_outputs(CodeBuilder& b, const Chain& chain, const std::vector<CPose>& P,
-                                          const std::string& array) {
+std::vector<std::string> jacobian_outputs(CodeBuilder& b, const Chain& chain,
+                                          const std::vector<CPose>& P, const std::string& array) {
   const CPose& E = P.back();
   std::vector<std::string> out;
   for (size_t j = 0; j < chain.joint_op.size(); ++j) {
@@ -175,8 +177,9 @@ std::set<std::string, std::less<>> words_of(const std::string& text) {
 }
 
 bool is_temp(std::string_view v) {
-  return v.size() > 1 && v[0] == 't' &&
-         std::all_of(v.begin() + 1, v.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  return v.size() > 1 && v[0] == 't' && std::all_of(v.begin() + 1, v.end(), [](char c) {
+           return std::isdigit(static_cast<unsigned char>(c));
+         });
 }
 
 std::string render_function(const Analysis& a, const std::string& signature, CodeBuilder& b,
@@ -218,13 +221,17 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
   for (const auto& t : ring.trig_pairs()) {
     if (t.joint >= 0 || !t.sum_of.empty()) continue;
     const std::string c = "kc" + std::to_string(k), s = "ks" + std::to_string(k);
-    if (uses(c)) head += "  const double " + c + " = " + CodeBuilder::literal(std::cos(t.value)) + ";\n";
-    if (uses(s)) head += "  const double " + s + " = " + CodeBuilder::literal(std::sin(t.value)) + ";\n";
+    if (uses(c))
+      head += "  const double " + c + " = " + CodeBuilder::literal(std::cos(t.value)) + ";\n";
+    if (uses(s))
+      head += "  const double " + s + " = " + CodeBuilder::literal(std::sin(t.value)) + ";\n";
     ++k;
   }
   if (b.uses_zero()) head += "  const S kg_zero = q[0] * 0.0;\n";
   const auto used_head = words_of(head);
-  auto uses_anywhere = [&](const std::string& name) { return used.count(name) || used_head.count(name); };
+  auto uses_anywhere = [&](const std::string& name) {
+    return used.count(name) || used_head.count(name);
+  };
   if (!uses_anywhere("p")) head += "  (void)p;\n";
   if (!uses_anywhere("q")) head += "  (void)q;\n";
   head = "template <class S>\n" + signature + " {\n" + head;
@@ -240,7 +247,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
   h += "inline constexpr int dof = " + std::to_string(n) + ";\n";
   h += "inline constexpr int num_task_rows = " + std::to_string(a.spec.task_rows.size()) + ";\n";
   h += "inline constexpr int task_rows[] = {";
-  for (size_t i = 0; i < a.spec.task_rows.size(); ++i) h += (i ? ", " : "") + std::to_string(a.spec.task_rows[i]);
+  for (size_t i = 0; i < a.spec.task_rows.size(); ++i)
+    h += (i ? ", " : "") + std::to_string(a.spec.task_rows[i]);
   h += "};  // 0..5 = vx vy vz wx wy wz\n\n";
   h += "// Link parameters, defaulting to the spec's values (metres, radians).\nstruct Params {\n";
   for (const auto& p : a.spec.parameters)
@@ -261,7 +269,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     auto P = poses(b, low, a.chain);
     std::vector<std::string> out;
     for (int i = 0; i < n; ++i)
-      for (auto& l : pose_outputs(b, P[a.chain.link_end[i]], "T", 16 * i)) out.push_back(std::move(l));
+      for (auto& l : pose_outputs(b, P[a.chain.link_end[i]], "T", 16 * i))
+        out.push_back(std::move(l));
     h += "// T_0^i for i = 1..dof: 16 * dof values, each column-major.\n";
     h += render_function(a, "void frames(const S* q, const Params& p, S* T)", b, out) + "\n";
   }
@@ -270,7 +279,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     Lowering low(ring, b);
     auto P = poses(b, low, a.chain);
     const std::vector<std::string> out = jacobian_outputs(b, a.chain, P, "J");
-    h += "// Geometric Jacobian, 6 x dof column-major, base frame, tool origin; rows vx vy vz wx wy wz.\n";
+    h += "// Geometric Jacobian, 6 x dof column-major, base frame, tool origin; rows vx vy vz wx "
+         "wy wz.\n";
     h += render_function(a, "void jacobian(const S* q, const Params& p, S* J)", b, out) + "\n";
   }
   {  // forward and jacobian in one pass: one sin/cos per joint and the chain's temporaries shared
@@ -279,8 +289,11 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     auto P = poses(b, low, a.chain);
     std::vector<std::string> out = pose_outputs(b, P.back(), "T", 0);
     for (auto& l : jacobian_outputs(b, a.chain, P, "J")) out.push_back(std::move(l));
-    h += "// forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.\n";
-    h += render_function(a, "void forward_and_jacobian(const S* q, const Params& p, S* T, S* J)", b, out) + "\n";
+    h += "// forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than "
+         "both.\n";
+    h += render_function(a, "void forward_and_jacobian(const S* q, const Params& p, S* T, S* J)", b,
+                         out) +
+         "\n";
   }
   {  // twist by link-by-link velocity propagation (the paper's method), base frame, tool origin
     CodeBuilder b;
@@ -289,8 +302,9 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     CodeValue v[3] = {CodeBuilder::num(0), CodeBuilder::num(0), CodeBuilder::num(0)};
     CPose P = identity();
     for (const auto& e : a.chain.ops) {
-      const CodeValue rate = e.joint >= 0 ? CodeBuilder::sym("qd[" + std::to_string(e.joint) + "]", false)
-                                          : CodeBuilder::num(0);
+      const CodeValue rate = e.joint >= 0
+                                 ? CodeBuilder::sym("qd[" + std::to_string(e.joint) + "]", false)
+                                 : CodeBuilder::num(0);
       if (e.kind == Kind::Rz || e.kind == Kind::Rx) {
         // omega' = R^T (omega + qd z); v' = R^T v
         CodeValue c = low.value(e.c), sn = low.value(e.s);
@@ -326,9 +340,11 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
       out.push_back("v[" + std::to_string(3 + r) + "] = " + b.as_output(wr) + ";");
     }
     std::sort(out.begin(), out.end());
-    h += "// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating angular and\n"
+    h += "// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating "
+         "angular and\n"
          "// linear velocity link by link; equals J(q) * qd.\n";
-    h += render_function(a, "void twist(const S* q, const S* qd, const Params& p, S* v)", b, out) + "\n";
+    h += render_function(a, "void twist(const S* q, const S* qd, const Params& p, S* v)", b, out) +
+         "\n";
   }
   if (a.square) {
     const auto& fs = a.factorization.factors;
@@ -342,7 +358,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
       if (v.empty()) return f + "  (void)i;\n  return \"\";\n}\n";
       f += "  constexpr const char* names[] = {";
       for (size_t k = 0; k < v.size(); ++k) f += (k ? ", " : "") + CodeBuilder::quote(v[k]);
-      return f + "};\n  return i >= 0 && i < " + std::to_string(v.size()) + " ? names[i] : \"\";\n}\n";
+      return f + "};\n  return i >= 0 && i < " + std::to_string(v.size()) +
+             " ? names[i] : \"\";\n}\n";
     };
     std::vector<std::string> texts, classes;
     if (!a.identically_singular)
@@ -350,7 +367,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
         texts.push_back(print_polynomial(ring, c.display, Notation::Text));
         classes.push_back(c.cls);
       }
-    h += string_switch("singular_factor_name", texts) + string_switch("singular_factor_class", classes) + "\n";
+    h += string_switch("singular_factor_name", texts) +
+         string_switch("singular_factor_class", classes) + "\n";
 
     CodeBuilder b;
     Lowering low(ring, b);
@@ -358,10 +376,13 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     if (!a.identically_singular)
       for (const auto& f : fs) vals.push_back(low.value(f.expr));
     std::vector<std::string> out;
-    for (int k = 0; k < nf; ++k) out.push_back("f[" + std::to_string(k) + "] = " + b.as_output(vals[k]) + ";");
+    for (int k = 0; k < nf; ++k)
+      out.push_back("f[" + std::to_string(k) + "] = " + b.as_output(vals[k]) + ";");
     if (nf == 0) out.push_back("(void)f;");
-    std::string fn = render_function(a, "void singular_factors(const S* q, const Params& p, S* f)", b, out);
-    h += "// Values of the factors of det J (empty where det J vanishes identically).\n" + fn + "\n";
+    std::string fn =
+        render_function(a, "void singular_factors(const S* q, const Params& p, S* f)", b, out);
+    h +=
+        "// Values of the factors of det J (empty where det J vanishes identically).\n" + fn + "\n";
 
     CodeBuilder b2;
     Lowering low2(ring, b2);
@@ -383,37 +404,47 @@ std::string emit_spec_header(const Analysis& a, const std::string& banner) {
   const std::string& name = a.spec.name;
   std::string h = banner;
   h += "#pragma once\n\n#include <kinegen/runtime/dh_table.hpp>\n\n";
-  h += "// The numeric DH table at the default parameters, for the runtime's independent reference.\n";
+  h += "// The numeric DH table at the default parameters, for the runtime's independent "
+       "reference.\n";
   h += "namespace kinegen::robots::" + name + "::spec {\n\n";
   auto len = [&](const LengthValue& v) {
-    double x = v.param.empty() ? v.number.to_double() : v.sign * a.spec.find_parameter(v.param)->value.to_double();
+    double x = v.param.empty() ? v.number.to_double()
+                               : v.sign * a.spec.find_parameter(v.param)->value.to_double();
     return CodeBuilder::literal(x);
   };
   auto ang = [&](const AngleValue& v) {
-    double x = v.kind == AngleValue::Kind::Param ? v.sign * a.spec.find_parameter(v.param)->value.to_double()
-                                                 : v.number.to_double() * (v.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
+    double x = v.kind == AngleValue::Kind::Param
+                   ? v.sign * a.spec.find_parameter(v.param)->value.to_double()
+                   : v.number.to_double() * (v.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
     return CodeBuilder::literal(x);
   };
   h += "using kinegen::runtime::Convention;\nusing kinegen::runtime::JointType;\n\n";
   h += "inline constexpr kinegen::runtime::DhRow rows[] = {\n";
   h += "    // type, a, alpha, d, theta\n";
   for (const auto& j : a.spec.joints)
-    h += std::string("    {") + (j.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic") +
-         ", " + len(j.a) + ", " + ang(j.alpha) + ", " + len(j.d) + ", " + ang(j.theta) + "},\n";
+    h += std::string("    {") +
+         (j.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic") + ", " +
+         len(j.a) + ", " + ang(j.alpha) + ", " + len(j.d) + ", " + ang(j.theta) + "},\n";
   h += "};\n";
   h += std::string("inline constexpr kinegen::runtime::DhTable table{") +
-       (a.spec.convention == Convention::Standard ? "Convention::Standard" : "Convention::Modified") + ", " +
-       std::to_string(a.spec.dof()) + ", rows};\n";
+       (a.spec.convention == Convention::Standard ? "Convention::Standard"
+                                                  : "Convention::Modified") +
+       ", " + std::to_string(a.spec.dof()) + ", rows};\n";
   h += "inline constexpr int task_rows[] = {";
-  for (size_t i = 0; i < a.spec.task_rows.size(); ++i) h += (i ? ", " : "") + std::to_string(a.spec.task_rows[i]);
+  for (size_t i = 0; i < a.spec.task_rows.size(); ++i)
+    h += (i ? ", " : "") + std::to_string(a.spec.task_rows[i]);
   h += "};\n";
   h += "inline constexpr bool has_limits[] = {";
-  for (size_t i = 0; i < a.spec.joints.size(); ++i) h += (i ? ", " : "") + std::string(a.spec.joints[i].limits ? "true" : "false");
+  for (size_t i = 0; i < a.spec.joints.size(); ++i)
+    h += (i ? ", " : "") + std::string(a.spec.joints[i].limits ? "true" : "false");
   h += "};\n";
   h += "inline constexpr double limits[][2] = {";
   for (size_t i = 0; i < a.spec.joints.size(); ++i) {
     const auto& l = a.spec.joints[i].limits;
-    h += (i ? ", " : "") + std::string("{") + (l ? CodeBuilder::literal(l->first) + ", " + CodeBuilder::literal(l->second) : "0.0, 0.0") + "}";
+    h +=
+        (i ? ", " : "") + std::string("{") +
+        (l ? CodeBuilder::literal(l->first) + ", " + CodeBuilder::literal(l->second) : "0.0, 0.0") +
+        "}";
   }
   h += "};\n\n}  // namespace kinegen::robots::" + name + "::spec\n";
   return h;
@@ -423,11 +454,14 @@ std::string emit_spec_header(const Analysis& a, const std::string& banner) {
 
 std::map<std::string, std::string> emit_robot_files(Analysis& a) {
   char hash[32];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(a.spec.source_text)));
+  std::snprintf(hash, sizeof hash, "%016llx",
+                static_cast<unsigned long long>(fnv1a(a.spec.source_text)));
   const std::string file = std::filesystem::path(a.spec.file).filename().string();
-  const std::string banner = std::string("// generated by kinegen ") + kKinegenVersion + " from " + file +
-                             " (fnv1a-64 " + hash + ") -- generated, do not edit.\n"
-                             "// Regenerate with: kinegen generate " + file + " -o <dir>\n\n";
+  const std::string banner = std::string("// generated by kinegen ") + kKinegenVersion + " from " +
+                             file + " (fnv1a-64 " + hash +
+                             ") -- generated, do not edit.\n"
+                             "// Regenerate with: kinegen generate " +
+                             file + " -o <dir>\n\n";
   std::map<std::string, std::string> files;
   files["kinegen/robots/" + a.spec.name + ".hpp"] = emit_main_header(a, banner);
   files["kinegen/robots/" + a.spec.name + "_spec.hpp"] = emit_spec_header(a, banner);

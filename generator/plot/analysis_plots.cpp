@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <random>
 #include <optional>
+#include <random>
 #include <set>
 
 #include "cli/atomic_file.hpp"
@@ -19,7 +19,8 @@ namespace {
 
 std::string file_part(const std::string& s) {
   std::string o;
-  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  for (char c : s)
+    o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
   return o;
 }
 
@@ -36,7 +37,8 @@ std::vector<int> joints_changing_singular_values(const Analysis& a) {
     const auto slots = ev.slots(q);
     Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), n);
     for (size_t r = 0; r < rows.size(); ++r)
-      for (int c = 0; c < n; ++c) J(static_cast<Eigen::Index>(r), c) = NumericEvaluator::eval(entries[r * n + c], slots);
+      for (int c = 0; c < n; ++c)
+        J(static_cast<Eigen::Index>(r), c) = NumericEvaluator::eval(entries[r * n + c], slots);
     return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().eval();
   };
   std::mt19937_64 rng(2024);
@@ -45,7 +47,8 @@ std::vector<int> joints_changing_singular_values(const Analysis& a) {
   std::vector<std::vector<double>> samples;
   for (int s = 0; s < 3; ++s) {
     std::vector<double> q(n);
-    for (int j = 0; j < n; ++j) q[j] = a.spec.joints[j].type == JointType::Revolute ? ang(rng) : ext(rng);
+    for (int j = 0; j < n; ++j)
+      q[j] = a.spec.joints[j].type == JointType::Revolute ? ang(rng) : ext(rng);
     samples.push_back(q);
   }
   for (int j = 0; j < n; ++j) {
@@ -82,7 +85,8 @@ std::vector<std::pair<int, int>> analysis_plot_pairs(Analysis& a) {
     for (size_t p = 0; p < single.size(); ++p)
       for (size_t q = p + 1; q < single.size(); ++q) pairs.insert({single[p], single[q]});
     for (int j : in_factor) {
-      const bool has = std::any_of(pairs.begin(), pairs.end(), [&](auto& pr) { return pr.first == j || pr.second == j; });
+      const bool has = std::any_of(pairs.begin(), pairs.end(),
+                                   [&](auto& pr) { return pr.first == j || pr.second == j; });
       if (!has && n >= 2) {
         const int k = j + 1 < n ? j + 1 : j - 1;
         pairs.insert({std::min(j, k), std::max(j, k)});
@@ -105,9 +109,10 @@ std::vector<std::string> write_analysis_plots(Analysis& a, const std::string& di
     req.x = x;
     req.y = y;
     const plot::PlotResult r = plot::make_plot(a, req);  // moves unset joints off a singular view
-    const std::string path = (fs::path(dir) / (file_part(a.spec.name) + "_" + file_part(a.spec.joints[x].name) + "_" +
-                                               file_part(a.spec.joints[y].name) + ".svg"))
-                                 .string();
+    const std::string path =
+        (fs::path(dir) / (file_part(a.spec.name) + "_" + file_part(a.spec.joints[x].name) + "_" +
+                          file_part(a.spec.joints[y].name) + ".svg"))
+            .string();
     write_file_atomically(path, r.svg);
     written.push_back(path);
   }

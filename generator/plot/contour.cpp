@@ -63,7 +63,8 @@ std::vector<Polyline> contour_lines(const GridValues& g, double level,
       };
       t = edge_root(h, f0, f1, t);
     }
-    vertex[e] = horizontal ? GridPoint{i + t, static_cast<double>(j)} : GridPoint{static_cast<double>(i), j + t};
+    vertex[e] = horizontal ? GridPoint{i + t, static_cast<double>(j)}
+                           : GridPoint{static_cast<double>(i), j + t};
     order.push_back(e);
   };
   auto segment = [&](long a, long b) {
@@ -74,28 +75,51 @@ std::vector<Polyline> contour_lines(const GridValues& g, double level,
   };
   for (int j = 0; j + 1 < ny; ++j)
     for (int i = 0; i + 1 < nx; ++i) {
-      const int c = (inside(i, j) ? 1 : 0) | (inside(i + 1, j) ? 2 : 0) | (inside(i + 1, j + 1) ? 4 : 0) |
-                    (inside(i, j + 1) ? 8 : 0);
+      const int c = (inside(i, j) ? 1 : 0) | (inside(i + 1, j) ? 2 : 0) |
+                    (inside(i + 1, j + 1) ? 4 : 0) | (inside(i, j + 1) ? 8 : 0);
       if (c == 0 || c == 15) continue;
       const long e0 = hedge(i, j), e1 = vedge(i + 1, j), e2 = hedge(i, j + 1), e3 = vedge(i, j);
       const bool centre =
           0.25 * (g.at(i, j) + g.at(i + 1, j) + g.at(i + 1, j + 1) + g.at(i, j + 1)) >= level;
       switch (c) {
-        case 1: case 14: segment(e3, e0); break;
-        case 2: case 13: segment(e0, e1); break;
-        case 3: case 12: segment(e3, e1); break;
-        case 4: case 11: segment(e1, e2); break;
-        case 6: case 9: segment(e0, e2); break;
-        case 7: case 8: segment(e3, e2); break;
+        case 1:
+        case 14:
+          segment(e3, e0);
+          break;
+        case 2:
+        case 13:
+          segment(e0, e1);
+          break;
+        case 3:
+        case 12:
+          segment(e3, e1);
+          break;
+        case 4:
+        case 11:
+          segment(e1, e2);
+          break;
+        case 6:
+        case 9:
+          segment(e0, e2);
+          break;
+        case 7:
+        case 8:
+          segment(e3, e2);
+          break;
         case 5:
-          if (centre) segment(e0, e1), segment(e2, e3);
-          else segment(e3, e0), segment(e1, e2);
+          if (centre)
+            segment(e0, e1), segment(e2, e3);
+          else
+            segment(e3, e0), segment(e1, e2);
           break;
         case 10:
-          if (centre) segment(e3, e0), segment(e1, e2);
-          else segment(e0, e1), segment(e2, e3);
+          if (centre)
+            segment(e3, e0), segment(e1, e2);
+          else
+            segment(e0, e1), segment(e2, e3);
           break;
-        default: break;
+        default:
+          break;
       }
     }
   // Join segments into polylines: open chains (ending on the boundary) first, then closed loops.

@@ -15,7 +15,8 @@ using namespace GiNaC;
 namespace {
 
 // The zero set of one factor in the view, as polylines of joint values.
-void trace(const Analysis& a, ViewEvaluator& ev, const ex& factor, const SolutionSet& sol, Curve& c) {
+void trace(const Analysis& a, ViewEvaluator& ev, const ex& factor, const SolutionSet& sol,
+           Curve& c) {
   const View& v = ev.view();
   ViewPoly p = ev.compile(factor);
   if (p.numerically_zero()) {
@@ -44,7 +45,8 @@ void trace(const Analysis& a, ViewEvaluator& ev, const ex& factor, const Solutio
     for (double q : at) {
       std::vector<std::array<double, 2>> line;
       for (int k = 0; k < across; ++k)
-        line.push_back(along_x ? std::array<double, 2>{q, v.y_at(k)} : std::array<double, 2>{v.x_at(k), q});
+        line.push_back(along_x ? std::array<double, 2>{q, v.y_at(k)}
+                               : std::array<double, 2>{v.x_at(k), q});
       c.lines.push_back(std::move(line));
     }
     return;
@@ -61,7 +63,8 @@ void trace(const Analysis& a, ViewEvaluator& ev, const ex& factor, const Solutio
 
 bool involves_view(const Ring& ring, const ex& e, const View& v) {
   auto js = ring.joints_in(e);
-  return std::find(js.begin(), js.end(), v.x) != js.end() || std::find(js.begin(), js.end(), v.y) != js.end();
+  return std::find(js.begin(), js.end(), v.x) != js.end() ||
+         std::find(js.begin(), js.end(), v.y) != js.end();
 }
 
 // An exact rational within ~1e-12 of x (continued fractions).
@@ -117,7 +120,8 @@ std::vector<Curve> factor_curves(Analysis& a, ViewEvaluator& ev) {
   return out;
 }
 
-std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJacobian& Jv, int rank) {
+std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJacobian& Jv,
+                                    int rank) {
   std::vector<Curve> out;
   Ring& ring = *a.ring;
   const View& v = ev.view();

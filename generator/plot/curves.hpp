@@ -18,6 +18,7 @@ std::vector<Curve> factor_curves(Analysis& a, ViewEvaluator& ev);
 // r x r minor vanishes there, so the curves are among the factors of one minor (the smallest
 // nonzero one, with the fixed joints substituted exactly); a factor is kept where sigma_r is
 // numerically zero at points on its zero set.
-std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJacobian& J, int rank);
+std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJacobian& J,
+                                    int rank);
 
 }  // namespace kinegen::plot

@@ -17,13 +17,15 @@ ViewJacobian::ViewJacobian(const Analysis& a, ViewEvaluator& ev) : ev_(ev) {
 void ViewJacobian::at_node(int i, int j, JMat& J) const {
   J.resize(rows_, cols_);
   for (int r = 0; r < rows_; ++r)
-    for (int c = 0; c < cols_; ++c) J(r, c) = ev_.eval_node(entries_[static_cast<size_t>(r) * cols_ + c], i, j);
+    for (int c = 0; c < cols_; ++c)
+      J(r, c) = ev_.eval_node(entries_[static_cast<size_t>(r) * cols_ + c], i, j);
 }
 
 void ViewJacobian::at(double x, double y, JMat& J) const {
   J.resize(rows_, cols_);
   for (int r = 0; r < rows_; ++r)
-    for (int c = 0; c < cols_; ++c) J(r, c) = ev_.eval(entries_[static_cast<size_t>(r) * cols_ + c], x, y);
+    for (int c = 0; c < cols_; ++c)
+      J(r, c) = ev_.eval(entries_[static_cast<size_t>(r) * cols_ + c], x, y);
 }
 
 namespace {

@@ -60,7 +60,8 @@ Measure parse_measure(const std::string& s) {
   if (s == "sigma_min" || s == "sigma") return Measure::SigmaMin;
   if (s == "manipulability") return Measure::Manipulability;
   if (s == "condition" || s == "cond") return Measure::Condition;
-  throw PlotError("--measure must be det, abs_det, sigma_min, manipulability or condition; found '" + s + "'");
+  throw PlotError(
+      "--measure must be det, abs_det, sigma_min, manipulability or condition; found '" + s + "'");
 }
 
 Style parse_style(const std::string& s) {
@@ -72,11 +73,16 @@ Style parse_style(const std::string& s) {
 
 std::string measure_name(Measure m) {
   switch (m) {
-    case Measure::Det: return "det";
-    case Measure::AbsDet: return "abs_det";
-    case Measure::SigmaMin: return "sigma_min";
-    case Measure::Manipulability: return "manipulability";
-    case Measure::Condition: return "condition";
+    case Measure::Det:
+      return "det";
+    case Measure::AbsDet:
+      return "abs_det";
+    case Measure::SigmaMin:
+      return "sigma_min";
+    case Measure::Manipulability:
+      return "manipulability";
+    case Measure::Condition:
+      return "condition";
   }
   return "?";
 }
@@ -87,12 +93,16 @@ double parse_joint_value(const std::string& text, JointType type, const std::str
   double x = 0;
   if (type == JointType::Prismatic) {
     double scale = 1;
-    if (s.size() > 2 && s.compare(s.size() - 2, 2, "mm") == 0) scale = 1e-3, s = trim(s.substr(0, s.size() - 2));
-    else if (s.size() > 1 && s.back() == 'm') scale = 1, s = trim(s.substr(0, s.size() - 1));
+    if (s.size() > 2 && s.compare(s.size() - 2, 2, "mm") == 0)
+      scale = 1e-3, s = trim(s.substr(0, s.size() - 2));
+    else if (s.size() > 1 && s.back() == 'm')
+      scale = 1, s = trim(s.substr(0, s.size() - 1));
     if (parse_double(s, x)) return x * scale;
-    throw PlotError(what + ": '" + raw + "' is not a length; write metres (0.1, 0.1m) or millimetres (100mm)");
+    throw PlotError(what + ": '" + raw +
+                    "' is not a length; write metres (0.1, 0.1m) or millimetres (100mm)");
   }
-  const std::string valid = "write radians (1.57), degrees (90deg) or a multiple of pi (pi/2, -3pi/4)";
+  const std::string valid =
+      "write radians (1.57), degrees (90deg) or a multiple of pi (pi/2, -3pi/4)";
   int sign = 1;
   if (!s.empty() && (s[0] == '-' || s[0] == '+')) {
     sign = s[0] == '-' ? -1 : 1;
@@ -110,7 +120,8 @@ double parse_joint_value(const std::string& text, JointType type, const std::str
   std::smatch m;
   if (std::regex_match(s, m, pi_re)) {
     double k = 1, den = 1;
-    if (m[1].length() > 0 && !parse_double(m[1], k)) throw PlotError(what + ": '" + raw + "' is not an angle; " + valid);
+    if (m[1].length() > 0 && !parse_double(m[1], k))
+      throw PlotError(what + ": '" + raw + "' is not an angle; " + valid);
     if (m[2].matched && (!parse_double(m[2], den) || den == 0))
       throw PlotError(what + ": '" + raw + "' is not an angle; " + valid);
     return sign * k * M_PI / den;
@@ -122,12 +133,13 @@ double parse_joint_value(const std::string& text, JointType type, const std::str
 int find_joint(const RobotSpec& spec, const std::string& name, const std::string& option) {
   for (int i = 0; i < spec.dof(); ++i)
     if (spec.joints[i].name == name) return i;
-  throw PlotError("unknown joint '" + name + "' in " + option + "; the joints of " + spec.name + " are " +
-                  joint_names(spec));
+  throw PlotError("unknown joint '" + name + "' in " + option + "; the joints of " + spec.name +
+                  " are " + joint_names(spec));
 }
 
 double default_joint_value(const JointSpec& j) {
-  if (j.limits && (j.limits->first > 0 || j.limits->second < 0)) return 0.5 * (j.limits->first + j.limits->second);
+  if (j.limits && (j.limits->first > 0 || j.limits->second < 0))
+    return 0.5 * (j.limits->first + j.limits->second);
   return 0;
 }
 
@@ -143,10 +155,13 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   auto t0 = clock::now();
   const RobotSpec& spec = a.spec;
   const int n = spec.dof();
-  if (req.x < 0 || req.x >= n || req.y < 0 || req.y >= n) throw PlotError("plot: joint index out of range");
+  if (req.x < 0 || req.x >= n || req.y < 0 || req.y >= n)
+    throw PlotError("plot: joint index out of range");
   if (req.x == req.y)
-    throw PlotError("--x and --y name the same joint (" + spec.joints[req.x].name + "); plot two different joints");
-  if (n > kMaxPlotJoints) throw PlotError("plot supports arms with up to " + std::to_string(kMaxPlotJoints) + " joints");
+    throw PlotError("--x and --y name the same joint (" + spec.joints[req.x].name +
+                    "); plot two different joints");
+  if (n > kMaxPlotJoints)
+    throw PlotError("plot supports arms with up to " + std::to_string(kMaxPlotJoints) + " joints");
   if (req.nx < 2 || req.ny < 2) throw PlotError("--resolution must be at least 2");
 
   PlotResult r;
@@ -157,15 +172,20 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   r.measure = req.measure ? *req.measure : (has_det ? Measure::Det : Measure::SigmaMin);
   if ((r.measure == Measure::Det || r.measure == Measure::AbsDet) && !has_det) {
     if (!a.square)
-      throw PlotError("--measure " + measure_name(r.measure) + " needs a square Jacobian; the task Jacobian of " +
-                      spec.name + " is " + std::to_string(m_rows) + " x " + std::to_string(n) +
-                      ". Use --measure sigma_min (distance to a rank drop) or --measure manipulability");
-    throw PlotError("det J is identically zero for " + spec.name + " (generic rank " + std::to_string(a.generic_rank) +
-                    " < " + std::to_string(n) + "): every configuration is singular and a det plot would be blank. "
-                    "Use --measure sigma_min (sigma_" + std::to_string(a.generic_rank) +
+      throw PlotError(
+          "--measure " + measure_name(r.measure) +
+          " needs a square Jacobian; the task Jacobian of " + spec.name + " is " +
+          std::to_string(m_rows) + " x " + std::to_string(n) +
+          ". Use --measure sigma_min (distance to a rank drop) or --measure manipulability");
+    throw PlotError("det J is identically zero for " + spec.name + " (generic rank " +
+                    std::to_string(a.generic_rank) + " < " + std::to_string(n) +
+                    "): every configuration is singular and a det plot would be blank. "
+                    "Use --measure sigma_min (sigma_" +
+                    std::to_string(a.generic_rank) +
                     ", the distance to a further rank drop) or --measure manipulability");
   }
-  if (r.rank <= 0) throw PlotError("the Jacobian of " + spec.name + " is zero: there is nothing to plot");
+  if (r.rank <= 0)
+    throw PlotError("the Jacobian of " + spec.name + " is zero: there is nothing to plot");
 
   // The view.
   View& v = r.view;
@@ -173,15 +193,20 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   v.y = req.y;
   v.q.resize(n);
   for (int j = 0; j < n; ++j)
-    v.q[j] = j < static_cast<int>(req.fixed.size()) && req.fixed[j] ? *req.fixed[j] : default_joint_value(spec.joints[j]);
+    v.q[j] = j < static_cast<int>(req.fixed.size()) && req.fixed[j]
+                 ? *req.fixed[j]
+                 : default_joint_value(spec.joints[j]);
   auto xr = req.x_range ? *req.x_range : default_range(spec.joints[v.x]);
   auto yr = req.y_range ? *req.y_range : default_range(spec.joints[v.y]);
-  if (!(xr.second > xr.first) || !(yr.second > yr.first)) throw PlotError("a plot range must have LO < HI");
+  if (!(xr.second > xr.first) || !(yr.second > yr.first))
+    throw PlotError("a plot range must have LO < HI");
   v.x_lo = xr.first, v.x_hi = xr.second, v.y_lo = yr.first, v.y_hi = yr.second;
   v.nx = req.nx, v.ny = req.ny;
   for (int j : {v.x, v.y})
-    if (spec.joints[j].type == JointType::Prismatic && !spec.joints[j].limits && !(j == v.x ? req.x_range : req.y_range))
-      r.notes.push_back(spec.joints[j].name + " has no limits in the spec: plotted over −1 m .. 1 m");
+    if (spec.joints[j].type == JointType::Prismatic && !spec.joints[j].limits &&
+        !(j == v.x ? req.x_range : req.y_range))
+      r.notes.push_back(spec.joints[j].name +
+                        " has no limits in the spec: plotted over −1 m .. 1 m");
 
   // Restricted polynomials: J, and the factors of det J.
   ViewEvaluator ev(*a.ring, v);
@@ -191,7 +216,8 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   if (r.measure == Measure::Det || r.measure == Measure::AbsDet) {
     if (a.factorization.verified && !a.factorization.factors.empty()) {
       det_sign = a.factorization.sign;
-      for (const auto& f : a.factorization.factors) det_factors.emplace_back(ev.compile(f.expr), f.power);
+      for (const auto& f : a.factorization.factors)
+        det_factors.emplace_back(ev.compile(f.expr), f.power);
     } else {
       det_factors.emplace_back(ev.compile(a.det), 1);
     }
@@ -228,8 +254,10 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
             for (int q = 0; q < rank; ++q) val *= s[q];
           } else {
             const double cap = 1e15;
-            if (!(s[rank - 1] * cap > s[0]) || s[0] == 0) val = cap, capped_rows[j] = 1;
-            else val = s[0] / s[rank - 1];
+            if (!(s[rank - 1] * cap > s[0]) || s[0] == 0)
+              val = cap, capped_rows[j] = 1;
+            else
+              val = s[0] / s[rank - 1];
           }
         }
         r.grid.v[static_cast<size_t>(j) * v.nx + i] = val;
@@ -251,7 +279,8 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   // The singular curves.
   const bool regular = a.square && !a.identically_singular;
   r.curves = regular ? factor_curves(a, ev) : rank_drop_curves(a, ev, Jv, rank);
-  r.singular_view = std::any_of(r.curves.begin(), r.curves.end(), [](const Curve& c) { return c.everywhere; });
+  r.singular_view =
+      std::any_of(r.curves.begin(), r.curves.end(), [](const Curve& c) { return c.everywhere; });
   auto t3 = clock::now();
 
   // Words.
@@ -259,47 +288,72 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   SvgText text;
   const bool full = rank == k;
   switch (r.measure) {
-    case Measure::Det: text.measure_label = "det J"; break;
-    case Measure::AbsDet: text.measure_label = "|det J|"; break;
-    case Measure::SigmaMin: text.measure_label = full ? "σ_min(J)" : "σ" + sub_digits(rank) + "(J)"; break;
+    case Measure::Det:
+      text.measure_label = "det J";
+      break;
+    case Measure::AbsDet:
+      text.measure_label = "|det J|";
+      break;
+    case Measure::SigmaMin:
+      text.measure_label = full ? "σ_min(J)" : "σ" + sub_digits(rank) + "(J)";
+      break;
     case Measure::Manipulability:
       text.measure_label = full ? "√det(J Jᵀ)" : "σ₁⋯σ" + sub_digits(rank) + "(J)";
       break;
-    case Measure::Condition: text.measure_label = full ? "σ_max/σ_min" : "σ₁/σ" + sub_digits(rank); break;
+    case Measure::Condition:
+      text.measure_label = full ? "σ_max/σ_min" : "σ₁/σ" + sub_digits(rank);
+      break;
   }
   text.title = spec.name + ": " + text.measure_label + " over " + xn + " and " + yn;
   std::string fixed;
   for (int j = 0; j < n; ++j) {
     if (j == v.x || j == v.y) continue;
-    fixed += (fixed.empty() ? "" : ", ") + spec.joints[j].name + " = " + format_joint_value(v.q[j], spec.joints[j].type);
+    fixed += (fixed.empty() ? "" : ", ") + spec.joints[j].name + " = " +
+             format_joint_value(v.q[j], spec.joints[j].type);
   }
   text.subtitle = fixed.empty() ? "no other joints" : "fixed: " + fixed;
   std::string rows_text;
-  for (int row : spec.task_rows) rows_text += (rows_text.empty() ? "" : " ") + std::string(kTaskRowNames[row]);
+  for (int row : spec.task_rows)
+    rows_text += (rows_text.empty() ? "" : " ") + std::string(kTaskRowNames[row]);
   const std::string jdesc = "J: " + std::to_string(m_rows) + " × " + std::to_string(n) +
-                            (m_rows == 6 ? "" : " (task rows " + rows_text + ")") + ", base frame, tool origin";
+                            (m_rows == 6 ? "" : " (task rows " + rows_text + ")") +
+                            ", base frame, tool origin";
   switch (r.measure) {
-    case Measure::Det: text.detail = jdesc + "; det J signed (blue < 0 < red)"; break;
-    case Measure::AbsDet: text.detail = jdesc; break;
-    case Measure::SigmaMin: text.detail = jdesc + "; smallest " + (full ? "" : "generically nonzero ") + "singular value"; break;
-    case Measure::Manipulability:
-      text.detail = jdesc + (full ? "; Yoshikawa manipulability" : "; product of the generically nonzero singular values");
+    case Measure::Det:
+      text.detail = jdesc + "; det J signed (blue < 0 < red)";
       break;
-    case Measure::Condition: text.detail = jdesc + "; condition number, log colour scale"; break;
+    case Measure::AbsDet:
+      text.detail = jdesc;
+      break;
+    case Measure::SigmaMin:
+      text.detail = jdesc + "; smallest " + (full ? "" : "generically nonzero ") + "singular value";
+      break;
+    case Measure::Manipulability:
+      text.detail = jdesc + (full ? "; Yoshikawa manipulability"
+                                  : "; product of the generically nonzero singular values");
+      break;
+    case Measure::Condition:
+      text.detail = jdesc + "; condition number, log colour scale";
+      break;
   }
   if (!regular) {
     if (a.identically_singular)
-      r.notes.push_back("det J ≡ 0: J has generic rank " + std::to_string(rank) + " < " + std::to_string(n) +
-                        " (singular everywhere); the lines are where the rank drops below " + std::to_string(rank));
+      r.notes.push_back("det J ≡ 0: J has generic rank " + std::to_string(rank) + " < " +
+                        std::to_string(n) +
+                        " (singular everywhere); the lines are where the rank drops below " +
+                        std::to_string(rank));
     else
-      r.notes.push_back("J is " + std::to_string(m_rows) + " × " + std::to_string(n) + " with generic rank " +
-                        std::to_string(rank) + "; the lines are where the rank drops below " + std::to_string(rank));
+      r.notes.push_back("J is " + std::to_string(m_rows) + " × " + std::to_string(n) +
+                        " with generic rank " + std::to_string(rank) +
+                        "; the lines are where the rank drops below " + std::to_string(rank));
     r.notes.push_back("rank drops at isolated points of this view are not marked");
   } else {
     r.notes.push_back("lines: det J = 0, from the factored determinant");
   }
   if (r.singular_view)
-    r.notes.push_back("the whole view is singular at these fixed values: the measure is zero up to rounding, its colours are noise");
+    r.notes.push_back(
+        "the whole view is singular at these fixed values: the measure is zero up to rounding, its "
+        "colours are noise");
   if (std::any_of(capped_rows.begin(), capped_rows.end(), [](char c) { return c; }))
     r.notes.push_back("condition numbers above 1e15 (numerically singular) are shown as 1e15");
   r.svg = render_svg(r, spec, req.style, text);
@@ -311,7 +365,8 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
     char buf[96];
     for (int j = 0; j < v.ny; ++j)
       for (int i = 0; i < v.nx; ++i) {
-        std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g\n", v.x_at(i), v.y_at(j), r.grid.at(i, j));
+        std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g\n", v.x_at(i), v.y_at(j),
+                      r.grid.at(i, j));
         csv += buf;
       }
     r.csv = std::move(csv);
@@ -325,7 +380,6 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   return r;
 }
 
-
 bool whole_view_singular(const PlotResult& r, std::vector<int>* joints) {
   bool any = false;
   for (const auto& c : r.curves)
@@ -337,7 +391,9 @@ bool whole_view_singular(const PlotResult& r, std::vector<int>* joints) {
 }
 
 double moved_value(const JointSpec& j) {
-  return j.type == JointType::Revolute ? M_PI / 6 : (j.limits ? 0.5 * (j.limits->first + j.limits->second) : 0.2);
+  return j.type == JointType::Revolute
+             ? M_PI / 6
+             : (j.limits ? 0.5 * (j.limits->first + j.limits->second) : 0.2);
 }
 
 }  // namespace
@@ -345,7 +401,9 @@ double moved_value(const JointSpec& j) {
 PlotResult make_plot(Analysis& a, const PlotRequest& req) {
   PlotResult r = make_plot_at(a, req);
   const int n = a.spec.dof();
-  auto is_set = [&](int j) { return j < static_cast<int>(req.fixed.size()) && req.fixed[j].has_value(); };
+  auto is_set = [&](int j) {
+    return j < static_cast<int>(req.fixed.size()) && req.fixed[j].has_value();
+  };
   std::vector<int> culprits;
   if (!req.avoid_singular_view || !whole_view_singular(r, &culprits)) return r;
   // At the default values (mostly 0) of the joints the user did not fix, the whole view lies in
@@ -380,8 +438,9 @@ PlotResult make_plot(Analysis& a, const PlotRequest& req) {
       was += (was.empty() ? "" : ", ") + a.spec.joints[j].name + " = " +
              format_joint_value(default_joint_value(a.spec.joints[j]), a.spec.joints[j].type);
     }
-    t.moved_note = "not fixed by the user: " + names + "; at " + was +
-                   " the whole view is singular, so the picture is drawn off that set (--fix to choose)";
+    t.moved_note =
+        "not fixed by the user: " + names + "; at " + was +
+        " the whole view is singular, so the picture is drawn off that set (--fix to choose)";
     t.notes.push_back(t.moved_note);
     return t;
   }

@@ -34,10 +34,11 @@ double parse_joint_value(const std::string& text, JointType type, const std::str
 int find_joint(const RobotSpec& spec, const std::string& name, const std::string& option);
 
 struct PlotRequest {
-  int x = -1, y = -1;                              // joint indices
-  std::vector<std::optional<double>> fixed;        // per joint (may be shorter); unset: default
-  std::optional<std::pair<double, double>> x_range, y_range;  // default: limits, else -pi..pi (-1..1 m)
-  std::optional<Measure> measure;                  // default: det where it exists, else sigma_min
+  int x = -1, y = -1;                        // joint indices
+  std::vector<std::optional<double>> fixed;  // per joint (may be shorter); unset: default
+  std::optional<std::pair<double, double>> x_range,
+      y_range;                     // default: limits, else -pi..pi (-1..1 m)
+  std::optional<Measure> measure;  // default: det where it exists, else sigma_min
   Style style = Style::Heatmap;
   int nx = 200, ny = 200;
   bool csv = false;
@@ -48,9 +49,9 @@ struct PlotRequest {
 
 // One singular set drawn on the picture.
 struct Curve {
-  std::string cls;        // wrist, elbow, shoulder, other (the analysis's class of the factor)
-  std::string formula;    // the factor, "s5" or "a2*c2 + a3*c23 + d5*s234"
-  std::string statement;  // "q5 in {0, pi}", "implicit surface in ..."
+  std::string cls;          // wrist, elbow, shoulder, other (the analysis's class of the factor)
+  std::string formula;      // the factor, "s5" or "a2*c2 + a3*c23 + d5*s234"
+  std::string statement;    // "q5 in {0, pi}", "implicit surface in ..."
   bool rank_drop = false;   // where the rank of a rank-deficient or non-square J drops
   bool everywhere = false;  // the factor vanishes on the whole view (at the fixed joint values)
   std::vector<int> joints;  // the joints the factor involves (empty: not known)
@@ -62,9 +63,9 @@ struct PlotResult {
   std::string csv;  // when requested: the grid, one "x,y,value" row per node
   Measure measure = Measure::Det;
   View view;
-  GridValues grid;            // the measure at the nodes
-  double min = 0, max = 0;    // of the grid: the colour bar's range
-  int rank = 0;               // the generic rank the measure refers to
+  GridValues grid;          // the measure at the nodes
+  double min = 0, max = 0;  // of the grid: the colour bar's range
+  int rank = 0;             // the generic rank the measure refers to
   std::vector<Curve> curves;
   std::vector<std::string> notes;  // printed under the picture
   bool singular_view = false;      // a factor or the rank drop holds on the whole view

@@ -40,19 +40,24 @@ class BitWriter {
 };
 
 void literal(BitWriter& w, int v) {  // fixed code for literal/length symbol v (0..287)
-  if (v < 144) w.code(0x30 + v, 8);
-  else if (v < 256) w.code(0x190 + (v - 144), 9);
-  else if (v < 280) w.code(v - 256, 7);
-  else w.code(0xc0 + (v - 280), 8);
+  if (v < 144)
+    w.code(0x30 + v, 8);
+  else if (v < 256)
+    w.code(0x190 + (v - 144), 9);
+  else if (v < 280)
+    w.code(v - 256, 7);
+  else
+    w.code(0xc0 + (v - 280), 8);
 }
 
-constexpr std::array<int, 29> kLenBase{3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                       31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+constexpr std::array<int, 29> kLenBase{3,  4,  5,  6,   7,   8,   9,   10,  11, 13,
+                                       15, 17, 19, 23,  27,  31,  35,  43,  51, 59,
+                                       67, 83, 99, 115, 131, 163, 195, 227, 258};
 constexpr std::array<int, 29> kLenExtra{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
                                         2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-constexpr std::array<int, 30> kDistBase{1,    2,    3,    4,    5,    7,     9,     13,    17,  25,
-                                        33,   49,   65,   97,   129,  193,   257,   385,   513, 769,
-                                        1025, 1537, 2049, 3073, 4097, 6145,  8193,  12289, 16385, 24577};
+constexpr std::array<int, 30> kDistBase{
+    1,   2,   3,   4,   5,   7,    9,    13,   17,   25,   33,   49,   65,    97,    129,
+    193, 257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
 constexpr std::array<int, 30> kDistExtra{0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
                                          6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
 
@@ -181,11 +186,20 @@ std::string encode_png_rgb(int width, int height, const std::vector<uint8_t>& rg
         const int a = x >= 3 ? row[x - 3] : 0, b = up[x], c = x >= 3 ? up[x - 3] : 0;
         int pred = 0;
         switch (type) {
-          case 1: pred = a; break;
-          case 2: pred = b; break;
-          case 3: pred = (a + b) / 2; break;
-          case 4: pred = paeth(a, b, c); break;
-          default: break;
+          case 1:
+            pred = a;
+            break;
+          case 2:
+            pred = b;
+            break;
+          case 3:
+            pred = (a + b) / 2;
+            break;
+          case 4:
+            pred = paeth(a, b, c);
+            break;
+          default:
+            break;
         }
         cand[x] = static_cast<uint8_t>(row[x] - pred);
         sum += cand[x] < 128 ? cand[x] : 256 - cand[x];
@@ -203,7 +217,8 @@ std::string encode_png_rgb(int width, int height, const std::vector<uint8_t>& rg
   std::string ihdr;
   put32(ihdr, static_cast<uint32_t>(width));
   put32(ihdr, static_cast<uint32_t>(height));
-  ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bit, RGB, deflate, adaptive filter, no interlace
+  ihdr +=
+      std::string("\x08\x02\x00\x00\x00", 5);  // 8 bit, RGB, deflate, adaptive filter, no interlace
   chunk(png, "IHDR", ihdr);
   chunk(png, "IDAT", zlib_compress(raw));
   chunk(png, "IEND", "");
@@ -216,7 +231,8 @@ std::string base64(const std::string& s) {
   out.reserve((s.size() + 2) / 3 * 4);
   size_t i = 0;
   for (; i + 2 < s.size(); i += 3) {
-    const uint32_t v = (static_cast<unsigned char>(s[i]) << 16) | (static_cast<unsigned char>(s[i + 1]) << 8) |
+    const uint32_t v = (static_cast<unsigned char>(s[i]) << 16) |
+                       (static_cast<unsigned char>(s[i + 1]) << 8) |
                        static_cast<unsigned char>(s[i + 2]);
     out += k[v >> 18];
     out += k[(v >> 12) & 63];
@@ -229,7 +245,8 @@ std::string base64(const std::string& s) {
     out += k[(v >> 12) & 63];
     out += "==";
   } else if (i + 2 == s.size()) {
-    const uint32_t v = (static_cast<unsigned char>(s[i]) << 16) | (static_cast<unsigned char>(s[i + 1]) << 8);
+    const uint32_t v =
+        (static_cast<unsigned char>(s[i]) << 16) | (static_cast<unsigned char>(s[i + 1]) << 8);
     out += k[v >> 18];
     out += k[(v >> 12) & 63];
     out += k[(v >> 6) & 63];

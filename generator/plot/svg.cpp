@@ -16,7 +16,8 @@ namespace {
 constexpr double kW = 760, kFx = 92, kFy = 100, kFw = 480, kFh = 480;
 constexpr double kCbx = kFx + kFw + 40, kCbw = 22;
 
-std::string num(double v, int decimals = 2) {  // a coordinate: fixed decimals, trailing zeros trimmed
+std::string num(double v,
+                int decimals = 2) {  // a coordinate: fixed decimals, trailing zeros trimmed
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   std::string s = buf;
@@ -37,8 +38,10 @@ std::string exact(double v) {  // round-trippable, for data attributes
 std::string minus_sign(std::string s) {
   std::string out;
   for (char c : s) {
-    if (c == '-') out += "−";
-    else out += c;
+    if (c == '-')
+      out += "−";
+    else
+      out += c;
   }
   return out;
 }
@@ -87,7 +90,8 @@ CurveStyle style_of(const std::string& cls) {
 
 // Douglas-Peucker: drops the vertices of a contour line that are within tol pixels of the line
 // through their neighbours (contours only; singular-curve vertices are all kept).
-std::vector<std::array<double, 2>> simplify(const std::vector<std::array<double, 2>>& p, double tol) {
+std::vector<std::array<double, 2>> simplify(const std::vector<std::array<double, 2>>& p,
+                                            double tol) {
   if (p.size() < 3) return p;
   std::vector<char> keep(p.size(), 0);
   keep.front() = keep.back() = 1;
@@ -99,8 +103,9 @@ std::vector<std::array<double, 2>> simplify(const std::vector<std::array<double,
     double worst = -1;
     size_t at = a;
     for (size_t k = a + 1; k < b; ++k) {
-      const double d = len > 0 ? std::fabs(dy * (p[k][0] - p[a][0]) - dx * (p[k][1] - p[a][1])) / len
-                               : std::hypot(p[k][0] - p[a][0], p[k][1] - p[a][1]);
+      const double d = len > 0
+                           ? std::fabs(dy * (p[k][0] - p[a][0]) - dx * (p[k][1] - p[a][1])) / len
+                           : std::hypot(p[k][0] - p[a][0], p[k][1] - p[a][1]);
       if (d > worst) worst = d, at = k;
     }
     if (worst > tol) {
@@ -118,7 +123,8 @@ std::vector<std::array<double, 2>> simplify(const std::vector<std::array<double,
 std::string truncate(const std::string& s, size_t n) {
   if (s.size() <= n) return s;
   size_t cut = n;
-  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xc0) == 0x80) --cut;  // not inside a UTF-8 char
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xc0) == 0x80)
+    --cut;  // not inside a UTF-8 char
   return s.substr(0, cut) + "…";
 }
 
@@ -128,11 +134,20 @@ std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -178,7 +193,8 @@ double ColourScale::position(double v) const {
 }
 
 double ColourScale::value_at(double p) const {
-  if (kind == Kind::Log) return std::pow(10.0, std::log10(lo) + p * (std::log10(hi) - std::log10(lo)));
+  if (kind == Kind::Log)
+    return std::pow(10.0, std::log10(lo) + p * (std::log10(hi) - std::log10(lo)));
   return lo + p * (hi - lo);
 }
 
@@ -189,8 +205,10 @@ Rgb ColourScale::colour(double v) const {
       const double M = std::max(std::fabs(lo), std::fabs(hi));
       return diverging(M > 0 ? v / M : 0);
     }
-    case Kind::Log: return viridis(1 - position(v));  // dark = ill-conditioned, as for the other measures
-    case Kind::Linear: break;
+    case Kind::Log:
+      return viridis(1 - position(v));  // dark = ill-conditioned, as for the other measures
+    case Kind::Linear:
+      break;
   }
   return viridis(position(v));
 }
@@ -199,7 +217,8 @@ std::vector<double> ColourScale::ticks(int target) const {
   std::vector<double> t;
   if (!(hi > lo)) return t;
   if (kind == Kind::Log) {
-    const int k0 = static_cast<int>(std::ceil(std::log10(lo) - 1e-9)), k1 = static_cast<int>(std::floor(std::log10(hi) + 1e-9));
+    const int k0 = static_cast<int>(std::ceil(std::log10(lo) - 1e-9)),
+              k1 = static_cast<int>(std::floor(std::log10(hi) + 1e-9));
     const int decades = k1 - k0 + 1;
     const int every = std::max(1, (decades + target - 1) / std::max(1, target));
     for (int k = k0; k <= k1; ++k)
@@ -220,12 +239,14 @@ ColourScale colour_scale(Measure m, double lo, double hi) {
   ColourScale s;
   s.lo = lo;
   s.hi = hi;
-  s.kind = m == Measure::Det ? ColourScale::Kind::Diverging
-                             : (m == Measure::Condition ? ColourScale::Kind::Log : ColourScale::Kind::Linear);
+  s.kind = m == Measure::Det
+               ? ColourScale::Kind::Diverging
+               : (m == Measure::Condition ? ColourScale::Kind::Log : ColourScale::Kind::Linear);
   return s;
 }
 
-std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, const SvgText& text) {
+std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style,
+                       const SvgText& text) {
   const View& v = r.view;
   const auto& jx = spec.joints[v.x];
   const auto& jy = spec.joints[v.y];
@@ -242,8 +263,10 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
   std::vector<std::string> legend;
   for (const auto& c : r.curves) {
     std::string s = c.cls + ": " + c.formula + " = 0";
-    if (c.everywhere) s += " at the fixed joint values: the whole view is singular";
-    else if (c.statement.rfind("implicit", 0) != 0 && !c.statement.empty()) s += "  ⇔  " + c.statement;
+    if (c.everywhere)
+      s += " at the fixed joint values: the whole view is singular";
+    else if (c.statement.rfind("implicit", 0) != 0 && !c.statement.empty())
+      s += "  ⇔  " + c.statement;
     if (c.rank_drop && !c.everywhere) s += "  (rank < " + std::to_string(r.rank) + ")";
     legend.push_back(truncate(s, 96));
   }
@@ -255,31 +278,40 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
   std::string o;
   o.reserve(1 << 18);
   o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  o += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\"" +
+  o += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+       "version=\"1.1\" width=\"" +
        num(kW) + "\" height=\"" + num(H) + "\" viewBox=\"0 0 " + num(kW) + " " + num(H) +
-       "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"13\" data-measure=\"" +
+       "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"13\" "
+       "data-measure=\"" +
        measure_name(r.measure) + "\" data-robot=\"" + xml_escape(spec.name) + "\">\n";
   o += "<title>" + xml_escape(text.title) + "</title>\n";
-  o += "<desc>" + xml_escape(text.subtitle + ". " + text.detail + ". Made by kinegen " + kKinegenVersion) + "</desc>\n";
-  o += "<defs>\n<clipPath id=\"plot-clip\"><rect x=\"" + num(kFx) + "\" y=\"" + num(kFy) + "\" width=\"" + num(kFw) +
-       "\" height=\"" + num(kFh) + "\"/></clipPath>\n";
+  o += "<desc>" +
+       xml_escape(text.subtitle + ". " + text.detail + ". Made by kinegen " + kKinegenVersion) +
+       "</desc>\n";
+  o += "<defs>\n<clipPath id=\"plot-clip\"><rect x=\"" + num(kFx) + "\" y=\"" + num(kFy) +
+       "\" width=\"" + num(kFw) + "\" height=\"" + num(kFh) + "\"/></clipPath>\n";
   o += "<linearGradient id=\"colorbar-gradient\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n";
   for (int k = 0; k <= 64; ++k) {
     const double p = k / 64.0;
-    o += "<stop offset=\"" + num(p, 5) + "\" stop-color=\"" + scale.colour(scale.value_at(p)).hex() + "\"/>\n";
+    o += "<stop offset=\"" + num(p, 5) + "\" stop-color=\"" +
+         scale.colour(scale.value_at(p)).hex() + "\"/>\n";
   }
   o += "</linearGradient>\n</defs>\n";
   o += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  o += "<text id=\"title\" x=\"20\" y=\"32\" font-size=\"19\" font-weight=\"bold\">" + xml_escape(text.title) + "</text>\n";
-  o += "<text id=\"subtitle\" x=\"20\" y=\"56\" font-size=\"14\">" + xml_escape(text.subtitle) + "</text>\n";
-  o += "<text id=\"detail\" x=\"20\" y=\"77\" font-size=\"12\" fill=\"#555555\">" + xml_escape(text.detail) + "</text>\n";
+  o += "<text id=\"title\" x=\"20\" y=\"32\" font-size=\"19\" font-weight=\"bold\">" +
+       xml_escape(text.title) + "</text>\n";
+  o += "<text id=\"subtitle\" x=\"20\" y=\"56\" font-size=\"14\">" + xml_escape(text.subtitle) +
+       "</text>\n";
+  o += "<text id=\"detail\" x=\"20\" y=\"77\" font-size=\"12\" fill=\"#555555\">" +
+       xml_escape(text.detail) + "</text>\n";
 
   // Plot area.
-  o += "<g id=\"plot-area\" data-frame=\"" + num(kFx) + " " + num(kFy) + " " + num(kFw) + " " + num(kFh) +
-       "\" data-x-joint=\"" + xml_escape(jx.name) + "\" data-y-joint=\"" + xml_escape(jy.name) + "\" data-x-range=\"" +
-       exact(v.x_lo) + " " + exact(v.x_hi) + "\" data-y-range=\"" + exact(v.y_lo) + " " + exact(v.y_hi) +
-       "\" data-x-unit=\"" + (xdeg ? "rad" : "m") + "\" data-y-unit=\"" + (ydeg ? "rad" : "m") +
-       "\" data-resolution=\"" + std::to_string(v.nx) + " " + std::to_string(v.ny) + "\">\n";
+  o += "<g id=\"plot-area\" data-frame=\"" + num(kFx) + " " + num(kFy) + " " + num(kFw) + " " +
+       num(kFh) + "\" data-x-joint=\"" + xml_escape(jx.name) + "\" data-y-joint=\"" +
+       xml_escape(jy.name) + "\" data-x-range=\"" + exact(v.x_lo) + " " + exact(v.x_hi) +
+       "\" data-y-range=\"" + exact(v.y_lo) + " " + exact(v.y_hi) + "\" data-x-unit=\"" +
+       (xdeg ? "rad" : "m") + "\" data-y-unit=\"" + (ydeg ? "rad" : "m") + "\" data-resolution=\"" +
+       std::to_string(v.nx) + " " + std::to_string(v.ny) + "\">\n";
   if (style != Style::Contour) {
     std::vector<uint8_t> px_rgb(static_cast<size_t>(v.nx) * v.ny * 3);
     for (int row = 0; row < v.ny; ++row)
@@ -289,21 +321,23 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
         p[0] = c.r, p[1] = c.g, p[2] = c.b;
       }
     const double cw = kFw / (v.nx - 1), ch = kFh / (v.ny - 1);
-    o += "<image id=\"heatmap\" x=\"" + num(kFx - cw / 2, 4) + "\" y=\"" + num(kFy - ch / 2, 4) + "\" width=\"" +
-         num(kFw + cw, 4) + "\" height=\"" + num(kFh + ch, 4) +
-         "\" preserveAspectRatio=\"none\" clip-path=\"url(#plot-clip)\" xlink:href=\"data:image/png;base64," +
+    o += "<image id=\"heatmap\" x=\"" + num(kFx - cw / 2, 4) + "\" y=\"" + num(kFy - ch / 2, 4) +
+         "\" width=\"" + num(kFw + cw, 4) + "\" height=\"" + num(kFh + ch, 4) +
+         "\" preserveAspectRatio=\"none\" clip-path=\"url(#plot-clip)\" "
+         "xlink:href=\"data:image/png;base64," +
          base64(encode_png_rgb(v.nx, v.ny, px_rgb)) + "\"/>\n";
   } else {
-    o += "<rect x=\"" + num(kFx) + "\" y=\"" + num(kFy) + "\" width=\"" + num(kFw) + "\" height=\"" + num(kFh) +
-         "\" fill=\"#ffffff\"/>\n";
+    o += "<rect x=\"" + num(kFx) + "\" y=\"" + num(kFy) + "\" width=\"" + num(kFw) +
+         "\" height=\"" + num(kFh) + "\" fill=\"#ffffff\"/>\n";
     for (double t : ax.ticks())
-      o += "<line x1=\"" + num(px(t / xs)) + "\" y1=\"" + num(kFy) + "\" x2=\"" + num(px(t / xs)) + "\" y2=\"" +
-           num(kFy + kFh) + "\" stroke=\"#e4e4e4\" stroke-width=\"1\"/>\n";
+      o += "<line x1=\"" + num(px(t / xs)) + "\" y1=\"" + num(kFy) + "\" x2=\"" + num(px(t / xs)) +
+           "\" y2=\"" + num(kFy + kFh) + "\" stroke=\"#e4e4e4\" stroke-width=\"1\"/>\n";
     for (double t : ay.ticks())
-      o += "<line x1=\"" + num(kFx) + "\" y1=\"" + num(py(t / ys)) + "\" x2=\"" + num(kFx + kFw) + "\" y2=\"" +
-           num(py(t / ys)) + "\" stroke=\"#e4e4e4\" stroke-width=\"1\"/>\n";
+      o += "<line x1=\"" + num(kFx) + "\" y1=\"" + num(py(t / ys)) + "\" x2=\"" + num(kFx + kFw) +
+           "\" y2=\"" + num(py(t / ys)) + "\" stroke=\"#e4e4e4\" stroke-width=\"1\"/>\n";
   }
-  if (style != Style::Heatmap && !r.singular_view) {  // contours of rounding noise would mean nothing
+  if (style != Style::Heatmap &&
+      !r.singular_view) {  // contours of rounding noise would mean nothing
     const bool logs = scale.kind == ColourScale::Kind::Log;
     GridValues g = r.grid;
     if (logs)
@@ -311,18 +345,20 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
     o += "<g id=\"contours\" fill=\"none\" clip-path=\"url(#plot-clip)\">\n";
     for (double level : scale.ticks(10)) {
       if (level <= r.min || level >= r.max) continue;
-      if (scale.kind == ColourScale::Kind::Diverging && level == 0) continue;  // the singular curves
+      if (scale.kind == ColourScale::Kind::Diverging && level == 0)
+        continue;  // the singular curves
       const std::string stroke = style == Style::Contour ? scale.colour(level).hex() : "#000000";
       const std::string width = style == Style::Contour ? "1.4" : "0.7";
       const std::string opacity = style == Style::Contour ? "1" : "0.45";
-      o += "<g class=\"contour\" data-level=\"" + exact(level) + "\" stroke=\"" + stroke + "\" stroke-width=\"" + width +
-           "\" stroke-opacity=\"" + opacity + "\">\n";
+      o += "<g class=\"contour\" data-level=\"" + exact(level) + "\" stroke=\"" + stroke +
+           "\" stroke-width=\"" + width + "\" stroke-opacity=\"" + opacity + "\">\n";
       for (const auto& line : contour_lines(g, logs ? std::log10(level) : level)) {
         std::vector<std::array<double, 2>> pts;
         for (const auto& q : line) pts.push_back({gx(q[0]), gy(q[1])});
         pts = simplify(pts, 0.2);
         o += "<polyline points=\"";
-        for (size_t k = 0; k < pts.size(); ++k) o += (k ? " " : "") + num(pts[k][0]) + "," + num(pts[k][1]);
+        for (size_t k = 0; k < pts.size(); ++k)
+          o += (k ? " " : "") + num(pts[k][0]) + "," + num(pts[k][1]);
         o += "\"/>\n";
       }
       o += "</g>\n";
@@ -331,7 +367,8 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
   }
 
   // Singular curves, each a black line on a white halo.
-  o += "<g id=\"singular-curves\" fill=\"none\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n";
+  o += "<g id=\"singular-curves\" fill=\"none\" stroke-linejoin=\"round\" "
+       "stroke-linecap=\"round\">\n";
   struct Label {
     double x, y;
     std::string text;
@@ -339,16 +376,19 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
   std::vector<Label> labels;
   for (size_t ci = 0; ci < r.curves.size(); ++ci) {
     const Curve& c = r.curves[ci];
-    o += "<g class=\"singular-curve\" data-class=\"" + xml_escape(c.cls) + "\" data-formula=\"" + xml_escape(c.formula) +
-         "\" data-statement=\"" + xml_escape(c.statement) + "\" data-rank-drop=\"" + (c.rank_drop ? "true" : "false") +
-         "\" data-everywhere=\"" + (c.everywhere ? "true" : "false") + "\">\n";
+    o += "<g class=\"singular-curve\" data-class=\"" + xml_escape(c.cls) + "\" data-formula=\"" +
+         xml_escape(c.formula) + "\" data-statement=\"" + xml_escape(c.statement) +
+         "\" data-rank-drop=\"" + (c.rank_drop ? "true" : "false") + "\" data-everywhere=\"" +
+         (c.everywhere ? "true" : "false") + "\">\n";
     const CurveStyle cs = style_of(c.cls);
     size_t longest = 0;
     for (size_t li = 0; li < c.lines.size(); ++li) {
       const std::string id = "curve-" + std::to_string(ci) + "-" + std::to_string(li);
-      o += "<use xlink:href=\"#" + id + "\" stroke=\"#ffffff\" stroke-width=\"5\" stroke-opacity=\"0.85\"/>\n";
+      o += "<use xlink:href=\"#" + id +
+           "\" stroke=\"#ffffff\" stroke-width=\"5\" stroke-opacity=\"0.85\"/>\n";
       o += "<g stroke=\"#111111\" stroke-width=\"2\"" +
-           (std::string(cs.dash).empty() ? std::string() : " stroke-dasharray=\"" + std::string(cs.dash) + "\"") +
+           (std::string(cs.dash).empty() ? std::string()
+                                         : " stroke-dasharray=\"" + std::string(cs.dash) + "\"") +
            "><polyline id=\"" + id + "\" class=\"curve-line\" points=\"";
       const auto& line = c.lines[li];
       for (size_t k = 0; k < line.size(); ++k)
@@ -387,59 +427,69 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
       for (double f : {0.5, 0.38, 0.62, 0.25, 0.75, 0.12, 0.88, 0.03, 0.97}) {
         const auto p = spot(f);
         if ((pass == 0 && !inside(p)) || !clear(p)) continue;
-        labels.push_back({std::clamp(p[0], kFx + 4, kFx + kFw - 70), std::clamp(p[1], kFy + 16, kFy + kFh - 6), c.cls});
+        labels.push_back({std::clamp(p[0], kFx + 4, kFx + kFw - 70),
+                          std::clamp(p[1], kFy + 16, kFy + kFh - 6), c.cls});
         placed = true;
         break;
       }
     if (!placed) {
       const auto p = spot(0.5);
-      labels.push_back({std::clamp(p[0], kFx + 4, kFx + kFw - 70), std::clamp(p[1], kFy + 16, kFy + kFh - 6), c.cls});
+      labels.push_back({std::clamp(p[0], kFx + 4, kFx + kFw - 70),
+                        std::clamp(p[1], kFy + 16, kFy + kFh - 6), c.cls});
     }
   }
   o += "</g>\n";
-  o += "<g id=\"curve-labels\" font-size=\"12\" font-weight=\"bold\" fill=\"#111111\" stroke=\"#ffffff\" "
+  o += "<g id=\"curve-labels\" font-size=\"12\" font-weight=\"bold\" fill=\"#111111\" "
+       "stroke=\"#ffffff\" "
        "stroke-width=\"3\" stroke-linejoin=\"round\" paint-order=\"stroke\">\n";
   for (const auto& l : labels)
-    o += "<text class=\"curve-label\" x=\"" + num(l.x) + "\" y=\"" + num(l.y) + "\">" + xml_escape(l.text) + "</text>\n";
+    o += "<text class=\"curve-label\" x=\"" + num(l.x) + "\" y=\"" + num(l.y) + "\">" +
+         xml_escape(l.text) + "</text>\n";
   o += "</g>\n";
   o += "</g>\n";  // plot-area
 
   // Frame and axes.
   o += "<g id=\"axes\" font-size=\"12\">\n";
-  o += "<rect x=\"" + num(kFx) + "\" y=\"" + num(kFy) + "\" width=\"" + num(kFw) + "\" height=\"" + num(kFh) +
-       "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
+  o += "<rect x=\"" + num(kFx) + "\" y=\"" + num(kFy) + "\" width=\"" + num(kFw) + "\" height=\"" +
+       num(kFh) + "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
   for (double t : ax.ticks()) {
     const double x = px(t / xs);
-    o += "<line x1=\"" + num(x) + "\" y1=\"" + num(kFy + kFh) + "\" x2=\"" + num(x) + "\" y2=\"" + num(kFy + kFh + 5) +
-         "\" stroke=\"#000000\"/>\n";
-    o += "<text class=\"x-tick\" x=\"" + num(x) + "\" y=\"" + num(kFy + kFh + 19) + "\" text-anchor=\"middle\">" +
-         ax.label(t) + "</text>\n";
+    o += "<line x1=\"" + num(x) + "\" y1=\"" + num(kFy + kFh) + "\" x2=\"" + num(x) + "\" y2=\"" +
+         num(kFy + kFh + 5) + "\" stroke=\"#000000\"/>\n";
+    o += "<text class=\"x-tick\" x=\"" + num(x) + "\" y=\"" + num(kFy + kFh + 19) +
+         "\" text-anchor=\"middle\">" + ax.label(t) + "</text>\n";
   }
   for (double t : ay.ticks()) {
     const double y = py(t / ys);
-    o += "<line x1=\"" + num(kFx - 5) + "\" y1=\"" + num(y) + "\" x2=\"" + num(kFx) + "\" y2=\"" + num(y) +
-         "\" stroke=\"#000000\"/>\n";
-    o += "<text class=\"y-tick\" x=\"" + num(kFx - 8) + "\" y=\"" + num(y + 4) + "\" text-anchor=\"end\">" +
-         ay.label(t) + "</text>\n";
+    o += "<line x1=\"" + num(kFx - 5) + "\" y1=\"" + num(y) + "\" x2=\"" + num(kFx) + "\" y2=\"" +
+         num(y) + "\" stroke=\"#000000\"/>\n";
+    o += "<text class=\"y-tick\" x=\"" + num(kFx - 8) + "\" y=\"" + num(y + 4) +
+         "\" text-anchor=\"end\">" + ay.label(t) + "</text>\n";
   }
   o += "<text id=\"x-label\" x=\"" + num(kFx + kFw / 2) + "\" y=\"" + num(kFy + kFh + 44) +
-       "\" text-anchor=\"middle\" font-size=\"14\">" + xml_escape(jx.name) + (xdeg ? " (deg)" : " (m)") + "</text>\n";
+       "\" text-anchor=\"middle\" font-size=\"14\">" + xml_escape(jx.name) +
+       (xdeg ? " (deg)" : " (m)") + "</text>\n";
   o += "<text id=\"y-label\" transform=\"translate(" + num(kFx - 60) + " " + num(kFy + kFh / 2) +
-       ") rotate(-90)\" text-anchor=\"middle\" font-size=\"14\">" + xml_escape(jy.name) + (ydeg ? " (deg)" : " (m)") +
-       "</text>\n";
+       ") rotate(-90)\" text-anchor=\"middle\" font-size=\"14\">" + xml_escape(jy.name) +
+       (ydeg ? " (deg)" : " (m)") + "</text>\n";
   o += "</g>\n";
 
   // Colour bar: its ends are the grid's minimum and maximum.
-  const char* kind = scale.kind == ColourScale::Kind::Log ? "log" : (scale.kind == ColourScale::Kind::Diverging ? "diverging" : "linear");
-  o += "<g id=\"colorbar\" font-size=\"12\" data-min=\"" + exact(r.min) + "\" data-max=\"" + exact(r.max) +
-       "\" data-scale=\"" + kind + "\">\n";
-  o += "<rect x=\"" + num(kCbx) + "\" y=\"" + num(kFy) + "\" width=\"" + num(kCbw) + "\" height=\"" + num(kFh) +
+  const char* kind = scale.kind == ColourScale::Kind::Log
+                         ? "log"
+                         : (scale.kind == ColourScale::Kind::Diverging ? "diverging" : "linear");
+  o += "<g id=\"colorbar\" font-size=\"12\" data-min=\"" + exact(r.min) + "\" data-max=\"" +
+       exact(r.max) + "\" data-scale=\"" + kind + "\">\n";
+  o += "<rect x=\"" + num(kCbx) + "\" y=\"" + num(kFy) + "\" width=\"" + num(kCbw) +
+       "\" height=\"" + num(kFh) +
        "\" fill=\"url(#colorbar-gradient)\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
-  auto cb_y = [&](double val) { return kFy + kFh * (1 - std::clamp(scale.position(val), 0.0, 1.0)); };
+  auto cb_y = [&](double val) {
+    return kFy + kFh * (1 - std::clamp(scale.position(val), 0.0, 1.0));
+  };
   auto tick = [&](double val, const std::string& cls, const std::string& label, bool bold) {
     const double y = cb_y(val);
-    o += "<line x1=\"" + num(kCbx + kCbw) + "\" y1=\"" + num(y) + "\" x2=\"" + num(kCbx + kCbw + 5) + "\" y2=\"" +
-         num(y) + "\" stroke=\"#000000\"/>\n";
+    o += "<line x1=\"" + num(kCbx + kCbw) + "\" y1=\"" + num(y) + "\" x2=\"" +
+         num(kCbx + kCbw + 5) + "\" y2=\"" + num(y) + "\" stroke=\"#000000\"/>\n";
     o += "<text class=\"" + cls + "\" x=\"" + num(kCbx + kCbw + 8) + "\" y=\"" + num(y + 4) + "\"" +
          (bold ? " font-weight=\"bold\"" : "") + ">" + xml_escape(label) + "</text>\n";
   };
@@ -450,8 +500,9 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
   }
   tick(r.min, "cb-min", format_number(r.min, 4), true);
   tick(r.max, "cb-max", format_number(r.max, 4), true);
-  o += "<text id=\"colorbar-label\" transform=\"translate(" + num(kW - 22) + " " + num(kFy + kFh / 2) +
-       ") rotate(-90)\" text-anchor=\"middle\" font-size=\"14\">" + xml_escape(text.measure_label) +
+  o += "<text id=\"colorbar-label\" transform=\"translate(" + num(kW - 22) + " " +
+       num(kFy + kFh / 2) + ") rotate(-90)\" text-anchor=\"middle\" font-size=\"14\">" +
+       xml_escape(text.measure_label) +
        (scale.kind == ColourScale::Kind::Log ? " (log scale)" : "") + "</text>\n";
   o += "</g>\n";
 
@@ -461,16 +512,20 @@ std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, 
     const double y = legend_y + 20.0 * static_cast<double>(k);
     if (k < r.curves.size() && !r.curves[k].everywhere) {
       const CurveStyle cs = style_of(r.curves[k].cls);
-      o += "<line x1=\"" + num(kFx - 60) + "\" y1=\"" + num(y - 4) + "\" x2=\"" + num(kFx - 20) + "\" y2=\"" +
-           num(y - 4) + "\" stroke=\"#111111\" stroke-width=\"2\"" +
-           (std::string(cs.dash).empty() ? std::string() : " stroke-dasharray=\"" + std::string(cs.dash) + "\"") + "/>\n";
+      o += "<line x1=\"" + num(kFx - 60) + "\" y1=\"" + num(y - 4) + "\" x2=\"" + num(kFx - 20) +
+           "\" y2=\"" + num(y - 4) + "\" stroke=\"#111111\" stroke-width=\"2\"" +
+           (std::string(cs.dash).empty() ? std::string()
+                                         : " stroke-dasharray=\"" + std::string(cs.dash) + "\"") +
+           "/>\n";
     }
-    o += "<text class=\"legend-entry\" x=\"" + num(kFx - 12) + "\" y=\"" + num(y) + "\">" + xml_escape(legend[k]) + "</text>\n";
+    o += "<text class=\"legend-entry\" x=\"" + num(kFx - 12) + "\" y=\"" + num(y) + "\">" +
+         xml_escape(legend[k]) + "</text>\n";
   }
   o += "</g>\n<g id=\"notes\" font-size=\"11.5\" fill=\"#555555\">\n";
   for (size_t k = 0; k < r.notes.size(); ++k)
-    o += "<text class=\"note\" x=\"" + num(kFx - 60) + "\" y=\"" + num(notes_y + 16.0 * static_cast<double>(k)) + "\">" +
-         xml_escape(r.notes[k]) + "</text>\n";
+    o += "<text class=\"note\" x=\"" + num(kFx - 60) + "\" y=\"" +
+         num(notes_y + 16.0 * static_cast<double>(k)) + "\">" + xml_escape(r.notes[k]) +
+         "</text>\n";
   o += "</g>\n</svg>\n";
   return o;
 }

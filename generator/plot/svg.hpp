@@ -21,13 +21,14 @@ struct ColourScale {
 };
 ColourScale colour_scale(Measure m, double lo, double hi);
 
-std::string format_number(double v, int digits = 4);  // 0.0123, 1.2e−5, with a real minus sign
+std::string format_number(double v, int digits = 4);    // 0.0123, 1.2e−5, with a real minus sign
 std::string format_joint_value(double v, JointType t);  // "−90°", "0.1 m"
 std::string xml_escape(const std::string& s);
 
 struct SvgText {
   std::string title, subtitle, detail, measure_label;
 };
-std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style, const SvgText& text);
+std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style,
+                       const SvgText& text);
 
 }  // namespace kinegen::plot

@@ -66,13 +66,17 @@ ViewPoly ViewEvaluator::compile(const ex& polynomial) {
       if (own(jx, mx) || own(jy, my)) continue;
       auto it = fixed_.find(sym);
       if (it == fixed_.end())
-        throw std::logic_error("plot: symbol " + to_string(sym) + " cannot be restricted to the view");
+        throw std::logic_error("plot: symbol " + to_string(sym) +
+                               " cannot be restricted to the view");
       c *= std::pow(it->second, k);
     }
-    // scale: the term's size at a typical point of the plane (|cos|, |sin| <= 1; prismatic at the range end)
+    // scale: the term's size at a typical point of the plane (|cos|, |sin| <= 1; prismatic at the
+    // range end)
     double mag = std::fabs(c);
-    if (jx.type == JointType::Prismatic) mag *= std::pow(std::max(std::fabs(view_.x_lo), std::fabs(view_.x_hi)), mx[0]);
-    if (jy.type == JointType::Prismatic) mag *= std::pow(std::max(std::fabs(view_.y_lo), std::fabs(view_.y_hi)), my[0]);
+    if (jx.type == JointType::Prismatic)
+      mag *= std::pow(std::max(std::fabs(view_.x_lo), std::fabs(view_.x_hi)), mx[0]);
+    if (jy.type == JointType::Prismatic)
+      mag *= std::pow(std::max(std::fabs(view_.y_lo), std::fabs(view_.y_hi)), my[0]);
     p.scale += mag;
     const std::pair<int, int> key{mono_index(xmono_, mx), mono_index(ymono_, my)};
     auto [it, fresh] = merged.emplace(key, 0.0);
@@ -83,7 +87,8 @@ ViewPoly ViewEvaluator::compile(const ex& polynomial) {
   return p;
 }
 
-void ViewEvaluator::monomials(int joint, const std::vector<Mono>& basis, double value, double* out) const {
+void ViewEvaluator::monomials(int joint, const std::vector<Mono>& basis, double value,
+                              double* out) const {
   const bool rev = ring_.joints()[joint].type == JointType::Revolute;
   const double a = rev ? std::cos(value) : value, b = rev ? std::sin(value) : 1.0;
   for (size_t k = 0; k < basis.size(); ++k) {
@@ -106,15 +111,18 @@ double ViewEvaluator::eval(const ViewPoly& p, double xv, double yv) const {
 void ViewEvaluator::tabulate() {
   xtab_.assign(static_cast<size_t>(view_.nx) * xmono_.size(), 0.0);
   ytab_.assign(static_cast<size_t>(view_.ny) * ymono_.size(), 0.0);
-  for (int i = 0; i < view_.nx; ++i) monomials(view_.x, xmono_, view_.x_at(i), &xtab_[i * xmono_.size()]);
-  for (int j = 0; j < view_.ny; ++j) monomials(view_.y, ymono_, view_.y_at(j), &ytab_[j * ymono_.size()]);
+  for (int i = 0; i < view_.nx; ++i)
+    monomials(view_.x, xmono_, view_.x_at(i), &xtab_[i * xmono_.size()]);
+  for (int j = 0; j < view_.ny; ++j)
+    monomials(view_.y, ymono_, view_.y_at(j), &ytab_[j * ymono_.size()]);
 }
 
 GridValues ViewEvaluator::grid(const ViewPoly& p) const {
   if (!tabulated()) throw std::logic_error("plot: ViewEvaluator::grid before tabulate()");
   GridValues g{view_.nx, view_.ny, std::vector<double>(static_cast<size_t>(view_.nx) * view_.ny)};
   for (int j = 0; j < view_.ny; ++j)
-    for (int i = 0; i < view_.nx; ++i) g.v[static_cast<size_t>(j) * view_.nx + i] = eval_node(p, i, j);
+    for (int i = 0; i < view_.nx; ++i)
+      g.v[static_cast<size_t>(j) * view_.nx + i] = eval_node(p, i, j);
   return g;
 }
 

@@ -12,8 +12,8 @@
 namespace kinegen::plot {
 
 struct View {
-  int x = -1, y = -1;     // joint indices
-  std::vector<double> q;  // the configuration; entries x and y are ignored
+  int x = -1, y = -1;                             // joint indices
+  std::vector<double> q;                          // the configuration; entries x and y are ignored
   double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;  // radians or metres
   int nx = 200, ny = 200;
   double x_at(int i) const { return x_lo + (x_hi - x_lo) * i / (nx - 1); }
@@ -35,7 +35,8 @@ struct ViewPoly {
     int ix, iy;
   };
   std::vector<Term> terms;
-  double scale = 0;  // sum of |term| at the view's configuration: what "numerically zero" is measured against
+  double scale =
+      0;  // sum of |term| at the view's configuration: what "numerically zero" is measured against
   bool numerically_zero() const;  // every merged coefficient below 1e-12 of scale
 };
 
@@ -62,7 +63,8 @@ class ViewEvaluator {
   GridValues grid(const ViewPoly& p) const;  // needs tabulate()
 
  private:
-  using Mono = std::array<int, 2>;  // exponents of (cos, sin) for a revolute joint, (q, 0) for prismatic
+  using Mono =
+      std::array<int, 2>;  // exponents of (cos, sin) for a revolute joint, (q, 0) for prismatic
   int mono_index(std::vector<Mono>& basis, Mono m);
   void monomials(int joint, const std::vector<Mono>& basis, double value, double* out) const;
 

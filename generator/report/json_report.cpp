@@ -14,10 +14,14 @@ std::string plain(Analysis& a, const ex& e) {
 
 const char* solution_kind(SolutionSet::Kind k) {
   switch (k) {
-    case SolutionSet::Kind::Never: return "never";
-    case SolutionSet::Kind::JointValues: return "joint_values";
-    case SolutionSet::Kind::Implicit: return "implicit";
-    case SolutionSet::Kind::Always: return "always";
+    case SolutionSet::Kind::Never:
+      return "never";
+    case SolutionSet::Kind::JointValues:
+      return "joint_values";
+    case SolutionSet::Kind::Implicit:
+      return "implicit";
+    case SolutionSet::Kind::Always:
+      return "always";
   }
   return "";
 }
@@ -30,7 +34,9 @@ void doubles(JsonWriter& w, const std::vector<double>& v) {
 
 std::vector<std::string> names_of(const Analysis& a, const std::vector<int>& idx, bool joints) {
   std::vector<std::string> out;
-  for (int i : idx) out.push_back(joints ? a.spec.joints[i].name : kTaskRowNames[a.spec.task_rows.size() == 6 ? i : a.spec.task_rows[i]]);
+  for (int i : idx)
+    out.push_back(joints ? a.spec.joints[i].name
+                         : kTaskRowNames[a.spec.task_rows.size() == 6 ? i : a.spec.task_rows[i]]);
   return out;
 }
 
@@ -41,7 +47,8 @@ void strings(JsonWriter& w, const std::vector<std::string>& v) {
 }
 
 // sign, expr, factors: [{expr, power, class, class_rule, condition, ...}] (inside an object)
-void factorization_keys(JsonWriter& w, Analysis& a, int sign, const std::vector<SingularCondition>& conds) {
+void factorization_keys(JsonWriter& w, Analysis& a, int sign,
+                        const std::vector<SingularCondition>& conds) {
   Ring& ring = *a.ring;
   w.key("sign").value(sign);
   std::vector<RingFactor> shown;
@@ -71,7 +78,8 @@ void factorization_keys(JsonWriter& w, Analysis& a, int sign, const std::vector<
   w.end_array();
 }
 
-void factorization(JsonWriter& w, Analysis& a, int sign, const std::vector<SingularCondition>& conds) {
+void factorization(JsonWriter& w, Analysis& a, int sign,
+                   const std::vector<SingularCondition>& conds) {
   w.begin_object();
   factorization_keys(w, a, sign, conds);
   w.end_object();
@@ -241,7 +249,9 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
     w.key("limits");
     doubles(w, {j.limits->first, j.limits->second});
     w.key("class").value("boundary");
-    w.key("condition").value(j.name + " = " + fmt_double(j.limits->first) + " or " + j.name + " = " + fmt_double(j.limits->second));
+    w.key("condition")
+        .value(j.name + " = " + fmt_double(j.limits->first) + " or " + j.name + " = " +
+               fmt_double(j.limits->second));
     w.end_object();
   }
   w.end_array();

@@ -7,14 +7,17 @@ namespace kinegen::report_detail {
 namespace {
 std::string tex_escape(const std::string& s) {
   std::string o;
-  for (char c : s) o += (c == '_' || c == '&' || c == '%' || c == '#') ? std::string("\\") + c : std::string(1, c);
+  for (char c : s)
+    o += (c == '_' || c == '&' || c == '%' || c == '#') ? std::string("\\") + c : std::string(1, c);
   return o;
 }
 }  // namespace
 
 std::string render_latex(Analysis& a, const ReportOptions& opt) {
   Ring& ring = *a.ring;
-  auto tex = [&](const ex& e) { return print_polynomial(ring, rewrite_angle_sums(ring, e), Notation::Latex); };
+  auto tex = [&](const ex& e) {
+    return print_polynomial(ring, rewrite_angle_sums(ring, e), Notation::Latex);
+  };
   std::string s;
   s += "% kinegen analysis of " + a.spec.name + " (" + a.spec.file + ")\n";
   s += "\\section*{Kinematics of \\texttt{" + tex_escape(a.spec.name) + "}}\n";
@@ -22,7 +25,8 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
   for (size_t i = first; i < a.frames.size(); ++i) {
     s += "\\[ T_0^{" + std::to_string(i + 1) + "} = \\begin{bmatrix}\n";
     for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 4; ++c) s += (c ? " & " : "") + tex(c < 3 ? a.frames[i].R[r][c] : a.frames[i].p[r]);
+      for (int c = 0; c < 4; ++c)
+        s += (c ? " & " : "") + tex(c < 3 ? a.frames[i].R[r][c] : a.frames[i].p[r]);
       s += " \\\\\n";
     }
     s += "0 & 0 & 0 & 1\n\\end{bmatrix} \\]\n";
@@ -34,7 +38,8 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
   }
   s += "\\end{bmatrix} \\]\n";
   if (!a.square) {
-    s += "The task Jacobian is not square; its generic rank is " + std::to_string(a.generic_rank) + ".\n";
+    s += "The task Jacobian is not square; its generic rank is " + std::to_string(a.generic_rank) +
+         ".\n";
   } else if (a.identically_singular) {
     s += "$\\det J \\equiv 0$: the Jacobian is singular at every configuration (generic rank " +
          std::to_string(a.generic_rank) + ").\n\\begin{itemize}\n";
@@ -43,7 +48,8 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
   } else {
     std::vector<RingFactor> shown;
     for (auto& c : a.conditions) shown.push_back({c.display, c.factor.power});
-    s += "\\[ \\det J = " + print_product(ring, a.factorization.sign, shown, Notation::Latex) + " \\]\n";
+    s += "\\[ \\det J = " + print_product(ring, a.factorization.sign, shown, Notation::Latex) +
+         " \\]\n";
     s += "\\begin{tabular}{lll}\nfactor & singular when & class \\\\ \\hline\n";
     for (auto& c : a.conditions)
       s += "$" + print_factor(ring, c.display, c.factor.power, Notation::Latex) + "$ & $" +
@@ -57,12 +63,16 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
   };
   if (a.blocks) {
     s += "\\[ \\det J_{11} = " + product(a.blocks->det_J11, a.blocks->J11_conditions) +
-         ", \\qquad \\det J_{22} = " + product(a.blocks->det_J22, a.blocks->J22_conditions) + " \\]\n";
-    s += tex_escape(std::string(a.blocks->spherical_wrist ? "Spherical wrist: " : "Not a spherical wrist: ") +
-                    a.blocks->wrist_reason) + ".\n";
+         ", \\qquad \\det J_{22} = " + product(a.blocks->det_J22, a.blocks->J22_conditions) +
+         " \\]\n";
+    s += tex_escape(std::string(a.blocks->spherical_wrist ? "Spherical wrist: "
+                                                          : "Not a spherical wrist: ") +
+                    a.blocks->wrist_reason) +
+         ".\n";
   }
   if (a.rank_drop) {
-    s += "\\paragraph{Rank.} Generic rank " + std::to_string(a.rank_drop->rank) + ". The rank drops where:\n\\begin{itemize}\n";
+    s += "\\paragraph{Rank.} Generic rank " + std::to_string(a.rank_drop->rank) +
+         ". The rank drops where:\n\\begin{itemize}\n";
     for (const auto& d : a.rank_drop->drops) {
       std::string c;
       for (const auto& x : d.conditions) c += (c.empty() ? "" : " \\wedge ") + x.latex;
@@ -70,7 +80,8 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
     }
     s += "\\end{itemize}\n";
     for (const auto& lj : a.rank_drop->locked)
-      s += "\\[ \\det J_{\\hat{" + std::to_string(lj.joint + 1) + "}} = " + product(lj.det, lj.conditions) + " \\]\n";
+      s += "\\[ \\det J_{\\hat{" + std::to_string(lj.joint + 1) +
+           "}} = " + product(lj.det, lj.conditions) + " \\]\n";
   }
   return s;
 }

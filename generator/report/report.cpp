@@ -9,10 +9,14 @@ namespace kinegen {
 
 std::string render_report(Analysis& a, ReportFormat f, const ReportOptions& o) {
   switch (f) {
-    case ReportFormat::Text: return report_detail::render_text(a, false, o);
-    case ReportFormat::Markdown: return report_detail::render_text(a, true, o);
-    case ReportFormat::Latex: return report_detail::render_latex(a, o);
-    case ReportFormat::Json: return report_detail::render_json(a, o);
+    case ReportFormat::Text:
+      return report_detail::render_text(a, false, o);
+    case ReportFormat::Markdown:
+      return report_detail::render_text(a, true, o);
+    case ReportFormat::Latex:
+      return report_detail::render_latex(a, o);
+    case ReportFormat::Json:
+      return report_detail::render_json(a, o);
   }
   return {};
 }
@@ -51,7 +55,8 @@ std::string joint_types(const Analysis& a) {
 
 std::string task_row_list(const Analysis& a, const std::string& sep) {
   std::string s;
-  for (size_t i = 0; i < a.spec.task_rows.size(); ++i) s += (i ? sep : "") + std::string(kTaskRowNames[a.spec.task_rows[i]]);
+  for (size_t i = 0; i < a.spec.task_rows.size(); ++i)
+    s += (i ? sep : "") + std::string(kTaskRowNames[a.spec.task_rows[i]]);
   return s;
 }
 

@@ -25,7 +25,7 @@ std::string render_json(Analysis& a, const ReportOptions& o);
 std::string fmt_double(double x);
 double sigma_min_at(const Analysis& a, const std::vector<double>& q);
 int numeric_rank_at(const Analysis& a, const std::vector<double>& q);  // of the task J, SVD
-std::string joint_types(const Analysis& a);  // "RRRRRP"
+std::string joint_types(const Analysis& a);                            // "RRRRRP"
 std::string task_row_list(const Analysis& a, const std::string& sep);
 }  // namespace report_detail
 

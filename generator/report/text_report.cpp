@@ -13,10 +13,13 @@ namespace {
 struct Out {
   bool md;
   std::string s;
-  void heading(const std::string& h) { s += md ? "\n## " + h + "\n\n" : "\n" + h + "\n" + std::string(h.size(), '-') + "\n"; }
+  void heading(const std::string& h) {
+    s += md ? "\n## " + h + "\n\n" : "\n" + h + "\n" + std::string(h.size(), '-') + "\n";
+  }
   void line(const std::string& l) { s += l + "\n"; }
   void code(const std::string& l) { s += md ? "    " + l + "\n" : "  " + l + "\n"; }
-  void table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows) {
+  void table(const std::vector<std::string>& head,
+             const std::vector<std::vector<std::string>>& rows) {
     if (md) {
       auto row = [&](const std::vector<std::string>& r) {
         std::string x = "|";
@@ -52,8 +55,8 @@ std::string entry(Analysis& a, const ex& e) {
 void print_transform(Analysis& a, Out& o, const Transform& T) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c)
-      o.code("T[" + std::to_string(r + 1) + "," + std::to_string(c + 1) + "] = " +
-             entry(a, c < 3 ? T.R[r][c] : T.p[r]));
+      o.code("T[" + std::to_string(r + 1) + "," + std::to_string(c + 1) +
+             "] = " + entry(a, c < 3 ? T.R[r][c] : T.p[r]));
   o.code("T[4,1..4] = 0 0 0 1");
 }
 
@@ -68,14 +71,15 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
   o.line("");
   o.line(std::string(md ? "- " : "") + "spec: " + a.spec.file);
   o.line(std::string(md ? "- " : "") + "convention: " +
-         (a.spec.convention == Convention::Standard ? "standard DH" : "modified DH (Craig)") + ", " +
-         std::to_string(n) + " joints (" + joint_types(a) + ")");
+         (a.spec.convention == Convention::Standard ? "standard DH" : "modified DH (Craig)") +
+         ", " + std::to_string(n) + " joints (" + joint_types(a) + ")");
   o.line(std::string(md ? "- " : "") + "task rows: " + task_row_list(a, " ") + " (" +
          std::to_string(a.spec.task_rows.size()) + " x " + std::to_string(n) +
          (a.square ? ", square)" : ", not square)"));
   o.line(std::string(md ? "- " : "") + "generic rank: " + std::to_string(a.generic_rank) +
          " (exact, at random rational configurations)");
-  o.line(std::string(md ? "- " : "") + "notation: ci = cos(qi), sij = sin(qi + qj), parameters at their names");
+  o.line(std::string(md ? "- " : "") +
+         "notation: ci = cos(qi), sij = sin(qi + qj), parameters at their names");
 
   o.heading("Forward kinematics");
   const size_t first = opt.all_frames ? 0 : a.frames.size() - 1;
@@ -90,10 +94,14 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     static const char* axis[3] = {"x", "y", "z"};
     for (size_t i = 0; i < vp.links.size(); ++i) {
       const std::string f = std::to_string(i + 1);
-      for (int k = 0; k < 3; ++k) o.code("w" + f + "_" + axis[k] + " = " + entry(a, vp.links[i].omega[k]));
-      for (int k = 0; k < 3; ++k) o.code("v" + f + "_" + axis[k] + " = " + entry(a, vp.links[i].v[k]));
+      for (int k = 0; k < 3; ++k)
+        o.code("w" + f + "_" + axis[k] + " = " + entry(a, vp.links[i].omega[k]));
+      for (int k = 0; k < 3; ++k)
+        o.code("v" + f + "_" + axis[k] + " = " + entry(a, vp.links[i].v[k]));
     }
-    o.line("tool twist in the base frame (equals J * q', checked exactly in normal form by the tests):");
+    o.line(
+        "tool twist in the base frame (equals J * q', checked exactly in normal form by the "
+        "tests):");
     static const char* rows6[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
     for (int r = 0; r < 6; ++r) o.code(std::string(rows6[r]) + " = " + entry(a, vp.tool_twist[r]));
   }
@@ -102,12 +110,14 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
   static const char* rows[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
   for (int c = 0; c < n; ++c)
     for (int r = 0; r < 6; ++r)
-      o.code(std::string("J[") + rows[r] + "," + std::to_string(c + 1) + "] = " + entry(a, a.jacobian[r][c]));
+      o.code(std::string("J[") + rows[r] + "," + std::to_string(c + 1) +
+             "] = " + entry(a, a.jacobian[r][c]));
 
   if (!a.square) {
     o.heading("Determinant");
-    o.line("The task Jacobian is " + std::to_string(a.spec.task_rows.size()) + " x " + std::to_string(n) +
-           ": it has no determinant. Generic rank " + std::to_string(a.generic_rank) + ".");
+    o.line("The task Jacobian is " + std::to_string(a.spec.task_rows.size()) + " x " +
+           std::to_string(n) + ": it has no determinant. Generic rank " +
+           std::to_string(a.generic_rank) + ".");
   } else if (a.identically_singular) {
     o.heading("Determinant");
     o.line("det J = 0 identically: J is singular at EVERY configuration (generic rank " +
@@ -165,33 +175,40 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
   };
   if (a.blocks) {
     o.heading("Block determinants");
-    o.line(std::string(a.blocks->spherical_wrist ? "spherical wrist: " : "not a spherical wrist: ") +
-           a.blocks->wrist_reason + ".");
+    o.line(
+        std::string(a.blocks->spherical_wrist ? "spherical wrist: " : "not a spherical wrist: ") +
+        a.blocks->wrist_reason + ".");
     o.line("blocks of J in " + a.pose_name(a.blocks->frame) + " about the origin of " +
-           a.pose_name(a.blocks->point) + " (J11: linear rows x joints 1-3; J22: angular rows x joints 4-6):");
+           a.pose_name(a.blocks->point) +
+           " (J11: linear rows x joints 1-3; J22: angular rows x joints 4-6):");
     o.code("det J11 = " + product(a.blocks->det_J11, a.blocks->J11_conditions));
     o.code("det J22 = " + product(a.blocks->det_J22, a.blocks->J22_conditions));
-    o.line(a.blocks->product_equals_det
-               ? (a.blocks->spherical_wrist
-                      ? "det J = det J11 * det J22: arm singularities (J11) times wrist singularities (J22)"
-                      : "det J11 * det J22 equals det J here")
-               : "det J11 * det J22 is not det J here (J is not block triangular about this point)");
+    o.line(
+        a.blocks->product_equals_det
+            ? (a.blocks->spherical_wrist ? "det J = det J11 * det J22: arm singularities (J11) "
+                                           "times wrist singularities (J22)"
+                                         : "det J11 * det J22 equals det J here")
+            : "det J11 * det J22 is not det J here (J is not block triangular about this point)");
   }
   if (a.rank_drop) {
     const RankAnalysis& r = *a.rank_drop;
     o.heading("Rank");
     std::string rows, cols;
-    for (int i : r.witness.rows) rows += std::string(rows.empty() ? "" : " ") + kTaskRowNames[a.spec.task_rows.size() == 6 ? i : a.spec.task_rows[i]];
+    for (int i : r.witness.rows)
+      rows += std::string(rows.empty() ? "" : " ") +
+              kTaskRowNames[a.spec.task_rows.size() == 6 ? i : a.spec.task_rows[i]];
     for (int i : r.witness.cols) cols += (cols.empty() ? "" : " ") + a.spec.joints[i].name;
-    o.line("generic rank " + std::to_string(r.rank) + ", proven exactly: the " + std::to_string(r.rank) + "x" +
-           std::to_string(r.rank) + " minor on rows [" + rows + "] and joints [" + cols +
-           "] is nonzero at a rational configuration, and J has rank " + std::to_string(r.rank) +
-           " there (" + std::to_string(r.nonzero_minors) + " of the " + std::to_string(r.minors) +
-           " minors of that size are not identically zero).");
+    o.line("generic rank " + std::to_string(r.rank) + ", proven exactly: the " +
+           std::to_string(r.rank) + "x" + std::to_string(r.rank) + " minor on rows [" + rows +
+           "] and joints [" + cols + "] is nonzero at a rational configuration, and J has rank " +
+           std::to_string(r.rank) + " there (" + std::to_string(r.nonzero_minors) + " of the " +
+           std::to_string(r.minors) + " minors of that size are not identically zero).");
     for (auto& m : r.null_motion) o.line(bullet + m);
     if (!r.locked.empty()) {
       o.heading("Locked-joint determinants (6x6 sub-arms)");
-      o.line("lock joint k and the remaining six joints form a square arm; its det is the 6x6 minor without column k:");
+      o.line(
+          "lock joint k and the remaining six joints form a square arm; its det is the 6x6 minor "
+          "without column k:");
       for (const auto& lj : r.locked) {
         std::vector<SingularCondition> cs = lj.conditions;
         o.code("lock " + a.spec.joints[lj.joint].name + ": det = " + product(lj.det, cs));
@@ -200,7 +217,8 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     o.heading("Where the rank drops below " + std::to_string(r.rank));
     if (r.common_factors.empty())
       o.line("the " + std::to_string(r.rank) + "x" + std::to_string(r.rank) +
-             " minors share no factor: no rank-drop surface; the rank drops only on sets of codimension >= 2.");
+             " minors share no factor: no rank-drop surface; the rank drops only on sets of "
+             "codimension >= 2.");
     std::vector<std::vector<std::string>> t;
     int k = 1;
     for (const auto& d : r.drops) {
@@ -219,7 +237,8 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     for (const auto& j : a.spec.joints)
       if (j.limits)
         o.line(bullet + j.name + " = " + fmt_double(j.limits->first) + " or " + j.name + " = " +
-               fmt_double(j.limits->second) + (j.type == JointType::Prismatic ? " m" : " rad") + ": boundary");
+               fmt_double(j.limits->second) + (j.type == JointType::Prismatic ? " m" : " rad") +
+               ": boundary");
   }
   return o.s;
 }

@@ -9,7 +9,8 @@
 namespace kinegen {
 
 // "FILE:LINE:COL: message", or "FILE: message" when the position is unknown.
-inline std::string spec_diagnostic(const std::string& file, SourcePos pos, const std::string& message) {
+inline std::string spec_diagnostic(const std::string& file, SourcePos pos,
+                                   const std::string& message) {
   std::string where = file;
   if (pos.line > 0) where += ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column);
   return where + ": " + message;

@@ -47,10 +47,14 @@ std::size_t utf8_length(const std::string& s, std::size_t i) {
   if (c < 0x80) return 1;
   std::size_t n;
   unsigned cp, min;
-  if ((c & 0xE0) == 0xC0) n = 2, cp = c & 0x1Fu, min = 0x80;
-  else if ((c & 0xF0) == 0xE0) n = 3, cp = c & 0x0Fu, min = 0x800;
-  else if ((c & 0xF8) == 0xF0) n = 4, cp = c & 0x07u, min = 0x10000;
-  else return 0;
+  if ((c & 0xE0) == 0xC0)
+    n = 2, cp = c & 0x1Fu, min = 0x80;
+  else if ((c & 0xF0) == 0xE0)
+    n = 3, cp = c & 0x0Fu, min = 0x800;
+  else if ((c & 0xF8) == 0xF0)
+    n = 4, cp = c & 0x07u, min = 0x10000;
+  else
+    return 0;
   if (i + n > s.size()) return 0;
   for (std::size_t k = 1; k < n; ++k) {
     const unsigned char d = static_cast<unsigned char>(s[i + k]);
@@ -134,10 +138,13 @@ bool is_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
 
 bool is_identifier(const std::string& s) {
   if (s.empty() || !(is_alpha(s[0]) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return is_alpha(c) || is_digit(c) || c == '_'; });
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return is_alpha(c) || is_digit(c) || c == '_'; });
 }
 
-bool all_digits(const std::string& s) { return !s.empty() && std::all_of(s.begin(), s.end(), is_digit); }
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), is_digit);
+}
 
 std::string trim(const std::string& s) {
   const std::size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
@@ -211,8 +218,10 @@ Number read_number(const std::string& s) {
     while (i < s.size() && is_digit(s[i])) ed += s[i++];
     if (ed.empty()) return r;
     ed.erase(0, std::min(ed.find_first_not_of('0'), ed.size()));
-    if (ed.size() > 6) huge_exponent = true;
-    else if (!ed.empty()) exponent = std::stol(ed);
+    if (ed.size() > 6)
+      huge_exponent = true;
+    else if (!ed.empty())
+      exponent = std::stol(ed);
     if (eneg) exponent = -exponent;
     if (huge_exponent) exponent = eneg ? -10000000 : 10000000;
   }
@@ -263,27 +272,110 @@ numeric reduce_turns(const numeric& k) {
 // Names.
 
 const std::set<std::string>& cpp_keywords() {
-  static const std::set<std::string> k = {
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
-      "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
-      "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
-      "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
-      "else", "enum", "explicit", "export", "extern", "false", "final", "float", "for", "friend",
-      "goto", "if", "import", "inline", "int", "long", "module", "mutable", "namespace", "new",
-      "noexcept", "not", "not_eq", "nullptr", "operator", "or", "or_eq", "override", "private",
-      "protected", "public", "register", "reinterpret_cast", "requires", "return", "short",
-      "signed", "sizeof", "static", "static_assert", "static_cast", "struct", "switch",
-      "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid",
-      "typename", "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while",
-      "xor", "xor_eq"};
+  static const std::set<std::string> k = {"alignas",
+                                          "alignof",
+                                          "and",
+                                          "and_eq",
+                                          "asm",
+                                          "auto",
+                                          "bitand",
+                                          "bitor",
+                                          "bool",
+                                          "break",
+                                          "case",
+                                          "catch",
+                                          "char",
+                                          "char8_t",
+                                          "char16_t",
+                                          "char32_t",
+                                          "class",
+                                          "compl",
+                                          "concept",
+                                          "const",
+                                          "consteval",
+                                          "constexpr",
+                                          "constinit",
+                                          "const_cast",
+                                          "continue",
+                                          "co_await",
+                                          "co_return",
+                                          "co_yield",
+                                          "decltype",
+                                          "default",
+                                          "delete",
+                                          "do",
+                                          "double",
+                                          "dynamic_cast",
+                                          "else",
+                                          "enum",
+                                          "explicit",
+                                          "export",
+                                          "extern",
+                                          "false",
+                                          "final",
+                                          "float",
+                                          "for",
+                                          "friend",
+                                          "goto",
+                                          "if",
+                                          "import",
+                                          "inline",
+                                          "int",
+                                          "long",
+                                          "module",
+                                          "mutable",
+                                          "namespace",
+                                          "new",
+                                          "noexcept",
+                                          "not",
+                                          "not_eq",
+                                          "nullptr",
+                                          "operator",
+                                          "or",
+                                          "or_eq",
+                                          "override",
+                                          "private",
+                                          "protected",
+                                          "public",
+                                          "register",
+                                          "reinterpret_cast",
+                                          "requires",
+                                          "return",
+                                          "short",
+                                          "signed",
+                                          "sizeof",
+                                          "static",
+                                          "static_assert",
+                                          "static_cast",
+                                          "struct",
+                                          "switch",
+                                          "template",
+                                          "this",
+                                          "thread_local",
+                                          "throw",
+                                          "true",
+                                          "try",
+                                          "typedef",
+                                          "typeid",
+                                          "typename",
+                                          "union",
+                                          "unsigned",
+                                          "using",
+                                          "virtual",
+                                          "void",
+                                          "volatile",
+                                          "wchar_t",
+                                          "while",
+                                          "xor",
+                                          "xor_eq"};
   return k;
 }
 
 // Macros the generated headers' includes (<cmath>) may define.
 bool is_standard_macro(const std::string& n) {
-  static const std::set<std::string> m = {"NULL", "NAN", "INFINITY", "HUGE_VAL", "HUGE_VALF",
-                                          "HUGE_VALL", "EOF", "EDOM", "ERANGE", "EILSEQ", "errno",
-                                          "assert", "math_errhandling"};
+  static const std::set<std::string> m = {
+      "NULL", "NAN",    "INFINITY", "HUGE_VAL", "HUGE_VALF", "HUGE_VALL",       "EOF",
+      "EDOM", "ERANGE", "EILSEQ",   "errno",    "assert",    "math_errhandling"};
   return m.count(n) || n.rfind("M_", 0) == 0 || n.rfind("FP_", 0) == 0 || n.rfind("MATH_", 0) == 0;
 }
 
@@ -293,22 +385,47 @@ bool is_prefix_number(const std::string& n, const std::string& prefix) {
 
 // Why a name would clash with something kinegen generates (code or formulas), or "".
 std::string generated_clash(const std::string& n) {
-  static const std::set<std::string> exact = {
-      "q", "p", "T", "J", "f", "S", "kg_zero", "dof", "Params", "num_task_rows", "task_rows",
-      "num_singular_factors", "forward", "frames", "jacobian", "singular_factors", "det_jacobian",
-      "rows", "table", "has_limits", "limits", "spec", "std", "kinegen", "robots", "runtime",
-      "Convention", "JointType", "DhRow", "DhTable"};
-  if (n == "pi" || n == "deg")
-    return "it is reserved for angle literals (pi/2, 90deg)";
-  static const std::set<std::string> math = {"sin", "cos", "tan", "atan2", "sqrt", "exp", "log",
-                                             "abs", "inf", "nan", "rad"};
+  static const std::set<std::string> exact = {"q",
+                                              "p",
+                                              "T",
+                                              "J",
+                                              "f",
+                                              "S",
+                                              "kg_zero",
+                                              "dof",
+                                              "Params",
+                                              "num_task_rows",
+                                              "task_rows",
+                                              "num_singular_factors",
+                                              "forward",
+                                              "frames",
+                                              "jacobian",
+                                              "singular_factors",
+                                              "det_jacobian",
+                                              "rows",
+                                              "table",
+                                              "has_limits",
+                                              "limits",
+                                              "spec",
+                                              "std",
+                                              "kinegen",
+                                              "robots",
+                                              "runtime",
+                                              "Convention",
+                                              "JointType",
+                                              "DhRow",
+                                              "DhTable"};
+  if (n == "pi" || n == "deg") return "it is reserved for angle literals (pi/2, 90deg)";
+  static const std::set<std::string> math = {"sin", "cos", "tan", "atan2", "sqrt", "exp",
+                                             "log", "abs", "inf", "nan",   "rad"};
   if (math.count(n)) return "it is a function or constant name in the printed formulas";
   if (exact.count(n))
     return "it is a name in the generated code (q, p, T, J, f, S, kg_zero, dof, Params, "
            "task_rows, forward, jacobian, ...)";
   if (is_prefix_number(n, "c") || is_prefix_number(n, "s"))
     return "kinegen names the cosines and sines of joint angles c1, s1, c23, ...";
-  if (is_prefix_number(n, "t")) return "kinegen names the temporaries of the generated code t0, t1, ...";
+  if (is_prefix_number(n, "t"))
+    return "kinegen names the temporaries of the generated code t0, t1, ...";
   if (is_prefix_number(n, "kc") || is_prefix_number(n, "ks") || is_prefix_number(n, "ca") ||
       is_prefix_number(n, "sa"))
     return "kinegen names the cosines and sines of constant angles kc0, ks0, ca0, sa0, ...";
@@ -321,7 +438,9 @@ std::string suggested_name(const std::string& name) {
   for (char c : name)
     if (!(c == '_' && (s.empty() || s.back() == '_'))) s += c;
   if (s.empty() || !(is_alpha(s[0]))) s = "x" + s;
-  return s == name || cpp_keywords().count(s) || !generated_clash(s).empty() || is_standard_macro(s) ? s + "_1" : s;
+  return s == name || cpp_keywords().count(s) || !generated_clash(s).empty() || is_standard_macro(s)
+             ? s + "_1"
+             : s;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -377,7 +496,8 @@ class Parser {
         const std::string& k = kv.first.Scalar();
         auto [it, fresh] = seen.emplace(k, pos_of(kv.first));
         if (!fresh)
-          fail(kv.first, where + ": duplicate key '" + (k.size() > kMaxValueChars ? k.substr(0, 40) + "..." : k) +
+          fail(kv.first, where + ": duplicate key '" +
+                             (k.size() > kMaxValueChars ? k.substr(0, 40) + "..." : k) +
                              "' (first at line " + std::to_string(it->second.line) + ", column " +
                              std::to_string(it->second.column) +
                              "); YAML would silently use only one of them: remove one");
@@ -399,8 +519,9 @@ class Parser {
     for (const auto& kv : map) {
       const std::string& k = kv.first.Scalar();
       if (std::find(valid.begin(), valid.end(), k) == valid.end())
-        fail(kv.first, where + ": unknown key '" + (k.size() > kMaxValueChars ? k.substr(0, 40) + "..." : k) +
-                           "'" + did_you_mean(k, valid) + "; valid keys: " + join(valid));
+        fail(kv.first, where + ": unknown key '" +
+                           (k.size() > kMaxValueChars ? k.substr(0, 40) + "..." : k) + "'" +
+                           did_you_mean(k, valid) + "; valid keys: " + join(valid));
     }
   }
 
@@ -411,22 +532,30 @@ class Parser {
       fail(n, what + " is " + std::to_string(name.size()) + " characters long; at most " +
                   std::to_string(kMaxNameChars) + " are allowed");
     if (!is_identifier(name))
-      fail(n, what + " must be an identifier (letters, digits and '_', not starting with a digit); "
-                     "found '" + name + "'");
+      fail(n, what +
+                  " must be an identifier (letters, digits and '_', not starting with a digit); "
+                  "found '" +
+                  name + "'");
     const std::string rename = "; rename it (e.g. '" + suggested_name(name) + "')";
     if (cpp_keywords().count(name))
-      fail(n, what + " '" + name + "' is a C++ keyword, and names become identifiers in the "
-                     "generated C++ code" + rename);
+      fail(n, what + " '" + name +
+                  "' is a C++ keyword, and names become identifiers in the "
+                  "generated C++ code" +
+                  rename);
     if (name[0] == '_' || name.find("__") != std::string::npos)
-      fail(n, what + " '" + name + "' is a reserved identifier in C++ (names that begin with '_' "
-                     "or contain '__' are reserved)" + rename);
+      fail(n, what + " '" + name +
+                  "' is a reserved identifier in C++ (names that begin with '_' "
+                  "or contain '__' are reserved)" +
+                  rename);
     if (is_standard_macro(name))
       fail(n, what + " '" + name + "' is a macro of the C/C++ standard library" + rename);
     if (is_prefix_number(name, "q") && name != "q" + std::to_string(joint_index + 1))
       fail(n, what + " '" + name + "' clashes with the default joint names q1, q2, ... (" + name +
-                  " names joint " + name.substr(1) + " unless that joint is named otherwise)" + rename);
+                  " names joint " + name.substr(1) + " unless that joint is named otherwise)" +
+                  rename);
     const std::string why = generated_clash(name);
-    if (!why.empty()) fail(n, what + " '" + name + "' clashes with a generated name: " + why + rename);
+    if (!why.empty())
+      fail(n, what + " '" + name + "' clashes with a generated name: " + why + rename);
   }
 
   // A reference to a joint variable where a constant is expected: say what the field means.
@@ -437,7 +566,8 @@ class Parser {
       if (it == joint_names_.end() || spec_.find_parameter(w)) continue;
       const bool own = jc && it->second == jc->index;
       if (jc && own && which == Field::Theta && jc->type == JointType::Revolute)
-        fail(n, field + " of a revolute joint is the constant offset added to its variable (theta = " +
+        fail(n, field +
+                    " of a revolute joint is the constant offset added to its variable (theta = " +
                     w + " + offset); found '" + raw + "', which uses the joint variable " + w +
                     ": write only the offset (e.g. 0 or pi/2)");
       if (jc && own && which == Field::D && jc->type == JointType::Prismatic)
@@ -452,33 +582,41 @@ class Parser {
         fail(n, field + " of a prismatic joint is a constant (only d varies); found '" + raw +
                     "', which uses the joint variable " + w +
                     ": write an angle such as 0 or 90deg, or make the joint 'type: revolute'");
-      fail(n, field + " must be a constant; found '" + raw + "', which uses the variable of joint " +
-                  std::to_string(it->second + 1) + " (" + w + "): DH values cannot depend on joint variables");
+      fail(n, field + " must be a constant; found '" + raw +
+                  "', which uses the variable of joint " + std::to_string(it->second + 1) + " (" +
+                  w + "): DH values cannot depend on joint variables");
     }
   }
 
   bool looks_like_expression(const std::string& s) const {
-    return s.find_first_of("+-*/()^", 1) != std::string::npos || s.find_first_of("*/()^") != std::string::npos;
+    return s.find_first_of("+-*/()^", 1) != std::string::npos ||
+           s.find_first_of("*/()^") != std::string::npos;
   }
 
   // A checked exact number, or nullopt when s is not written as a number.
-  std::optional<numeric> number(const YAML::Node& n, const std::string& s, const std::string& field) const {
+  std::optional<numeric> number(const YAML::Node& n, const std::string& s,
+                                const std::string& field) const {
     const Number x = read_number(s);
     switch (x.status) {
-      case NumberStatus::Ok: return x.value;
-      case NumberStatus::NotANumber: return std::nullopt;
+      case NumberStatus::Ok:
+        return x.value;
+      case NumberStatus::NotANumber:
+        return std::nullopt;
       case NumberStatus::NotFinite:
         fail(n, field + " must be a finite number; found '" + s + "'");
       case NumberStatus::TooManyDigits:
         fail(n, field + ": '" + s + "' has " + std::to_string(x.digits) +
                     " significant digits, too many to be exact: the generated code holds values as "
-                    "doubles, which keep " + std::to_string(kMaxSignificantDigits) +
-                    "; round it to at most " + std::to_string(kMaxSignificantDigits) + " digits");
+                    "doubles, which keep " +
+                    std::to_string(kMaxSignificantDigits) + "; round it to at most " +
+                    std::to_string(kMaxSignificantDigits) + " digits");
       case NumberStatus::TooLarge:
-        fail(n, field + ": '" + s + "' is too large; values may be at most 1e6 in magnitude "
+        fail(n, field + ": '" + s +
+                    "' is too large; values may be at most 1e6 in magnitude "
                     "(lengths are in metres, angles in radians or degrees)");
       case NumberStatus::TooSmall:
-        fail(n, field + ": '" + s + "' is too small to mean anything (below 1e-12 in magnitude); "
+        fail(n, field + ": '" + s +
+                    "' is too small to mean anything (below 1e-12 in magnitude); "
                     "write 0 if you mean zero");
     }
     return std::nullopt;
@@ -495,7 +633,8 @@ class Parser {
     used_.insert(name);
   }
 
-  LengthValue length(const YAML::Node& n, const std::string& field, Field which, const JointContext* jc) {
+  LengthValue length(const YAML::Node& n, const std::string& field, Field which,
+                     const JointContext* jc) {
     LengthValue v;
     if (!n) return v;  // absent: zero
     v.pos = pos_of(n);
@@ -527,13 +666,14 @@ class Parser {
 
   // reduce: to (-pi, pi] (DH angles); limits keep the angle as written (-170deg..170deg and
   // 0..340deg are different ranges).
-  AngleValue angle(const YAML::Node& n, const std::string& field, Field which, const JointContext* jc,
-                   bool reduce = true) {
+  AngleValue angle(const YAML::Node& n, const std::string& field, Field which,
+                   const JointContext* jc, bool reduce = true) {
     AngleValue v;
     v.text = "0";
     if (!n) return v;  // absent: zero
     v.pos = pos_of(n);
-    const std::string valid = "an angle (a number in radians, '90deg', 'pi/2', 'pi') or a parameter";
+    const std::string valid =
+        "an angle (a number in radians, '90deg', 'pi/2', 'pi') or a parameter";
     const std::string raw = trim(scalar(n, field, valid));
     v.text = raw;
     std::string s = raw;
@@ -564,7 +704,8 @@ class Parser {
         const std::string m = before.back() == '*' ? trim(before.substr(0, before.size() - 1)) : "";
         ok = all_digits(m);
         if (ok && m.size() > 6)
-          fail(n, field + ": the multiple of pi in '" + raw + "' is too large; write the angle within one "
+          fail(n, field + ": the multiple of pi in '" + raw +
+                      "' is too large; write the angle within one "
                       "or two turns (e.g. 2*pi)");
         if (ok) k = numeric(m.c_str());
       }
@@ -572,7 +713,8 @@ class Parser {
         const std::string d = after[0] == '/' ? trim(after.substr(1)) : "";
         ok = all_digits(d);
         if (ok && d.size() > 6)
-          fail(n, field + ": the divisor of pi in '" + raw + "' is too large (at most 6 digits); write "
+          fail(n, field + ": the divisor of pi in '" + raw +
+                      "' is too large (at most 6 digits); write "
                       "such a small angle as a number in radians");
         if (ok) {
           const numeric den(d.c_str());
@@ -610,7 +752,8 @@ class Parser {
       const std::string unit = trim(s.substr(k));
       if (!unit.empty() && unit.find_first_of("+-*/()^ ") == std::string::npos)
         fail(n, field + " has an unknown angle unit '" + unit + "' in '" + raw +
-                    "'; write degrees as '" + s.substr(0, k) + "deg', or use 'pi/2' or a number in radians");
+                    "'; write degrees as '" + s.substr(0, k) +
+                    "deg', or use 'pi/2' or a number in radians");
     }
     if (looks_like_expression(s))
       fail(n, field + " must be " + valid + "; found '" + raw +
@@ -621,7 +764,8 @@ class Parser {
   double limit_value(const YAML::Node& n, const std::string& field, const JointContext& jc) {
     if (jc.type == JointType::Revolute) {
       AngleValue a = angle(n, field, Field::Limit, &jc, false);
-      if (a.kind == AngleValue::Kind::Param) return a.sign * spec_.find_parameter(a.param)->value.to_double();
+      if (a.kind == AngleValue::Kind::Param)
+        return a.sign * spec_.find_parameter(a.param)->value.to_double();
       const double x = a.number.to_double();
       return a.kind == AngleValue::Kind::PiMultiple ? x * M_PI : x;
     }
@@ -633,7 +777,8 @@ class Parser {
   void parse_parameters(const YAML::Node& ps) {
     if (ps.IsNull()) return;  // "parameters:" with nothing under it
     if (!ps.IsMap())
-      fail(ps, "parameters must be a mapping of names to values (e.g. 'a2: 0.4318'); found " + kind(ps));
+      fail(ps, "parameters must be a mapping of names to values (e.g. 'a2: 0.4318'); found " +
+                   kind(ps));
     for (const auto& kv : ps) {
       ParameterSpec p;
       p.name = kv.first.Scalar();
@@ -650,8 +795,9 @@ class Parser {
           fail(kv.second, field + " must be " + valid + "; found '" + s +
                               "' (a parameter cannot refer to another parameter)");
         if (t.find("deg") != std::string::npos || t.find("pi") != std::string::npos)
-          fail(kv.second, field + " must be " + valid + "; found the angle literal '" + s +
-                              "' (parameters are plain numbers: write the angle in the joint itself)");
+          fail(kv.second,
+               field + " must be " + valid + "; found the angle literal '" + s +
+                   "' (parameters are plain numbers: write the angle in the joint itself)");
         fail(kv.second, field + " must be " + valid + "; found '" + s + "'");
       }
       p.value = *x;
@@ -661,13 +807,18 @@ class Parser {
 
   void parse_joints(const YAML::Node& js) {
     if (!js.IsSequence())
-      fail(js, "joints must be a list of DH rows (one '- {type: revolute, a: ..., alpha: ..., d: ..., "
-               "theta: ...}' per joint); found " + kind(js));
+      fail(js,
+           "joints must be a list of DH rows (one '- {type: revolute, a: ..., alpha: ..., d: ..., "
+           "theta: ...}' per joint); found " +
+               kind(js));
     if (js.size() == 0) fail(js, "joints is empty; a robot needs at least one joint");
     if (js.size() > static_cast<std::size_t>(kMaxJoints))
-      fail(js, "at most " + std::to_string(kMaxJoints) + " joints are supported (the symbolic "
+      fail(js,
+           "at most " + std::to_string(kMaxJoints) +
+               " joints are supported (the symbolic "
                "determinant and the generated code grow exponentially with the number of joints; "
-               "serial arms have at most 7 or 8); found " + std::to_string(js.size()));
+               "serial arms have at most 7 or 8); found " +
+               std::to_string(js.size()));
     // Every joint's variable name first, so that values referring to them get a clear message.
     int i = 0;
     for (const auto& j : js) {
@@ -687,14 +838,20 @@ class Parser {
       jt.pos = pos_of(j);
       if (!j["type"]) fail(j, where + ": missing 'type' (revolute or prismatic)");
       const std::string t = trim(scalar(j["type"], where + ": 'type'", "revolute or prismatic"));
-      if (t == "revolute") jt.type = JointType::Revolute;
-      else if (t == "prismatic") jt.type = JointType::Prismatic;
-      else fail(j["type"], where + ": 'type' must be revolute or prismatic; found '" + t + "'" +
-                               did_you_mean(t, {"revolute", "prismatic"}));
+      if (t == "revolute")
+        jt.type = JointType::Revolute;
+      else if (t == "prismatic")
+        jt.type = JointType::Prismatic;
+      else
+        fail(j["type"], where + ": 'type' must be revolute or prismatic; found '" + t + "'" +
+                            did_you_mean(t, {"revolute", "prismatic"}));
       // Copies only: assigning one YAML::Node to another rebinds the node inside the document.
-      const YAML::Node name_node = j["name"] ? YAML::Node(j["name"]) : YAML::Node(static_cast<const YAML::Node&>(j));
-      jt.name = j["name"] ? trim(scalar(j["name"], where + ": 'name'", "an identifier such as 'shoulder'"))
-                          : "q" + std::to_string(i + 1);
+      const YAML::Node name_node =
+          j["name"] ? YAML::Node(j["name"]) : YAML::Node(static_cast<const YAML::Node&>(j));
+      jt.name =
+          j["name"]
+              ? trim(scalar(j["name"], where + ": 'name'", "an identifier such as 'shoulder'"))
+              : "q" + std::to_string(i + 1);
       check_name(name_node, jt.name, where + ": joint name", i);
       if (auto [it, fresh] = seen_names.emplace(jt.name, i); !fresh)
         fail(name_node, where + ": duplicate joint name '" + jt.name + "' (joint " +
@@ -711,15 +868,17 @@ class Parser {
         const std::string unit = jt.type == JointType::Revolute ? "angles, e.g. [-170deg, 170deg]"
                                                                 : "metres, e.g. [0, 0.2]";
         if (!l.IsSequence())
-          fail(l, where + ": 'limits' must be a list of two values [lo, hi] in " + unit + "; found " + kind(l));
+          fail(l, where + ": 'limits' must be a list of two values [lo, hi] in " + unit +
+                      "; found " + kind(l));
         if (l.size() != 2)
-          fail(l, where + ": 'limits' must be a list of two values [lo, hi] in " + unit + "; found " +
-                      std::to_string(l.size()) + " value" + (l.size() == 1 ? "" : "s"));
+          fail(l, where + ": 'limits' must be a list of two values [lo, hi] in " + unit +
+                      "; found " + std::to_string(l.size()) + " value" +
+                      (l.size() == 1 ? "" : "s"));
         const double lo = limit_value(l[0], where + ": limits[0]", jc);
         const double hi = limit_value(l[1], where + ": limits[1]", jc);
         if (!(lo < hi))
-          fail(l, where + ": 'limits' must be [lo, hi] with lo < hi; found lo = " + trim(l[0].Scalar()) +
-                      ", hi = " + trim(l[1].Scalar()));
+          fail(l, where + ": 'limits' must be [lo, hi] with lo < hi; found lo = " +
+                      trim(l[0].Scalar()) + ", hi = " + trim(l[1].Scalar()));
         jt.limits = std::make_pair(lo, hi);
       }
       spec_.joints.push_back(jt);
@@ -728,25 +887,30 @@ class Parser {
   }
 
   void parse_task_rows(const YAML::Node& tr) {
-    const std::string what = "task_rows must be a list of rows drawn from " + std::string(kRowList) +
-                             " (e.g. [vx, vy, wz])";
+    const std::string what = "task_rows must be a list of rows drawn from " +
+                             std::string(kRowList) + " (e.g. [vx, vy, wz])";
     if (!tr.IsSequence()) fail(tr, what + "; found " + kind(tr));
-    if (tr.size() == 0) fail(tr, "task_rows is empty; list the rows to analyse (" + std::string(kRowList) +
-                                     ") or leave task_rows out for all six");
+    if (tr.size() == 0)
+      fail(tr, "task_rows is empty; list the rows to analyse (" + std::string(kRowList) +
+                   ") or leave task_rows out for all six");
     if (tr.size() > 6)
-      fail(tr, "task_rows has " + std::to_string(tr.size()) + " entries; there are only six rows (" +
-                   kRowList + "), each listed at most once");
+      fail(tr, "task_rows has " + std::to_string(tr.size()) +
+                   " entries; there are only six rows (" + kRowList +
+                   "), each listed at most once");
     const std::vector<std::string> valid(std::begin(kTaskRowNames), std::end(kTaskRowNames));
     std::map<int, SourcePos> seen;
     for (const auto& r : tr) {
-      const std::string s = trim(scalar(r, "task_rows", "a row name (" + std::string(kRowList) + ")"));
+      const std::string s =
+          trim(scalar(r, "task_rows", "a row name (" + std::string(kRowList) + ")"));
       auto it = std::find(valid.begin(), valid.end(), s);
       if (it == valid.end())
-        fail(r, "task_rows: unknown row '" + s + "'" + did_you_mean(s, valid) + "; valid rows: " + kRowList);
+        fail(r, "task_rows: unknown row '" + s + "'" + did_you_mean(s, valid) +
+                    "; valid rows: " + kRowList);
       const int idx = static_cast<int>(it - valid.begin());
       if (auto [at, fresh] = seen.emplace(idx, pos_of(r)); !fresh)
-        fail(r, "task_rows: row '" + s + "' is repeated (first at line " + std::to_string(at->second.line) +
-                    ", column " + std::to_string(at->second.column) + "); list each row once");
+        fail(r, "task_rows: row '" + s + "' is repeated (first at line " +
+                    std::to_string(at->second.line) + ", column " +
+                    std::to_string(at->second.column) + "); list each row once");
       spec_.task_rows.push_back(idx);
     }
   }
@@ -770,12 +934,14 @@ RobotSpec Parser::parse(const std::string& text) {
   }
   const YAML::Node& root = loaded;
   if (!root || root.IsNull())
-    throw SpecError(file_, {}, "the file is empty; expected a robot spec (name: ..., joints: [...])");
+    throw SpecError(file_, {},
+                    "the file is empty; expected a robot spec (name: ..., joints: [...])");
   if (!root.IsMap())
     fail(root, "a robot spec must be a mapping with keys name, joints, ...; found " + kind(root) +
                    (root.IsScalar() ? " ('" + root.Scalar().substr(0, 40) + "')" : ""));
   scan(root, 0, "robot spec");
-  check_keys(root, {"name", "convention", "parameters", "joints", "task_rows", "description"}, "robot spec");
+  check_keys(root, {"name", "convention", "parameters", "joints", "task_rows", "description"},
+             "robot spec");
 
   if (!root["name"]) throw SpecError(file_, {1, 1}, "missing 'name' (e.g. name: ur5)");
   const YAML::Node name = root["name"];
@@ -791,7 +957,8 @@ RobotSpec Parser::parse(const std::string& text) {
     fail(name, "name is " + std::to_string(spec_.name.size()) + " characters long; at most " +
                    std::to_string(kMaxNameChars) + " are allowed");
   if (cpp_keywords().count(spec_.name))
-    fail(name, "name '" + spec_.name + "' is a C++ keyword, and it names a C++ namespace; choose another (e.g. '" +
+    fail(name, "name '" + spec_.name +
+                   "' is a C++ keyword, and it names a C++ namespace; choose another (e.g. '" +
                    spec_.name + "_arm')");
   if (spec_.name.find("__") != std::string::npos)
     fail(name, "name '" + spec_.name + "' contains '__', which C++ reserves; use a single '_'");
@@ -801,10 +968,13 @@ RobotSpec Parser::parse(const std::string& text) {
 
   if (const YAML::Node c = root["convention"]) {
     const std::string s = trim(scalar(c, "convention", "standard or modified"));
-    if (s == "standard") spec_.convention = Convention::Standard;
-    else if (s == "modified") spec_.convention = Convention::Modified;
-    else fail(c, "convention must be 'standard' or 'modified'; found '" + s + "'" +
-                     did_you_mean(s, {"standard", "modified"}));
+    if (s == "standard")
+      spec_.convention = Convention::Standard;
+    else if (s == "modified")
+      spec_.convention = Convention::Modified;
+    else
+      fail(c, "convention must be 'standard' or 'modified'; found '" + s + "'" +
+                  did_you_mean(s, {"standard", "modified"}));
   }
 
   if (const YAML::Node ps = root["parameters"]) parse_parameters(ps);
@@ -813,13 +983,16 @@ RobotSpec Parser::parse(const std::string& text) {
   if (!js) throw SpecError(file_, {1, 1}, "missing 'joints' (a list of DH rows, base to tool)");
   parse_joints(js);
 
-  if (const YAML::Node tr = root["task_rows"]) parse_task_rows(tr);
-  else spec_.task_rows = {0, 1, 2, 3, 4, 5};
+  if (const YAML::Node tr = root["task_rows"])
+    parse_task_rows(tr);
+  else
+    spec_.task_rows = {0, 1, 2, 3, 4, 5};
 
   for (const auto& p : spec_.parameters)
     if (!used_.count(p.name))
       spec_.warnings.push_back(spec_diagnostic(
-          file_, p.pos, "warning: parameter '" + p.name + "' is defined but not used by any joint"));
+          file_, p.pos,
+          "warning: parameter '" + p.name + "' is defined but not used by any joint"));
   return spec_;
 }
 
@@ -856,7 +1029,9 @@ RobotSpec parse_robot_spec_file(const std::string& path) {
   struct stat st {};
   if (::fstat(f.fd, &st) == 0) {
     if (S_ISDIR(st.st_mode))
-      throw SpecError(path, {}, "is a directory, not a robot spec file (give a .yaml file such as robots/ur5.yaml)");
+      throw SpecError(
+          path, {},
+          "is a directory, not a robot spec file (give a .yaml file such as robots/ur5.yaml)");
     if (S_ISREG(st.st_mode) && static_cast<unsigned long long>(st.st_size) > kMaxSpecBytes)
       throw SpecError(path, {}, too_large_message(static_cast<std::size_t>(st.st_size)));
   }
@@ -867,8 +1042,9 @@ RobotSpec parse_robot_spec_file(const std::string& path) {
     if (n < 0) {
       if (errno == EINTR) continue;
       const int e = errno;
-      throw SpecError(path, {}, std::string("cannot read the robot spec: ") +
-                                    (e == EISDIR ? "it is a directory" : std::strerror(e)));
+      throw SpecError(path, {},
+                      std::string("cannot read the robot spec: ") +
+                          (e == EISDIR ? "it is a directory" : std::strerror(e)));
     }
     if (n == 0) break;
     text.append(buf, static_cast<std::size_t>(n));

@@ -10,11 +10,11 @@
 namespace kinegen {
 
 // What the parser accepts at most; each limit's message says why it exists.
-inline constexpr int kMaxJoints = 12;                     // the symbolic determinant grows exponentially
+inline constexpr int kMaxJoints = 12;  // the symbolic determinant grows exponentially
 inline constexpr std::size_t kMaxSpecBytes = 256 * 1024;  // real specs are a few kB
-inline constexpr long kMaxSpecNodes = 20000;              // YAML nodes, aliases counted every time used
-inline constexpr int kMaxSpecDepth = 32;                  // nesting; a spec needs 4 levels
-inline constexpr int kMaxSignificantDigits = 15;          // what a double holds exactly
+inline constexpr long kMaxSpecNodes = 20000;      // YAML nodes, aliases counted every time used
+inline constexpr int kMaxSpecDepth = 32;          // nesting; a spec needs 4 levels
+inline constexpr int kMaxSignificantDigits = 15;  // what a double holds exactly
 
 // Throws SpecError (file:line:column, the field, what was found, what would be valid).
 // Warnings (unused parameters) go to RobotSpec::warnings.

@@ -42,10 +42,15 @@ std::string term_text(const Ring& ring, const CanonicalTerm& t, bool first, Nota
   if (c != 1 || t.symbols.empty()) parts.push_back(coeff_text(c, n));
   for (auto& [s, e] : t.symbols) {
     const SymbolNames& nm = ring.names(s);
-    const std::string& base = n == Notation::Text ? nm.text : n == Notation::Plain ? nm.plain : nm.latex;
-    if (e == 1) parts.push_back(base);
-    else if (n == Notation::Latex) parts.push_back(base + "^{" + std::to_string(e) + "}");
-    else parts.push_back(base + "^" + std::to_string(e));
+    const std::string& base = n == Notation::Text    ? nm.text
+                              : n == Notation::Plain ? nm.plain
+                                                     : nm.latex;
+    if (e == 1)
+      parts.push_back(base);
+    else if (n == Notation::Latex)
+      parts.push_back(base + "^{" + std::to_string(e) + "}");
+    else
+      parts.push_back(base + "^" + std::to_string(e));
   }
   std::string body;
   const std::string sep = n == Notation::Latex ? " " : "*";
@@ -63,7 +68,8 @@ std::vector<CanonicalTerm> canonical_terms(const Ring& ring, const ex& polynomia
     CanonicalTerm t{1, {}, {}, {}};
     if (is_a<mul>(term))
       for (size_t i = 0; i < term.nops(); ++i) add_factor(ring, term.op(i), t);
-    else add_factor(ring, term, t);
+    else
+      add_factor(ring, term, t);
     std::sort(t.symbols.begin(), t.symbols.end(), [&](auto& a, auto& b) {
       return ring.names(a.first).rank < ring.names(b.first).rank;
     });
@@ -75,7 +81,8 @@ std::vector<CanonicalTerm> canonical_terms(const Ring& ring, const ex& polynomia
   };
   if (is_a<add>(e))
     for (size_t i = 0; i < e.nops(); ++i) one(e.op(i));
-  else one(e);
+  else
+    one(e);
   std::sort(out.begin(), out.end(), canonical_less);
   return out;
 }
@@ -104,14 +111,17 @@ std::string print_factor(const Ring& ring, const ex& factor, int power, Notation
   bool number = terms.size() == 1 && terms[0].symbols.empty() && terms[0].coeff.is_integer();
   if (!(atom || number) || (power != 1 && !atom && !number))
     s = (n == Notation::Latex ? "\\left(" : "(") + s + (n == Notation::Latex ? "\\right)" : ")");
-  if (power != 1) s += n == Notation::Latex ? "^{" + std::to_string(power) + "}" : "^" + std::to_string(power);
+  if (power != 1)
+    s += n == Notation::Latex ? "^{" + std::to_string(power) + "}" : "^" + std::to_string(power);
   return s;
 }
 
-std::string print_product(const Ring& ring, int sign, const std::vector<RingFactor>& fs, Notation n) {
+std::string print_product(const Ring& ring, int sign, const std::vector<RingFactor>& fs,
+                          Notation n) {
   std::string s = sign < 0 ? "-" : "";
   const std::string sep = n == Notation::Latex ? " \\, " : "*";
-  for (size_t i = 0; i < fs.size(); ++i) s += (i ? sep : "") + print_factor(ring, fs[i].expr, fs[i].power, n);
+  for (size_t i = 0; i < fs.size(); ++i)
+    s += (i ? sep : "") + print_factor(ring, fs[i].expr, fs[i].power, n);
   if (fs.empty()) s += "1";
   return s;
 }
@@ -121,7 +131,8 @@ void sort_factors(const Ring& ring, std::vector<RingFactor>& fs) {
     auto js = ring.joints_in(f.expr);
     auto terms = canonical_terms(ring, f.expr);
     int kind = is_a<numeric>(f.expr) ? 0 : (js.empty() ? 1 : 2);
-    return std::make_tuple(kind, js.size(), js, terms.size(), print_polynomial(ring, f.expr, Notation::Text));
+    return std::make_tuple(kind, js.size(), js, terms.size(),
+                           print_polynomial(ring, f.expr, Notation::Text));
   };
   std::stable_sort(fs.begin(), fs.end(), [&](auto& a, auto& b) { return key(a) < key(b); });
 }

@@ -29,7 +29,8 @@ bool canonical_less(const CanonicalTerm& a, const CanonicalTerm& b);
 std::string print_polynomial(const Ring& ring, const ex& polynomial, Notation n);
 // A factor as it stands in a product: parenthesised when it is a sum; with ^power.
 std::string print_factor(const Ring& ring, const ex& factor, int power, Notation n);
-std::string print_product(const Ring& ring, int sign, const std::vector<RingFactor>& fs, Notation n);
+std::string print_product(const Ring& ring, int sign, const std::vector<RingFactor>& fs,
+                          Notation n);
 
 // Canonical order of factors: constants and parameters first, then by the joints they involve.
 void sort_factors(const Ring& ring, std::vector<RingFactor>& fs);

@@ -17,8 +17,8 @@ struct ElementaryTransform {
 
 struct Chain {
   std::vector<ElementaryTransform> ops;
-  std::vector<int> joint_op;   // per joint: index of the op that carries its variable
-  std::vector<int> link_end;   // per joint: pose index (number of ops applied) of frame i
+  std::vector<int> joint_op;  // per joint: index of the op that carries its variable
+  std::vector<int> link_end;  // per joint: pose index (number of ops applied) of frame i
   int tool_pose() const { return static_cast<int>(ops.size()); }
 };
 

@@ -13,5 +13,4 @@ ex determinant(const Ring& ring, const SymMatrix& m);
 // Determinant of the square submatrix on `cols` (all rows of m).
 ex determinant_of_columns(const Ring& ring, const SymMatrix& m, const std::vector<int>& cols);
 
-
 }  // namespace kinegen

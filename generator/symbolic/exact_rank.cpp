@@ -16,9 +16,10 @@ exmap random_rational_point(const Ring& ring, std::mt19937_64& rng, const exmap&
   for (const auto& t : ring.trig_pairs()) {
     if (!t.sum_of.empty()) continue;
     // Constant angles get a rational point on the circle near their true value.
-    numeric tt = t.joint >= 0 ? rational()
-                              : numeric(static_cast<long>(std::llround(std::tan(t.value / 2) * 1e6)),
-                                        1000000);
+    numeric tt =
+        t.joint >= 0
+            ? rational()
+            : numeric(static_cast<long>(std::llround(std::tan(t.value / 2) * 1e6)), 1000000);
     point[t.c] = (1 - tt * tt) / (1 + tt * tt);
     point[t.s] = 2 * tt / (1 + tt * tt);
   }
@@ -72,11 +73,21 @@ exmap substitution(const Ring& ring, const std::vector<JointValue>& values) {
   for (const auto& v : values) {
     const auto& j = ring.joints()[v.joint];
     switch (v.kind) {
-      case JointValue::Kind::Zero: m[j.c] = 1, m[j.s] = 0; break;
-      case JointValue::Kind::Pi: m[j.c] = -1, m[j.s] = 0; break;
-      case JointValue::Kind::HalfPi: m[j.c] = 0, m[j.s] = 1; break;
-      case JointValue::Kind::MinusHalfPi: m[j.c] = 0, m[j.s] = -1; break;
-      case JointValue::Kind::ZeroExtension: m[j.q] = 0; break;
+      case JointValue::Kind::Zero:
+        m[j.c] = 1, m[j.s] = 0;
+        break;
+      case JointValue::Kind::Pi:
+        m[j.c] = -1, m[j.s] = 0;
+        break;
+      case JointValue::Kind::HalfPi:
+        m[j.c] = 0, m[j.s] = 1;
+        break;
+      case JointValue::Kind::MinusHalfPi:
+        m[j.c] = 0, m[j.s] = -1;
+        break;
+      case JointValue::Kind::ZeroExtension:
+        m[j.q] = 0;
+        break;
     }
   }
   return m;

@@ -100,17 +100,20 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   numeric constant = 1;
   std::vector<Item> items;
   auto collect = [&](const ex& f) {
-    if (is_a<numeric>(f)) constant *= ex_to<numeric>(f);
+    if (is_a<numeric>(f))
+      constant *= ex_to<numeric>(f);
     else if (is_a<power>(f) && is_a<numeric>(f.op(1)))
       items.push_back({f.op(0), ex_to<numeric>(f.op(1)).to_int()});
-    else items.push_back({f, 1});
+    else
+      items.push_back({f, 1});
   };
   budget_check("factoring", pt);  // factor() itself cannot be interrupted: check its input first
   const ex fac = factor(pt);
   budget_check("factoring");
   if (is_a<mul>(fac))
     for (size_t i = 0; i < fac.nops(); ++i) collect(fac.op(i));
-  else collect(fac);
+  else
+    collect(fac);
 
   auto degs = [&](const ex& g) {
     std::vector<int> d;
@@ -216,8 +219,10 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
     constant *= content.power(mapped_pow[i]);
     if (is_a<numeric>(p)) continue;
     auto same = std::find_if(fs.begin(), fs.end(), [&](auto& f) { return f.expr.is_equal(p); });
-    if (same != fs.end()) same->power += mapped_pow[i];
-    else fs.push_back({p, mapped_pow[i]});
+    if (same != fs.end())
+      same->power += mapped_pow[i];
+    else
+      fs.push_back({p, mapped_pow[i]});
   }
   out.sign = constant < 0 ? -1 : 1;
   numeric mag = abs(constant);

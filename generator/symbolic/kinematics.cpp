@@ -1,8 +1,8 @@
 #include "symbolic/kinematics.hpp"
 
-#include "analysis/budget.hpp"
-
 #include <set>
+
+#include "analysis/budget.hpp"
 
 namespace kinegen {
 
@@ -22,8 +22,12 @@ Transform times(const Ring& ring, const Transform& A, const ElementaryTransform&
     }
   };
   switch (e.kind) {
-    case Kind::Rz: rotate_cols(0, 1); break;
-    case Kind::Rx: rotate_cols(1, 2); break;
+    case Kind::Rz:
+      rotate_cols(0, 1);
+      break;
+    case Kind::Rx:
+      rotate_cols(1, 2);
+      break;
     case Kind::Tx:
     case Kind::Tz: {
       const int col = e.kind == Kind::Tx ? 0 : 2;

@@ -1,11 +1,11 @@
 #include "symbolic/ring.hpp"
 
-#include "symbolic/canonical.hpp"
-
 #include <cmath>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "symbolic/numeric_eval.hpp"
 
 namespace kinegen {
 
@@ -30,10 +30,16 @@ Ring::Ring(const RobotSpec& spec) {
   }();
   for (int i = 0; i < spec.dof(); ++i) {
     const auto& js = spec.joints[i];
-    JointVariable v{js.type, js.name, symbol("c" + std::to_string(i + 1)),
-                    symbol("s" + std::to_string(i + 1)), symbol(js.name), symbol(js.name + "d")};
-    name_symbol(v.qd, {js.name + "'", js.name + "d", "\\dot{" + (default_names ? "q}_{" + std::to_string(i + 1) + "}" : js.name + "}"),
-                       5000 + i});
+    JointVariable v{js.type,
+                    js.name,
+                    symbol("c" + std::to_string(i + 1)),
+                    symbol("s" + std::to_string(i + 1)),
+                    symbol(js.name),
+                    symbol(js.name + "d")};
+    name_symbol(v.qd,
+                {js.name + "'", js.name + "d",
+                 "\\dot{" + (default_names ? "q}_{" + std::to_string(i + 1) + "}" : js.name + "}"),
+                 5000 + i});
     const std::string idx = default_names ? std::to_string(i + 1) : js.name;
     const std::string tidx = default_names ? idx : "(" + idx + ")";
     if (js.type == JointType::Revolute) {
@@ -68,20 +74,22 @@ std::pair<ex, ex> Ring::cos_sin(const AngleValue& a) {
     if (k == numeric(-1, 2)) return {0, -1};
   }
   // Any other constant angle gets its own (c, s) pair: exact and factorisable, unlike sqrt(3)/2.
-  std::string plain = a.kind == AngleValue::Kind::Param
-                          ? (a.sign < 0 ? "-" : "") + a.param
-                          : (a.kind == AngleValue::Kind::PiMultiple
-                                 ? "(" + to_string(ex(a.number * Pi)) + ")"
-                                 : "(" + to_string(ex(a.number)) + ")");
+  std::string plain =
+      a.kind == AngleValue::Kind::Param
+          ? (a.sign < 0 ? "-" : "") + a.param
+          : (a.kind == AngleValue::Kind::PiMultiple ? "(" + to_string(ex(a.number * Pi)) + ")"
+                                                    : "(" + to_string(ex(a.number)) + ")");
   auto it = constant_angle_by_text_.find(plain);
   if (it == constant_angle_by_text_.end()) {
-    double value = a.kind == AngleValue::Kind::Param
-                       ? a.sign * [&] {
-                           for (auto& [s, v] : params_)
-                             if (s.get_name() == a.param) return v.to_double();
-                           return 0.0;
-                         }()
-                       : a.number.to_double() * (a.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
+    double value =
+        a.kind == AngleValue::Kind::Param
+            ? a.sign *
+                  [&] {
+                    for (auto& [s, v] : params_)
+                      if (s.get_name() == a.param) return v.to_double();
+                    return 0.0;
+                  }()
+            : a.number.to_double() * (a.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
     const int n = static_cast<int>(constant_angle_by_text_.size());
     symbol c("ca" + std::to_string(n)), s("sa" + std::to_string(n));
     const std::string arg = a.kind == AngleValue::Kind::Param ? plain : plain;
@@ -98,7 +106,8 @@ std::string Ring::joint_index_text(const std::vector<int>& js) const {
   for (int j : js)
     if (joints_[j].name != "q" + std::to_string(j + 1)) default_names = false;
   std::string s;
-  for (int j : js) s += default_names ? std::to_string(j + 1) : (s.empty() ? "" : ",") + joints_[j].name;
+  for (int j : js)
+    s += default_names ? std::to_string(j + 1) : (s.empty() ? "" : ",") + joints_[j].name;
   return s;
 }
 
@@ -162,7 +171,8 @@ ex Ring::reduce_with(const ex& e, const std::vector<TrigPair>& pairs) const {
   if (is_a<add>(x)) {
     exvector terms;
     terms.reserve(x.nops());
-    for (size_t i = 0; i < x.nops(); ++i) terms.push_back(reduce_term(x.op(i), cos_of_sin, changed));
+    for (size_t i = 0; i < x.nops(); ++i)
+      terms.push_back(reduce_term(x.op(i), cos_of_sin, changed));
     return changed ? ex(add(terms)) : x;
   }
   return reduce_term(x, cos_of_sin, changed);
@@ -178,7 +188,8 @@ const SymbolNames& Ring::names(const ex& sym) const {
 
 bool Ring::is_joint_symbol(const ex& sym) const {
   for (const auto& t : trig_)
-    if ((t.joint >= 0 || !t.sum_of.empty()) && (sym.is_equal(t.c) || sym.is_equal(t.s))) return true;
+    if ((t.joint >= 0 || !t.sum_of.empty()) && (sym.is_equal(t.c) || sym.is_equal(t.s)))
+      return true;
   for (const auto& j : joints_)
     if (j.type == JointType::Prismatic && sym.is_equal(j.q)) return true;
   return false;
@@ -192,7 +203,8 @@ std::vector<int> Ring::joints_in(const ex& e) const {
     for (int j : t.sum_of) js.insert(j);
   }
   for (size_t i = 0; i < joints_.size(); ++i)
-    if (joints_[i].type == JointType::Prismatic && e.has(joints_[i].q)) js.insert(static_cast<int>(i));
+    if (joints_[i].type == JointType::Prismatic && e.has(joints_[i].q))
+      js.insert(static_cast<int>(i));
   return {js.begin(), js.end()};
 }
 
@@ -221,21 +233,9 @@ exmap Ring::numeric_point(const std::vector<double>& q) const {
 }
 
 double Ring::evaluate(const ex& e, const std::vector<double>& q) const {
-  // Summed in canonical term order: GiNaC's own order varies between runs, and so would the
-  // rounding of the sum.
-  exmap m = numeric_point(q);
-  double sum = 0;
-  for (const auto& t : canonical_terms(*this, e)) {
-    double x = t.coeff.to_double();
-    for (const auto& [sym, k] : t.symbols) {
-      auto it = m.find(sym);
-      if (it == m.end()) throw std::logic_error("cannot evaluate " + to_string(e));
-      const double v = ex_to<numeric>(it->second).to_double();
-      for (int i = 0; i < k; ++i) x *= v;
-    }
-    sum += x;
-  }
-  return sum;
+  // One evaluation; loops over many configurations compile once through NumericEvaluator.
+  const NumericEvaluator evaluator(*this);
+  return NumericEvaluator::eval(evaluator.compile(e), evaluator.slots(q));
 }
 
 }  // namespace kinegen

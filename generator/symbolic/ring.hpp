@@ -27,9 +27,9 @@ struct SymbolNames {
 
 struct TrigPair {
   symbol c, s;
-  int joint = -1;             // the revolute joint, or -1 for a constant angle
-  std::vector<int> sum_of;    // for an angle-sum pair (printing only): the joints summed
-  double value = 0;           // constant angles: the angle in radians
+  int joint = -1;           // the revolute joint, or -1 for a constant angle
+  std::vector<int> sum_of;  // for an angle-sum pair (printing only): the joints summed
+  double value = 0;         // constant angles: the angle in radians
 };
 
 struct JointVariable {

@@ -27,22 +27,38 @@ inline std::string shell_quote(const std::string& s) {
 
 struct CliResult {
   int status = -1;  // exit status, or -1 if killed by a signal
+  std::string out;  // stdout
   std::string err;  // stderr
 };
 
-// Runs `prefix kinegen args` in `cwd` through the shell, capturing stderr (stdout discarded).
+inline std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs `prefix kinegen args` in `cwd` through the shell, capturing stdout and stderr apart.
 inline CliResult run_kinegen(const std::string& args, const fs::path& cwd = KINEGEN_SOURCE_DIR,
                              const std::string& prefix = "") {
-  const std::string cmd = "cd " + shell_quote(cwd.string()) + " && " + prefix + shell_quote(KINEGEN_EXE) +
-                          " " + args + " 2>&1 >/dev/null";
+  std::string err_path = (fs::temp_directory_path() / "kinegen-stderr-XXXXXX").string();
+  const int fd = mkstemp(err_path.data());
   CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.err.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  if (fd < 0) return r;
+  close(fd);
+  // The shell opens the stderr file before `prefix` (setpriv) drops privileges.
+  const std::string cmd = "cd " + shell_quote(cwd.string()) + " && " + prefix +
+                          shell_quote(KINEGEN_EXE) + " " + args + " 2>" + shell_quote(err_path);
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    const int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  }
+  r.err = read_file(err_path);
+  std::error_code ec;
+  fs::remove(err_path, ec);
   return r;
 }
 
@@ -69,13 +85,6 @@ inline pid_t spawn_kinegen(const std::vector<std::string>& args) {
 
 inline std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
-inline std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 inline void write_file(const fs::path& p, const std::string& s) {
   std::ofstream(p, std::ios::binary) << s;
 }
@@ -88,9 +97,10 @@ struct TempDir {
   }
   ~TempDir() {
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec))
-      if (it->is_directory()) fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
+    for (auto it = fs::recursive_directory_iterator(path, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+      if (it->is_directory())
+        fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
     fs::remove_all(path, ec);
   }
   TempDir(const TempDir&) = delete;
@@ -104,8 +114,10 @@ inline std::map<std::string, std::string> snapshot(const fs::path& dir) {
   if (!fs::exists(dir)) return s;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string rel = fs::relative(e.path(), dir).string();
-    if (e.is_directory()) s[rel + "/"] = "";
-    else s[rel] = read_file(e.path());
+    if (e.is_directory())
+      s[rel + "/"] = "";
+    else
+      s[rel] = read_file(e.path());
   }
   return s;
 }
@@ -114,7 +126,8 @@ inline std::map<std::string, std::string> snapshot(const fs::path& dir) {
 // root; "-" when root and setpriv is missing (skip the test then).
 inline std::string unprivileged_prefix() {
   if (geteuid() != 0) return "";
-  if (std::system("setpriv --reuid=65534 --regid=65534 --clear-groups true >/dev/null 2>&1") != 0) return "-";
+  if (std::system("setpriv --reuid=65534 --regid=65534 --clear-groups true >/dev/null 2>&1") != 0)
+    return "-";
   return "setpriv --reuid=65534 --regid=65534 --clear-groups ";
 }
 

@@ -2,11 +2,10 @@
 // The table is built from the parsed spec's numbers; nothing of the symbolic core is used.
 #pragma once
 
-#include <kinegen/runtime/dh_table.hpp>
-#include <kinegen/runtime/sampling.hpp>
-
 #include <cmath>
 #include <filesystem>
+#include <kinegen/runtime/dh_table.hpp>
+#include <kinegen/runtime/sampling.hpp>
 #include <string>
 #include <vector>
 
