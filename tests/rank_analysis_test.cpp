@@ -90,6 +90,20 @@ TEST_P(SeedArmGrid, RankDropConditionsHoldExactlyWhereNumericRankDrops) {
 
 INSTANTIATE_TEST_SUITE_P(Seed, SeedArmGrid, ::testing::Values("seed_rrrrrr", "seed_rrrrrp"));
 
+// The seed arms end in a planar sub-arm (joints 3 to 5 parallel), not a wrist: their rank drops at
+// q4 in {0, pi} (links L1 and L2 in line) are elbow singularities (the paper calls joint 4 an
+// elbow joint too).
+TEST(SeedArmClasses, PlanarSubArmRankDropsAreElbow) {
+  for (std::string name : {"seed_rrrrrp", "seed_rrrrrr"}) {
+    Analysis a = analyze(numeric_robot(name).spec, {true});
+    EXPECT_TRUE(a.roles.wrist.empty()) << name;
+    ASSERT_TRUE(a.rank_drop.has_value()) << name;
+    ASSERT_FALSE(a.rank_drop->drops.empty()) << name;
+    for (const auto& d : a.rank_drop->drops)
+      EXPECT_EQ(d.cls, "elbow") << name << ": " << d.plain[0];
+  }
+}
+
 class RankAnalysisAll : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RankAnalysisAll, EveryRankDropSampleLosesRankAndWitnessIsNonzero) {
@@ -130,6 +144,36 @@ TEST_P(RankAnalysisAll, BlocksMultiplyToDetWhereTheWristIsSpherical) {
     EXPECT_LT(worst, 1e-10);
   } else {
     EXPECT_GT(worst, 1e-6);
+  }
+}
+
+// The wrist the classification names is the last three joints exactly where the reference's
+// joint axes (the angular columns of J) are revolute and pairwise not parallel.
+TEST_P(RankAnalysisAll, WristIsTheLastThreeRevoluteJointsWithNoTwoAxesParallel) {
+  NumericRobot robot = numeric_robot(GetParam());
+  Analysis a = analyze(robot.spec, {true});
+  const int n = robot.spec.dof();
+  bool expect_wrist = n >= 6;
+  for (int j = n - 3; expect_wrist && j < n; ++j)
+    expect_wrist = robot.spec.joints[j].type == JointType::Revolute;
+  std::mt19937_64 rng(5);
+  std::vector<Eigen::MatrixXd> Js;
+  for (int k = 0; k < 3; ++k)
+    Js.push_back(runtime::jacobian(robot.table(), robot.random_q(rng).data()));
+  for (int i = n - 3; expect_wrist && i < n; ++i)
+    for (int j = i + 1; expect_wrist && j < n; ++j) {
+      bool parallel = true;
+      for (const auto& J : Js)
+        parallel = parallel && Eigen::Vector3d(J.block<3, 1>(3, i))
+                                       .cross(Eigen::Vector3d(J.block<3, 1>(3, j)))
+                                       .norm() < 1e-9;
+      expect_wrist = !parallel;
+    }
+  if (expect_wrist) {
+    EXPECT_EQ(a.roles.wrist, (std::vector<int>{n - 3, n - 2, n - 1}));
+  } else {
+    EXPECT_TRUE(a.roles.wrist.empty());
+    EXPECT_FALSE(a.roles.no_wrist_reason.empty());
   }
 }
 

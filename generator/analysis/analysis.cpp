@@ -39,30 +39,41 @@ std::string names(const Ring& ring, const std::vector<int>& js) {
   return s;
 }
 
-// Structural reasons for a rank-deficient J, checked at several random configurations.
-std::vector<std::string> explain_structure(const Ring& ring, const Chain& chain, int rank) {
-  auto rel = poses_relative_to(ring, chain, 0);
-  const int n = static_cast<int>(chain.joint_op.size());
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-M_PI, M_PI);
+// Joint axes at three random configurations: what holds at all three holds structurally.
+struct AxisSamples {
   std::vector<std::vector<Axis>> samples;
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> q(n);
-    for (auto& x : q) x = u(rng);
-    samples.push_back(axes_at(ring, chain, rel, q));
+
+  AxisSamples(const Ring& ring, const Chain& chain) {
+    auto rel = poses_relative_to(ring, chain, 0);
+    const int n = static_cast<int>(chain.joint_op.size());
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-M_PI, M_PI);
+    for (int k = 0; k < 3; ++k) {
+      std::vector<double> q(n);
+      for (auto& x : q) x = u(rng);
+      samples.push_back(axes_at(ring, chain, rel, q));
+    }
   }
-  auto revolute = [&](int j) { return ring.joints()[j].type == JointType::Revolute; };
-  auto parallel = [&](int i, int j) {
+  bool parallel(int i, int j) const {
     for (auto& s : samples)
       if (s[i].z.cross(s[j].z).norm() > 1e-9) return false;
     return true;
-  };
-  auto coincident = [&](int i, int j) {
+  }
+  bool coincident(int i, int j) const {
     if (!parallel(i, j)) return false;
     for (auto& s : samples)
       if (s[i].z.cross(s[j].o - s[i].o).norm() > 1e-9) return false;
     return true;
-  };
+  }
+};
+
+// Structural reasons for a rank-deficient J.
+std::vector<std::string> explain_structure(const Ring& ring, const Chain& chain,
+                                           const AxisSamples& axes, int rank) {
+  const int n = static_cast<int>(chain.joint_op.size());
+  auto revolute = [&](int j) { return ring.joints()[j].type == JointType::Revolute; };
+  auto parallel = [&](int i, int j) { return axes.parallel(i, j); };
+  auto coincident = [&](int i, int j) { return axes.coincident(i, j); };
   std::vector<std::string> out;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
@@ -132,7 +143,8 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
     a.generic_rank =
         std::max(a.generic_rank, exact_rank(task, random_rational_point(ring, rng)).rank);
 
-  a.roles = joint_roles(ring);
+  const AxisSamples axes(ring, a.chain);
+  a.roles = joint_roles(ring, [&](int i, int j) { return axes.parallel(i, j); });
   if (a.square) {
     budget_check("generic rank");
     progress.phase("determinant");
@@ -156,7 +168,7 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
   if (a.generic_rank < static_cast<int>(std::min(task.size(), static_cast<size_t>(spec.dof()))) ||
       a.identically_singular) {
     progress.phase("structure");
-    a.structure = explain_structure(ring, a.chain, a.generic_rank);
+    a.structure = explain_structure(ring, a.chain, axes, a.generic_rank);
   }
   if (!a.square || a.identically_singular) {
     progress.phase("rank drop");

@@ -337,10 +337,13 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       d.values.push_back({j, ks.front()});
       js.push_back(j);
     }
-    const bool wrist = !roles.wrist.empty() && std::all_of(js.begin(), js.end(), [&](int j) {
-      return std::find(roles.wrist.begin(), roles.wrist.end(), j) != roles.wrist.end();
-    });
-    d.cls = wrist ? "wrist" : "other";
+    // Each joint's condition classed alone; a conjunction of different kinds (a shoulder and a
+    // wrist singularity at once, say) is "other".
+    d.cls.clear();
+    for (int j : js) {
+      const std::string cls = classify_joint_set(ring, {j}, roles).cls;
+      d.cls = d.cls.empty() || d.cls == cls ? cls : "other";
+    }
     d.sample.resize(n);
     for (int j = 0; j < n; ++j)
       d.sample[j] = ring.joints()[j].type == JointType::Revolute ? u(rng) : 0.2;

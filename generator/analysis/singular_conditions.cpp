@@ -205,18 +205,34 @@ std::vector<double> sample_on(const Ring& ring, const ex& f, const SolutionSet& 
 
 }  // namespace
 
-JointRoles joint_roles(const Ring& ring) {
+JointRoles joint_roles(const Ring& ring, const std::function<bool(int, int)>& axes_parallel) {
   JointRoles r;
   const int n = static_cast<int>(ring.joints().size());
-  if (n >= 6)
-    for (int j = n - 3; j < n; ++j) r.wrist.push_back(j);
+  if (n < 6) {
+    r.no_wrist_reason = "fewer than six joints";
+    return r;
+  }
+  for (int j = n - 3; j < n; ++j)
+    if (ring.joints()[j].type != JointType::Revolute) {
+      r.no_wrist_reason = "joint " + ring.joints()[j].name + " is prismatic";
+      return r;
+    }
+  for (int i = n - 3; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (axes_parallel(i, j)) {
+        r.no_wrist_reason = "the axes of joints " + ring.joints()[i].name + " and " +
+                            ring.joints()[j].name + " are parallel";
+        return r;
+      }
+  for (int j = n - 3; j < n; ++j) r.wrist.push_back(j);
   return r;
 }
 
 std::string JointRoles::describe(const Ring& ring) const {
   std::string s =
-      "wrist = depends only on the last three joints (" +
-      (wrist.empty() ? std::string("none: fewer than six joints") : joint_list(ring, wrist)) +
+      "wrist = depends only on the last three joints, where they are revolute with no two axes "
+      "parallel (" +
+      (wrist.empty() ? "none: " + no_wrist_reason : joint_list(ring, wrist)) +
       "); shoulder = involves the second joint but not the first nor only wrist joints "
       "(six or more joints); elbow = only arm joints after the first (fewer than six "
       "joints: any arm joint after the first); parameter = link parameters only (a design "
@@ -224,41 +240,39 @@ std::string JointRoles::describe(const Ring& ring) const {
   return s;
 }
 
+JointSetClass classify_joint_set(const Ring& ring, const std::vector<int>& js,
+                                 const JointRoles& roles) {
+  const int n = static_cast<int>(ring.joints().size());
+  auto in_wrist = [&](int j) {
+    return std::find(roles.wrist.begin(), roles.wrist.end(), j) != roles.wrist.end();
+  };
+  if (js.empty()) return {"parameter", "depends only on link parameters"};
+  if (!roles.wrist.empty() && std::all_of(js.begin(), js.end(), in_wrist))
+    return {"wrist", "depends only on wrist joints " + joint_list(ring, roles.wrist)};
+  if (std::find(js.begin(), js.end(), 0) != js.end()) return {"other", "involves the first joint"};
+  if (n >= 6 && std::find(js.begin(), js.end(), 1) != js.end())
+    return {"shoulder", "involves the second joint (" + joint_list(ring, js) +
+                            "): where the wrist meets the first axis"};
+  if (std::any_of(js.begin(), js.end(), in_wrist))
+    return {"other", "mixes arm and wrist joints " + joint_list(ring, js)};
+  return {"elbow", "depends only on arm joints " + joint_list(ring, js) + " after the first"};
+}
+
 SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRoles& roles,
                                   uint64_t seed) {
   SingularCondition c;
   c.factor = f;
   c.display = rewrite_angle_sums(ring, f.expr);
-  const auto js = ring.joints_in(f.expr);
-  const int n = static_cast<int>(ring.joints().size());
-  auto in_wrist = [&](int j) {
-    return std::find(roles.wrist.begin(), roles.wrist.end(), j) != roles.wrist.end();
-  };
   if (f.expr.is_zero()) {
     c.cls = "identically_singular";
     c.class_rule = "the determinant vanishes at every configuration";
   } else if (is_a<numeric>(f.expr)) {
     c.cls = "constant";
     c.class_rule = "a number";
-  } else if (js.empty()) {
-    c.cls = "parameter";
-    c.class_rule = "depends only on link parameters";
-  } else if (!roles.wrist.empty() && std::all_of(js.begin(), js.end(), in_wrist)) {
-    c.cls = "wrist";
-    c.class_rule = "depends only on wrist joints " + joint_list(ring, roles.wrist);
-  } else if (std::find(js.begin(), js.end(), 0) != js.end()) {
-    c.cls = "other";
-    c.class_rule = "involves the first joint";
-  } else if (n >= 6 && std::find(js.begin(), js.end(), 1) != js.end()) {
-    c.cls = "shoulder";
-    c.class_rule = "involves the second joint (" + joint_list(ring, js) +
-                   "): where the wrist meets the first axis";
-  } else if (std::any_of(js.begin(), js.end(), in_wrist)) {
-    c.cls = "other";
-    c.class_rule = "mixes arm and wrist joints " + joint_list(ring, js);
   } else {
-    c.cls = "elbow";
-    c.class_rule = "depends only on arm joints " + joint_list(ring, js) + " after the first";
+    const JointSetClass k = classify_joint_set(ring, ring.joints_in(f.expr), roles);
+    c.cls = k.cls;
+    c.class_rule = k.rule;
   }
   c.solution = solve(ring, c.display);
   c.sample = sample_on(ring, c.display, c.solution, seed);

@@ -1,6 +1,7 @@
 // From factors of det J to solution sets and classes a robotics engineer reads.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,21 @@ struct SingularCondition {
 
 // Joint roles used by the classification, stated in the output.
 struct JointRoles {
-  std::vector<int> wrist;  // last three joints of arms with six or more joints
+  // The last three joints, where the arm has six or more, they are revolute and no two of their
+  // axes are parallel (three parallel axes at the end are a planar sub-arm, not a wrist).
+  std::vector<int> wrist;
+  std::string no_wrist_reason;  // why `wrist` is empty
   std::string describe(const Ring& ring) const;
 };
-JointRoles joint_roles(const Ring& ring);
+JointRoles joint_roles(const Ring& ring, const std::function<bool(int, int)>& axes_parallel);
+
+// The class of a singular set that depends on joints `js` (0-based): wrist, shoulder, elbow or
+// other, and the rule that gave it, in words. `js` empty: parameter.
+struct JointSetClass {
+  std::string cls, rule;
+};
+JointSetClass classify_joint_set(const Ring& ring, const std::vector<int>& js,
+                                 const JointRoles& roles);
 
 SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRoles& roles,
                                   uint64_t seed);

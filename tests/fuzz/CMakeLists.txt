@@ -26,6 +26,7 @@ add_executable(spec_fuzzer
   ${KINEGEN_ROOT}/generator/spec/spec_parser.cpp
   ${KINEGEN_ROOT}/generator/symbolic/ring.cpp
   ${KINEGEN_ROOT}/generator/symbolic/canonical.cpp
+  ${KINEGEN_ROOT}/generator/symbolic/numeric_eval.cpp
   ${KINEGEN_ROOT}/generator/symbolic/chain.cpp
   ${KINEGEN_ROOT}/generator/symbolic/kinematics.cpp
   ${KINEGEN_ROOT}/generator/analysis/budget.cpp)
