@@ -416,7 +416,12 @@ TEST(Measures, KnownMatrices) {
   m << 2, 0, 0, 0, 3, 0, 0, 0, 1e-12;
   EXPECT_DOUBLE_EQ(rt::sigma_min(m), 1e-12);
   EXPECT_EQ(rt::numeric_rank(m), 2);
-  EXPECT_EQ(rt::numeric_rank(m, 1e-13), 3);
+  EXPECT_EQ(rt::numeric_rank(m, 1e-13, 0), 3);
+  // Round-off alone (an exactly zero J evaluated in floating point) is rank 0, not full rank.
+  Eigen::MatrixXd roundoff(3, 3);
+  roundoff << 6e-17, 0, 0, 0, -1.2e-16, 0, 0, 0, 3e-17;
+  EXPECT_EQ(rt::numeric_rank(roundoff), 0);
+  EXPECT_EQ(rt::numeric_rank(roundoff, 1e-9, 0), 3);
   EXPECT_DOUBLE_EQ(rt::determinant(m), 6e-12);
   Eigen::MatrixXd swap(2, 2);
   swap << 0, 1, 1, 0;

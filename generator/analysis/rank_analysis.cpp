@@ -10,6 +10,8 @@
 #include "symbolic/canonical.hpp"
 #include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
+#include "symbolic/kinematics.hpp"
+#include "symbolic/numeric_eval.hpp"
 
 namespace kinegen {
 
@@ -176,6 +178,23 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   subsets(n, rank, C);
   bool first = true;
   std::vector<RingFactor> common;
+  // Keeps of `common` the joint factors that f has too, with the least power.
+  auto share = [&](const RingFactorization& f) {
+    std::vector<RingFactor> joint_factors;
+    for (const auto& g : f.factors)
+      if (ring.has_joint_symbols(g.expr)) joint_factors.push_back(g);
+    if (first) {
+      common = joint_factors;
+      first = false;
+      return;
+    }
+    std::vector<RingFactor> keep;
+    for (const auto& c : common)
+      for (const auto& g : joint_factors)
+        if (c.expr.is_equal(g.expr)) keep.push_back({c.expr, std::min(c.power, g.power)});
+    common = keep;
+  };
+  std::vector<ex> pending;  // nonzero minors, still to factor
   const bool locked_joints = m == 6 && n > 6 && rank == 6;
   for (const auto& cols : C)
     for (const auto& rows : R) {
@@ -195,23 +214,22 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       if (minor.is_zero() && locked_joints) add_locked(factor_in_ring(ring, minor));
       if (minor.is_zero()) continue;
       ++ra.nonzero_minors;
-      if (!locked_joints && !first && common.empty()) continue;  // nothing left to share
-      RingFactorization f = factor_in_ring(ring, minor);
-      if (locked_joints) add_locked(f);
-      std::vector<RingFactor> joint_factors;
-      for (const auto& g : f.factors)
-        if (ring.has_joint_symbols(g.expr)) joint_factors.push_back(g);
-      if (first) {
-        common = joint_factors;
-        first = false;
+      if (locked_joints) {
+        const RingFactorization f = factor_in_ring(ring, minor);
+        add_locked(f);
+        share(f);
       } else {
-        std::vector<RingFactor> keep;
-        for (const auto& c : common)
-          for (const auto& g : joint_factors)
-            if (c.expr.is_equal(g.expr)) keep.push_back({c.expr, std::min(c.power, g.power)});
-        common = keep;
+        pending.push_back(minor);
       }
     }
+  // Smallest minors first: factoring is what costs, and the shared set is usually empty after
+  // the first two or three.
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const ex& a, const ex& b) { return term_count(a) < term_count(b); });
+  for (const auto& minor : pending) {
+    if (!first && common.empty()) break;  // nothing left to share
+    share(factor_in_ring(ring, minor));
+  }
   uint64_t seed = 500;
   for (const auto& c : common) {
     SingularCondition sc = describe_factor(ring, {c.expr, 1}, roles, seed++);
@@ -257,10 +275,35 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     }
     return false;
   };
+  // A numeric filter before the exact test: where sigma_r of J, at a random point of the set, is
+  // far above round-off, the rank there is r (Weyl: rounding moves singular values by ~1e-15), so
+  // the set is no rank drop. Only the few candidates that pass go to the exact rank over Q, which
+  // alone decides what is reported; on an identically singular 5-joint arm this takes the search
+  // from seconds to milliseconds.
+  const NumericEvaluator evaluator(ring);
+  std::vector<NumericEvaluator::Compiled> entries;
+  for (const auto& row : J)
+    for (const auto& e : row) entries.push_back(evaluator.compile(e));
+  std::mt19937_64 numeric_rng(1618);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), stroke(0.05, 0.5);
+  auto clearly_full_rank = [&](const std::vector<JointValue>& values) {
+    std::vector<double> q(n);
+    for (int j = 0; j < n; ++j)
+      q[j] =
+          ring.joints()[j].type == JointType::Revolute ? angle(numeric_rng) : stroke(numeric_rng);
+    for (const auto& v : values) q[v.joint] = kind_value(v.kind);
+    const std::vector<double> slots = evaluator.slots(q);
+    Eigen::MatrixXd M(m, n);
+    for (int r = 0; r < m; ++r)
+      for (int c = 0; c < n; ++c) M(r, c) = NumericEvaluator::eval(entries[r * n + c], slots);
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
+    return sv.size() >= rank && sv[rank - 1] > 1e-6 * std::max(1.0, sv[0]);
+  };
   std::vector<JointValue> cur;
   std::function<void(size_t, int)> search = [&](size_t start, int size) {
     if (static_cast<int>(cur.size()) == size) {
       if (contains_found(cur)) return;
+      if (clearly_full_rank(cur)) return;
       int r = rank_on(ring, J, cur, rng);
       if (r < rank) {
         found.push_back(cur);

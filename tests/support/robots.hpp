@@ -44,8 +44,8 @@ struct NumericRobot {
   }
 };
 
-inline NumericRobot numeric_robot(const std::string& name) {
-  NumericRobot r{parse_robot_spec_file(robot_path(name)), {}};
+inline NumericRobot numeric_robot_of(RobotSpec spec) {
+  NumericRobot r{std::move(spec), {}};
   auto len = [&](const LengthValue& v) {
     return v.param.empty() ? v.number.to_double()
                            : v.sign * r.spec.find_parameter(v.param)->value.to_double();
@@ -61,6 +61,10 @@ inline NumericRobot numeric_robot(const std::string& name) {
                                                     : runtime::JointType::Prismatic,
                       len(j.a), ang(j.alpha), len(j.d), ang(j.theta)});
   return r;
+}
+
+inline NumericRobot numeric_robot(const std::string& name) {
+  return numeric_robot_of(parse_robot_spec_file(robot_path(name)));
 }
 
 }  // namespace kinegen::test

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <stdexcept>
 
 namespace kinegen::runtime {
@@ -14,13 +15,14 @@ inline double sigma_min(const Eigen::MatrixXd& m) {
   return svd.singularValues().minCoeff();
 }
 
-// Number of singular values above rel_tol * sigma_max; relative so that it does not depend on
-// the unit of length the table happens to use.
-inline int numeric_rank(const Eigen::MatrixXd& m, double rel_tol = 1e-9) {
+// Number of singular values above rel_tol * sigma_max (relative, so that it does not depend on
+// the unit of length the table happens to use) and above abs_tol: a J that is exactly zero but
+// evaluated in floating point (cos(pi/2) = 6e-17) is round-off only, and has rank 0, not full.
+inline int numeric_rank(const Eigen::MatrixXd& m, double rel_tol = 1e-9, double abs_tol = 1e-12) {
   if (m.size() == 0) return 0;
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
   const Eigen::VectorXd& s = svd.singularValues();
-  const double threshold = rel_tol * s.maxCoeff();
+  const double threshold = std::max(rel_tol * s.maxCoeff(), abs_tol);
   int rank = 0;
   for (Eigen::Index i = 0; i < s.size(); ++i) {
     if (s(i) > threshold) ++rank;

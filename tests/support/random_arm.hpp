@@ -1,0 +1,59 @@
+// Test support: random serial arms, as spec text, for property tests of the symbolic core beyond
+// the robots in robots/. Deterministic in the seed (only the engine's raw output is used, not the
+// standard distributions, whose results differ between standard libraries).
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace kinegen::test {
+
+// 3 to 6 joints, standard or modified DH, about one joint in five prismatic; twists multiples of
+// 90 degrees (other twists make the determinant far larger than any unit test should wait for);
+// lengths zero, numbers or named parameters; a square task of n rows.
+inline std::string random_arm_spec(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto pick = [&](uint64_t n) { return static_cast<int>(rng() % n); };
+  const int n = 3 + pick(4);
+  std::string params, joints;
+  auto length = [&](const std::string& name) -> std::string {
+    const int kind = pick(10);
+    if (kind < 3) return "0";
+    const std::string value = "0." + std::to_string(10 + pick(80));
+    if (kind < 7) return value;
+    params += "  " + name + ": " + value + "\n";
+    return name;
+  };
+  for (int i = 1; i <= n; ++i) {
+    const bool prismatic = pick(5) == 0;
+    const char* twist[] = {"0", "90deg", "-90deg", "180deg"};
+    const std::string a = length("a" + std::to_string(i));
+    const std::string alpha = twist[pick(4)];
+    const std::string d = prismatic ? "0" : length("d" + std::to_string(i));
+    const std::string theta = pick(4) == 0 ? "90deg" : "0";
+    joints += "  - {type: " + std::string(prismatic ? "prismatic" : "revolute") + ", a: " + a +
+              ", alpha: " + alpha + ", d: " + d + ", theta: " + theta +
+              (prismatic ? ", limits: [0.05, 0.5]" : "") + "}\n";
+  }
+  // Positioning first (n <= 3: n of vx, vy, vz), then orientation rows: tasks a designer would
+  // choose, and less often singular everywhere than any n rows.
+  const char* rows[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  std::vector<int> linear{0, 1, 2}, angular{3, 4, 5};
+  for (int i = 2; i > 0; --i) {
+    std::swap(linear[i], linear[pick(i + 1)]);
+    std::swap(angular[i], angular[pick(i + 1)]);
+  }
+  std::vector<bool> chosen(6, false);
+  for (int i = 0; i < n; ++i) chosen[i < 3 ? linear[i] : angular[i - 3]] = true;
+  std::string task;
+  for (int r = 0; r < 6; ++r)
+    if (chosen[r]) task += std::string(task.empty() ? "" : ", ") + rows[r];
+  return "name: random_" + std::to_string(seed) +
+         "\nconvention: " + (pick(2) ? "standard" : "modified") + "\n" +
+         (params.empty() ? "" : "parameters:\n" + params) + "joints:\n" + joints + "task_rows: [" +
+         task + "]\n";
+}
+
+}  // namespace kinegen::test
