@@ -41,6 +41,13 @@ if(EXISTS ${KINEGEN_CONTRACT_CHECK})
   add_test(NAME contract_check
     COMMAND /usr/bin/python3 ${KINEGEN_CONTRACT_CHECK} --kinegen $<TARGET_FILE:kinegen> ${KINEGEN_ROBOT_SPECS}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_executable(write_random_arms write_random_arms.cpp)
+  target_include_directories(write_random_arms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(write_random_arms PRIVATE ${KINEGEN_WARNINGS})
+  add_test(NAME contract_check_random_arms
+    COMMAND ${CMAKE_COMMAND} -DWRITER=$<TARGET_FILE:write_random_arms> -DKINEGEN=$<TARGET_FILE:kinegen>
+            -DCHECK=${KINEGEN_CONTRACT_CHECK} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/random_arms -DCOUNT=12
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/contract_check_random_arms.cmake)
 endif()
 
 # The sanitizer build proves its sanitizers are live: each canary must be reported.
