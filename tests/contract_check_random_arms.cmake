@@ -1,8 +1,9 @@
 # The team's contract checker on random arms (tests/support/random_arm.hpp), beyond robots/: the
 # JSON's factored determinant and the generated header against its independent numeric DH.
-#   cmake -DWRITER=... -DKINEGEN=... -DCHECK=... -DWORK=... -DCOUNT=... -P contract_check_random_arms.cmake
+#   cmake -DWRITER=... -DKINEGEN=... -DCHECK=... -DWORK=... -DSEEDS=1,2,3 -P contract_check_random_arms.cmake
 file(REMOVE_RECURSE ${WORK})
-execute_process(COMMAND ${WRITER} ${WORK} 1 ${COUNT} RESULT_VARIABLE rc)
+string(REPLACE "," ";" seeds "${SEEDS}")
+execute_process(COMMAND ${WRITER} ${WORK} ${seeds} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "write_random_arms failed")
 endif()

@@ -18,13 +18,22 @@ class SymbolicCore : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     const std::string& name = GetParam();
-    if (name.rfind("random_", 0) == 0) {
+    if (name.rfind("random_odd_", 0) == 0) {
+      spec_text = random_arm_spec(std::stoull(name.substr(11)), true);
+      robot = numeric_robot_of(parse_robot_spec_text(spec_text, name + ".yaml"));
+    } else if (name.rfind("random_", 0) == 0) {
       spec_text = random_arm_spec(std::stoull(name.substr(7)));
       robot = numeric_robot_of(parse_robot_spec_text(spec_text, name + ".yaml"));
     } else {
       robot = numeric_robot(name);
     }
-    analysis = analyze(robot.spec, {true});
+    AnalysisOptions options;
+    options.quiet = true;
+    // The random arms' rank-drop claims are not checked here (RankAnalysisAll and SeedArmGrid
+    // check them on robots/), and that phase's run time, in GiNaC's factor on the minors, varies
+    // with the memory layout: seconds in one build, minutes in another.
+    options.rank_drop = spec_text.empty();
+    analysis = analyze(robot.spec, options);
   }
   Eigen::MatrixXd ref_task_jacobian(const std::vector<double>& q) const {
     return runtime::task_jacobian(robot.table(), q.data(), robot.spec.task_rows);
@@ -187,6 +196,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, SymbolicCore, ::testing::ValuesIn(robot_names()
 std::vector<std::string> random_arm_names() {
   std::vector<std::string> names;
   for (int seed = 1; seed <= 60; ++seed) names.push_back("random_" + std::to_string(seed));
+  for (int seed = 1; seed <= 20; ++seed) names.push_back("random_odd_" + std::to_string(seed));
   return names;
 }
 

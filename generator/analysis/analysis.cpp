@@ -170,7 +170,7 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
     progress.phase("structure");
     a.structure = explain_structure(ring, a.chain, axes, a.generic_rank);
   }
-  if (!a.square || a.identically_singular) {
+  if (opt.rank_drop && (!a.square || a.identically_singular)) {
     progress.phase("rank drop");
     const SymMatrix& J =
         a.square

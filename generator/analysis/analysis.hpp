@@ -23,6 +23,9 @@ struct AnalysisOptions {
   double max_seconds = 0;  // 0: no limit. Past it the analysis stops with AnalysisLimitError.
   long max_terms = 0;  // terms per intermediate expression; 0: kDefaultMaxTerms (never unlimited)
   bool print_timings = false;  // phase timings on stderr
+  // Where J is not square or singular everywhere: factor the r x r minors and search where the
+  // rank drops further (the costliest phase). Off only for checks that do not look at it.
+  bool rank_drop = true;
 };
 
 struct Analysis {

@@ -226,8 +226,33 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   // the first two or three.
   std::stable_sort(pending.begin(), pending.end(),
                    [](const ex& a, const ex& b) { return term_count(a) < term_count(b); });
+  // Before factoring a minor (the costly step: GiNaC's factor on a few hundred terms can take
+  // tens of seconds), a numeric test: a factor f divides the minor only if the minor vanishes
+  // wherever f does, so one point with f = 0 where the minor is far from zero rules f out. When
+  // that rules out every shared factor left, the remaining minors need no factoring at all.
+  const NumericEvaluator evaluator(ring);
+  std::mt19937_64 scale_rng(31);
+  std::uniform_real_distribution<double> any_angle(-M_PI, M_PI);
+  auto may_divide = [&](const RingFactor& f, const ex& minor) {
+    const std::vector<double> on_f = describe_factor(ring, f, roles, 900).sample;
+    if (on_f.empty()) return true;  // no real point found on f = 0: factor to know
+    const auto compiled = evaluator.compile(minor);
+    double scale = 0;
+    for (int k = 0; k < 4; ++k) {
+      std::vector<double> q(n);
+      for (int j = 0; j < n; ++j)
+        q[j] = ring.joints()[j].type == JointType::Revolute ? any_angle(scale_rng) : 0.2;
+      scale = std::max(scale, std::fabs(NumericEvaluator::eval(compiled, evaluator.slots(q))));
+    }
+    return std::fabs(NumericEvaluator::eval(compiled, evaluator.slots(on_f))) <= 1e-6 * scale;
+  };
   for (const auto& minor : pending) {
     if (!first && common.empty()) break;  // nothing left to share
+    if (!first && std::none_of(common.begin(), common.end(),
+                               [&](const RingFactor& f) { return may_divide(f, minor); })) {
+      common.clear();
+      break;
+    }
     share(factor_in_ring(ring, minor));
   }
   uint64_t seed = 500;
@@ -280,7 +305,6 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   // the set is no rank drop. Only the few candidates that pass go to the exact rank over Q, which
   // alone decides what is reported; on an identically singular 5-joint arm this takes the search
   // from seconds to milliseconds.
-  const NumericEvaluator evaluator(ring);
   std::vector<NumericEvaluator::Compiled> entries;
   for (const auto& row : J)
     for (const auto& e : row) entries.push_back(evaluator.compile(e));

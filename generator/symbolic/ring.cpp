@@ -92,9 +92,18 @@ std::pair<ex, ex> Ring::cos_sin(const AngleValue& a) {
             : a.number.to_double() * (a.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
     const int n = static_cast<int>(constant_angle_by_text_.size());
     symbol c("ca" + std::to_string(n)), s("sa" + std::to_string(n));
-    const std::string arg = a.kind == AngleValue::Kind::Param ? plain : plain;
-    name_symbol(c, {"cos" + arg, "cos(" + arg + ")", "\\cos " + arg, 500 + 2 * n});
-    name_symbol(s, {"sin" + arg, "sin(" + arg + ")", "\\sin " + arg, 500 + 2 * n + 1});
+    // Multiples of pi as people (and sympy, reading the JSON) write them: sin(pi/6), cos(-2*pi/3).
+    std::string arg = plain, latex_arg = plain;
+    if (a.kind == AngleValue::Kind::PiMultiple) {
+      const numeric p = a.number.numer(), q = a.number.denom();
+      const std::string head = p == 1 ? "" : p == -1 ? "-" : to_string(ex(p)) + "*";
+      const std::string tail = q == 1 ? "" : "/" + to_string(ex(q));
+      arg = "(" + head + "pi" + tail + ")";
+      latex_arg = "(" + (p == 1 ? "" : p == -1 ? "-" : to_string(ex(p))) + "\\pi" + tail + ")";
+    }
+    const std::string call = a.kind == AngleValue::Kind::Param ? "(" + arg + ")" : arg;
+    name_symbol(c, {"cos" + call, "cos" + call, "\\cos " + latex_arg, 500 + 2 * n});
+    name_symbol(s, {"sin" + call, "sin" + call, "\\sin " + latex_arg, 500 + 2 * n + 1});
     trig_.push_back({c, s, -1, {}, value});
     it = constant_angle_by_text_.emplace(plain, static_cast<int>(trig_.size()) - 1).first;
   }

@@ -11,12 +11,13 @@
 namespace kinegen::test {
 
 // 3 to 6 joints, standard or modified DH, about one joint in five prismatic; twists multiples of
-// 90 degrees (other twists make the determinant far larger than any unit test should wait for);
-// lengths zero, numbers or named parameters; a square task of n rows.
-inline std::string random_arm_spec(uint64_t seed) {
+// 90 degrees; lengths zero, numbers or named parameters; a square task of n rows.
+// odd_twists: 3 or 4 joints only, with twists such as 30deg and 0.7 rad as well (their
+// determinants grow far faster: six such joints take longer than a unit test should wait).
+inline std::string random_arm_spec(uint64_t seed, bool odd_twists = false) {
   std::mt19937_64 rng(seed);
   auto pick = [&](uint64_t n) { return static_cast<int>(rng() % n); };
-  const int n = 3 + pick(4);
+  const int n = odd_twists ? 3 + pick(2) : 3 + pick(4);
   std::string params, joints;
   auto length = [&](const std::string& name) -> std::string {
     const int kind = pick(10);
@@ -28,9 +29,9 @@ inline std::string random_arm_spec(uint64_t seed) {
   };
   for (int i = 1; i <= n; ++i) {
     const bool prismatic = pick(5) == 0;
-    const char* twist[] = {"0", "90deg", "-90deg", "180deg"};
+    const char* twist[] = {"0", "90deg", "-90deg", "180deg", "30deg", "0.7", "-2*pi/3"};
     const std::string a = length("a" + std::to_string(i));
-    const std::string alpha = twist[pick(4)];
+    const std::string alpha = twist[pick(odd_twists ? 7 : 4)];
     const std::string d = prismatic ? "0" : length("d" + std::to_string(i));
     const std::string theta = pick(4) == 0 ? "90deg" : "0";
     joints += "  - {type: " + std::string(prismatic ? "prismatic" : "revolute") + ", a: " + a +
@@ -50,7 +51,7 @@ inline std::string random_arm_spec(uint64_t seed) {
   std::string task;
   for (int r = 0; r < 6; ++r)
     if (chosen[r]) task += std::string(task.empty() ? "" : ", ") + rows[r];
-  return "name: random_" + std::to_string(seed) +
+  return "name: random_" + std::string(odd_twists ? "odd_" : "") + std::to_string(seed) +
          "\nconvention: " + (pick(2) ? "standard" : "modified") + "\n" +
          (params.empty() ? "" : "parameters:\n" + params) + "joints:\n" + joints + "task_rows: [" +
          task + "]\n";
