@@ -72,17 +72,15 @@ std::vector<std::string> explain_structure(const Ring& ring, const Chain& chain,
                                            const AxisSamples& axes, int rank) {
   const int n = static_cast<int>(chain.joint_op.size());
   auto revolute = [&](int j) { return ring.joints()[j].type == JointType::Revolute; };
-  auto parallel = [&](int i, int j) { return axes.parallel(i, j); };
-  auto coincident = [&](int i, int j) { return axes.coincident(i, j); };
   std::vector<std::string> out;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
-      if (revolute(i) && revolute(j) && coincident(i, j))
+      if (revolute(i) && revolute(j) && axes.coincident(i, j))
         out.push_back("the axes of joints " + names(ring, {i, j}) + " coincide: columns " +
                       std::to_string(i + 1) + " and " + std::to_string(j + 1) +
                       " of J are identical, so " + names(ring, {i, j}) +
                       " move the arm the same way");
-      if (!revolute(i) && !revolute(j) && parallel(i, j))
+      if (!revolute(i) && !revolute(j) && axes.parallel(i, j))
         out.push_back("prismatic joints " + names(ring, {i, j}) +
                       " slide along parallel axes: their columns of J are equal");
     }
@@ -91,7 +89,7 @@ std::vector<std::string> explain_structure(const Ring& ring, const Chain& chain,
     if (!revolute(i) || grouped[i]) continue;
     std::vector<int> g{i};
     for (int j = i + 1; j < n; ++j)
-      if (revolute(j) && parallel(i, j)) g.push_back(j);
+      if (revolute(j) && axes.parallel(i, j)) g.push_back(j);
     for (int j : g) grouped[j] = true;
     if (g.size() > 3)
       out.push_back(std::to_string(g.size()) + " revolute axes are parallel (joints " +

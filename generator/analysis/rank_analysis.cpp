@@ -89,17 +89,46 @@ int rank_on(const Ring& ring, const SymMatrix& J, const std::vector<JointValue>&
   return r;
 }
 
-std::vector<std::string> explain_null_space(const Ring& ring, const SymMatrix& J, int rank) {
-  const int n = J.empty() ? 0 : static_cast<int>(J[0].size());
+// A configuration: revolute joints uniform in (-pi, pi), prismatic joints at 0.2 m.
+std::vector<double> random_joint_values(const Ring& ring, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::vector<double> q(ring.joints().size());
+  for (size_t j = 0; j < q.size(); ++j)
+    q[j] = ring.joints()[j].type == JointType::Revolute ? angle(rng) : 0.2;
+  return q;
+}
+
+// J compiled once for numeric evaluation at many configurations.
+class NumericMatrix {
+ public:
+  NumericMatrix(const Ring& ring, const SymMatrix& J)
+      : evaluator_(ring),
+        rows_(static_cast<int>(J.size())),
+        cols_(J.empty() ? 0 : static_cast<int>(J[0].size())) {
+    for (const auto& row : J)
+      for (const auto& e : row) entries_.push_back(evaluator_.compile(e));
+  }
+  Eigen::MatrixXd at(const std::vector<double>& q) const {
+    const std::vector<double> slots = evaluator_.slots(q);
+    Eigen::MatrixXd M(rows_, cols_);
+    for (int r = 0; r < rows_; ++r)
+      for (int c = 0; c < cols_; ++c)
+        M(r, c) = NumericEvaluator::eval(entries_[r * cols_ + c], slots);
+    return M;
+  }
+  const NumericEvaluator& evaluator() const { return evaluator_; }
+
+ private:
+  NumericEvaluator evaluator_;
+  int rows_, cols_;
+  std::vector<NumericEvaluator::Compiled> entries_;
+};
+
+std::vector<std::string> explain_null_space(const Ring& ring, const NumericMatrix& J, int rank) {
+  const int n = static_cast<int>(ring.joints().size());
   if (rank >= n) return {};
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-M_PI, M_PI);
-  std::vector<double> q(n);
-  for (int i = 0; i < n; ++i) q[i] = ring.joints()[i].type == JointType::Revolute ? u(rng) : 0.2;
-  Eigen::MatrixXd M(J.size(), n);
-  for (size_t r = 0; r < J.size(); ++r)
-    for (int c = 0; c < n; ++c) M(r, c) = ring.evaluate(J[r][c], q);
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(J.at(random_joint_values(ring, rng)));
   lu.setThreshold(1e-9);
   Eigen::MatrixXd N = lu.kernel();  // n x k
   // Reduced row echelon form of N^T gives a sparse basis of the null space.
@@ -149,12 +178,8 @@ std::vector<std::string> explain_null_space(const Ring& ring, const SymMatrix& J
   return out;
 }
 
-int numeric_rank_at(const Ring& ring, const SymMatrix& J, const std::vector<double>& q) {
-  Eigen::MatrixXd M(J.size(), J.empty() ? 0 : J[0].size());
-  for (Eigen::Index r = 0; r < M.rows(); ++r)
-    for (Eigen::Index c = 0; c < M.cols(); ++c) M(r, c) = ring.evaluate(J[r][c], q);
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
-  const auto& s = svd.singularValues();
+int numeric_rank_at(const NumericMatrix& J, const std::vector<double>& q) {
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(J.at(q)).singularValues();
   int rank = 0;
   for (Eigen::Index i = 0; i < s.size(); ++i) rank += s[i] > 1e-9 * std::max(1.0, s[0]);
   return rank;
@@ -169,7 +194,9 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   std::mt19937_64 rng(2718);
   for (int k = 0; k < 3 && ra.witness.rank < rank; ++k)
     ra.witness = exact_rank(J, random_rational_point(ring, rng));
-  ra.null_motion = explain_null_space(ring, J, rank);
+  const NumericMatrix numeric_J(ring, J);
+  const NumericEvaluator& evaluator = numeric_J.evaluator();
+  ra.null_motion = explain_null_space(ring, numeric_J, rank);
   if (rank == 0) return ra;
 
   // Every r x r minor, factored; the factors all of them share (with their least power).
@@ -230,26 +257,28 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   // tens of seconds), a numeric test: a factor f divides the minor only if the minor vanishes
   // wherever f does, so one point with f = 0 where the minor is far from zero rules f out. When
   // that rules out every shared factor left, the remaining minors need no factoring at all.
-  const NumericEvaluator evaluator(ring);
   std::mt19937_64 scale_rng(31);
-  std::uniform_real_distribution<double> any_angle(-M_PI, M_PI);
-  auto may_divide = [&](const RingFactor& f, const ex& minor) {
-    const std::vector<double> on_f = describe_factor(ring, f, roles, 900).sample;
-    if (on_f.empty()) return true;  // no real point found on f = 0: factor to know
+  std::map<ex, std::vector<double>, ex_is_less> point_on;  // a configuration where the factor is 0
+  auto rules_out_every_shared_factor = [&](const ex& minor) {
     const auto compiled = evaluator.compile(minor);
     double scale = 0;
-    for (int k = 0; k < 4; ++k) {
-      std::vector<double> q(n);
-      for (int j = 0; j < n; ++j)
-        q[j] = ring.joints()[j].type == JointType::Revolute ? any_angle(scale_rng) : 0.2;
-      scale = std::max(scale, std::fabs(NumericEvaluator::eval(compiled, evaluator.slots(q))));
+    for (int k = 0; k < 4; ++k)
+      scale =
+          std::max(scale, std::fabs(NumericEvaluator::eval(
+                              compiled, evaluator.slots(random_joint_values(ring, scale_rng)))));
+    for (const auto& f : common) {
+      auto it = point_on.find(f.expr);
+      if (it == point_on.end())
+        it = point_on.emplace(f.expr, describe_factor(ring, f, roles, 900).sample).first;
+      if (it->second.empty()) return false;  // no real point found on f = 0: factor to know
+      if (std::fabs(NumericEvaluator::eval(compiled, evaluator.slots(it->second))) <= 1e-6 * scale)
+        return false;
     }
-    return std::fabs(NumericEvaluator::eval(compiled, evaluator.slots(on_f))) <= 1e-6 * scale;
+    return true;
   };
   for (const auto& minor : pending) {
     if (!first && common.empty()) break;  // nothing left to share
-    if (!first && std::none_of(common.begin(), common.end(),
-                               [&](const RingFactor& f) { return may_divide(f, minor); })) {
+    if (!first && rules_out_every_shared_factor(minor)) {
       common.clear();
       break;
     }
@@ -264,7 +293,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     d.source = "common factor of the minors";
     d.cls = sc.cls;
     d.sample = sc.sample;
-    d.rank = d.sample.empty() ? rank - 1 : numeric_rank_at(ring, J, d.sample);
+    d.rank = d.sample.empty() ? rank - 1 : numeric_rank_at(numeric_J, d.sample);
     ra.common_factors.push_back(sc);
     ra.drops.push_back(d);
   }
@@ -305,22 +334,11 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   // the set is no rank drop. Only the few candidates that pass go to the exact rank over Q, which
   // alone decides what is reported; on an identically singular 5-joint arm this takes the search
   // from seconds to milliseconds.
-  std::vector<NumericEvaluator::Compiled> entries;
-  for (const auto& row : J)
-    for (const auto& e : row) entries.push_back(evaluator.compile(e));
   std::mt19937_64 numeric_rng(1618);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI), stroke(0.05, 0.5);
   auto clearly_full_rank = [&](const std::vector<JointValue>& values) {
-    std::vector<double> q(n);
-    for (int j = 0; j < n; ++j)
-      q[j] =
-          ring.joints()[j].type == JointType::Revolute ? angle(numeric_rng) : stroke(numeric_rng);
+    std::vector<double> q = random_joint_values(ring, numeric_rng);
     for (const auto& v : values) q[v.joint] = kind_value(v.kind);
-    const std::vector<double> slots = evaluator.slots(q);
-    Eigen::MatrixXd M(m, n);
-    for (int r = 0; r < m; ++r)
-      for (int c = 0; c < n; ++c) M(r, c) = NumericEvaluator::eval(entries[r * n + c], slots);
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(numeric_J.at(q)).singularValues();
     return sv.size() >= rank && sv[rank - 1] > 1e-6 * std::max(1.0, sv[0]);
   };
   std::vector<JointValue> cur;
@@ -390,7 +408,6 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
         merged = true;
       }
   }
-  std::uniform_real_distribution<double> u(-M_PI, M_PI);
   for (const auto& c : conjs) {
     RankDrop d;
     d.source = "joint-value search";
@@ -411,19 +428,16 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       const std::string cls = classify_joint_set(ring, {j}, roles).cls;
       d.cls = d.cls.empty() || d.cls == cls ? cls : "other";
     }
-    d.sample.resize(n);
-    for (int j = 0; j < n; ++j)
-      d.sample[j] = ring.joints()[j].type == JointType::Revolute ? u(rng) : 0.2;
+    d.sample = random_joint_values(ring, rng);
     for (const auto& v : d.values) d.sample[v.joint] = kind_value(v.kind);
     ra.drops.push_back(d);
   }
   ra.search_statement =
       "searched every conjunction of up to " + std::to_string(max_size) +
-      " simple joint values on distinct joints (revolute q in {0, pi/2, pi, -pi/2}, prismatic q = "
-      "0), "
-      "exactly (rank over Q at random rational points of the other joints); rank drops that need "
-      "other special values, or more joints at special values at once, are not covered by this "
-      "search";
+      " simple joint values on distinct joints (revolute q in {0, pi/2, pi, -pi/2}, "
+      "prismatic q = 0), exactly (rank over Q at random rational points of the other joints); "
+      "rank drops that need other special values, or more joints at special values at once, are "
+      "not covered by this search";
   return ra;
 }
 
