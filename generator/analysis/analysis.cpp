@@ -103,6 +103,14 @@ std::vector<std::string> explain_structure(const Ring& ring, const Chain& chain,
   return out;
 }
 
+int permutation_sign(const std::vector<int>& rows) {
+  if (rows.size() != 6) return 1;  // fewer rows stay in the spec's order (select_rows)
+  int inversions = 0;
+  for (size_t i = 0; i < rows.size(); ++i)
+    for (size_t j = i + 1; j < rows.size(); ++j) inversions += rows[i] > rows[j];
+  return inversions % 2 ? -1 : 1;
+}
+
 }  // namespace
 
 std::string Analysis::pose_name(int pose) const {
@@ -139,7 +147,7 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
   std::mt19937_64 rng(12345);
   for (int k = 0; k < 3; ++k)
     a.generic_rank =
-        std::max(a.generic_rank, exact_rank(task, random_rational_point(ring, rng)).rank);
+        std::max(a.generic_rank, exact_rank(ring, task, random_rational_point(ring, rng)).rank);
 
   const AxisSamples axes(ring, a.chain);
   a.roles = joint_roles(ring, [&](int i, int j) { return axes.parallel(i, j); });
@@ -147,7 +155,9 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
     budget_check("generic rank");
     progress.phase("determinant");
     a.det_frame = choose_determinant_frame(ring, a.chain, spec.task_rows);
-    a.det = determinant(ring, a.det_frame.J);
+    // The frame and point change keeps the six rows in the order vx..wz; det J of the task rows
+    // in the spec's order differs from it by the sign of that permutation.
+    a.det = permutation_sign(spec.task_rows) * determinant(ring, a.det_frame.J);
     a.identically_singular = a.det.is_zero();
     if (!a.identically_singular) {
       progress.phase("factoring");

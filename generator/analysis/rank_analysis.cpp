@@ -85,7 +85,7 @@ int rank_on(const Ring& ring, const SymMatrix& J, const std::vector<JointValue>&
   exmap fixed = substitution(ring, values);
   int r = 0;
   for (int k = 0; k < 2; ++k)
-    r = std::max(r, exact_rank(J, random_rational_point(ring, rng, fixed)).rank);
+    r = std::max(r, exact_rank(ring, J, random_rational_point(ring, rng, fixed)).rank);
   return r;
 }
 
@@ -193,7 +193,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   const int m = static_cast<int>(J.size()), n = J.empty() ? 0 : static_cast<int>(J[0].size());
   std::mt19937_64 rng(2718);
   for (int k = 0; k < 3 && ra.witness.rank < rank; ++k)
-    ra.witness = exact_rank(J, random_rational_point(ring, rng));
+    ra.witness = exact_rank(ring, J, random_rational_point(ring, rng));
   const NumericMatrix numeric_J(ring, J);
   const NumericEvaluator& evaluator = numeric_J.evaluator();
   ra.null_motion = explain_null_space(ring, numeric_J, rank);

@@ -60,7 +60,7 @@ SolutionSet solve(const Ring& ring, const ex& f) {
     out.statement = {"always (identically zero)", "always", "\\text{always}"};
     return out;
   }
-  if (is_a<numeric>(f)) {
+  if (ring.is_number(f)) {  // nonzero: the normal form is an exact zero test
     out.kind = SolutionSet::Kind::Never;
     out.statement = {"never", "never", "\\text{never}"};
     return out;
@@ -266,7 +266,7 @@ SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRo
   if (f.expr.is_zero()) {
     c.cls = "identically_singular";
     c.class_rule = "the determinant vanishes at every configuration";
-  } else if (is_a<numeric>(f.expr)) {
+  } else if (ring.is_number(f.expr)) {
     c.cls = "constant";
     c.class_rule = "a number";
   } else {

@@ -45,6 +45,8 @@ class Lowering {
       }
     }
     for (const auto& [s, v] : ring.parameters()) names_[s] = {"p." + s.get_name(), true};
+    for (const auto& a : ring.algebraic_constants())
+      names_[a.sym] = {"kr" + std::to_string(a.square), true};
     int k = 0;
     for (const auto& t : ring.trig_pairs()) {
       if (t.joint >= 0 || !t.sum_of.empty()) continue;
@@ -226,6 +228,12 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
     if (uses(s))
       head += "  const double " + s + " = " + CodeBuilder::literal(std::sin(t.value)) + ";\n";
     ++k;
+  }
+  for (const auto& alg : ring.algebraic_constants()) {
+    const std::string r = "kr" + std::to_string(alg.square);
+    if (uses(r))
+      head += "  const double " + r + " = " +
+              CodeBuilder::literal(std::sqrt(static_cast<double>(alg.square))) + ";\n";
   }
   if (b.uses_zero()) head += "  const S kg_zero = q[0] * 0.0;\n";
   const auto used_head = words_of(head);

@@ -130,7 +130,7 @@ void sort_factors(const Ring& ring, std::vector<RingFactor>& fs) {
   auto key = [&](const RingFactor& f) {
     auto js = ring.joints_in(f.expr);
     auto terms = canonical_terms(ring, f.expr);
-    int kind = is_a<numeric>(f.expr) ? 0 : (js.empty() ? 1 : 2);
+    int kind = ring.is_number(f.expr) ? 0 : (js.empty() ? 1 : 2);
     return std::make_tuple(kind, js.size(), js, terms.size(),
                            print_polynomial(ring, f.expr, Notation::Text));
   };

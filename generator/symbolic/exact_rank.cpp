@@ -1,6 +1,7 @@
 #include "symbolic/exact_rank.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace kinegen {
 
@@ -15,11 +16,11 @@ exmap random_rational_point(const Ring& ring, std::mt19937_64& rng, const exmap&
     if (j.type == JointType::Prismatic) point[j.q] = rational();
   for (const auto& t : ring.trig_pairs()) {
     if (!t.sum_of.empty()) continue;
-    // Constant angles get a rational point on the circle near their true value.
-    numeric tt =
-        t.joint >= 0
-            ? rational()
-            : numeric(static_cast<long>(std::llround(std::tan(t.value / 2) * 1e6)), 1000000);
+    // A constant angle's pair stands for a transcendental number (a rational count of radians,
+    // by Lindemann) or a free parameter: no identity but c^2 + s^2 = 1 holds for it, so it takes a
+    // random point of the circle like a joint. Never a point near its value: a 5e-7 rad twist
+    // would round to 0 and lose a rank.
+    const numeric tt = rational();
     point[t.c] = (1 - tt * tt) / (1 + tt * tt);
     point[t.s] = 2 * tt / (1 + tt * tt);
   }
@@ -29,8 +30,50 @@ exmap random_rational_point(const Ring& ring, std::mt19937_64& rng, const exmap&
 
 namespace {
 
+// An element of Q(sqrt(2)): a + b sqrt(2).
+struct Q2 {
+  numeric a = 0, b = 0;
+  bool is_zero() const { return a.is_zero() && b.is_zero(); }
+  Q2 operator+(const Q2& o) const { return {a + o.a, b + o.b}; }
+  Q2 operator-(const Q2& o) const { return {a - o.a, b - o.b}; }
+  Q2 operator*(const Q2& o) const { return {a * o.a + 2 * b * o.b, a * o.b + b * o.a}; }
+  Q2 inverse() const {
+    const numeric n = a * a - 2 * b * b;  // nonzero for x != 0: sqrt(2) is irrational
+    return {a / n, -b / n};
+  }
+};
+
+// An element of Q(sqrt(2), sqrt(3)): p + q sqrt(3) with p, q in Q(sqrt(2)). A field, so Gaussian
+// elimination in it decides ranks exactly where constant angles are multiples of 15 degrees.
+struct Q23 {
+  Q2 p, q;
+  bool is_zero() const { return p.is_zero() && q.is_zero(); }
+  Q23 operator-(const Q23& o) const { return {p - o.p, q - o.q}; }
+  Q23 operator*(const Q23& o) const { return {p * o.p + Q2{3, 0} * q * o.q, p * o.q + q * o.p}; }
+  Q23 operator/(const Q23& o) const {
+    const Q2 n = (o.p * o.p - Q2{3, 0} * o.q * o.q).inverse();
+    return *this * Q23{o.p * n, Q2{0, 0} - o.q * n};
+  }
+};
+
+Q23 to_field(const Ring& ring, const ex& value) {
+  ex e = expand(value);
+  symbol none;
+  ex r2 = none, r3 = none;
+  for (const auto& a : ring.algebraic_constants()) (a.square == 2 ? r2 : r3) = a.sym;
+  auto rational = [&](const ex& x) {
+    if (!is_a<numeric>(x) || !ex_to<numeric>(x).is_rational())
+      throw std::logic_error("not a number of Q(sqrt(2), sqrt(3)): " + to_string(value));
+    return ex_to<numeric>(x);
+  };
+  auto part = [&](int i, int j) { return rational(e.coeff(r2, i).coeff(r3, j)); };
+  if (e.degree(r2) > 1 || e.degree(r3) > 1)
+    throw std::logic_error("not in normal form: " + to_string(value));
+  return {{part(0, 0), part(1, 0)}, {part(0, 1), part(1, 1)}};
+}
+
 // Row echelon form; returns pivot columns.
-std::vector<int> pivots(std::vector<std::vector<numeric>> a) {
+std::vector<int> pivots(std::vector<std::vector<Q23>> a) {
   const size_t rows = a.size(), cols = rows ? a[0].size() : 0;
   std::vector<int> piv_cols;
   size_t rank = 0;
@@ -41,8 +84,8 @@ std::vector<int> pivots(std::vector<std::vector<numeric>> a) {
     std::swap(a[piv], a[rank]);
     for (size_t r = rank + 1; r < rows; ++r) {
       if (a[r][c].is_zero()) continue;
-      numeric f = a[r][c] / a[rank][c];
-      for (size_t k = c; k < cols; ++k) a[r][k] -= f * a[rank][k];
+      const Q23 f = a[r][c] / a[rank][c];
+      for (size_t k = c; k < cols; ++k) a[r][k] = a[r][k] - f * a[rank][k];
     }
     piv_cols.push_back(static_cast<int>(c));
     ++rank;
@@ -52,16 +95,16 @@ std::vector<int> pivots(std::vector<std::vector<numeric>> a) {
 
 }  // namespace
 
-ExactRank exact_rank(const SymMatrix& m, const exmap& point) {
+ExactRank exact_rank(const Ring& ring, const SymMatrix& m, const exmap& point) {
   const size_t rows = m.size(), cols = rows ? m[0].size() : 0;
-  std::vector<std::vector<numeric>> a(rows, std::vector<numeric>(cols));
+  std::vector<std::vector<Q23>> a(rows, std::vector<Q23>(cols));
   for (size_t r = 0; r < rows; ++r)
-    for (size_t c = 0; c < cols; ++c) a[r][c] = ex_to<numeric>(m[r][c].subs(point));
+    for (size_t c = 0; c < cols; ++c) a[r][c] = to_field(ring, ring.reduce(m[r][c].subs(point)));
   ExactRank out;
   out.cols = pivots(a);
   out.rank = static_cast<int>(out.cols.size());
   // Rows: pivots of the transpose restricted to the independent columns.
-  std::vector<std::vector<numeric>> t(out.cols.size(), std::vector<numeric>(rows));
+  std::vector<std::vector<Q23>> t(out.cols.size(), std::vector<Q23>(rows));
   for (size_t i = 0; i < out.cols.size(); ++i)
     for (size_t r = 0; r < rows; ++r) t[i][r] = a[r][out.cols[i]];
   out.rows = pivots(t);

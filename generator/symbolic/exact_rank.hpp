@@ -18,7 +18,8 @@ struct ExactRank {
   int rank = 0;
   std::vector<int> rows, cols;  // a nonzero rank x rank minor at the point
 };
-ExactRank exact_rank(const SymMatrix& m, const GiNaC::exmap& point);
+// Over Q(sqrt(2), sqrt(3)), the field the exact constants of the ring live in.
+ExactRank exact_rank(const Ring& ring, const SymMatrix& m, const GiNaC::exmap& point);
 
 // Exact values (0, +-1) of c_i, s_i or q_i for the simple joint conditions the rank search uses.
 struct JointValue {

@@ -11,6 +11,7 @@ using namespace GiNaC;
 
 NumericEvaluator::NumericEvaluator(const Ring& ring) : ring_(ring) {
   for (const auto& [s, v] : ring.parameters()) symbols_.push_back(s);
+  for (const auto& a : ring.algebraic_constants()) symbols_.push_back(a.sym);
   for (const auto& j : ring.joints()) {
     if (j.type == JointType::Prismatic) symbols_.push_back(j.q);
   }

@@ -1,5 +1,6 @@
 #include "symbolic/ring.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -45,13 +46,14 @@ Ring::Ring(const RobotSpec& spec) {
     if (js.type == JointType::Revolute) {
       name_symbol(v.c, {"c" + tidx, "cos(" + js.name + ")", "c_{" + idx + "}", 1000 + 100 * i});
       name_symbol(v.s, {"s" + tidx, "sin(" + js.name + ")", "s_{" + idx + "}", 1000 + 100 * i + 1});
-      trig_.push_back({v.c, v.s, i, {}, 0});
+      trig_.push_back({v.c, v.s, i, {}, 0, "", false});
     } else {
       std::string latex = default_names ? "q_{" + idx + "}" : js.name;
       name_symbol(v.q, {js.name, js.name, latex, 1000 + 100 * i + 2});
     }
     joints_.push_back(v);
   }
+  group_radian_angles(spec);
 }
 
 const symbol& Ring::parameter(const std::string& name) const {
@@ -65,49 +67,164 @@ ex Ring::length(const LengthValue& v) const {
   return v.sign * parameter(v.param);
 }
 
+namespace {
+
+// The largest multiple of a group's base angle kept in one group: cos(k u) is a polynomial of
+// degree k in (cos u, sin u), so larger k would swell every expression.
+constexpr int kMaxRadianMultiple = 12;
+
+numeric rational_gcd(const numeric& a, const numeric& b) {
+  const numeric l = lcm(a.denom(), b.denom());
+  return gcd(a * l, b * l) / l;
+}
+
+std::string pi_multiple_text(const numeric& k, bool latex) {
+  const numeric p = k.numer(), q = k.denom();
+  const std::string head = p == 1 ? "" : p == -1 ? "-" : to_string(ex(p)) + (latex ? "" : "*");
+  const std::string tail = q == 1 ? "" : "/" + to_string(ex(q));
+  return "(" + head + (latex ? "\\pi" : "pi") + tail + ")";
+}
+
+}  // namespace
+
+void Ring::group_radian_angles(const RobotSpec& spec) {
+  std::vector<numeric> values;
+  for (const auto& j : spec.joints)
+    for (const AngleValue* a : {&j.alpha, &j.theta})
+      if (a->kind == AngleValue::Kind::Radians && !a->number.is_zero())
+        values.push_back(abs(a->number));
+  std::sort(values.begin(), values.end(), [](auto& x, auto& y) { return x < y; });
+  values.erase(std::unique(values.begin(), values.end(), [](auto& x, auto& y) { return x == y; }),
+               values.end());
+  // Greedy: an angle joins the first group in which it and every member stay small multiples of
+  // the common base. Groups apart have ratios p/q with p or q above kMaxRadianMultiple.
+  for (const auto& v : values) {
+    bool joined = false;
+    for (auto& g : radian_groups_) {
+      const numeric u = rational_gcd(g.base, v);
+      bool small = v / u <= kMaxRadianMultiple;
+      for (const auto& m : g.members) small = small && m / u <= kMaxRadianMultiple;
+      if (!small) continue;
+      g.base = u;
+      g.members.push_back(v);
+      joined = true;
+      break;
+    }
+    if (!joined) radian_groups_.push_back({v, {v}, -1});
+  }
+}
+
+const symbol& Ring::algebraic(int square) {
+  for (const auto& a : algebraic_)
+    if (a.square == square) return a.sym;
+  const std::string n = std::to_string(square);
+  symbol s("sqrt" + n);
+  // Ranked before every parameter: they read as coefficients (sqrt(2)*a2*c3).
+  name_symbol(s, {"sqrt(" + n + ")", "sqrt(" + n + ")", "\\sqrt{" + n + "}", -100 + square});
+  algebraic_.push_back({s, square});
+  return algebraic_.back().sym;
+}
+
+bool Ring::is_number(const ex& e) const {
+  if (is_a<numeric>(e)) return true;
+  if (is_a<symbol>(e)) return is_algebraic_constant(e);
+  for (size_t i = 0; i < e.nops(); ++i)
+    if (!is_number(e.op(i))) return false;
+  return true;
+}
+
+bool Ring::is_algebraic_constant(const ex& sym) const {
+  for (const auto& a : algebraic_)
+    if (sym.is_equal(a.sym)) return true;
+  return false;
+}
+
+// cos and sin of m * 15 degrees, exactly.
+std::pair<ex, ex> Ring::multiple_of_15deg(int m) {
+  m = ((m % 24) + 24) % 24;
+  const int quadrant = m / 6, j = m % 6;
+  auto first_quadrant_cos = [&](int k) -> ex {  // cos(k * 15deg), k = 0..6
+    switch (k) {
+      case 0:
+        return 1;
+      case 1:
+        return (algebraic(2) * algebraic(3) + algebraic(2)) / 4;
+      case 2:
+        return algebraic(3) / 2;
+      case 3:
+        return algebraic(2) / 2;
+      case 4:
+        return numeric(1, 2);
+      case 5:
+        return (algebraic(2) * algebraic(3) - algebraic(2)) / 4;
+      default:
+        return 0;
+    }
+  };
+  ex c = first_quadrant_cos(j), s = first_quadrant_cos(6 - j);
+  for (int k = 0; k < quadrant; ++k) {  // + 90deg: (c, s) -> (-s, c)
+    ex t = c;
+    c = -s;
+    s = t;
+  }
+  return {expand(c), expand(s)};
+}
+
+int Ring::constant_pair(const std::string& key, const std::string& arg,
+                        const std::string& latex_arg, double value, const std::string& param,
+                        bool inexact) {
+  auto it = constant_angle_by_text_.find(key);
+  if (it != constant_angle_by_text_.end()) return it->second;
+  const int n = static_cast<int>(constant_angle_by_text_.size());
+  symbol c("ca" + std::to_string(n)), s("sa" + std::to_string(n));
+  name_symbol(c, {"cos" + arg, "cos" + arg, "\\cos " + latex_arg, 500 + 2 * n});
+  name_symbol(s, {"sin" + arg, "sin" + arg, "\\sin " + latex_arg, 500 + 2 * n + 1});
+  TrigPair t{c, s, -1, {}, value, param, inexact};
+  trig_.push_back(t);
+  const int index = static_cast<int>(trig_.size()) - 1;
+  constant_angle_by_text_.emplace(key, index);
+  return index;
+}
+
 std::pair<ex, ex> Ring::cos_sin(const AngleValue& a) {
   if (a.kind == AngleValue::Kind::PiMultiple) {
     const numeric k = a.number;  // in (-1, 1]
-    if (k.is_zero()) return {1, 0};
-    if (k == 1) return {-1, 0};
-    if (k == numeric(1, 2)) return {0, 1};
-    if (k == numeric(-1, 2)) return {0, -1};
+    if ((k * 12).is_integer()) return multiple_of_15deg((k * 12).to_int());
+    const std::string arg = pi_multiple_text(k, false);
+    const int i =
+        constant_pair(arg, arg, pi_multiple_text(k, true), k.to_double() * M_PI, "", true);
+    if (std::find(inexact_angles_.begin(), inexact_angles_.end(), a.text) == inexact_angles_.end())
+      inexact_angles_.push_back(a.text);
+    return {trig_[i].c, trig_[i].s};
   }
-  // Any other constant angle gets its own (c, s) pair: exact and factorisable, unlike sqrt(3)/2.
-  std::string plain =
-      a.kind == AngleValue::Kind::Param
-          ? (a.sign < 0 ? "-" : "") + a.param
-          : (a.kind == AngleValue::Kind::PiMultiple ? "(" + to_string(ex(a.number * Pi)) + ")"
-                                                    : "(" + to_string(ex(a.number)) + ")");
-  auto it = constant_angle_by_text_.find(plain);
-  if (it == constant_angle_by_text_.end()) {
-    double value =
-        a.kind == AngleValue::Kind::Param
-            ? a.sign *
-                  [&] {
-                    for (auto& [s, v] : params_)
-                      if (s.get_name() == a.param) return v.to_double();
-                    return 0.0;
-                  }()
-            : a.number.to_double() * (a.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
-    const int n = static_cast<int>(constant_angle_by_text_.size());
-    symbol c("ca" + std::to_string(n)), s("sa" + std::to_string(n));
-    // Multiples of pi as people (and sympy, reading the JSON) write them: sin(pi/6), cos(-2*pi/3).
-    std::string arg = plain, latex_arg = plain;
-    if (a.kind == AngleValue::Kind::PiMultiple) {
-      const numeric p = a.number.numer(), q = a.number.denom();
-      const std::string head = p == 1 ? "" : p == -1 ? "-" : to_string(ex(p)) + "*";
-      const std::string tail = q == 1 ? "" : "/" + to_string(ex(q));
-      arg = "(" + head + "pi" + tail + ")";
-      latex_arg = "(" + (p == 1 ? "" : p == -1 ? "-" : to_string(ex(p))) + "\\pi" + tail + ")";
+  if (a.kind == AngleValue::Kind::Param) {
+    double value = 0;
+    for (auto& [s, v] : params_)
+      if (s.get_name() == a.param) value = v.to_double();
+    const std::string arg = "(" + a.param + ")";
+    const int i = constant_pair("param " + a.param, arg, arg, value, a.param, false);
+    return {trig_[i].c, a.sign < 0 ? ex(-trig_[i].s) : ex(trig_[i].s)};
+  }
+  // Radians: k times its group's base angle u, by the angle-addition formulas in (cos u, sin u).
+  const numeric r = abs(a.number);
+  for (auto& g : radian_groups_) {
+    const numeric k = r / g.base;
+    if (!k.is_integer() || std::find_if(g.members.begin(), g.members.end(),
+                                        [&](auto& m) { return m == r; }) == g.members.end())
+      continue;
+    if (g.pair < 0) {
+      const std::string arg = "(" + to_string(ex(g.base)) + ")";
+      g.pair = constant_pair(arg, arg, arg, g.base.to_double(), "", false);
     }
-    const std::string call = a.kind == AngleValue::Kind::Param ? "(" + arg + ")" : arg;
-    name_symbol(c, {"cos" + call, "cos" + call, "\\cos " + latex_arg, 500 + 2 * n});
-    name_symbol(s, {"sin" + call, "sin" + call, "\\sin " + latex_arg, 500 + 2 * n + 1});
-    trig_.push_back({c, s, -1, {}, value});
-    it = constant_angle_by_text_.emplace(plain, static_cast<int>(trig_.size()) - 1).first;
+    const ex cu = trig_[g.pair].c, su = trig_[g.pair].s;
+    ex c = cu, s = su;
+    for (int m = 1; m < k.to_int(); ++m) {
+      ex c2 = reduce(c * cu - s * su), s2 = reduce(s * cu + c * su);
+      c = c2, s = s2;
+    }
+    return {c, a.number < 0 ? ex(-s) : s};
   }
-  return {trig_[it->second].c, trig_[it->second].s};
+  throw std::logic_error("radian angle outside every group: " + a.text);
 }
 
 std::string Ring::joint_index_text(const std::vector<int>& js) const {
@@ -131,17 +248,26 @@ const TrigPair& Ring::angle_sum_pair(const std::vector<int>& js) {
   const int rank = 1000 + 100 * js.front() + 10 + 2 * static_cast<int>(js.size());
   name_symbol(c, {"c" + idx, "cos(" + arg + ")", "c_{" + idx + "}", rank});
   name_symbol(s, {"s" + idx, "sin(" + arg + ")", "s_{" + idx + "}", rank + 1});
-  trig_.push_back({c, s, -1, js, 0});
+  trig_.push_back({c, s, -1, js, 0, "", false});
   sum_pair_index_[js] = static_cast<int>(trig_.size()) - 1;
   return trig_.back();
 }
 
 namespace {
 
-// s^k -> s^(k mod 2) (1 - c^2)^(k div 2) for every pair, in one term of an expanded sum.
-ex reduce_term(const ex& term, const std::map<ex, ex, ex_is_less>& cos_of_sin, bool& changed) {
+// s^k -> s^(k mod 2) (1 - c^2)^(k div 2) for every pair, and sqrt(n)^k -> n^(k div 2)
+// sqrt(n)^(k mod 2), in one term of an expanded sum.
+ex reduce_term(const ex& term, const std::map<ex, ex, ex_is_less>& cos_of_sin,
+               const std::map<ex, int, ex_is_less>& squares, bool& changed) {
   auto reduce_factor = [&](const ex& f) -> ex {
     if (is_a<power>(f) && is_a<symbol>(f.op(0)) && is_a<numeric>(f.op(1))) {
+      if (auto sq = squares.find(f.op(0)); sq != squares.end()) {
+        const int k = ex_to<numeric>(f.op(1)).to_int();
+        if (k >= 2) {
+          changed = true;
+          return pow(numeric(sq->second), k / 2) * pow(f.op(0), k % 2);
+        }
+      }
       auto it = cos_of_sin.find(f.op(0));
       if (it != cos_of_sin.end()) {
         const int k = ex_to<numeric>(f.op(1)).to_int();
@@ -175,16 +301,18 @@ ex reduce_term(const ex& term, const std::map<ex, ex, ex_is_less>& cos_of_sin, b
 ex Ring::reduce_with(const ex& e, const std::vector<TrigPair>& pairs) const {
   std::map<ex, ex, ex_is_less> cos_of_sin;
   for (const auto& p : pairs) cos_of_sin[p.s] = p.c;
+  std::map<ex, int, ex_is_less> squares;
+  for (const auto& a : algebraic_) squares[a.sym] = a.square;
   ex x = expand(e);
   bool changed = false;
   if (is_a<add>(x)) {
     exvector terms;
     terms.reserve(x.nops());
     for (size_t i = 0; i < x.nops(); ++i)
-      terms.push_back(reduce_term(x.op(i), cos_of_sin, changed));
+      terms.push_back(reduce_term(x.op(i), cos_of_sin, squares, changed));
     return changed ? ex(add(terms)) : x;
   }
-  return reduce_term(x, cos_of_sin, changed);
+  return reduce_term(x, cos_of_sin, squares, changed);
 }
 
 ex Ring::reduce(const ex& e) const { return reduce_with(e, trig_); }
@@ -219,6 +347,7 @@ std::vector<int> Ring::joints_in(const ex& e) const {
 
 exmap Ring::numeric_point(const std::vector<double>& q) const {
   exmap m;
+  for (const auto& a : algebraic_) m[a.sym] = std::sqrt(static_cast<double>(a.square));
   for (const auto& [s, v] : params_) m[s] = v;
   for (size_t i = 0; i < joints_.size(); ++i) {
     if (joints_[i].type == JointType::Prismatic) {

@@ -29,7 +29,18 @@ struct TrigPair {
   symbol c, s;
   int joint = -1;           // the revolute joint, or -1 for a constant angle
   std::vector<int> sum_of;  // for an angle-sum pair (printing only): the joints summed
-  double value = 0;         // constant angles: the angle in radians
+  double value = 0;         // constant angles: the angle in radians (a radian group's base angle)
+  std::string param;        // a parameter's angle (alpha: tw): the parameter; -tw shares the pair
+  // A multiple of pi that is not a multiple of pi/12: its cos and sin are algebraic numbers whose
+  // relations beyond c^2 + s^2 = 1 the ring does not know (the analysis says so).
+  bool inexact = false;
+};
+
+// sqrt(2) or sqrt(3): the constants that the cos and sin of multiples of 15 degrees are made of,
+// reduced with sqrt^2 = square so that every identity among them is known to the normal form.
+struct AlgebraicConstant {
+  symbol sym;
+  int square = 0;
 };
 
 struct JointVariable {
@@ -46,10 +57,18 @@ class Ring {
 
   const std::vector<JointVariable>& joints() const { return joints_; }
   const std::vector<TrigPair>& trig_pairs() const { return trig_; }
+  const std::vector<AlgebraicConstant>& algebraic_constants() const { return algebraic_; }
+  bool is_algebraic_constant(const ex& sym) const;
+  // A number: rational, or in Q(sqrt(2), sqrt(3)) (no joint or parameter symbol in it).
+  bool is_number(const ex& e) const;
+  // Constant angles whose cos and sin are not known exactly (TrigPair::inexact), as written.
+  const std::vector<std::string>& inexact_angles() const { return inexact_angles_; }
   const symbol& parameter(const std::string& name) const;
   const std::vector<std::pair<symbol, GiNaC::numeric>>& parameters() const { return params_; }
 
-  // A constant angle's (cos, sin) as exact values where it is a multiple of pi/2, else a pair.
+  // A constant angle's (cos, sin), exact: multiples of pi/12 as numbers in Q(sqrt(2), sqrt(3));
+  // rational radians as polynomials in one (c, s) pair per group of commensurable angles (0.3 and
+  // 0.4 are 3 and 4 times 0.1: their identities hold in the ring); a parameter as its own pair.
   std::pair<ex, ex> cos_sin(const AngleValue& a);
   ex length(const LengthValue& v) const;
 
@@ -72,6 +91,20 @@ class Ring {
  private:
   void name_symbol(const symbol& s, SymbolNames n) { names_[s] = std::move(n); }
   std::string joint_index_text(const std::vector<int>& js) const;
+  const symbol& algebraic(int square);
+  std::pair<ex, ex> multiple_of_15deg(int m);
+  int constant_pair(const std::string& key, const std::string& arg, const std::string& latex_arg,
+                    double value, const std::string& param, bool inexact);
+  void group_radian_angles(const RobotSpec& spec);
+
+  struct RadianGroup {
+    GiNaC::numeric base;  // every member is an integer multiple of it
+    std::vector<GiNaC::numeric> members;
+    int pair = -1;
+  };
+  std::vector<RadianGroup> radian_groups_;
+  std::vector<AlgebraicConstant> algebraic_;
+  std::vector<std::string> inexact_angles_;
 
   std::vector<JointVariable> joints_;
   std::vector<TrigPair> trig_;
