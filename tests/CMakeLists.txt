@@ -94,3 +94,7 @@ add_dependencies(bad_specs_test kinegen)
 kinegen_test(output_faults_test output_faults_test.cpp)
 add_dependencies(output_faults_test kinegen)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)
+
+# Exactness on unusual arms (issue 18): checked against a quad-precision DH reference.
+kinegen_test(exact_angles_test exact_angles_test.cpp)
+target_link_libraries(exact_angles_test PRIVATE quadmath)

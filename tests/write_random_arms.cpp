@@ -1,5 +1,6 @@
 // Writes random arms of tests/support/random_arm.hpp as spec files, for checks that run outside
-// C++ (the team's contract checker): write_random_arms DIR SEED...
+// C++ (the team's contract checker): write_random_arms DIR SEED... (a seed "uN" writes the
+// unusual arm N of tests/support/unusual_arm.hpp as unusual_N.yaml).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include "support/random_arm.hpp"
+#include "support/unusual_arm.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -17,8 +19,11 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   for (int i = 2; i < argc; ++i) {
     const std::string seed = argv[i];
-    std::ofstream out(dir / ("random_" + seed + ".yaml"), std::ios::binary);
-    out << kinegen::test::random_arm_spec(std::strtoull(seed.c_str(), nullptr, 10));
+    const bool unusual = seed[0] == 'u';
+    const uint64_t n = std::strtoull(seed.c_str() + (unusual ? 1 : 0), nullptr, 10);
+    std::ofstream out(dir / ((unusual ? "unusual_" + seed.substr(1) : "random_" + seed) + ".yaml"),
+                      std::ios::binary);
+    out << (unusual ? kinegen::test::unusual_arm_spec(n) : kinegen::test::random_arm_spec(n));
     if (!out) return 1;
   }
   return 0;

@@ -1,0 +1,217 @@
+// Exactness on arms with unusual constants (issue 18): 45deg twists whose cos and sin are equal,
+// tiny calibrated twists, commensurable radian angles, task rows in any order. Every claim is
+// checked against the Jacobian computed in quadruple precision straight from the DH numbers
+// (tests/support/quad_reference.hpp), never against the symbolic core itself.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "analysis/analysis.hpp"
+#include "analysis/budget.hpp"
+#include "spec/spec_parser.hpp"
+#include "support/quad_reference.hpp"
+#include "support/robots.hpp"
+#include "support/unusual_arm.hpp"
+#include "symbolic/numeric_eval.hpp"
+
+namespace kinegen::test {
+namespace {
+
+Analysis analyze_text(const std::string& text, const std::string& name, bool rank_drop = false,
+                      double max_seconds = 0) {
+  AnalysisOptions o;
+  o.quiet = true;
+  o.rank_drop = rank_drop;
+  o.max_seconds = max_seconds;
+  return analyze(parse_robot_spec_text(text, name + ".yaml"), o);
+}
+
+// The rank of the task Jacobian at a random configuration is its generic rank with probability
+// one; the largest of five is taken so that one unlucky point cannot lower it.
+int quad_generic_rank(const RobotSpec& spec) {
+  std::mt19937_64 rng(99);
+  int rank = 0;
+  for (int k = 0; k < 5; ++k)
+    rank = std::max(rank, quad_rank(quad_task_jacobian(spec, quad_random_q(spec, rng))));
+  return rank;
+}
+
+std::vector<double> to_double(const std::vector<quad>& q) {
+  return std::vector<double>(q.begin(), q.end());
+}
+
+// sign * prod(factor^power), in double, against det of the task rows in quad precision.
+void expect_factors_give_det(const Analysis& a) {
+  ASSERT_TRUE(a.square);
+  ASSERT_FALSE(a.identically_singular);
+  NumericEvaluator ev(*a.ring);
+  std::vector<NumericEvaluator::Compiled> fs;
+  for (const auto& f : a.factorization.factors) fs.push_back(ev.compile(f.expr));
+  std::mt19937_64 rng(5);
+  std::vector<std::pair<double, double>> got_want;
+  double scale = 1e-300;
+  for (int k = 0; k < 50; ++k) {
+    const auto q = quad_random_q(a.spec, rng);
+    const auto slots = ev.slots(to_double(q));
+    double got = a.factorization.sign;
+    for (size_t i = 0; i < fs.size(); ++i)
+      got *= std::pow(NumericEvaluator::eval(fs[i], slots), a.factorization.factors[i].power);
+    const double want = static_cast<double>(quad_det(quad_task_jacobian(a.spec, q)));
+    got_want.emplace_back(got, want);
+    scale = std::max(scale, std::fabs(want));
+  }
+  for (auto [got, want] : got_want) EXPECT_NEAR(got, want, 1e-9 * scale) << a.spec.name;
+}
+
+// No factor is zero as a polynomial, nor numerically at every configuration.
+void expect_no_zero_factor(const Analysis& a) {
+  NumericEvaluator ev(*a.ring);
+  std::mt19937_64 rng(8);
+  for (const auto& f : a.factorization.factors) {
+    EXPECT_FALSE(a.ring->reduce(f.expr).is_zero()) << a.spec.name;
+    const auto c = ev.compile(f.expr);
+    double largest = 0;
+    for (int k = 0; k < 20; ++k)
+      largest = std::max(largest, std::fabs(NumericEvaluator::eval(
+                                      c, ev.slots(to_double(quad_random_q(a.spec, rng))))));
+    EXPECT_GT(largest, 1e-9) << a.spec.name << ": a factor vanishes everywhere";
+  }
+}
+
+TEST(ExactAngles, FortyFiveDegreeTwistsMakeDetIdenticallyZero) {
+  // cos(pi/4) - sin(pi/4) = 0: the arm is singular everywhere, generic rank 3, not 4.
+  const std::string spec =
+      "name: case45\njoints:\n"
+      "  - {type: prismatic, alpha: 45deg, theta: 90deg}\n"
+      "  - {type: prismatic, alpha: 45deg}\n"
+      "  - {type: revolute, alpha: 60deg}\n"
+      "  - {type: prismatic, a: 0.3, alpha: 60deg, theta: 45deg}\n"
+      "task_rows: [vx, vy, vz, wz]\n";
+  const Analysis a = analyze_text(spec, "case45", true);
+  EXPECT_EQ(quad_generic_rank(a.spec), 3);
+  EXPECT_EQ(a.generic_rank, 3);
+  EXPECT_TRUE(a.identically_singular);
+  EXPECT_TRUE(a.factorization.factors.empty());
+}
+
+TEST(ExactAngles, RprWith45And135DegreeTwistsHasTheTrueRank) {
+  const std::string spec =
+      "name: rpr\njoints:\n"
+      "  - {type: revolute, a: 0.2, alpha: 45deg}\n"
+      "  - {type: prismatic, alpha: 135deg}\n"
+      "  - {type: revolute, a: 0.1, alpha: 45deg, d: 0.3}\n"
+      "task_rows: [vx, wy, wz]\n";
+  const Analysis a = analyze_text(spec, "rpr", true);
+  EXPECT_EQ(a.generic_rank, quad_generic_rank(a.spec));
+  EXPECT_EQ(a.identically_singular, a.generic_rank < 3);
+  if (!a.identically_singular) expect_factors_give_det(a);
+}
+
+TEST(ExactAngles, TinyTwistOnTheSeedArmGivesFullRank) {
+  // alpha_1 = 5e-7 rad: the axes of joints 1 and 2 no longer coincide, so J has rank 6.
+  RobotSpec seed = parse_robot_spec_file(robot_path("seed_rrrrrp"));
+  std::string text = seed.source_text;
+  const std::string from = "{type: revolute, a: 0, alpha: 0, d: H";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "{type: revolute, a: 0, alpha: 5e-7, d: H");
+  const Analysis a = analyze_text(text, "seed_tiny");
+  EXPECT_EQ(quad_generic_rank(a.spec), 6);
+  EXPECT_EQ(a.generic_rank, 6);
+  EXPECT_FALSE(a.identically_singular);
+  expect_factors_give_det(a);
+  expect_no_zero_factor(a);
+}
+
+TEST(ExactAngles, TinyTwistInAWristGivesFullRank) {
+  const std::string spec =
+      "name: wrist_tiny\njoints:\n"
+      "  - {type: revolute, alpha: 3e-7}\n"
+      "  - {type: revolute, alpha: 90deg}\n"
+      "  - {type: revolute}\n"
+      "task_rows: [wx, wy, wz]\n";
+  const Analysis a = analyze_text(spec, "wrist_tiny");
+  EXPECT_EQ(quad_generic_rank(a.spec), 3);
+  EXPECT_EQ(a.generic_rank, 3);
+  expect_factors_give_det(a);
+}
+
+TEST(ExactAngles, CommensurableRadianTwistsKeepTheirIdentities) {
+  // 0.3 + 0.4 = 0.7 and -0.7: one base angle (0.1) carries all of them, so an identity such as
+  // Rx(0.3) Rx(0.4) Rx(-0.7) = I is exact in the ring: joints 1 and 4 then turn about one axis.
+  const std::string spec =
+      "name: commensurable\njoints:\n"
+      "  - {type: revolute, alpha: 0.3}\n"
+      "  - {type: revolute, alpha: 0.4}\n"
+      "  - {type: revolute, alpha: -0.7}\n"
+      "  - {type: revolute}\n"
+      "task_rows: [wx, wy, wz]\n";
+  const Analysis a = analyze_text(spec, "commensurable", true);
+  EXPECT_EQ(a.generic_rank, quad_generic_rank(a.spec));
+  EXPECT_EQ(a.generic_rank, 3);
+  // The same twists with a parameter and its negation: one (c, s) pair for tw and -tw.
+  const std::string param_spec =
+      "name: param_twists\nparameters: {tw: 0.7}\njoints:\n"
+      "  - {type: revolute, alpha: tw}\n"
+      "  - {type: revolute, alpha: -tw}\n"
+      "  - {type: revolute}\n"
+      "task_rows: [wx, wy, wz]\n";
+  const Analysis b = analyze_text(param_spec, "param_twists", true);
+  // Rx(tw) Rx(-tw) = I: axes 1, 2 and 3 are all z0 up to a rotation about it... the reference says.
+  EXPECT_EQ(b.generic_rank, quad_generic_rank(b.spec));
+  EXPECT_EQ(b.identically_singular, b.generic_rank < 3);
+}
+
+TEST(ExactAngles, TaskRowOrderGivesTheSignOfDet) {
+  RobotSpec puma = parse_robot_spec_file(robot_path("puma560"));
+  const std::vector<std::string> orders = {
+      "[wz, wy, wx, vz, vy, vx]",  // odd
+      "[vy, vx, vz, wx, wy, wz]",  // odd
+      "[vy, vz, vx, wx, wy, wz]",  // even
+      "[wx, wy, wz, vx, vy, vz]"   // odd (three transpositions)
+  };
+  for (const auto& order : orders) {
+    std::string text = puma.source_text;
+    const size_t at = text.find("task_rows:");
+    ASSERT_NE(at, std::string::npos);
+    text = text.substr(0, at) + "task_rows: " + order + "\n";
+    const Analysis a = analyze_text(text, "puma_rows");
+    SCOPED_TRACE(order);
+    expect_factors_give_det(a);
+  }
+}
+
+// Seeded random arms with unusual constants: the generic rank, identically_singular and
+// sign * prod(factors) against the quad-precision reference. Arms whose analysis takes longer
+// than the budget are counted, not silently passed; most must finish.
+TEST(ExactAngles, RandomUnusualArmsMatchTheQuadReference) {
+  int done = 0, stopped = 0, square_checked = 0;
+  for (uint64_t seed = 1; seed <= 40; ++seed) {
+    const std::string text = unusual_arm_spec(seed);
+    SCOPED_TRACE(text);
+    Analysis a;
+    try {
+      a = analyze_text(text, "unusual_" + std::to_string(seed), false, 8);
+    } catch (const AnalysisLimitError&) {
+      ++stopped;
+      continue;
+    }
+    ++done;
+    const int rows = static_cast<int>(a.spec.task_rows.size());
+    EXPECT_EQ(a.generic_rank, quad_generic_rank(a.spec));
+    if (a.square) {
+      EXPECT_EQ(a.identically_singular, a.generic_rank < rows);
+      if (!a.identically_singular) {
+        expect_factors_give_det(a);
+        expect_no_zero_factor(a);
+        ++square_checked;
+      }
+    }
+  }
+  std::printf("unusual arms: %d analysed (%d with a factored det), %d stopped at the budget\n",
+              done, square_checked, stopped);
+  EXPECT_GE(done, 30);
+  EXPECT_GE(square_checked, 8);
+}
+
+}  // namespace
+}  // namespace kinegen::test
