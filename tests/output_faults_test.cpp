@@ -77,6 +77,70 @@ TEST(OutputFaults, TargetThatIsAFileIsAnOutputErrorAndTouchesNothing) {
   EXPECT_EQ(snapshot(w.path), before);
 }
 
+// An output place that cannot be created is the user's mistake (status 1, not "internal error"):
+// the message names the first directory that cannot be made, or the file, and why.
+TEST(OutputFaults, OutputPlaceThatCannotBeCreatedIsNamedWithTheReason) {
+  TempDir w;
+  write_file(w.path / "arm.yaml", fast_spec("0.4318"));
+  write_file(w.path / "file", "not a directory\n");
+  const std::string spec = quote((w.path / "arm.yaml").string());
+  const std::string file = (w.path / "file").string(), missing = (w.path / "missing").string();
+  auto expect_output_error = [&](const std::string& args, const std::string& line) {
+    const auto before = snapshot(w.path);
+    const CliResult r = run_kinegen(args);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
+    EXPECT_EQ(first_line(r.err), line) << args;
+    EXPECT_EQ(snapshot(w.path), before) << args << ": something was written";
+  };
+  expect_output_error(
+      "generate --quiet " + spec + " -o " + quote(file + "/gen"),
+      "kinegen: cannot create the directory '" + file + "' (-o): it exists and is not a directory");
+  expect_output_error("analyze --quiet " + spec + " -o " + quote(missing + "/report.txt"),
+                      "kinegen: cannot write '" + missing + "/report.txt': the directory '" +
+                          missing + "' does not exist");
+  expect_output_error("analyze --quiet " + spec + " -o " + quote(file + "/report.txt"),
+                      "kinegen: cannot write '" + file + "/report.txt': a part of the path '" +
+                          file + "' is not a directory");
+  expect_output_error("analyze --quiet " + spec + " --plots " + quote(file + "/plots"),
+                      "kinegen: cannot create the directory '" + file +
+                          "' (--plots): it exists and is not a directory");
+  expect_output_error("plot " + spec + " --x q2 --y q3 --fix q5=30deg --resolution 16 -o " +
+                          quote(missing + "/p.svg"),
+                      "kinegen: cannot write '" + missing + "/p.svg': the directory '" + missing +
+                          "' does not exist");
+
+  // /proc refuses new entries with ENOENT although it exists: the message says so.
+  if (!fs::is_directory("/proc/self")) GTEST_SKIP() << "no /proc here";
+  expect_output_error("generate --quiet " + spec + " -o /proc/nope",
+                      "kinegen: cannot create the directory '/proc/nope' (-o): '/proc' does not "
+                      "accept new directories (No such file or directory)");
+  expect_output_error("analyze --quiet " + spec + " --plots /proc/nope",
+                      "kinegen: cannot create the directory '/proc/nope' (--plots): '/proc' does "
+                      "not accept new directories (No such file or directory)");
+  expect_output_error("analyze --quiet " + spec + " -o /proc/nope.txt",
+                      "kinegen: cannot write '/proc/nope.txt': '/proc' does not accept new files "
+                      "(No such file or directory)");
+}
+
+// --plots into a directory the user may not write: status 1, the path and the reason.
+TEST(OutputFaults, UnwritablePlotsDirectoryIsNamedWithTheReason) {
+  const std::string prefix = unprivileged_prefix();
+  if (prefix == "-")
+    GTEST_SKIP() << "running as root without setpriv: cannot make a directory unwritable";
+  TempDir w;
+  fs::permissions(w.path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                              fs::perms::others_read | fs::perms::others_exec);
+  write_file(w.path / "arm.yaml", fast_spec("0.4318"));
+  const fs::path plots = w.path / "plots";
+  const CliResult r = run_kinegen("analyze --quiet " + quote((w.path / "arm.yaml").string()) +
+                                      " --plots " + quote(plots.string()),
+                                  kSource, prefix);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(first_line(r.err), "kinegen: cannot create the directory '" + plots.string() +
+                                   "' (--plots): Permission denied");
+  EXPECT_FALSE(fs::exists(plots));
+}
+
 // Kills a run of `spec` into `out` with `sig` after `delay`; true if it was still running then.
 bool kill_run(const fs::path& spec, const fs::path& out, int sig, std::chrono::milliseconds delay) {
   const pid_t pid = spawn_kinegen({"generate", "--quiet", spec.string(), "-o", out.string()});

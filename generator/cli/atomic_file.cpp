@@ -31,7 +31,7 @@ void clear_active_tmp() {
 }
 
 extern "C" void cleanup_and_reraise(int sig) {
-  if (g_tmp_active) ::unlink(g_tmp_path);
+  remove_output_temporary();
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -61,7 +61,51 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
   }
 }
 
+// Why creating `name` (a file or directory) inside `parent` failed with errno `err`, in words.
+std::string creation_failure(const std::string& parent, const char* what, int err) {
+  if (err == ENOENT) {
+    struct stat st {};
+    if (::stat(parent.c_str(), &st) != 0) return "the directory '" + parent + "' does not exist";
+    // The parent exists, yet mkdir/open say ENOENT: a file system such as /proc or /sys.
+    return "'" + parent + "' does not accept new " + what + " (" + std::strerror(err) + ")";
+  }
+  if (err == ENOTDIR) return "a part of the path '" + parent + "' is not a directory";
+  return std::strerror(err);
+}
+
+std::string parent_text(const std::filesystem::path& p) {
+  const std::filesystem::path parent = p.parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
 }  // namespace
+
+void create_output_directories(const std::string& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  // One component at a time, so that the message names the directory that could not be made
+  // (std::filesystem::create_directories reports only the whole path, or throws).
+  fs::path so_far;
+  for (const fs::path& part : fs::path(dir)) {
+    so_far /= part;
+    if (part.empty() || part == "." || part == "/") continue;
+    const std::string p = so_far.string();
+    auto fail_here = [&](const std::string& why) {
+      throw OutputError("cannot create the directory '" + p + "' (" + option + "): " + why);
+    };
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) fail_here("it exists and is not a directory");
+      continue;
+    }
+    if (errno != ENOENT) fail_here(std::strerror(errno));
+    if (::mkdir(p.c_str(), 0777) != 0 && errno != EEXIST)
+      fail_here(creation_failure(parent_text(so_far), "directories", errno));
+  }
+}
+
+void remove_output_temporary() {
+  if (g_tmp_active) ::unlink(g_tmp_path);
+}
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
@@ -101,6 +145,9 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   if (fd < 0) {
     const int e = errno;
     clear_active_tmp();
+    if (e == ENOENT || e == ENOTDIR)
+      throw OutputError("cannot write '" + path +
+                        "': " + creation_failure(parent_text(target), "files", e));
     fail("write a temporary file in the directory of", path, e);
   }
   auto abandon = [&](const char* what, int e) {

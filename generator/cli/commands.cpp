@@ -100,11 +100,7 @@ int generate(const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
   for (auto& [rel, content] : files) {
     fs::path path = fs::path(p.output) / rel;
-    std::error_code ec;
-    fs::create_directories(path.parent_path(), ec);
-    if (ec)
-      throw OutputError("cannot create the directory '" + path.parent_path().string() +
-                        "': " + ec.message());
+    create_output_directories(path.parent_path().string(), "-o");
     write_file_atomically(path.string(), content);
   }
   return 0;

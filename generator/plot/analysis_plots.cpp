@@ -102,7 +102,7 @@ std::vector<std::pair<int, int>> analysis_plot_pairs(Analysis& a) {
 
 std::vector<std::string> write_analysis_plots(Analysis& a, const std::string& dir) {
   namespace fs = std::filesystem;
-  fs::create_directories(dir);
+  create_output_directories(dir, "--plots");
   std::vector<std::string> written;
   for (auto [x, y] : analysis_plot_pairs(a)) {
     plot::PlotRequest req;
