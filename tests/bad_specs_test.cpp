@@ -10,9 +10,11 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -138,6 +140,21 @@ TEST(SpecWarnings, UnusedParameterIsAWarningNotAnError) {
   EXPECT_TRUE(fs::exists(dir.path / "gen" / "kinegen" / "robots" / "warn.hpp"));
 }
 
+// 'alpha: 90' is 90 radians; the CLI prints the parser's warning and goes on.
+TEST(SpecWarnings, PlainNumberOfMoreThanATurnSuggestsDegrees) {
+  TempDir dir;
+  const fs::path spec = dir.path / "ninety.yaml";
+  std::ofstream(spec) << "name: ninety\njoints:\n"
+                         "  - {type: revolute, a: 0, alpha: 90, d: 0, theta: 0}\n"
+                         "  - {type: revolute, a: 0.4, alpha: 0, d: 0, theta: 0}\n";
+  const CliResult r = run_kinegen("analyze --quiet " + quote(spec.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(first_line(r.err), spec.string() +
+                                   ":3:35: warning: joint 1: 'alpha' is 90 radians, more than a "
+                                   "full turn (plain numbers are radians): if you mean degrees, "
+                                   "write '90deg'");
+}
+
 TEST(AnalysisLimits, MaxTermsStopsWithStatus3AndSaysWhatToDo) {
   TempDir dir;
   // The PUMA 560's determinant minors reach 15 terms or so.
@@ -156,17 +173,94 @@ TEST(AnalysisLimits, MaxTermsStopsWithStatus3AndSaysWhatToDo) {
   EXPECT_FALSE(fs::exists(dir.path / "gen"));
 }
 
-TEST(AnalysisLimits, MaxSecondsStopsWithStatus3InBoundedTime) {
+// The numbers in a limit message that come from the run (seconds, terms) or from the symbolic core
+// (the phase), replaced by N and P, so that the rest of the line is compared exactly.
+std::string normalise_limit_line(const std::string& line) {
+  std::string s = std::regex_replace(line, std::regex("after [0-9]+\\.[0-9] s"), "after N s");
+  s = std::regex_replace(s, std::regex("has [0-9]+ terms"), "has N terms");
+  return std::regex_replace(s, std::regex("in phase '[^']*'"), "in phase 'P'");
+}
+
+// What the slow spec is told: it names lengths, has two odd twists (tw, -tw) and six rows.
+const std::string kSlowSpecAdvice =
+    "the symbolic expressions of this spec grow too large: give link parameters numeric values in "
+    "the joints instead of parameter names (a1, d1, a2, d2, ...: each name is one more symbol), "
+    "write twists and offsets as multiples of 90deg where the arm has them (2 distinct angles "
+    "here are not: each brings its own sine and cosine symbols), choose fewer task_rows (e.g. "
+    "task_rows: [vx, vy, vz]) so that J is smaller, or raise the limit (--max-seconds)";
+
+// The stop comes within a second of --max-seconds, whether a budget check sees the limit between
+// steps or the watchdog ends one uninterruptible GiNaC call (factor() on this arm runs for many
+// seconds). It used to come up to 10% of the limit late (a minute at the default).
+TEST(AnalysisLimits, MaxSecondsStopsWithinASecondOfTheLimit) {
   TempDir dir;
   const fs::path spec = dir.path / "large.yaml";
   std::ofstream(spec) << slow_symbolic_6r_spec("large");
-  const auto t0 = std::chrono::steady_clock::now();
-  const CliResult r = run_kinegen("analyze --quiet --max-seconds 0.5 " + quote(spec.string()));
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const char* limit : {"1", "3"}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const CliResult r =
+        run_kinegen("generate --quiet --max-seconds " + std::string(limit) + " " +
+                    quote(spec.string()) + " -o " + quote((dir.path / "gen").string()));
+    const double late =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+        std::stod(limit);
+    EXPECT_EQ(r.status, 3) << r.err;
+    const std::string line = normalise_limit_line(first_line(r.err));
+    const std::string limit_text = std::string(limit) + ".0";
+    EXPECT_TRUE(line == "kinegen: analysis stopped after N s in phase 'P' (--max-seconds " +
+                            limit_text + "): " + kSlowSpecAdvice ||
+                line ==
+                    "kinegen: analysis stopped after N s, inside one long computation "
+                    "(--max-seconds " +
+                        limit_text + "): " + kSlowSpecAdvice)
+        << line;
+    EXPECT_LT(late, 1.5) << "--max-seconds " << limit;  // functional bound, not a benchmark
+    EXPECT_FALSE(fs::exists(dir.path / "gen"));
+  }
+}
+
+// A spec with no parameters, three task rows and right angles is not told to make parameters
+// numeric or to choose fewer task rows: there is nothing of either.
+TEST(AnalysisLimits, AdviceFitsASpecWithoutParametersAndThreeTaskRows) {
+  TempDir dir;
+  const fs::path spec = dir.path / "numeric.yaml";
+  std::ofstream(spec) << "name: numeric\njoints:\n"
+                         "  - {type: revolute, a: 0.11, alpha: 90deg, d: 0.35, theta: 0}\n"
+                         "  - {type: revolute, a: 0.43, alpha: -90deg, d: 0.13, theta: 0}\n"
+                         "  - {type: revolute, a: 0.07, alpha: 90deg, d: 0.09, theta: 0}\n"
+                         "  - {type: revolute, a: 0.05, alpha: -90deg, d: 0.41, theta: 0}\n"
+                         "  - {type: revolute, a: 0.03, alpha: 90deg, d: 0.06, theta: 0}\n"
+                         "  - {type: revolute, a: 0.02, alpha: -90deg, d: 0.08, theta: 0}\n"
+                         "task_rows: [vx, vy, vz]\n";
+  const CliResult r = run_kinegen("analyze --quiet --max-terms 3 " + quote(spec.string()));
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_NE(first_line(r.err).find("--max-seconds"), std::string::npos) << r.err;
-  EXPECT_NE(first_line(r.err).find("task_rows"), std::string::npos) << r.err;
-  EXPECT_LT(s, 10.0);  // the limit plus the watchdog's grace, on a loaded machine
+  EXPECT_EQ(normalise_limit_line(first_line(r.err)),
+            "kinegen: analysis stopped in phase 'P': an intermediate expression has N terms, more "
+            "than --max-terms 3: the symbolic expressions of this spec grow too large, and it has "
+            "nothing to simplify (no named lengths, no angles other than multiples of 90deg, at "
+            "most three task rows): raise the limit (--max-terms)");
+}
+
+// --max-terms 0 had no documented meaning (it silently meant the default); there is no unlimited
+// setting, so it is refused, as are fractions.
+TEST(AnalysisLimits, MaxTermsZeroIsRefused) {
+  for (const char* v : {"0", "-5", "2.5", "many", "1e10"}) {
+    const CliResult r =
+        run_kinegen("analyze --quiet --max-terms " + std::string(v) + " robots/planar3r.yaml");
+    EXPECT_EQ(r.status, 2) << v;
+    EXPECT_EQ(first_line(r.err),
+              "kinegen: --max-terms needs a whole number of terms from 1 to 1000000000 (default "
+              "200000; there is no unlimited setting); found '" +
+                  std::string(v) + "'");
+    EXPECT_TRUE(r.out.empty());
+  }
+  EXPECT_EQ(run_kinegen("analyze --quiet --max-terms 1e6 robots/planar3r.yaml").status, 0);
+  const CliResult help = run_kinegen("--help");
+  EXPECT_NE(help.out.find("--max-terms N    terms per intermediate expression, a whole number "
+                          "from 1 to\n                         1000000000, default 200000 (there "
+                          "is no unlimited setting)"),
+            std::string::npos)
+      << help.out;
 }
 
 TEST(AnalysisLimits, UsageDocumentsStatus3) {

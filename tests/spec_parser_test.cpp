@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "analysis/budget.hpp"
 #include "spec/spec_error.hpp"
 
 namespace kinegen {
@@ -155,6 +156,119 @@ TEST(SpecParser, AliasesAreExpandedOnlyUpToTheNodeLimit) {
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_NE(error_of(text).find("more than 20000 YAML nodes"), std::string::npos);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+}
+
+// k*pi, pi*k, k*pi/m with decimal k and m: exact multiples of pi, reduced like pi/2 and 3*pi/4
+// (a parameter cannot hold pi, so "define a parameter" was no answer for them).
+TEST(SpecParser, MultiplesOfPiWithNumericFactorsStayExact) {
+  RobotSpec s = parse_robot_spec_text(
+      "name: x\njoints:\n"
+      "  - {type: revolute, alpha: 0.5*pi, theta: pi*2}\n"
+      "  - {type: revolute, alpha: pi*3/4, theta: -0.25*pi}\n"
+      "  - {type: revolute, alpha: 1.5*pi/3, theta: 3 * pi / 0.5, limits: [-pi*1.5, 0.75*pi]}\n"
+      "  - {type: revolute, alpha: .5*pi, theta: 2*pi*0.125}\n",
+      "x.yaml");
+  EXPECT_TRUE(s.warnings.empty());
+  const auto pi_multiple = [](const AngleValue& v) {
+    EXPECT_EQ(v.kind, AngleValue::Kind::PiMultiple) << v.text;
+    return v.number;
+  };
+  EXPECT_EQ(pi_multiple(s.joints[0].alpha), GiNaC::numeric(1, 2));
+  EXPECT_EQ(pi_multiple(s.joints[0].theta), GiNaC::numeric(0));  // 2*pi is 0
+  EXPECT_EQ(pi_multiple(s.joints[1].alpha), GiNaC::numeric(3, 4));
+  EXPECT_EQ(pi_multiple(s.joints[1].theta), GiNaC::numeric(-1, 4));
+  EXPECT_EQ(pi_multiple(s.joints[2].alpha), GiNaC::numeric(1, 2));
+  EXPECT_EQ(pi_multiple(s.joints[2].theta), GiNaC::numeric(0));  // 6*pi
+  EXPECT_DOUBLE_EQ(s.joints[2].limits->first, -1.5 * M_PI);      // limits are not reduced
+  EXPECT_DOUBLE_EQ(s.joints[2].limits->second, 0.75 * M_PI);
+  EXPECT_EQ(pi_multiple(s.joints[3].alpha), GiNaC::numeric(1, 2));
+  EXPECT_EQ(pi_multiple(s.joints[3].theta), GiNaC::numeric(1, 4));
+  // What is not a rational multiple of pi says what is accepted.
+  const std::string accepted =
+      " (a multiple of pi is written k*pi, pi*k, pi/m or k*pi/m with numbers k and m, e.g. "
+      "0.5*pi or 3*pi/4; other expressions with pi are not supported)";
+  const std::string found =
+      "bad.yaml:3:29: joint 1: 'alpha' must be an angle (a number in radians, "
+      "'90deg', 'pi/2', 'pi') or a parameter; found '";
+  for (const char* bad : {"pi*pi", "pi+1", "pi*2*3", "pi/2/3", "pi*-2", "2*pi^2"})
+    EXPECT_EQ(error_of("name: x\njoints:\n  - {type: revolute, alpha: " + std::string(bad) + "}\n"),
+              found + bad + "'" + accepted)
+        << bad;
+}
+
+// 'alpha: 90' is 90 radians: accepted, with a warning that it is more than a turn.
+TEST(SpecParser, PlainNumbersOfMoreThanATurnAreWarnedAsLikelyDegrees) {
+  RobotSpec s = parse_robot_spec_text(
+      "name: x\njoints:\n"
+      "  - {type: revolute, alpha: 90, theta: 6.28}\n"
+      "  - {type: revolute, alpha: -6.3, theta: 0, limits: [-170, 170]}\n",
+      "x.yaml");
+  const std::vector<std::string> expected = {
+      "x.yaml:3:29: warning: joint 1: 'alpha' is 90 radians, more than a full turn (plain numbers "
+      "are radians): if you mean degrees, write '90deg'",
+      "x.yaml:4:29: warning: joint 2: 'alpha' is -6.3 radians, more than a full turn (plain "
+      "numbers are radians): if you mean degrees, write '-6.3deg'",
+      "x.yaml:4:54: warning: joint 2: limits[0] is -170 radians, more than a full turn (plain "
+      "numbers are radians): if you mean degrees, write '-170deg'",
+      "x.yaml:4:60: warning: joint 2: limits[1] is 170 radians, more than a full turn (plain "
+      "numbers are radians): if you mean degrees, write '170deg'"};
+  EXPECT_EQ(s.warnings, expected);
+  EXPECT_EQ(s.joints[0].alpha.kind, AngleValue::Kind::Radians);  // still read as written
+  EXPECT_EQ(s.joints[0].alpha.number, GiNaC::numeric(90));
+}
+
+// The advice at the end of a limit message names only what the spec has.
+TEST(SpecParserBudgetAdvice, NamesOnlyWhatTheSpecHas) {
+  const std::string head = "the symbolic expressions of this spec grow too large";
+  auto advice = [](const std::string& joints, const std::string& rest = "") {
+    return budget_advice(
+        parse_robot_spec_text("name: x\n" + rest + "joints:\n" + joints, "x.yaml"));
+  };
+  const std::string numeric_right_angles =
+      "  - {type: revolute, a: 0.1, alpha: 90deg, d: 0.3}\n"
+      "  - {type: revolute, a: 0.4, alpha: 0, d: 0.1}\n"
+      "  - {type: revolute, a: 0.2, alpha: -pi/2}\n";
+  // Three joints, three rows, numbers, right angles: nothing to simplify.
+  EXPECT_EQ(advice(numeric_right_angles, "task_rows: [vx, vy, vz]\n"),
+            head +
+                ", and it has nothing to simplify (no named lengths, no angles other than "
+                "multiples of 90deg, at most three task rows): raise the limit");
+  // Six rows on three joints: fewer rows.
+  EXPECT_EQ(advice(numeric_right_angles),
+            head +
+                ": choose fewer task_rows (e.g. task_rows: [vx, vy, vz]) so that J is smaller, or "
+                "raise the limit");
+  // Two joints, three rows: two rows.
+  EXPECT_EQ(advice("  - {type: revolute, a: 0.1}\n  - {type: revolute, a: 0.2}\n",
+                   "task_rows: [vx, vy, wz]\n"),
+            head +
+                ": choose fewer task_rows (e.g. task_rows: [vx, vy]) so that J is smaller, or "
+                "raise the limit");
+  // Odd twists (two distinct values, whatever the number of joints using them), three rows.
+  EXPECT_EQ(advice("  - {type: revolute, a: 0.1, alpha: 0.3}\n"
+                   "  - {type: revolute, a: 0.2, alpha: -0.3}\n"
+                   "  - {type: revolute, a: 0.2, alpha: 0.3, theta: 30deg}\n",
+                   "task_rows: [vx, vy, vz]\n"),
+            head +
+                ": write twists and offsets as multiples of 90deg where the arm has them (3 "
+                "distinct angles here are not: each brings its own sine and cosine symbols), or "
+                "raise the limit");
+  // Named lengths (and a named twist, which is an angle, not a length), six rows.
+  EXPECT_EQ(advice("  - {type: revolute, a: a1, alpha: tw, d: d1}\n"
+                   "  - {type: revolute, a: a2, alpha: 90deg}\n"
+                   "  - {type: revolute, a: a3, d: -d1}\n"
+                   "  - {type: revolute, a: a4}\n",
+                   "parameters: {a1: 0.1, a2: 0.2, a3: 0.3, a4: 0.4, d1: 0.5, tw: 0.3}\n"),
+            head +
+                ": give link parameters numeric values in the joints instead of parameter names "
+                "(a1, d1, a2, a3, ...: each name is one more symbol), write twists and offsets "
+                "as multiples of 90deg where the arm has them (1 angle here is not: it brings "
+                "its own sine and cosine symbols), choose fewer task_rows (e.g. task_rows: [vx, "
+                "vy, vz]) so that J is smaller, or raise the limit");
+  EXPECT_EQ(advice("  - {type: revolute, a: a1}\n", "parameters: {a1: 0.1}\ntask_rows: [wz]\n"),
+            head +
+                ": give link parameters numeric values in the joints instead of parameter names "
+                "(a1: the name is one more symbol), or raise the limit");
 }
 
 TEST(SpecParser, FileErrors) {

@@ -115,8 +115,8 @@ std::string Analysis::pose_name(int pose) const {
 }
 
 Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
-  const Budget budget(opt.max_seconds,
-                      opt.max_terms);  // checked in the long loops and between phases
+  // Checked in the long loops and between phases; its messages advise on this spec.
+  const Budget budget(opt.max_seconds, opt.max_terms, budget_advice(spec));
   const Budget::Scope budget_scope(budget);
   Progress progress(opt.quiet);
   Analysis a;

@@ -9,8 +9,11 @@
 
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "spec/robot_spec.hpp"
 
 namespace kinegen {
 
@@ -29,10 +32,18 @@ inline constexpr long kDefaultMaxTerms = 200000;
 // (kinegen_generate) would run on without end instead of failing with advice.
 inline constexpr double kDefaultMaxSeconds = 600;
 
+// What to do about a limit that was hit, for the end of its message. With a spec, only what
+// applies to it: numeric values where it names length parameters, right angles where it has other
+// constant angles, fewer task rows where it has more than three (or more than its joints); and
+// always "or raise the limit".
+std::string budget_advice();
+std::string budget_advice(const RobotSpec& spec);
+
 class Budget {
  public:
-  // max_seconds <= 0: no time limit; max_terms <= 0: kDefaultMaxTerms.
-  Budget(double max_seconds, long max_terms);
+  // max_seconds <= 0: no time limit; max_terms <= 0: kDefaultMaxTerms. `advice` ends the limit
+  // messages: what to change in the spec (budget_advice(spec)).
+  Budget(double max_seconds, long max_terms, std::string advice = budget_advice());
 
   void check_time(const char* phase) const;
   void check_terms(std::size_t terms, const char* phase) const;
@@ -56,6 +67,7 @@ class Budget {
  private:
   double max_seconds_;
   long max_terms_;
+  std::string advice_;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -63,24 +75,24 @@ class Budget {
 void budget_check(const char* phase);
 void budget_check(const char* phase, const GiNaC::ex& e);
 
-// The message for a limit that was hit, with what to do about it.
-std::string budget_advice();
-
 // A hard wall-clock deadline for code that cannot check the budget itself (one GiNaC factor()
-// call, say): past the limit and a grace period it prints the limit message on stderr and ends
-// the process with `exit_status`. Only for the CLI, around the analysis, before any output file is
-// written.
+// call runs for many seconds on a large arm): past the limit and a grace period it calls
+// `before_exit` (if any; it must be async-signal-safe: it runs while the other thread is anywhere),
+// prints the limit message with `advice` on stderr and ends the process with `exit_status`
+// (std::_Exit: no destructors, which could wait on the busy thread). Only for the CLI, around the
+// analysis, before any output file is written.
 class Watchdog {
  public:
   // Fires `grace` seconds after `limit` (the --max-seconds value); limit <= 0: does nothing.
-  Watchdog(double limit, double grace, int exit_status);
+  Watchdog(double limit, double grace, int exit_status, std::string advice = budget_advice(),
+           void (*before_exit)() = nullptr);
   ~Watchdog();
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
 
  private:
   struct State;
-  State* state_ = nullptr;
+  std::unique_ptr<State> state_;
 };
 
 }  // namespace kinegen

@@ -1,8 +1,10 @@
 #include "cli/analysis_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "spec/spec_parser.hpp"
 
@@ -26,12 +28,27 @@ bool parse_limit_option(const std::vector<std::string>& args, size_t& i, Limits&
   const std::string& a = args[i];
   if (a != "--max-seconds" && a != "--max-terms") return false;
   if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-  const double x = number_arg(a, args[++i]);
-  if (a == "--max-seconds")
-    limits.max_seconds = x;
-  else
-    limits.max_terms = static_cast<long>(x);
-  return true;
+  if (a == "--max-seconds") {
+    limits.max_seconds = number_arg(a, args[++i]);
+    return true;
+  }
+  // A whole number of terms: there is no "no limit" (a million-term GiNaC expression takes
+  // gigabytes), so 0 is refused rather than given a meaning; the cap keeps the cast exact.
+  const std::string& v = args[++i];
+  try {
+    size_t used = 0;
+    const double x = std::stod(v, &used);  // 1e6 is fine too
+    if (used == v.size() && x >= 1 && x <= static_cast<double>(kMaxTermsLimit) &&
+        x == std::floor(x)) {
+      limits.max_terms = static_cast<long>(x);
+      return true;
+    }
+  } catch (const std::exception&) {
+  }
+  throw UsageError("--max-terms needs a whole number of terms from 1 to " +
+                   std::to_string(kMaxTermsLimit) + " (default " +
+                   std::to_string(kDefaultMaxTerms) + "; there is no unlimited setting); found '" +
+                   v + "'");
 }
 
 RobotSpec read_spec(const std::string& path) {
@@ -44,7 +61,11 @@ Analysis analyze_within_limits(const RobotSpec& spec, AnalysisOptions options,
                                const Limits& limits) {
   options.max_seconds = limits.max_seconds;
   options.max_terms = limits.max_terms;
-  Watchdog watchdog(limits.max_seconds, std::max(1.0, 0.1 * limits.max_seconds), 3);
+  // The budget checks stop the analysis at the limit between steps; the watchdog ends the process
+  // a quarter of a second later if one uninterruptible step (a GiNaC factor() call can take
+  // minutes) is still running, so that the stop is never more than that late.
+  Watchdog watchdog(limits.max_seconds, kWatchdogGraceSeconds, 3, budget_advice(spec),
+                    remove_output_temporary);
   return analyze(spec, options);
 }
 

@@ -11,7 +11,11 @@
 
 namespace kinegen::cli {
 
-// --max-seconds (0: none) and --max-terms (0: the default) as the command line gives them.
+// The largest --max-terms accepted: far past what fits in memory, and exact as a long.
+inline constexpr long kMaxTermsLimit = 1000000000;
+
+// --max-seconds (0: none) and --max-terms (0 here: not given, the default; the option itself
+// must be at least 1) as the command line gives them.
 struct Limits {
   double max_seconds = kDefaultMaxSeconds;
   long max_terms = 0;
@@ -23,6 +27,9 @@ bool parse_limit_option(const std::vector<std::string>& args, size_t& i, Limits&
 // The spec's warnings (unused parameters, ...) go to stderr, even with --quiet: they point at
 // typos.
 RobotSpec read_spec(const std::string& path);
+
+// How long after --max-seconds the watchdog ends a run that the budget checks have not stopped.
+inline constexpr double kWatchdogGraceSeconds = 0.25;
 
 // analyze() under a hard deadline a little past --max-seconds: the budget checks stop it at the
 // limit, the watchdog ends the process (status 3) if one GiNaC call runs on past it.

@@ -24,8 +24,10 @@ const char* kUsage =
     "  kinegen plot SPEC --x Q --y Q [--fix q1=0,q2=-90deg] [--measure M] [--style S] -o FILE.svg\n"
     "  kinegen --version\n"
     "exit status: 0 success, 1 internal error or output not writable, 2 bad input or usage,\n"
-    "  3 analysis stopped at --max-seconds or --max-terms (defaults --max-seconds 600, 0 for no\n"
-    "  limit, and --max-terms 200000; give parameters numeric values or choose fewer task_rows)\n";
+    "  3 analysis stopped at --max-seconds or --max-terms (the message says what to simplify)\n"
+    "limits: --max-seconds S  seconds of analysis, default 600, 0 for no limit\n"
+    "        --max-terms N    terms per intermediate expression, a whole number from 1 to\n"
+    "                         1000000000, default 200000 (there is no unlimited setting)\n";
 
 }  // namespace
 

@@ -494,6 +494,13 @@ class Parser {
           fail(kv.first, where + ": a key must be a plain name such as 'type'; found " +
                              kind(kv.first) + " as a key");
         const std::string& k = kv.first.Scalar();
+        // yaml-cpp keeps '<<' as an ordinary key: without this, it would be an unknown key with a
+        // "did you mean" for a one-letter key.
+        if (k == "<<")
+          fail(kv.first, where +
+                             ": YAML merge keys ('<<: *name') are not supported in a robot spec; "
+                             "write the keys out in each mapping (an alias of a single value, "
+                             "such as 'a: *len', is fine)");
         auto [it, fresh] = seen.emplace(k, pos_of(kv.first));
         if (!fresh)
           fail(kv.first, where + ": duplicate key '" +
@@ -697,38 +704,56 @@ class Parser {
       // else perhaps a parameter whose name ends in "deg"
     }
     if (const std::size_t p = s.find("pi"); p != std::string::npos) {
+      // k*pi, pi*k, pi/m, k*pi/m, pi*k/m with exact decimals k and m: the angle stays an exact
+      // rational multiple of pi, which a parameter could not hold.
       const std::string before = trim(s.substr(0, p)), after = trim(s.substr(p + 2));
-      bool ok = true;
-      numeric k = 1;
-      if (!before.empty()) {
-        const std::string m = before.back() == '*' ? trim(before.substr(0, before.size() - 1)) : "";
-        ok = all_digits(m);
-        if (ok && m.size() > 6)
+      auto factor = [&](const std::string& t, bool divisor) -> std::optional<numeric> {
+        if (t.empty() || !(is_digit(t[0]) || t[0] == '.')) return std::nullopt;
+        if (all_digits(t) && t.size() > 6) {
+          if (divisor)
+            fail(n, field + ": the divisor of pi in '" + raw +
+                        "' is too large (at most 6 digits); write "
+                        "such a small angle as a number in radians");
           fail(n, field + ": the multiple of pi in '" + raw +
                       "' is too large; write the angle within one "
                       "or two turns (e.g. 2*pi)");
-        if (ok) k = numeric(m.c_str());
-      }
-      if (ok && !after.empty()) {
-        const std::string d = after[0] == '/' ? trim(after.substr(1)) : "";
-        ok = all_digits(d);
-        if (ok && d.size() > 6)
-          fail(n, field + ": the divisor of pi in '" + raw +
-                      "' is too large (at most 6 digits); write "
-                      "such a small angle as a number in radians");
-        if (ok) {
-          const numeric den(d.c_str());
-          if (den.is_zero()) fail(n, field + ": division by zero in '" + raw + "'");
-          k = k / den;
         }
+        if (read_number(t).status == NumberStatus::NotANumber) return std::nullopt;
+        return number(n, t, field);  // fails with the reason if out of range
+      };
+      std::optional<numeric> k = numeric(1);
+      if (!before.empty())
+        k = before.back() == '*' ? factor(trim(before.substr(0, before.size() - 1)), false)
+                                 : std::nullopt;
+      std::string rest = after;
+      if (k && !rest.empty() && rest[0] == '*') {
+        const std::size_t slash = rest.find('/');
+        const auto f =
+            factor(trim(rest.substr(1, slash == std::string::npos ? slash : slash - 1)), false);
+        k = f ? std::optional(*k * *f) : std::nullopt;
+        rest = slash == std::string::npos ? "" : rest.substr(slash);
       }
-      if (ok) return finish_pi_multiple(k);
-      if (!before.empty() && all_digits(before))
+      if (k && !rest.empty()) {
+        const auto den = rest[0] == '/' ? factor(trim(rest.substr(1)), true) : std::nullopt;
+        if (den && den->is_zero()) fail(n, field + ": division by zero in '" + raw + "'");
+        k = den ? std::optional(*k / *den) : std::nullopt;
+      }
+      if (k) return finish_pi_multiple(*k);
+      if (!before.empty() && read_number(before).status == NumberStatus::Ok && is_digit(before[0]))
         fail(n, field + " must be " + valid + "; found '" + raw + "' (write '" + before + "*pi')");
     }
     if (auto x = number(n, s, field)) {
       v.kind = x->is_zero() ? AngleValue::Kind::PiMultiple : AngleValue::Kind::Radians;
       v.number = sign * *x;
+      // 'alpha: 90' is read as 90 radians; no DH angle needs more than a turn, and 30, 45, 90,
+      // ... (all more than 2*pi) are almost surely degrees without their unit.
+      if (std::abs(x->to_double()) > 2 * M_PI)
+        spec_.warnings.push_back(spec_diagnostic(
+            file_, v.pos,
+            "warning: " + field + " is " + raw +
+                " radians, more than a full turn (plain numbers are radians): if you mean "
+                "degrees, write '" +
+                raw + "deg'"));
       return v;
     }
     check_not_variable(n, raw, field, which, jc);
@@ -750,11 +775,20 @@ class Parser {
     while (k < s.size() && (is_digit(s[k]) || s[k] == '.')) ++k;
     if (k > 0 && read_number(s.substr(0, k)).status == NumberStatus::Ok) {
       const std::string unit = trim(s.substr(k));
+      const std::string plain = (sign < 0 ? "-" : "") + s.substr(0, k);
+      if (unit == "rad" || unit == "rads" || unit == "radian" || unit == "radians")
+        fail(n, field + " is '" + raw + "', but plain numbers are already radians: write '" +
+                    plain + "' without the unit (degrees are written '90deg')");
       if (!unit.empty() && unit.find_first_of("+-*/()^ ") == std::string::npos)
         fail(n, field + " has an unknown angle unit '" + unit + "' in '" + raw +
                     "'; write degrees as '" + s.substr(0, k) +
                     "deg', or use 'pi/2' or a number in radians");
     }
+    const auto ws = words_in(s);
+    if (std::find(ws.begin(), ws.end(), "pi") != ws.end())
+      fail(n, field + " must be " + valid + "; found '" + raw +
+                  "' (a multiple of pi is written k*pi, pi*k, pi/m or k*pi/m with numbers k and "
+                  "m, e.g. 0.5*pi or 3*pi/4; other expressions with pi are not supported)");
     if (looks_like_expression(s))
       fail(n, field + " must be " + valid + "; found '" + raw +
                   "' (expressions are not supported: define a parameter for the value)");
