@@ -186,7 +186,8 @@ const std::string kSlowSpecAdvice =
     "the symbolic expressions of this spec grow too large: give link parameters numeric values in "
     "the joints instead of parameter names (a1, d1, a2, d2, ...: each name is one more symbol), "
     "write twists and offsets as multiples of 90deg where the arm has them (2 distinct angles "
-    "here are not: each brings its own sine and cosine symbols), choose fewer task_rows (e.g. "
+    "here are not: each brings its own sine and cosine symbols or square roots), choose fewer "
+    "task_rows (e.g. "
     "task_rows: [vx, vy, vz]) so that J is smaller, or raise the limit (--max-seconds)";
 
 // The stop comes within a second of --max-seconds, whether a budget check sees the limit between

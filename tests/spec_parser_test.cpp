@@ -251,7 +251,8 @@ TEST(SpecParserBudgetAdvice, NamesOnlyWhatTheSpecHas) {
                    "task_rows: [vx, vy, vz]\n"),
             head +
                 ": write twists and offsets as multiples of 90deg where the arm has them (3 "
-                "distinct angles here are not: each brings its own sine and cosine symbols), or "
+                "distinct angles here are not: each brings its own sine and cosine symbols or "
+                "square roots), or "
                 "raise the limit");
   // Named lengths (and a named twist, which is an angle, not a length), six rows.
   EXPECT_EQ(advice("  - {type: revolute, a: a1, alpha: tw, d: d1}\n"
@@ -263,7 +264,8 @@ TEST(SpecParserBudgetAdvice, NamesOnlyWhatTheSpecHas) {
                 ": give link parameters numeric values in the joints instead of parameter names "
                 "(a1, d1, a2, a3, ...: each name is one more symbol), write twists and offsets "
                 "as multiples of 90deg where the arm has them (1 angle here is not: it brings "
-                "its own sine and cosine symbols), choose fewer task_rows (e.g. task_rows: [vx, "
+                "its own sine and cosine symbols or square roots), choose fewer task_rows (e.g. "
+                "task_rows: [vx, "
                 "vy, vz]) so that J is smaller, or raise the limit");
   EXPECT_EQ(advice("  - {type: revolute, a: a1}\n", "parameters: {a1: 0.1}\ntask_rows: [wz]\n"),
             head +

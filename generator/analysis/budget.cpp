@@ -73,7 +73,7 @@ std::string budget_advice(const RobotSpec& spec) {
                     std::to_string(odd_angles.size()) +
                     (odd_angles.size() == 1 ? " angle here is not: it brings"
                                             : " distinct angles here are not: each brings") +
-                    " its own sine and cosine symbols)");
+                    " its own sine and cosine symbols or square roots)");
   const size_t rows = spec.task_rows.size(), dof = static_cast<size_t>(spec.dof());
   if (rows > 3 || rows > dof) {
     std::string fewer;

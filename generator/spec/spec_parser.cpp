@@ -694,6 +694,16 @@ class Parser {
     auto finish_pi_multiple = [&](const numeric& turns) {
       v.kind = AngleValue::Kind::PiMultiple;
       v.number = reduce ? reduce_turns(sign * turns) : numeric(sign * turns);
+      // The ring holds cos and sin of multiples of 15deg exactly (in sqrt(2), sqrt(3)); of any
+      // other multiple of pi it knows only c^2 + s^2 = 1, not the algebraic relations of the value.
+      if (reduce && !(v.number * 12).is_integer())
+        spec_.warnings.push_back(spec_diagnostic(
+            file_, v.pos,
+            "warning: " + field + " is " + raw +
+                ", not a multiple of 15deg: kinegen knows its cos and sin only as a point of the "
+                "unit circle, so the analysis holds for a generic angle in its place and is not "
+                "certified exact for this value (write it in radians as a number to make it a "
+                "transcendental constant, for which the analysis is exact)"));
       return v;
     };
     if (s.size() > 3 && s.compare(s.size() - 3, 3, "deg") == 0) {
