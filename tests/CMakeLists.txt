@@ -98,3 +98,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)
 # Exactness on unusual arms (issue 18): checked against a quad-precision DH reference.
 kinegen_test(exact_angles_test exact_angles_test.cpp)
 target_link_libraries(exact_angles_test PRIVATE quadmath)
+if(KINEGEN_SANITIZE)
+  target_compile_definitions(exact_angles_test PRIVATE KINEGEN_SANITIZED=1)
+endif()

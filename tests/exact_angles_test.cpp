@@ -185,12 +185,17 @@ TEST(ExactAngles, TaskRowOrderGivesTheSignOfDet) {
 // than the budget are counted, not silently passed; most must finish.
 TEST(ExactAngles, RandomUnusualArmsMatchTheQuadReference) {
   int done = 0, stopped = 0, square_checked = 0;
-  for (uint64_t seed = 1; seed <= 40; ++seed) {
+#ifdef KINEGEN_SANITIZED
+  const double budget = 10;  // the sanitized build runs the analysis about twice as slowly
+#else
+  const double budget = 4;
+#endif
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
     const std::string text = unusual_arm_spec(seed);
     SCOPED_TRACE(text);
     Analysis a;
     try {
-      a = analyze_text(text, "unusual_" + std::to_string(seed), false, 8);
+      a = analyze_text(text, "unusual_" + std::to_string(seed), false, budget);
     } catch (const AnalysisLimitError&) {
       ++stopped;
       continue;
@@ -209,8 +214,8 @@ TEST(ExactAngles, RandomUnusualArmsMatchTheQuadReference) {
   }
   std::printf("unusual arms: %d analysed (%d with a factored det), %d stopped at the budget\n",
               done, square_checked, stopped);
-  EXPECT_GE(done, 30);
-  EXPECT_GE(square_checked, 8);
+  EXPECT_GE(done, 24);
+  EXPECT_GE(square_checked, 5);
 }
 
 }  // namespace

@@ -126,6 +126,31 @@ TEST_P(RankAnalysisAll, EveryRankDropSampleLosesRankAndWitnessIsNonzero) {
   EXPECT_GT(checked, 0);
 }
 
+TEST_P(RankAnalysisAll, EveryBranchOfARankDropRowHasItsRank) {
+  // A condition solved for one joint is a union of branches (q in {0, pi}, or two atan2 values):
+  // the rank the row states must hold on each branch, at several points of it.
+  NumericRobot robot = numeric_robot(GetParam());
+  Analysis a = analyze(robot.spec, {true});
+  if (!a.rank_drop) GTEST_SKIP() << "square and generically full rank";
+  std::mt19937_64 rng(404);
+  int checked = 0;
+  for (const auto& d : a.rank_drop->drops) {
+    if (d.branch_joint < 0) continue;
+    for (double v : d.branch_values) {
+      int best = 0;
+      for (int k = 0; k < 4; ++k) {
+        auto q = robot.random_q(rng);
+        q[d.branch_joint] = v;
+        best = std::max(
+            best, rank_of(runtime::task_jacobian(robot.table(), q.data(), robot.spec.task_rows)));
+      }
+      EXPECT_EQ(best, d.rank) << d.conditions[0].text << " at " << v;
+      ++checked;
+    }
+  }
+  if (checked == 0) GTEST_SKIP() << "no rank-drop row solved for one joint";
+}
+
 TEST_P(RankAnalysisAll, BlocksMultiplyToDetWhereTheWristIsSpherical) {
   NumericRobot robot = numeric_robot(GetParam());
   Analysis a = analyze(robot.spec, {true});

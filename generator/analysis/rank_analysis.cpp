@@ -185,6 +185,59 @@ int numeric_rank_at(const NumericMatrix& J, const std::vector<double>& q) {
   return rank;
 }
 
+// One branch q_j = v of a rank-drop condition: its rank, exact where v is a multiple of 15deg at
+// which the factor vanishes exactly (cos and sin of v are then numbers of the ring), else the
+// largest numeric rank at three points of the branch (the rank there at a generic point).
+struct Branch {
+  double value;
+  int rank;
+  bool exact;
+  std::vector<double> sample;
+};
+
+Branch branch_rank(Ring& ring, const SymMatrix& J, const NumericMatrix& numeric_J, const ex& factor,
+                   int joint, double value, std::mt19937_64& rng) {
+  Branch b{value, 0, false, {}};
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> q = random_joint_values(ring, rng);
+    q[joint] = value;
+    const int r = numeric_rank_at(numeric_J, q);
+    if (k == 0 || r > b.rank) b.rank = r, b.sample = q;
+  }
+  const JointVariable& v = ring.joints()[joint];
+  const double m = value / (M_PI / 12);
+  if (v.type != JointType::Revolute || std::fabs(m - std::round(m)) > 1e-9) return b;
+  auto [c, s] = ring.multiple_of_15deg(static_cast<int>(std::lround(m)));
+  exmap fixed{{v.c, c}, {v.s, s}};
+  if (!ring.reduce(factor.subs(fixed)).is_zero() || ring.has_joint_symbols(factor.subs(fixed)))
+    return b;
+  int r = 0;
+  for (int k = 0; k < 2; ++k) {
+    exmap point = random_rational_point(ring, rng);
+    for (auto& [sym, val] : fixed) point[sym] = val;
+    r = std::max(r, exact_rank(ring, J, point).rank);
+  }
+  b.rank = r;
+  b.exact = true;
+  return b;
+}
+
+Statement branch_statement(const Ring& ring, int joint, const std::vector<double>& values) {
+  const std::string& q = ring.joints()[joint].name;
+  std::string text, plain, latex;
+  for (double v : values) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.6g rad (%.6g deg)", v, v * 180 / M_PI);
+    text += (text.empty() ? "" : ", ") + std::string(buf);
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    plain = values.size() == 1 ? q + " - (" + buf + ")"
+                               : plain + (plain.empty() ? "" : "*") + "(" + q + " - (" + buf + "))";
+  }
+  text = values.size() == 1 ? q + " = " + text : q + " in {" + text + "}";
+  latex = text;
+  return {text, plain, latex};
+}
+
 }  // namespace
 
 RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const JointRoles& roles) {
@@ -285,17 +338,47 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     share(factor_in_ring(ring, minor));
   }
   uint64_t seed = 500;
+  std::mt19937_64 branch_rng(4242);
   for (const auto& c : common) {
     SingularCondition sc = describe_factor(ring, {c.expr, 1}, roles, seed++);
+    ra.common_factors.push_back(sc);
     RankDrop d;
-    d.conditions.push_back(sc.solution.statement);
-    d.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
     d.source = "common factor of the minors";
     d.cls = sc.cls;
-    d.sample = sc.sample;
-    d.rank = d.sample.empty() ? rank - 1 : numeric_rank_at(numeric_J, d.sample);
-    ra.common_factors.push_back(sc);
-    ra.drops.push_back(d);
+    const SolutionSet& sol = sc.solution;
+    if (sol.kind != SolutionSet::Kind::JointValues || sol.values.empty()) {
+      d.conditions.push_back(sol.statement);
+      d.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
+      d.sample = sc.sample;
+      d.rank = d.sample.empty() ? rank - 1 : numeric_rank_at(numeric_J, d.sample);
+      d.rank_exact = false;
+      ra.drops.push_back(d);
+      continue;
+    }
+    // A condition solved for one joint is a union of branches (q2 = pi/4 and q2 = -3pi/4 for
+    // sin(q2 - pi/4) = 0): the rank on each is checked on its own, and branches of different
+    // rank become rows of their own.
+    std::vector<Branch> branches;
+    for (double v : sol.values)
+      branches.push_back(branch_rank(ring, J, numeric_J, sc.factor.expr, sol.joint, v, branch_rng));
+    std::map<int, std::vector<Branch>> by_rank;
+    for (const auto& b : branches) by_rank[b.rank].push_back(b);
+    for (const auto& [r, group] : by_rank) {
+      RankDrop row = d;
+      row.rank = r;
+      row.rank_exact = std::all_of(group.begin(), group.end(), [](auto& b) { return b.exact; });
+      row.branch_joint = sol.joint;
+      for (const auto& b : group) row.branch_values.push_back(b.value);
+      if (by_rank.size() == 1) {
+        row.conditions.push_back(sol.statement);
+        row.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
+      } else {
+        row.conditions.push_back(branch_statement(ring, sol.joint, row.branch_values));
+        row.plain.push_back(row.conditions.back().plain);
+      }
+      row.sample = group.front().sample;
+      ra.drops.push_back(row);
+    }
   }
 
   // Conjunctions of up to three simple joint values on distinct joints.

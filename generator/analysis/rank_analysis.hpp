@@ -16,8 +16,13 @@ namespace kinegen {
 struct RankDrop {
   std::vector<Statement> conditions;  // all hold (each "= 0" in plain form)
   std::vector<std::string> plain;     // the formulas that equal zero
-  int rank = 0;                       // exact rank on that set (at a random rational point of it)
-  std::string source;                 // "common factor of the minors" | "joint-value search"
+  int rank = 0;  // rank on that set: exact (rational point) or numeric (rank_exact false)
+  bool rank_exact = true;
+  // Common factor solved for one joint: the branches (values of that joint) this row covers, each
+  // checked on its own; branches of different rank are separate rows.
+  int branch_joint = -1;
+  std::vector<double> branch_values;
+  std::string source;  // "common factor of the minors" | "joint-value search"
   std::string cls;
   std::vector<double> sample;      // a configuration on the set
   std::vector<JointValue> values;  // joint-value search: the conjunction (one value per joint)

@@ -179,6 +179,12 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
       w.key("conditions");
       strings(w, d.plain);
       w.key("rank").value(d.rank);
+      w.key("rank_exact").value(d.rank_exact);
+      if (d.branch_joint >= 0) {  // the values of one joint this row covers, each checked
+        w.key("branch_joint").value(a.spec.joints[d.branch_joint].name);
+        w.key("branch_values");
+        doubles(w, d.branch_values);
+      }
       w.key("statement");
       std::vector<std::string> st;
       for (const auto& c : d.conditions) st.push_back(c.text);

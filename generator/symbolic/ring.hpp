@@ -63,6 +63,8 @@ class Ring {
   bool is_number(const ex& e) const;
   // Constant angles whose cos and sin are not known exactly (TrigPair::inexact), as written.
   const std::vector<std::string>& inexact_angles() const { return inexact_angles_; }
+  // cos and sin of m * 15 degrees, exactly (in sqrt(2), sqrt(3)).
+  std::pair<ex, ex> multiple_of_15deg(int m);
   const symbol& parameter(const std::string& name) const;
   const std::vector<std::pair<symbol, GiNaC::numeric>>& parameters() const { return params_; }
 
@@ -92,7 +94,6 @@ class Ring {
   void name_symbol(const symbol& s, SymbolNames n) { names_[s] = std::move(n); }
   std::string joint_index_text(const std::vector<int>& js) const;
   const symbol& algebraic(int square);
-  std::pair<ex, ex> multiple_of_15deg(int m);
   int constant_pair(const std::string& key, const std::string& arg, const std::string& latex_arg,
                     double value, const std::string& param, bool inexact);
   void group_radian_angles(const RobotSpec& spec);
