@@ -30,6 +30,12 @@ kinegen_test(plot_render_test plot_render_test.cpp)
 kinegen_test(plot_cli_test plot_cli_test.cpp)
 add_dependencies(plot_cli_test kinegen)
 
+# Random arms of tests/support/random_arm.hpp as spec files: for the contract checker below and
+# for the generated-code tests of arms with angle parameters (generated_tests.cmake).
+add_executable(write_random_arms write_random_arms.cpp)
+target_include_directories(write_random_arms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(write_random_arms PRIVATE ${KINEGEN_WARNINGS})
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/generated_tests.cmake OPTIONAL)
 
 # The team's external contract checker (JSON keys, factored det vs numeric det, generated header),
@@ -41,9 +47,6 @@ if(EXISTS ${KINEGEN_CONTRACT_CHECK})
   add_test(NAME contract_check
     COMMAND /usr/bin/python3 ${KINEGEN_CONTRACT_CHECK} --kinegen $<TARGET_FILE:kinegen> ${KINEGEN_ROBOT_SPECS}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  add_executable(write_random_arms write_random_arms.cpp)
-  target_include_directories(write_random_arms PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_options(write_random_arms PRIVATE ${KINEGEN_WARNINGS})
   # The random arms among seeds 1-30 with a square J of full rank: the checker's factored det and
   # generated det_jacobian are checked on them. (Arms singular everywhere run the rank-drop
   # search, whose time in GiNaC's factor varies with the memory layout; robots/ covers it.)

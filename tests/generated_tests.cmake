@@ -1,6 +1,41 @@
-# One test executable per committed generated robot, and a check that generated/ is exactly what
-# the generator makes from robots/ today.
+# One test executable per generated robot: the committed generated/ code of robots/, and robots
+# generated at build time only for the tests (tests/robots/, and random arms with angle
+# parameters); and a check that generated/ is exactly what the generator makes from robots/ today.
 find_program(KINEGEN_CLANGXX NAMES clang++ clang++-14)
+
+# The reference DH table of a spec at parameters a test chooses (the parameter tests).
+add_library(kinegen_test_spec_table STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/spec_table.cpp)
+target_include_directories(kinegen_test_spec_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kinegen_test_spec_table PUBLIC kinegen::runtime PRIVATE kinegen_core)
+target_compile_options(kinegen_test_spec_table PRIVATE ${KINEGEN_WARNINGS})
+target_compile_definitions(kinegen_test_spec_table PRIVATE KINEGEN_ROBOTS_DIR="${KINEGEN_ROBOTS_DIR}")
+
+# generated_<robot>_test from generated_robot_test.cpp.in, for the headers of ROBOT under
+# INCLUDE_DIR made from SPEC; SQUARE says whether the task is square (det_jacobian exists).
+# HEADERS, if given, are the build-time outputs the test waits for.
+function(kinegen_generated_robot_test ROBOT)
+  cmake_parse_arguments(KG "" "SQUARE;SPEC;INCLUDE_DIR" "HEADERS;LINK" ${ARGN})
+  set(KG_SPEC_FILE ${KG_SPEC})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/generated_robot_test.cpp.in
+                 ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp @ONLY)
+  set(test generated_${ROBOT}_test)
+  add_executable(${test} ${CMAKE_CURRENT_BINARY_DIR}/${test}.cpp ${KG_HEADERS})
+  target_include_directories(${test} PRIVATE ${KG_INCLUDE_DIR})
+  target_link_libraries(${test} PRIVATE kinegen::runtime kinegen_test_spec_table GTest::gtest_main
+                                        ${orocos_kdl_LIBRARIES} ${KG_LINK})
+  target_include_directories(${test} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_compile_options(${test} PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
+  gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60)
+  # The same code, every scalar type, under clang++ with -Wpedantic -Werror as well.
+  if(KINEGEN_CLANGXX)
+    add_test(NAME generated_${ROBOT}_compiles_with_clang
+      COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+              -I${KG_INCLUDE_DIR} -I${PROJECT_SOURCE_DIR}/runtime/include
+              -I${CMAKE_CURRENT_SOURCE_DIR} -isystem /usr/include/eigen3
+              ${CMAKE_CURRENT_BINARY_DIR}/${test}.cpp)
+  endif()
+endfunction()
+
 file(GLOB kinegen_generated_headers ${PROJECT_SOURCE_DIR}/generated/kinegen/robots/*_spec.hpp)
 list(SORT kinegen_generated_headers)
 foreach(spec_header ${kinegen_generated_headers})
@@ -8,25 +43,44 @@ foreach(spec_header ${kinegen_generated_headers})
   string(REGEX REPLACE "_spec$" "" ROBOT ${ROBOT})
   file(STRINGS ${PROJECT_SOURCE_DIR}/generated/kinegen/robots/${ROBOT}.hpp has_det REGEX "num_singular_factors =")
   if(has_det)
-    set(KG_SQUARE 1)
+    set(square 1)
   else()
-    set(KG_SQUARE 0)
+    set(square 0)
   endif()
-  configure_file(generated_robot_test.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp @ONLY)
-  add_executable(generated_${ROBOT}_test ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp)
-  target_include_directories(generated_${ROBOT}_test PRIVATE ${PROJECT_SOURCE_DIR}/generated)
-  target_link_libraries(generated_${ROBOT}_test PRIVATE kinegen::runtime GTest::gtest_main ${orocos_kdl_LIBRARIES})
-  target_include_directories(generated_${ROBOT}_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_compile_options(generated_${ROBOT}_test PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
-  gtest_discover_tests(generated_${ROBOT}_test)
-  # The same code, every scalar type, under clang++ with -Wpedantic -Werror as well.
-  if(KINEGEN_CLANGXX)
-    add_test(NAME generated_${ROBOT}_compiles_with_clang
-      COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
-              -I${PROJECT_SOURCE_DIR}/generated -I${PROJECT_SOURCE_DIR}/runtime/include
-              -isystem /usr/include/eigen3
-              ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp)
-  endif()
+  kinegen_generated_robot_test(${ROBOT} SQUARE ${square} SPEC ${PROJECT_SOURCE_DIR}/robots/${ROBOT}.yaml
+                               INCLUDE_DIR ${PROJECT_SOURCE_DIR}/generated)
+endforeach()
+
+# The arm of issue 19 (twist and joint offset as parameters): generated at build time with
+# kinegen_generate(), run through the template and through its own regression test.
+kinegen_generate(angle_params_kin SPEC ${CMAKE_CURRENT_SOURCE_DIR}/robots/angle_params.yaml
+                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/angle_params)
+kinegen_generated_robot_test(angle_params SQUARE 1 SPEC ${CMAKE_CURRENT_SOURCE_DIR}/robots/angle_params.yaml
+                             INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/angle_params
+                             LINK angle_params_kin)
+add_executable(angle_params_test ${CMAKE_CURRENT_SOURCE_DIR}/angle_params_test.cpp)
+target_link_libraries(angle_params_test PRIVATE angle_params_kin GTest::gtest_main)
+target_compile_options(angle_params_test PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
+gtest_discover_tests(angle_params_test DISCOVERY_TIMEOUT 60)
+
+# Seeded random arms whose twists and joint offsets are parameters (random_angle_param_arm_spec):
+# spec written, then generated, at build time. The seeds cover standard and modified DH, 3 and 4
+# joints, prismatic joints, a shared parameter with both signs, a squared sin(tw) factor (8) and
+# an arm singular everywhere (5); each generates in a few seconds.
+foreach(seed 1 2 3 5 7 8)
+  set(ROBOT random_angles_${seed})
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/test_robots/${ROBOT})
+  set(spec ${dir}/${ROBOT}.yaml)
+  add_custom_command(OUTPUT ${spec}
+    COMMAND write_random_arms --angle-params ${dir} ${seed}
+    DEPENDS write_random_arms
+    COMMENT "writing random arm ${ROBOT}" VERBATIM)
+  set(headers ${dir}/kinegen/robots/${ROBOT}.hpp ${dir}/kinegen/robots/${ROBOT}_spec.hpp)
+  add_custom_command(OUTPUT ${headers}
+    COMMAND kinegen::kinegen generate ${spec} -o ${dir} --quiet
+    DEPENDS ${spec} kinegen::kinegen
+    COMMENT "kinegen: generating ${ROBOT}" VERBATIM)
+  kinegen_generated_robot_test(${ROBOT} SQUARE 1 SPEC ${spec} INCLUDE_DIR ${dir} HEADERS ${headers})
 endforeach()
 
 add_test(NAME generated_files_are_fresh

@@ -1,5 +1,6 @@
 // Writes random arms of tests/support/random_arm.hpp as spec files, for checks that run outside
-// C++ (the team's contract checker): write_random_arms DIR SEED...
+// C++ (the team's contract checker) and for the generated-code tests of arms with angle
+// parameters: write_random_arms [--angle-params] DIR SEED...
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,16 +10,21 @@
 #include "support/random_arm.hpp"
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: write_random_arms DIR SEED...\n");
+  const bool angle_params = argc > 1 && std::string(argv[1]) == "--angle-params";
+  const int first = angle_params ? 2 : 1;
+  if (argc < first + 2) {
+    std::fprintf(stderr, "usage: write_random_arms [--angle-params] DIR SEED...\n");
     return 2;
   }
-  const std::filesystem::path dir = argv[1];
+  const std::filesystem::path dir = argv[first];
   std::filesystem::create_directories(dir);
-  for (int i = 2; i < argc; ++i) {
+  for (int i = first + 1; i < argc; ++i) {
     const std::string seed = argv[i];
-    std::ofstream out(dir / ("random_" + seed + ".yaml"), std::ios::binary);
-    out << kinegen::test::random_arm_spec(std::strtoull(seed.c_str(), nullptr, 10));
+    const uint64_t s = std::strtoull(seed.c_str(), nullptr, 10);
+    std::ofstream out(dir / ((angle_params ? "random_angles_" : "random_") + seed + ".yaml"),
+                      std::ios::binary);
+    out << (angle_params ? kinegen::test::random_angle_param_arm_spec(s)
+                         : kinegen::test::random_arm_spec(s));
     if (!out) return 1;
   }
   return 0;

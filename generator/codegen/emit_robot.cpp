@@ -223,10 +223,15 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
   for (const auto& t : ring.trig_pairs()) {
     if (t.joint >= 0 || !t.sum_of.empty()) continue;
     const std::string c = "kc" + std::to_string(k), s = "ks" + std::to_string(k);
-    if (uses(c))
-      head += "  const double " + c + " = " + CodeBuilder::literal(std::cos(t.value)) + ";\n";
-    if (uses(s))
-      head += "  const double " + s + " = " + CodeBuilder::literal(std::sin(t.value)) + ";\n";
+    // A parameter's angle comes from p, as its lengths do: the caller may set it (issue 19).
+    // Params fields are double, so its cos and sin are doubles (the CodeBuilder types every
+    // parameter-only value so), computed once here. Other constant angles are fixed numbers.
+    const std::string cos_value =
+        t.param.empty() ? CodeBuilder::literal(std::cos(t.value)) : "std::cos(p." + t.param + ")";
+    const std::string sin_value =
+        t.param.empty() ? CodeBuilder::literal(std::sin(t.value)) : "std::sin(p." + t.param + ")";
+    if (uses(c)) head += "  const double " + c + " = " + cos_value + ";\n";
+    if (uses(s)) head += "  const double " + s + " = " + sin_value + ";\n";
     ++k;
   }
   for (const auto& alg : ring.algebraic_constants()) {
@@ -262,6 +267,18 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
   for (const auto& p : a.spec.parameters)
     h += "  double " + p.name + " = " + CodeBuilder::literal(p.value.to_double()) + ";\n";
   h += "};\n\n";
+  // Parameters by name without a table of member pointers: what calibration code (and the
+  // generated-code tests, which set every field) needs to walk Params.
+  h += "// Calls f(name, field) for each field of Params, in order: to set or list them by name.\n";
+  for (const char* constness : {"", "const "}) {
+    h +=
+        "template <class F>\nvoid visit_params(" + std::string(constness) + "Params& p, F&& f) {\n";
+    if (a.spec.parameters.empty()) h += "  (void)p;\n  (void)f;\n";
+    for (const auto& p : a.spec.parameters)
+      h += "  f(" + CodeBuilder::quote(p.name) + ", p." + p.name + ");\n";
+    h += "}\n";
+  }
+  h += "\n";
 
   {  // forward: T_0^n, column-major
     CodeBuilder b;

@@ -57,4 +57,54 @@ inline std::string random_arm_spec(uint64_t seed, bool odd_twists = false) {
          task + "]\n";
 }
 
+// 3 or 4 joints whose twists and joint offsets are parameters as well (alpha: tw1, theta: -th2,
+// one parameter possibly shared by several joints with either sign), for the tests that set
+// Params at run time (issue 19). Joint 1's twist and one joint's offset are always parameters.
+inline std::string random_angle_param_arm_spec(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto pick = [&](uint64_t n) { return static_cast<int>(rng() % n); };
+  auto value = [&] { return "0." + std::to_string(10 + pick(80)); };
+  const int n = 3 + pick(2);
+  const bool modified = pick(2);
+  std::string params, joints;
+  std::vector<std::string> twists, offsets;  // parameters defined so far
+  auto angle = [&](std::vector<std::string>& defined, const std::string& name, bool param) {
+    if (!param) {
+      const char* fixed[] = {"0", "90deg", "-90deg"};
+      return std::string(fixed[pick(3)]);
+    }
+    const std::string sign = pick(2) ? "" : "-";
+    if (!defined.empty() && pick(2)) return sign + defined[pick(defined.size())];
+    params += "  " + name + ": " + value() + "\n";
+    defined.push_back(name);
+    return sign + name;
+  };
+  auto length = [&](const std::string& name) -> std::string {
+    const int kind = pick(10);
+    if (kind < 3) return "0";
+    if (kind < 6) return value();
+    params += "  " + name + ": " + value() + "\n";
+    return name;
+  };
+  const int offset_joint = pick(n);
+  for (int i = 0; i < n; ++i) {
+    const std::string k = std::to_string(i + 1);
+    const bool prismatic = i > 0 && pick(5) == 0;
+    const std::string a = length("a" + k);
+    const std::string alpha = angle(twists, "tw" + k, i == 0 || pick(2));
+    const std::string d = prismatic ? "0" : length("d" + k);
+    const std::string theta = angle(offsets, "th" + k, i == offset_joint || pick(3) == 0);
+    joints += "  - {type: " + std::string(prismatic ? "prismatic" : "revolute") + ", a: " + a +
+              ", alpha: " + alpha + ", d: " + d + ", theta: " + theta +
+              (prismatic ? ", limits: [0.05, 0.5]" : "") + "}\n";
+  }
+  // Position rows first, as in random_arm_spec: a task a designer would choose.
+  const char* rows[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  std::string task;
+  for (int r = 0; r < n; ++r) task += std::string(r ? ", " : "") + rows[r];
+  return "name: random_angles_" + std::to_string(seed) +
+         "\nconvention: " + (modified ? "modified" : "standard") + "\nparameters:\n" + params +
+         "joints:\n" + joints + "task_rows: [" + task + "]\n";
+}
+
 }  // namespace kinegen::test

@@ -19,6 +19,22 @@ struct Params {
   double d7 = 0.126;
 };
 
+// Calls f(name, field) for each field of Params, in order: to set or list them by name.
+template <class F>
+void visit_params(Params& p, F&& f) {
+  f("d1", p.d1);
+  f("d3", p.d3);
+  f("d5", p.d5);
+  f("d7", p.d7);
+}
+template <class F>
+void visit_params(const Params& p, F&& f) {
+  f("d1", p.d1);
+  f("d3", p.d3);
+  f("d5", p.d5);
+  f("d7", p.d7);
+}
+
 // T_0^n: 16 values, column-major.
 template <class S>
 void forward(const S* q, const Params& p, S* T) {

@@ -17,6 +17,18 @@ struct Params {
   double RL4 = 0.45;
 };
 
+// Calls f(name, field) for each field of Params, in order: to set or list them by name.
+template <class F>
+void visit_params(Params& p, F&& f) {
+  f("D3", p.D3);
+  f("RL4", p.RL4);
+}
+template <class F>
+void visit_params(const Params& p, F&& f) {
+  f("D3", p.D3);
+  f("RL4", p.RL4);
+}
+
 // T_0^n: 16 values, column-major.
 template <class S>
 void forward(const S* q, const Params& p, S* T) {

@@ -18,6 +18,20 @@ struct Params {
   double d4 = 0.1;
 };
 
+// Calls f(name, field) for each field of Params, in order: to set or list them by name.
+template <class F>
+void visit_params(Params& p, F&& f) {
+  f("L1", p.L1);
+  f("L2", p.L2);
+  f("d4", p.d4);
+}
+template <class F>
+void visit_params(const Params& p, F&& f) {
+  f("L1", p.L1);
+  f("L2", p.L2);
+  f("d4", p.d4);
+}
+
 // T_0^n: 16 values, column-major.
 template <class S>
 void forward(const S* q, const Params& p, S* T) {

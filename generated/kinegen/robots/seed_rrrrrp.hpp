@@ -20,6 +20,24 @@ struct Params {
   double L4 = 0.08;
 };
 
+// Calls f(name, field) for each field of Params, in order: to set or list them by name.
+template <class F>
+void visit_params(Params& p, F&& f) {
+  f("H", p.H);
+  f("L1", p.L1);
+  f("L2", p.L2);
+  f("L3", p.L3);
+  f("L4", p.L4);
+}
+template <class F>
+void visit_params(const Params& p, F&& f) {
+  f("H", p.H);
+  f("L1", p.L1);
+  f("L2", p.L2);
+  f("L3", p.L3);
+  f("L4", p.L4);
+}
+
 // T_0^n: 16 values, column-major.
 template <class S>
 void forward(const S* q, const Params& p, S* T) {

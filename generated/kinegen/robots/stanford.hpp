@@ -17,6 +17,18 @@ struct Params {
   double d6 = 0.263;
 };
 
+// Calls f(name, field) for each field of Params, in order: to set or list them by name.
+template <class F>
+void visit_params(Params& p, F&& f) {
+  f("d2", p.d2);
+  f("d6", p.d6);
+}
+template <class F>
+void visit_params(const Params& p, F&& f) {
+  f("d2", p.d2);
+  f("d6", p.d6);
+}
+
 // T_0^n: 16 values, column-major.
 template <class S>
 void forward(const S* q, const Params& p, S* T) {

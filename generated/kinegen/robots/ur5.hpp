@@ -21,6 +21,26 @@ struct Params {
   double d6 = 0.0823;
 };
 
+// Calls f(name, field) for each field of Params, in order: to set or list them by name.
+template <class F>
+void visit_params(Params& p, F&& f) {
+  f("d1", p.d1);
+  f("a2", p.a2);
+  f("a3", p.a3);
+  f("d4", p.d4);
+  f("d5", p.d5);
+  f("d6", p.d6);
+}
+template <class F>
+void visit_params(const Params& p, F&& f) {
+  f("d1", p.d1);
+  f("a2", p.a2);
+  f("a3", p.a3);
+  f("d4", p.d4);
+  f("d5", p.d5);
+  f("d6", p.d6);
+}
+
 // T_0^n: 16 values, column-major.
 template <class S>
 void forward(const S* q, const Params& p, S* T) {
