@@ -13,6 +13,7 @@
 #include "support/robots.hpp"
 #include "support/unusual_arm.hpp"
 #include "symbolic/numeric_eval.hpp"
+#include "symbolic/ring.hpp"
 
 namespace kinegen::test {
 namespace {
@@ -136,29 +137,67 @@ TEST(ExactAngles, TinyTwistInAWristGivesFullRank) {
 }
 
 TEST(ExactAngles, CommensurableRadianTwistsKeepTheirIdentities) {
-  // 0.3 + 0.4 = 0.7 and -0.7: one base angle (0.1) carries all of them, so an identity such as
-  // Rx(0.3) Rx(0.4) Rx(-0.7) = I is exact in the ring: joints 1 and 4 then turn about one axis.
+  // 0.3, 0.4 and -0.7 rad are 3, 4 and -7 times 0.1: one (c, s) pair carries all of them, so the
+  // angle-addition identity cos(0.7) = cos(0.3) cos(0.4) - sin(0.3) sin(0.4) holds in the ring.
   const std::string spec =
       "name: commensurable\njoints:\n"
       "  - {type: revolute, alpha: 0.3}\n"
       "  - {type: revolute, alpha: 0.4}\n"
       "  - {type: revolute, alpha: -0.7}\n"
-      "  - {type: revolute}\n"
+      "  - {type: revolute, alpha: 5e-7, theta: 1e-6}\n"
       "task_rows: [wx, wy, wz]\n";
+  const RobotSpec parsed = parse_robot_spec_text(spec, "commensurable.yaml");
+  Ring ring(parsed);
+  auto [c3, s3] = ring.cos_sin(parsed.joints[0].alpha);
+  auto [c4, s4] = ring.cos_sin(parsed.joints[1].alpha);
+  auto [c7, s7] = ring.cos_sin(parsed.joints[2].alpha);
+  EXPECT_TRUE(ring.reduce(c7 - (c3 * c4 - s3 * s4)).is_zero());
+  EXPECT_TRUE(ring.reduce(s7 + (s3 * c4 + c3 * s4)).is_zero());  // -0.7: the sine changes sign
+  // 1e-6 = 2 * 5e-7 (another group: 0.7 / 5e-7 is too large a multiple to share a pair)
+  auto [ct, st] = ring.cos_sin(parsed.joints[3].alpha);
+  auto [cd, sd] = ring.cos_sin(parsed.joints[3].theta);
+  EXPECT_TRUE(ring.reduce(cd - (ct * ct - st * st)).is_zero());
+  EXPECT_TRUE(ring.reduce(sd - 2 * st * ct).is_zero());
+  // Numerically too, against std::cos and std::sin.
+  const std::vector<double> q(4, 0.0);
+  EXPECT_NEAR(ring.evaluate(c7, q), std::cos(0.7), 1e-15);
+  EXPECT_NEAR(ring.evaluate(s7, q), std::sin(-0.7), 1e-15);
+  EXPECT_NEAR(ring.evaluate(sd, q), std::sin(1e-6), 1e-20);
   const Analysis a = analyze_text(spec, "commensurable", true);
   EXPECT_EQ(a.generic_rank, quad_generic_rank(a.spec));
-  EXPECT_EQ(a.generic_rank, 3);
-  // The same twists with a parameter and its negation: one (c, s) pair for tw and -tw.
+
+  // A parameter and its negation share one pair: Rx(tw) Rx(-tw) is the identity in the ring.
   const std::string param_spec =
       "name: param_twists\nparameters: {tw: 0.7}\njoints:\n"
       "  - {type: revolute, alpha: tw}\n"
       "  - {type: revolute, alpha: -tw}\n"
       "  - {type: revolute}\n"
       "task_rows: [wx, wy, wz]\n";
+  const RobotSpec pp = parse_robot_spec_text(param_spec, "param_twists.yaml");
+  Ring pring(pp);
+  auto [cp, sp] = pring.cos_sin(pp.joints[0].alpha);
+  auto [cm, sm] = pring.cos_sin(pp.joints[1].alpha);
+  EXPECT_TRUE(pring.reduce(cp - cm).is_zero());
+  EXPECT_TRUE(pring.reduce(sp + sm).is_zero());
   const Analysis b = analyze_text(param_spec, "param_twists", true);
-  // Rx(tw) Rx(-tw) = I: axes 1, 2 and 3 are all z0 up to a rotation about it... the reference says.
   EXPECT_EQ(b.generic_rank, quad_generic_rank(b.spec));
   EXPECT_EQ(b.identically_singular, b.generic_rank < 3);
+}
+
+TEST(ExactAngles, FifteenDegreeMultiplesAreExact) {
+  // cos and sin of every multiple of 15deg, in sqrt(2) and sqrt(3), against std::cos / std::sin,
+  // and c^2 + s^2 = 1 exactly in the ring.
+  const RobotSpec parsed = parse_robot_spec_text(
+      "name: m15\njoints:\n  - {type: revolute}\ntask_rows: [wz]\n", "m15.yaml");
+  Ring ring(parsed);
+  for (int m = -24; m <= 24; ++m) {
+    auto [c, s] = ring.multiple_of_15deg(m);
+    EXPECT_TRUE(ring.reduce(c * c + s * s - 1).is_zero()) << m;
+    NumericEvaluator ev(ring);
+    const auto slots = ev.slots({0.0});
+    EXPECT_NEAR(NumericEvaluator::eval(ev.compile(c), slots), std::cos(m * M_PI / 12), 1e-15) << m;
+    EXPECT_NEAR(NumericEvaluator::eval(ev.compile(s), slots), std::sin(m * M_PI / 12), 1e-15) << m;
+  }
 }
 
 TEST(ExactAngles, TaskRowOrderGivesTheSignOfDet) {
@@ -183,15 +222,16 @@ TEST(ExactAngles, TaskRowOrderGivesTheSignOfDet) {
 // Seeded random arms with unusual constants: the generic rank, identically_singular and
 // sign * prod(factors) against the quad-precision reference. Arms whose analysis takes longer
 // than the budget are counted, not silently passed; most must finish.
-TEST(ExactAngles, RandomUnusualArmsMatchTheQuadReference) {
+void check_unusual_arms(uint64_t first_seed, int count, UnusualArmOptions options, int min_done,
+                        int min_square) {
   int done = 0, stopped = 0, square_checked = 0;
 #ifdef KINEGEN_SANITIZED
   const double budget = 10;  // the sanitized build runs the analysis about twice as slowly
 #else
   const double budget = 4;
 #endif
-  for (uint64_t seed = 1; seed <= 30; ++seed) {
-    const std::string text = unusual_arm_spec(seed);
+  for (uint64_t seed = first_seed; seed < first_seed + count; ++seed) {
+    const std::string text = unusual_arm_spec(seed, options);
     SCOPED_TRACE(text);
     Analysis a;
     try {
@@ -214,8 +254,19 @@ TEST(ExactAngles, RandomUnusualArmsMatchTheQuadReference) {
   }
   std::printf("unusual arms: %d analysed (%d with a factored det), %d stopped at the budget\n",
               done, square_checked, stopped);
-  EXPECT_GE(done, 24);
-  EXPECT_GE(square_checked, 5);
+  EXPECT_GE(done, min_done);
+  EXPECT_GE(square_checked, min_square);
+}
+
+TEST(ExactAngles, RandomUnusualArmsMatchTheQuadReference) { check_unusual_arms(1, 30, {}, 24, 5); }
+
+TEST(ExactAngles, RandomUnusualArmsWithAngleParametersMatchTheQuadReference) {
+  // Twists and offsets that are parameters (tw and -tw share one pair): the analysis holds for
+  // every value of them, so it must hold at the defaults the reference uses.
+  UnusualArmOptions o;
+  o.max_joints = 5;
+  o.angle_parameters = true;
+  check_unusual_arms(101, 12, o, 9, 3);
 }
 
 }  // namespace

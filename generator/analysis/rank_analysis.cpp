@@ -376,7 +376,8 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
         row.conditions.push_back(branch_statement(ring, sol.joint, row.branch_values));
         row.plain.push_back(row.conditions.back().plain);
       }
-      row.sample = group.front().sample;
+      // One row: the condition's own sample, as before the branch check (same bytes out).
+      row.sample = by_rank.size() == 1 && !sc.sample.empty() ? sc.sample : group.front().sample;
       ra.drops.push_back(row);
     }
   }
