@@ -98,3 +98,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)
 # Exactness on unusual arms (issue 18): checked against a quad-precision DH reference.
 kinegen_test(exact_angles_test exact_angles_test.cpp)
 target_link_libraries(exact_angles_test PRIVATE quadmath)
+
+# Singular samples and sets against the joint limits (issue 19 item 3).
+kinegen_test(joint_limits_test joint_limits_test.cpp)

@@ -150,6 +150,7 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
         std::max(a.generic_rank, exact_rank(ring, task, random_rational_point(ring, rng)).rank);
 
   const AxisSamples axes(ring, a.chain);
+  const JointBox box = joint_box(spec);  // where samples of singular sets are drawn
   a.roles = joint_roles(ring, [&](int i, int j) { return axes.parallel(i, j); });
   if (a.square) {
     budget_check("generic rank");
@@ -166,12 +167,12 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
       progress.phase("conditions");
       uint64_t seed = 1;
       for (const auto& f : a.factorization.factors)
-        a.conditions.push_back(describe_factor(ring, f, a.roles, seed++));
+        a.conditions.push_back(describe_factor(ring, f, a.roles, seed++, box));
     }
   }
   if (a.square && spec.dof() == 6) {
     progress.phase("block determinants");
-    a.blocks = analyze_blocks(ring, a.chain, a.det, a.det_frame, a.roles);
+    a.blocks = analyze_blocks(ring, a.chain, a.det, a.det_frame, a.roles, box);
   }
   if (a.generic_rank < static_cast<int>(std::min(task.size(), static_cast<size_t>(spec.dof()))) ||
       a.identically_singular) {
@@ -184,7 +185,7 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
         a.square
             ? a.det_frame.J
             : (task.size() == 6 ? choose_determinant_frame(ring, a.chain, spec.task_rows).J : task);
-    a.rank_drop = analyze_rank_drop(ring, J, a.generic_rank, a.roles);
+    a.rank_drop = analyze_rank_drop(ring, J, a.generic_rank, a.roles, box);
   }
   progress.finish();
   a.timings = progress.timings();

@@ -40,7 +40,7 @@ SymMatrix block(const SymMatrix& J, int r0, int c0) {
 
 std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, const ex& det,
                                             const DeterminantFrame& det_frame,
-                                            const JointRoles& roles) {
+                                            const JointRoles& roles, const JointBox& box) {
   const int n = static_cast<int>(chain.joint_op.size());
   if (n != 6) return std::nullopt;
   BlockAnalysis out;
@@ -121,9 +121,9 @@ std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, cons
   out.product_equals_det = ring.reduce(d11 * d22 - det).is_zero();
   uint64_t seed = 300;
   for (const auto& f : out.det_J11.factors)
-    out.J11_conditions.push_back(describe_factor(ring, f, roles, seed++));
+    out.J11_conditions.push_back(describe_factor(ring, f, roles, seed++, box));
   for (const auto& f : out.det_J22.factors)
-    out.J22_conditions.push_back(describe_factor(ring, f, roles, seed++));
+    out.J22_conditions.push_back(describe_factor(ring, f, roles, seed++, box));
   return out;
 }
 

@@ -22,6 +22,6 @@ struct BlockAnalysis {
 // For 6-joint arms with all six task rows; nullopt otherwise.
 std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, const ex& det,
                                             const DeterminantFrame& det_frame,
-                                            const JointRoles& roles);
+                                            const JointRoles& roles, const JointBox& box = {});
 
 }  // namespace kinegen

@@ -89,12 +89,18 @@ int rank_on(const Ring& ring, const SymMatrix& J, const std::vector<JointValue>&
   return r;
 }
 
-// A configuration: revolute joints uniform in (-pi, pi), prismatic joints at 0.2 m.
-std::vector<double> random_joint_values(const Ring& ring, std::mt19937_64& rng) {
+// A configuration: revolute joints uniform in (-pi, pi), prismatic joints at 0.2 m; joints with
+// limits in `box` uniform within them (samples that are printed).
+std::vector<double> random_joint_values(const Ring& ring, std::mt19937_64& rng,
+                                        const JointBox& box = {}) {
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   std::vector<double> q(ring.joints().size());
-  for (size_t j = 0; j < q.size(); ++j)
-    q[j] = ring.joints()[j].type == JointType::Revolute ? angle(rng) : 0.2;
+  for (size_t j = 0; j < q.size(); ++j) {
+    if (has_limits(box, static_cast<int>(j)))
+      q[j] = std::uniform_real_distribution<double>(box[j]->first, box[j]->second)(rng);
+    else
+      q[j] = ring.joints()[j].type == JointType::Revolute ? angle(rng) : 0.2;
+  }
   return q;
 }
 
@@ -187,7 +193,8 @@ int numeric_rank_at(const NumericMatrix& J, const std::vector<double>& q) {
 
 }  // namespace
 
-RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const JointRoles& roles) {
+RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const JointRoles& roles,
+                               const JointBox& box) {
   RankAnalysis ra;
   ra.rank = rank;
   const int m = static_cast<int>(J.size()), n = J.empty() ? 0 : static_cast<int>(J[0].size());
@@ -235,7 +242,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
         lj.det = f;
         uint64_t seed = 100 + lj.joint;
         for (const auto& g : f.factors)
-          lj.conditions.push_back(describe_factor(ring, g, roles, seed++));
+          lj.conditions.push_back(describe_factor(ring, g, roles, seed++, box));
         ra.locked.push_back(std::move(lj));
       };
       if (minor.is_zero() && locked_joints) add_locked(factor_in_ring(ring, minor));
@@ -286,13 +293,14 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   }
   uint64_t seed = 500;
   for (const auto& c : common) {
-    SingularCondition sc = describe_factor(ring, {c.expr, 1}, roles, seed++);
+    SingularCondition sc = describe_factor(ring, {c.expr, 1}, roles, seed++, box);
     RankDrop d;
     d.conditions.push_back(sc.solution.statement);
     d.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
     d.source = "common factor of the minors";
     d.cls = sc.cls;
     d.sample = sc.sample;
+    d.limits = sc.limits;
     d.rank = d.sample.empty() ? rank - 1 : numeric_rank_at(numeric_J, d.sample);
     ra.common_factors.push_back(sc);
     ra.drops.push_back(d);
@@ -428,8 +436,19 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       const std::string cls = classify_joint_set(ring, {j}, roles).cls;
       d.cls = d.cls.empty() || d.cls == cls ? cls : "other";
     }
-    d.sample = random_joint_values(ring, rng);
-    for (const auto& v : d.values) d.sample[v.joint] = kind_value(v.kind);
+    // Each joint at one of its merged values inside its limits (any turn), where there is one.
+    d.sample = random_joint_values(ring, rng, box);
+    bool limited = false, outside = false;
+    for (size_t i = 0; i < d.values.size(); ++i) {
+      const int j = d.values[i].joint;
+      std::optional<double> v;
+      for (Kind k : d.value_sets[i])
+        if (!v) v = value_within_limits(box, ring.joints()[j].type, j, kind_value(k));
+      limited |= has_limits(box, j);
+      outside |= !v;
+      d.sample[j] = v ? *v : kind_value(d.values[i].kind);
+    }
+    if (limited) d.limits = outside ? LimitsCheck::Outside : LimitsCheck::Inside;
     ra.drops.push_back(d);
   }
   ra.search_statement =

@@ -22,7 +22,8 @@ struct RankDrop {
   std::vector<double> sample;      // a configuration on the set
   std::vector<JointValue> values;  // joint-value search: the conjunction (one value per joint)
   std::vector<std::vector<JointValue::Kind>>
-      value_sets;  // per conjunction entry: the merged values
+      value_sets;                                // per conjunction entry: the merged values
+  LimitsCheck limits = LimitsCheck::NotLimited;  // where the set lies against the joint limits
 };
 
 struct LockedJoint {  // n > 6: the square sub-arm with one joint locked
@@ -42,6 +43,8 @@ struct RankAnalysis {
   std::vector<std::string> null_motion;
 };
 
-RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const JointRoles& roles);
+// box: samples inside these joint limits where the set meets them (empty: no limits).
+RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const JointRoles& roles,
+                               const JointBox& box = {});
 
 }  // namespace kinegen

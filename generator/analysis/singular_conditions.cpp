@@ -153,57 +153,127 @@ SolutionSet solve(const Ring& ring, const ex& f) {
   return out;
 }
 
-// A configuration on the zero set: random other joints, then a sign change along one joint.
-std::vector<double> sample_on(const Ring& ring, const ex& f, const SolutionSet& sol,
-                              uint64_t seed) {
+struct Sample {
+  std::vector<double> q;
+  LimitsCheck limits = LimitsCheck::NotLimited;
+};
+
+// A configuration on the zero set: random other joints, then a sign change along one joint. Every
+// joint with limits is drawn inside them; the joints of f too unless that finds no point there.
+// Without limits the draws are those of the search before limits were known (same output).
+Sample sample_on(const Ring& ring, const ex& f, const SolutionSet& sol, uint64_t seed,
+                 const JointBox& box) {
   const int n = static_cast<int>(ring.joints().size());
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ang(-M_PI, M_PI), ext(0.05, 0.5);
-  auto random_q = [&] {
+  auto js = ring.joints_in(f);
+  auto in_f = [&](int i) { return std::find(js.begin(), js.end(), i) != js.end(); };
+  const bool limited = std::any_of(js.begin(), js.end(), [&](int j) { return has_limits(box, j); });
+  // within_limits false: the joints of f from the default ranges (only the others in the box).
+  auto random_q = [&](bool within_limits) {
     std::vector<double> q(n);
-    for (int i = 0; i < n; ++i)
-      q[i] = ring.joints()[i].type == JointType::Revolute ? ang(rng) : ext(rng);
+    for (int i = 0; i < n; ++i) {
+      if (has_limits(box, i) && (within_limits || !in_f(i))) {
+        q[i] = std::uniform_real_distribution<double>(box[i]->first, box[i]->second)(rng);
+      } else {
+        q[i] = ring.joints()[i].type == JointType::Revolute ? ang(rng) : ext(rng);
+      }
+    }
     return q;
   };
   if (sol.kind == SolutionSet::Kind::JointValues && !sol.values.empty()) {
-    auto q = random_q();
+    auto q = random_q(true);
+    if (!limited) {
+      q[sol.joint] = sol.values[0];
+      return {q, LimitsCheck::NotLimited};
+    }
+    for (double v : sol.values)
+      if (auto w = value_within_limits(box, ring.joints()[sol.joint].type, sol.joint, v)) {
+        q[sol.joint] = *w;
+        return {q, LimitsCheck::Inside};
+      }
     q[sol.joint] = sol.values[0];
-    return q;
+    return {q, LimitsCheck::Outside};
   }
   if (sol.kind != SolutionSet::Kind::Implicit) return {};
-  auto js = ring.joints_in(f);
-  for (int attempt = 0; attempt < 40; ++attempt) {
-    auto q = random_q();
-    const int j = js[attempt % js.size()];
-    const bool rev = ring.joints()[j].type == JointType::Revolute;
-    const double lo = rev ? -M_PI : -2.0, hi = rev ? M_PI : 2.0;
-    auto g = [&](double x) {
-      q[j] = x;
-      return ring.evaluate(f, q);
-    };
-    const int N = 90;
-    double x0 = lo, g0 = g(lo);
-    for (int k = 1; k <= N; ++k) {
-      double x1 = lo + (hi - lo) * k / N, g1 = g(x1);
-      if ((g0 <= 0) != (g1 <= 0)) {
-        double a = x0, b = x1, ga = g0;
-        for (int it = 0; it < 80; ++it) {
-          double m = 0.5 * (a + b), gm = g(m);
-          if ((ga <= 0) == (gm <= 0))
-            a = m, ga = gm;
-          else
-            b = m;
+  auto search = [&](bool within_limits) -> std::vector<double> {
+    for (int attempt = 0; attempt < 40; ++attempt) {
+      auto q = random_q(within_limits);
+      const int j = js[attempt % js.size()];
+      const bool rev = ring.joints()[j].type == JointType::Revolute;
+      double lo = rev ? -M_PI : -2.0, hi = rev ? M_PI : 2.0;
+      if (within_limits && has_limits(box, j)) lo = box[j]->first, hi = box[j]->second;
+      auto g = [&](double x) {
+        q[j] = x;
+        return ring.evaluate(f, q);
+      };
+      const int N = 90;
+      double x0 = lo, g0 = g(lo);
+      for (int k = 1; k <= N; ++k) {
+        double x1 = lo + (hi - lo) * k / N, g1 = g(x1);
+        if ((g0 <= 0) != (g1 <= 0)) {
+          double a = x0, b = x1, ga = g0;
+          for (int it = 0; it < 80; ++it) {
+            double m = 0.5 * (a + b), gm = g(m);
+            if ((ga <= 0) == (gm <= 0))
+              a = m, ga = gm;
+            else
+              b = m;
+          }
+          q[j] = 0.5 * (a + b);
+          return q;
         }
-        q[j] = 0.5 * (a + b);
-        return q;
+        x0 = x1, g0 = g1;
       }
-      x0 = x1, g0 = g1;
     }
-  }
-  return {};
+    return {};
+  };
+  if (!limited) return {search(true), LimitsCheck::NotLimited};
+  if (auto q = search(true); !q.empty()) return {q, LimitsCheck::Inside};
+  // A point of the set outside the limits still shows where it lies (rank, plots), unprinted.
+  return {search(false), LimitsCheck::NoSampleInside};
 }
 
 }  // namespace
+
+JointBox joint_box(const RobotSpec& spec) {
+  JointBox box;
+  for (const auto& j : spec.joints) box.push_back(j.limits);
+  if (std::none_of(box.begin(), box.end(), [](const auto& l) { return l.has_value(); })) return {};
+  return box;
+}
+
+std::string limits_note(LimitsCheck c) {
+  switch (c) {
+    case LimitsCheck::Outside:
+      return "outside the joint limits";
+    case LimitsCheck::NoSampleInside:
+      return "no sample found inside the joint limits";
+    case LimitsCheck::NotLimited:
+    case LimitsCheck::Inside:
+      break;
+  }
+  return "";
+}
+
+bool has_limits(const JointBox& box, int joint) {
+  return joint >= 0 && joint < static_cast<int>(box.size()) && box[joint].has_value();
+}
+
+std::optional<double> value_within_limits(const JointBox& box, JointType type, int joint,
+                                          double v) {
+  if (!has_limits(box, joint)) return v;
+  constexpr double tol = 1e-12;
+  const auto [lo, hi] = *box[joint];
+  auto inside = [&](double x) { return x >= lo - tol && x <= hi + tol; };
+  if (inside(v)) return std::clamp(v, lo, hi);
+  if (type == JointType::Prismatic) return std::nullopt;
+  // The least turn of v at or above lo, and its neighbours against rounding in the division.
+  const double k = std::ceil((lo - v) / (2 * M_PI));
+  for (double dk : {0.0, -1.0, 1.0})
+    if (const double w = v + 2 * M_PI * (k + dk); inside(w)) return std::clamp(w, lo, hi);
+  return std::nullopt;
+}
 
 JointRoles joint_roles(const Ring& ring, const std::function<bool(int, int)>& axes_parallel) {
   JointRoles r;
@@ -259,7 +329,7 @@ JointSetClass classify_joint_set(const Ring& ring, const std::vector<int>& js,
 }
 
 SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRoles& roles,
-                                  uint64_t seed) {
+                                  uint64_t seed, const JointBox& box) {
   SingularCondition c;
   c.factor = f;
   c.display = rewrite_angle_sums(ring, f.expr);
@@ -275,7 +345,9 @@ SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRo
     c.class_rule = k.rule;
   }
   c.solution = solve(ring, c.display);
-  c.sample = sample_on(ring, c.display, c.solution, seed);
+  Sample s = sample_on(ring, c.display, c.solution, seed, box);
+  c.sample = std::move(s.q);
+  c.limits = s.limits;
   return c;
 }
 

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "symbolic/factorization.hpp"
@@ -21,13 +23,38 @@ struct SolutionSet {
   Statement statement;         // "q5 in {0, pi}", "never, unless a2 = 0", "implicit surface"
 };
 
+// The spec's joint limits, one entry per joint (radians or metres), nullopt where a joint has
+// none; empty where no joint has limits. Samples of singular sets are drawn inside them.
+using JointBox = std::vector<std::optional<std::pair<double, double>>>;
+JointBox joint_box(const RobotSpec& spec);
+
+// Where a singular set lies with respect to the joint limits. Only a set of exact joint values can
+// be proven to miss the limits; for an implicit set the search can only fail to find a point.
+enum class LimitsCheck {
+  NotLimited,      // no joint the set involves has limits (or there is no set of configurations)
+  Inside,          // the set meets the limits: its sample lies inside them
+  Outside,         // every value of a joint the set fixes (any turn of it) is outside its limits
+  NoSampleInside,  // an implicit set on which the search found no point inside the limits
+};
+// "outside the joint limits", "no sample found inside the joint limits"; empty for the others.
+std::string limits_note(LimitsCheck c);
+bool has_limits(const JointBox& box, int joint);
+// v itself, or v plus whole turns for a revolute joint, inside the joint's limits; nullopt where
+// there is none. A value within 1e-12 of a limit counts as on it (rounding of v), and is moved
+// onto it, so that the value returned is never outside.
+std::optional<double> value_within_limits(const JointBox& box, JointType type, int joint, double v);
+
 struct SingularCondition {
   RingFactor factor;
   ex display;              // factor with angle sums, for printing (equal to factor.expr)
   std::string cls;         // constant | parameter | wrist | elbow | shoulder | other
   std::string class_rule;  // the rule that gave the class, in words
   SolutionSet solution;
-  std::vector<double> sample;  // a singular configuration (empty where there is none)
+  // A singular configuration (empty where there is none): inside the joint limits unless `limits`
+  // says the set misses them or no point inside was found (then the joints the set involves are
+  // not restricted, and the reports do not print it as a sample).
+  std::vector<double> sample;
+  LimitsCheck limits = LimitsCheck::NotLimited;
 };
 
 // Joint roles used by the classification, stated in the output.
@@ -48,7 +75,8 @@ struct JointSetClass {
 JointSetClass classify_joint_set(const Ring& ring, const std::vector<int>& js,
                                  const JointRoles& roles);
 
+// box: samples inside these limits where the set meets them (empty: no limits).
 SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRoles& roles,
-                                  uint64_t seed);
+                                  uint64_t seed, const JointBox& box = {});
 
 }  // namespace kinegen

@@ -26,6 +26,25 @@ const char* solution_kind(SolutionSet::Kind k) {
   return "";
 }
 
+// "within_limits" (true: the sample is inside the joint limits; false: the set is proven to miss
+// them; null: no point inside them was found) and "limits_note", only for sets that involve a joint
+// with limits.
+void limits_keys(JsonWriter& w, LimitsCheck c) {
+  if (c == LimitsCheck::NotLimited) return;
+  w.key("within_limits");
+  if (c == LimitsCheck::NoSampleInside)
+    w.null();
+  else
+    w.value(c == LimitsCheck::Inside);
+  w.key("limits_note")
+      .value(c == LimitsCheck::Inside ? "the sample is inside the joint limits" : limits_note(c));
+}
+
+// Samples inside the joint limits, or where the set involves no joint with limits, are printed.
+bool printed_sample(const std::vector<double>& sample, LimitsCheck c) {
+  return !sample.empty() && (c == LimitsCheck::NotLimited || c == LimitsCheck::Inside);
+}
+
 void doubles(JsonWriter& w, const std::vector<double>& v) {
   w.begin_array();
   for (double x : v) w.number(fmt_double(x));
@@ -73,6 +92,7 @@ void factorization_keys(JsonWriter& w, Analysis& a, int sign,
     }
     w.key("statement").value(c.solution.statement.text);
     w.end_object();
+    limits_keys(w, c.limits);
     w.end_object();
   }
   w.end_array();
@@ -147,7 +167,7 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
   w.key("samples").begin_array();
   if (a.rank_drop)
     for (const auto& d : a.rank_drop->drops) {
-      if (d.sample.empty()) continue;
+      if (!printed_sample(d.sample, d.limits)) continue;
       w.begin_object();
       std::string cond;
       for (const auto& p : d.plain) cond += (cond.empty() ? "" : " = ") + p;
@@ -159,7 +179,7 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
       w.end_object();
     }
   for (auto& c : a.conditions) {
-    if (c.sample.empty()) continue;
+    if (!printed_sample(c.sample, c.limits)) continue;
     w.begin_object();
     w.key("condition").value(print_polynomial(ring, c.display, Notation::Plain));
     w.key("q");
@@ -185,6 +205,7 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
       strings(w, st);
       w.key("class").value(d.cls);
       w.key("source").value(d.source);
+      limits_keys(w, d.limits);
       w.end_object();
     }
   } else {
@@ -198,6 +219,7 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
       strings(w, {c.solution.statement.text});
       w.key("class").value(c.cls);
       w.key("source").value("factor of det J");
+      limits_keys(w, c.limits);
       w.end_object();
     }
   }

@@ -53,7 +53,7 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
     s += "\\begin{tabular}{lll}\nfactor & singular when & class \\\\ \\hline\n";
     for (auto& c : a.conditions)
       s += "$" + print_factor(ring, c.display, c.factor.power, Notation::Latex) + "$ & $" +
-           c.solution.statement.latex + "$ & " + c.cls + " \\\\\n";
+           c.solution.statement.latex + "$" + limits_suffix(c.limits) + " & " + c.cls + " \\\\\n";
     s += "\\end{tabular}\n";
   }
   auto product = [&](const RingFactorization& f, const std::vector<SingularCondition>& cs) {
@@ -76,7 +76,8 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
     for (const auto& d : a.rank_drop->drops) {
       std::string c;
       for (const auto& x : d.conditions) c += (c.empty() ? "" : " \\wedge ") + x.latex;
-      s += "\\item $" + c + "$ (rank " + std::to_string(d.rank) + ")\n";
+      s += "\\item $" + c + "$ (rank " + std::to_string(d.rank) + ")" + limits_suffix(d.limits) +
+           "\n";
     }
     s += "\\end{itemize}\n";
     for (const auto& lj : a.rank_drop->locked)

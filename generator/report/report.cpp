@@ -60,5 +60,10 @@ std::string task_row_list(const Analysis& a, const std::string& sep) {
   return s;
 }
 
+std::string limits_suffix(LimitsCheck c) {
+  const std::string note = limits_note(c);
+  return note.empty() ? "" : " (" + note + ")";
+}
+
 }  // namespace report_detail
 }  // namespace kinegen

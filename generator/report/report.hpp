@@ -27,6 +27,9 @@ double sigma_min_at(const Analysis& a, const std::vector<double>& q);
 int numeric_rank_at(const Analysis& a, const std::vector<double>& q);  // of the task J, SVD
 std::string joint_types(const Analysis& a);                            // "RRRRRP"
 std::string task_row_list(const Analysis& a, const std::string& sep);
+// " (outside the joint limits)" and the like, where a set involves a joint with limits and does
+// not meet them (or no point of it inside them was found); empty otherwise.
+std::string limits_suffix(LimitsCheck c);
 }  // namespace report_detail
 
 }  // namespace kinegen

@@ -141,7 +141,8 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     int k = 1;
     for (auto& c : a.conditions) {
       std::string f = print_factor(ring, c.display, c.factor.power, Notation::Text);
-      t.push_back({std::to_string(k++), f, c.solution.statement.text, c.cls});
+      t.push_back(
+          {std::to_string(k++), f, c.solution.statement.text + limits_suffix(c.limits), c.cls});
     }
     o.table({"#", "factor", "singular when", "class"}, t);
     o.line("");
@@ -151,6 +152,11 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     for (size_t ci = 0; ci < a.conditions.size(); ++ci) {
       const auto& c = a.conditions[ci];
       if (c.sample.empty()) continue;
+      // A configuration outside the limits is no sample the arm can reach: said, not printed.
+      if (!limits_note(c.limits).empty()) {
+        st.push_back({std::to_string(ci + 1), "none: " + limits_note(c.limits), "-"});
+        continue;
+      }
       std::string q;
       for (size_t i = 0; i < c.sample.size(); ++i) {
         char buf[32];
@@ -224,6 +230,7 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     for (const auto& d : r.drops) {
       std::string cond;
       for (const auto& c : d.conditions) cond += (cond.empty() ? "" : " and ") + c.text;
+      cond += limits_suffix(d.limits);
       t.push_back({std::to_string(k++), cond, std::to_string(d.rank), d.cls, d.source});
     }
     if (!t.empty()) o.table({"#", "rank drops where", "rank", "class", "found by"}, t);
