@@ -104,3 +104,6 @@ target_link_libraries(exact_angles_test PRIVATE quadmath)
 if(KINEGEN_SANITIZE)
   target_compile_definitions(exact_angles_test PRIVATE KINEGEN_SANITIZED=1)
 endif()
+
+# Singular samples and sets against the joint limits (issue 19 item 3).
+kinegen_test(joint_limits_test joint_limits_test.cpp)
