@@ -386,6 +386,19 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       }
       // One row: the condition's own sample, as before the branch check (same bytes out).
       row.sample = by_rank.size() == 1 && !sc.sample.empty() ? sc.sample : group.front().sample;
+      if (by_rank.size() > 1 && !box.empty()) {
+        // A split row stands for its own branches: inside the limits where one of them is (the
+        // sample moves there, the other joints into their limits), else outside them.
+        const JointType type = ring.joints()[sol.joint].type;
+        std::optional<double> inside;
+        for (const auto& b : group)
+          if (!inside) inside = value_within_limits(box, type, sol.joint, b.value);
+        row.sample = random_joint_values(ring, branch_rng, box);
+        row.sample[sol.joint] = inside ? *inside : group.front().value;
+        row.limits = !has_limits(box, sol.joint) ? sc.limits
+                     : inside                    ? LimitsCheck::Inside
+                                                 : LimitsCheck::Outside;
+      }
       ra.drops.push_back(row);
     }
   }
