@@ -193,8 +193,6 @@ std::pair<ex, ex> Ring::cos_sin(const AngleValue& a) {
     const std::string arg = pi_multiple_text(k, false);
     const int i =
         constant_pair(arg, arg, pi_multiple_text(k, true), k.to_double() * M_PI, "", true);
-    if (std::find(inexact_angles_.begin(), inexact_angles_.end(), a.text) == inexact_angles_.end())
-      inexact_angles_.push_back(a.text);
     return {trig_[i].c, trig_[i].s};
   }
   if (a.kind == AngleValue::Kind::Param) {

@@ -61,8 +61,6 @@ class Ring {
   bool is_algebraic_constant(const ex& sym) const;
   // A number: rational, or in Q(sqrt(2), sqrt(3)) (no joint or parameter symbol in it).
   bool is_number(const ex& e) const;
-  // Constant angles whose cos and sin are not known exactly (TrigPair::inexact), as written.
-  const std::vector<std::string>& inexact_angles() const { return inexact_angles_; }
   // cos and sin of m * 15 degrees, exactly (in sqrt(2), sqrt(3)).
   std::pair<ex, ex> multiple_of_15deg(int m);
   const symbol& parameter(const std::string& name) const;
@@ -105,7 +103,6 @@ class Ring {
   };
   std::vector<RadianGroup> radian_groups_;
   std::vector<AlgebraicConstant> algebraic_;
-  std::vector<std::string> inexact_angles_;
 
   std::vector<JointVariable> joints_;
   std::vector<TrigPair> trig_;
