@@ -6,7 +6,10 @@ find_program(KINEGEN_CLANGXX NAMES clang++ clang++-14)
 # The reference DH table of a spec at parameters a test chooses (the parameter tests).
 add_library(kinegen_test_spec_table STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/spec_table.cpp)
 target_include_directories(kinegen_test_spec_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kinegen_test_spec_table PUBLIC kinegen::runtime PRIVATE kinegen_core)
+# kinegen_core PUBLIC: its interface source (the sanitizer defaults, under KINEGEN_SANITIZE) must be
+# compiled into each test executable itself; from inside this static library the linker would
+# never pull it in, and CLN's static allocations would fail every test under LeakSanitizer.
+target_link_libraries(kinegen_test_spec_table PUBLIC kinegen::runtime kinegen_core)
 target_compile_options(kinegen_test_spec_table PRIVATE ${KINEGEN_WARNINGS})
 target_compile_definitions(kinegen_test_spec_table PRIVATE KINEGEN_ROBOTS_DIR="${KINEGEN_ROBOTS_DIR}")
 
