@@ -3,6 +3,7 @@
 
 #include <ginac/ginac.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +48,15 @@ struct JointSpec {
   SourcePos pos;
 };
 
+// A constant transform as written (`base:`, `tool:`): {xyz: [x, y, z], rpy: [roll, pitch, yaw]},
+// the URDF origin's meaning: T = Trans(x, y, z) * Rz(yaw) * Ry(pitch) * Rx(roll). Lengths and
+// angles in the spec's value grammar (exact numbers, parameter names, 90deg, pi/2).
+struct FrameSpec {
+  std::array<LengthValue, 3> xyz;
+  std::array<AngleValue, 3> rpy;
+  SourcePos pos;
+};
+
 struct ParameterSpec {
   std::string name;
   GiNaC::numeric value;  // exact
@@ -63,6 +73,8 @@ struct RobotSpec {
   std::vector<ParameterSpec> parameters;
   std::vector<JointSpec> joints;
   std::vector<int> task_rows;  // indices into kTaskRowNames, in the spec's order
+  // World frame to the first joint's base frame, and last link frame to the tool point.
+  std::optional<FrameSpec> base, tool;
   std::string source_text;     // the file's bytes, for hashing
   // Problems that do not stop the analysis (a parameter defined but never used, say), each a
   // complete line "FILE:LINE:COL: warning: ..."; the CLI prints them on stderr.
