@@ -22,6 +22,7 @@
 
 #include "analysis/analysis.hpp"
 #include "codegen/emit_robot.hpp"
+#include "spec/dh_model.hpp"
 #include "spec/spec_parser.hpp"
 #include "symbolic/chain.hpp"
 #include "symbolic/kinematics.hpp"
@@ -112,10 +113,10 @@ int main(int argc, char** argv) {
         s.add("parse", ms_since(t0));
         kinegen::Analysis a;
         if (fkj_only) {
-          a.spec = spec;
-          a.ring = std::make_unique<kinegen::Ring>(spec);
+          a.model = kinegen::dh_arm_model(spec);
+          a.ring = std::make_unique<kinegen::Ring>(a.model);
           auto t = Clock::now();
-          a.chain = kinegen::lower_to_chain(spec, *a.ring);
+          a.chain = kinegen::lower_to_chain(a.model, *a.ring);
           a.frames = kinegen::link_frames(*a.ring, a.chain);
           s.add("forward kinematics", ms_since(t));
           t = Clock::now();
@@ -126,7 +127,7 @@ int main(int argc, char** argv) {
           kinegen::AnalysisOptions opt;
           opt.quiet = true;
           opt.max_seconds = max_seconds;
-          a = kinegen::analyze(spec, opt);
+          a = kinegen::analyze(kinegen::dh_arm_model(spec), opt);
           for (const auto& [phase, seconds] : a.timings) s.add(phase, seconds * 1e3);
         }
         const auto te = Clock::now();

@@ -1,5 +1,7 @@
 add_library(kinegen_core STATIC
   spec/spec_parser.cpp
+  spec/dh_model.cpp
+  model/arm_model.cpp
   symbolic/ring.cpp
   symbolic/chain.cpp
   symbolic/kinematics.cpp

@@ -9,6 +9,7 @@
 #include "analysis/analysis.hpp"
 #include "analysis/budget.hpp"
 #include "spec/spec_parser.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/quad_reference.hpp"
 #include "support/robots.hpp"
 #include "support/unusual_arm.hpp"
@@ -147,7 +148,7 @@ TEST(ExactAngles, CommensurableRadianTwistsKeepTheirIdentities) {
       "  - {type: revolute, alpha: 5e-7, theta: 1e-6}\n"
       "task_rows: [wx, wy, wz]\n";
   const RobotSpec parsed = parse_robot_spec_text(spec, "commensurable.yaml");
-  Ring ring(parsed);
+  Ring ring(dh_arm_model(parsed));
   auto [c3, s3] = ring.cos_sin(parsed.joints[0].alpha);
   auto [c4, s4] = ring.cos_sin(parsed.joints[1].alpha);
   auto [c7, s7] = ring.cos_sin(parsed.joints[2].alpha);
@@ -189,7 +190,7 @@ TEST(ExactAngles, FifteenDegreeMultiplesAreExact) {
   // and c^2 + s^2 = 1 exactly in the ring.
   const RobotSpec parsed = parse_robot_spec_text(
       "name: m15\njoints:\n  - {type: revolute}\ntask_rows: [wz]\n", "m15.yaml");
-  Ring ring(parsed);
+  Ring ring(dh_arm_model(parsed));
   for (int m = -24; m <= 24; ++m) {
     auto [c, s] = ring.multiple_of_15deg(m);
     EXPECT_TRUE(ring.reduce(c * c + s * s - 1).is_zero()) << m;

@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 
+#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "report/report.hpp"
 #include "support/random_limited_arm.hpp"

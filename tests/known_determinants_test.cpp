@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "support/robots.hpp"
 

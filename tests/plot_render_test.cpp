@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "plot/plot.hpp"
 #include "plot/svg.hpp"

@@ -12,6 +12,7 @@
 #include <kinegen/runtime/reference.hpp>
 #include <sstream>
 
+#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "plot/analysis_plots.hpp"
 #include "plot/plot.hpp"
@@ -40,10 +41,10 @@ plot::PlotRequest request(const Analysis& a, const std::string& x, const std::st
                           std::vector<Fixed> fixed = {},
                           std::optional<plot::Measure> m = std::nullopt, int res = 120) {
   plot::PlotRequest r;
-  r.x = plot::find_joint(a.spec, x, "--x");
-  r.y = plot::find_joint(a.spec, y, "--y");
-  r.fixed.resize(a.spec.dof());
-  for (auto& f : fixed) r.fixed[plot::find_joint(a.spec, f.joint, "--fix")] = f.value;
+  r.x = plot::find_joint(a.model, x, "--x");
+  r.y = plot::find_joint(a.model, y, "--y");
+  r.fixed.resize(a.model.dof());
+  for (auto& f : fixed) r.fixed[plot::find_joint(a.model, f.joint, "--fix")] = f.value;
   r.measure = m;
   r.nx = r.ny = res;
   r.csv = true;
@@ -622,7 +623,7 @@ TEST(PlotSvg, AnalysisPlotPairs) {
   auto names = [](Analysis& a) {
     std::vector<std::string> out;
     for (auto [x, y] : analysis_plot_pairs(a))
-      out.push_back(a.spec.joints[x].name + "," + a.spec.joints[y].name);
+      out.push_back(a.model.joints[x].name + "," + a.model.joints[y].name);
     return out;
   };
   Analysis seed = analysis_of("seed_rrrrrp");

@@ -6,6 +6,7 @@
 #include <kinegen/runtime/reference.hpp>
 #include <random>
 
+#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "support/robots.hpp"
 #include "symbolic/numeric_eval.hpp"

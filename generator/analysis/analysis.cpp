@@ -21,10 +21,11 @@ struct Axis {
 std::vector<Axis> axes_at(const Ring& ring, const Chain& chain, const std::vector<Transform>& rel,
                           const std::vector<double>& q) {
   std::vector<Axis> out;
-  for (int op : chain.joint_op) {
+  for (size_t j = 0; j < chain.joint_op.size(); ++j) {
+    const int op = chain.joint_op[j], axis = chain.joint_axis(static_cast<int>(j));
     Axis a;
     for (int k = 0; k < 3; ++k) {
-      a.z[k] = ring.evaluate(rel[op].R[k][2], q);
+      a.z[k] = ring.evaluate(rel[op].R[k][axis], q);
       a.o[k] = ring.evaluate(rel[op].p[k], q);
     }
     out.push_back(a);
@@ -122,13 +123,13 @@ std::string Analysis::pose_name(int pose) const {
   return "pose " + std::to_string(pose);
 }
 
-Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
+Analysis analyze(const ArmModel& spec, const AnalysisOptions& opt) {
   // Checked in the long loops and between phases; its messages advise on this spec.
   const Budget budget(opt.max_seconds, opt.max_terms, budget_advice(spec));
   const Budget::Scope budget_scope(budget);
   Progress progress(opt.quiet);
   Analysis a;
-  a.spec = spec;
+  a.model = spec;
   a.ring = std::make_unique<Ring>(spec);
   Ring& ring = *a.ring;
 

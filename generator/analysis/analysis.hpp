@@ -29,7 +29,7 @@ struct AnalysisOptions {
 };
 
 struct Analysis {
-  RobotSpec spec;
+  ArmModel model;
   std::unique_ptr<Ring> ring;  // owns the symbols every expression below refers to
   Chain chain;
   std::vector<Transform> frames;  // T_0^i, i = 1..n, base frame
@@ -49,6 +49,6 @@ struct Analysis {
   std::string pose_name(int pose) const;  // "frame 3", "tool frame", "joint 4 axis frame"
 };
 
-Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt = {});
+Analysis analyze(const ArmModel& spec, const AnalysisOptions& opt = {});
 
 }  // namespace kinegen

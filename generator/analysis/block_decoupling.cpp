@@ -69,7 +69,8 @@ std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, cons
       std::vector<Line> L;
       for (int j = 3; j < 6; ++j) {
         const Transform& A = base[chain.joint_op[j]];
-        L.push_back({eval3({A.R[0][2], A.R[1][2], A.R[2][2]}), eval3(A.p)});
+        const int ax = chain.joint_axis(j);
+        L.push_back({eval3({A.R[0][ax], A.R[1][ax], A.R[2][ax]}), eval3(A.p)});
       }
       auto c = meet(L[0], L[1]);
       if (!c) c = meet(L[1], L[2]);

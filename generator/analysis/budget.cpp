@@ -36,7 +36,7 @@ std::string budget_advice() {
          "fewer task_rows (e.g. task_rows: [vx, vy, vz]) so that J is smaller, or raise the limit";
 }
 
-std::string budget_advice(const RobotSpec& spec) {
+std::string budget_advice(const ArmModel& spec) {
   // What makes the expressions large: each length parameter is one more symbol, each constant
   // angle other than a multiple of 90deg brings its own sine and cosine symbols (ring.cpp), and
   // each task row is one more row of J. Advice about anything the spec does not have misleads.
@@ -53,11 +53,11 @@ std::string budget_advice(const RobotSpec& spec) {
       odd_angles.insert((v.kind == AngleValue::Kind::PiMultiple ? "pi*" : "") +
                         (std::ostringstream() << v.number).str());
   };
-  for (const auto& j : spec.joints) {
-    use_length(j.a);
-    use_length(j.d);
-    use_angle(j.alpha);
-    use_angle(j.theta);
+  for (const ChainOp& op : spec.ops) {
+    if (op.is_rotation())
+      use_angle(op.angle);
+    else
+      use_length(op.length);
   }
   std::vector<std::string> items;
   if (!lengths.empty()) {

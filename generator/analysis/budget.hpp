@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "spec/robot_spec.hpp"
+#include "model/arm_model.hpp"
 
 namespace kinegen {
 
@@ -37,7 +37,7 @@ inline constexpr double kDefaultMaxSeconds = 600;
 // constant angles, fewer task rows where it has more than three (or more than its joints); and
 // always "or raise the limit".
 std::string budget_advice();
-std::string budget_advice(const RobotSpec& spec);
+std::string budget_advice(const ArmModel& spec);
 
 class Budget {
  public:

@@ -236,7 +236,7 @@ Sample sample_on(const Ring& ring, const ex& f, const SolutionSet& sol, uint64_t
 
 }  // namespace
 
-JointBox joint_box(const RobotSpec& spec) {
+JointBox joint_box(const ArmModel& spec) {
   JointBox box;
   for (const auto& j : spec.joints) box.push_back(j.limits);
   if (std::none_of(box.begin(), box.end(), [](const auto& l) { return l.has_value(); })) return {};

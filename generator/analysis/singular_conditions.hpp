@@ -26,7 +26,7 @@ struct SolutionSet {
 // The spec's joint limits, one entry per joint (radians or metres), nullopt where a joint has
 // none; empty where no joint has limits. Samples of singular sets are drawn inside them.
 using JointBox = std::vector<std::optional<std::pair<double, double>>>;
-JointBox joint_box(const RobotSpec& spec);
+JointBox joint_box(const ArmModel& spec);
 
 // Where a singular set lies with respect to the joint limits. Only a set of exact joint values can
 // be proven to miss the limits; for an implicit set the search can only fail to find a point.

@@ -6,6 +6,7 @@
 
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
+#include "spec/dh_model.hpp"
 #include "spec/spec_parser.hpp"
 
 namespace kinegen::cli {
@@ -51,13 +52,13 @@ bool parse_limit_option(const std::vector<std::string>& args, size_t& i, Limits&
                    v + "'");
 }
 
-RobotSpec read_spec(const std::string& path) {
-  RobotSpec spec = parse_robot_spec_file(path);
+ArmModel read_model(const std::string& path) {
+  const RobotSpec spec = parse_robot_spec_file(path);
   for (const auto& w : spec.warnings) std::fprintf(stderr, "%s\n", w.c_str());
-  return spec;
+  return dh_arm_model(spec);
 }
 
-Analysis analyze_within_limits(const RobotSpec& spec, AnalysisOptions options,
+Analysis analyze_within_limits(const ArmModel& spec, AnalysisOptions options,
                                const Limits& limits) {
   options.max_seconds = limits.max_seconds;
   options.max_terms = limits.max_terms;

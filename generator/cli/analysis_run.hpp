@@ -7,7 +7,7 @@
 
 #include "analysis/analysis.hpp"
 #include "analysis/budget.hpp"
-#include "spec/robot_spec.hpp"
+#include "model/arm_model.hpp"
 
 namespace kinegen::cli {
 
@@ -24,16 +24,16 @@ struct Limits {
 // Parses --max-seconds / --max-terms at args[i] (moving i past the value); false for other options.
 bool parse_limit_option(const std::vector<std::string>& args, size_t& i, Limits& limits);
 
-// The spec's warnings (unused parameters, ...) go to stderr, even with --quiet: they point at
-// typos.
-RobotSpec read_spec(const std::string& path);
+// The robot description at `path` as an arm model. The spec's warnings (unused parameters, ...)
+// go to stderr, even with --quiet: they point at typos.
+ArmModel read_model(const std::string& path);
 
 // How long after --max-seconds the watchdog ends a run that the budget checks have not stopped.
 inline constexpr double kWatchdogGraceSeconds = 0.25;
 
 // analyze() under a hard deadline a little past --max-seconds: the budget checks stop it at the
 // limit, the watchdog ends the process (status 3) if one GiNaC call runs on past it.
-Analysis analyze_within_limits(const RobotSpec& spec, AnalysisOptions options,
+Analysis analyze_within_limits(const ArmModel& model, AnalysisOptions options,
                                const Limits& limits);
 
 }  // namespace kinegen::cli

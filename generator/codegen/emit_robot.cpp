@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
 #include <string_view>
 
 #include "codegen/code_builder.hpp"
 #include "symbolic/canonical.hpp"
+#include "symbolic/chain_algorithm.hpp"
 #include "version.hpp"
 
 namespace kinegen {
@@ -18,17 +20,11 @@ using namespace GiNaC;
 
 namespace {
 
-using Kind = ElementaryTransform::Kind;
-
 uint64_t fnv1a(const std::string& s) {
   uint64_t h = 1469598103934665603ull;
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
   return h;
 }
-
-struct CPose {
-  CodeValue R[3][3], p[3];
-};
 
 // Turns ring polynomials into folded code, walking terms in canonical order (never GiNaC's
 // hash order) so that the same spec always gives the same code.
@@ -76,37 +72,32 @@ class Lowering {
   std::map<ex, std::pair<std::string, bool>, ex_is_less> names_;
 };
 
-CPose identity() {
-  CPose P;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) P.R[r][c] = CodeBuilder::num(r == c ? 1 : 0);
-    P.p[r] = CodeBuilder::num(0);
+// Code values as an algebra for the chain algorithm: every product and sum one folded temporary.
+struct CodeAlgebra {
+  using Value = CodeValue;
+  CodeBuilder& b;
+  Lowering& low;
+  CodeValue zero() const { return CodeBuilder::num(0); }
+  CodeValue one() const { return CodeBuilder::num(1); }
+  CodeValue add(const CodeValue& x, const CodeValue& y) const { return b.add(x, y); }
+  CodeValue sub(const CodeValue& x, const CodeValue& y) const { return b.sub(x, y); }
+  CodeValue mul(const CodeValue& x, const CodeValue& y) const { return b.mul(x, y); }
+  CodeValue neg(const CodeValue& x) const { return b.neg(x); }
+  CodeValue finish(const CodeValue& x) const { return x; }
+  CodeValue cos_of(const ElementaryTransform& e) const { return low.value(e.c); }
+  CodeValue sin_of(const ElementaryTransform& e) const { return low.value(e.s); }
+  CodeValue length_of(const ElementaryTransform& e) const { return low.value(e.length); }
+  CodeValue rate(int joint) const {
+    return CodeBuilder::sym("qd[" + std::to_string(joint) + "]", false);
   }
-  return P;
-}
+};
 
-CPose apply(CodeBuilder& b, Lowering& low, const CPose& A, const ElementaryTransform& e) {
-  CPose B = A;
-  if (e.kind == Kind::Rz || e.kind == Kind::Rx) {
-    const int i = e.kind == Kind::Rz ? 0 : 1, j = i + 1;
-    CodeValue c = low.value(e.c), s = low.value(e.s);
-    for (int r = 0; r < 3; ++r) {
-      B.R[r][i] = b.add(b.mul(A.R[r][i], c), b.mul(A.R[r][j], s));
-      B.R[r][j] = b.sub(b.mul(A.R[r][j], c), b.mul(A.R[r][i], s));
-    }
-  } else {
-    const int col = e.kind == Kind::Tx ? 0 : 2;
-    CodeValue len = low.value(e.length);
-    for (int r = 0; r < 3; ++r) B.p[r] = b.add(A.p[r], b.mul(A.R[r][col], len));
-  }
-  return B;
-}
+using CPose = PoseOf<CodeValue>;
 
 // All poses along the chain: pose m = after m ops.
 std::vector<CPose> poses(CodeBuilder& b, Lowering& low, const Chain& ch) {
-  std::vector<CPose> out{identity()};
-  for (const auto& op : ch.ops) out.push_back(apply(b, low, out.back(), op));
-  return out;
+  CodeAlgebra alg{b, low};
+  return chain_poses(alg, ch);
 }
 
 // Output statements for a pose as a column-major 4x4 at array[offset..offset+15].
@@ -124,29 +115,16 @@ std::vector<std::string> pose_outputs(CodeBuilder& b, const CPose& T, const std:
   return out;
 }
 
-// Output statements for the geometric Jacobian (base frame, tool origin), 6 x dof column-major.
-std::vector<std::string> jacobian_outputs(CodeBuilder& b, const Chain& chain,
+// Output statements for the geometric Jacobian (world frame, tool point), 6 x dof column-major.
+std::vector<std::string> jacobian_outputs(CodeBuilder& b, Lowering& low, const Chain& chain,
                                           const std::vector<CPose>& P, const std::string& array) {
-  const CPose& E = P.back();
+  CodeAlgebra alg{b, low};
+  const auto cols = jacobian_columns(alg, chain, P, chain.tool_pose());
   std::vector<std::string> out;
-  for (size_t j = 0; j < chain.joint_op.size(); ++j) {
-    const int op = chain.joint_op[j];
-    const CPose& A = P[op];
-    CodeValue z[3] = {A.R[0][2], A.R[1][2], A.R[2][2]};
-    CodeValue col[6];
-    if (chain.ops[op].kind == Kind::Tz) {
-      for (int k = 0; k < 3; ++k) col[k] = z[k], col[3 + k] = CodeBuilder::num(0);
-    } else {
-      CodeValue d[3];
-      for (int k = 0; k < 3; ++k) d[k] = b.sub(E.p[k], A.p[k]);
-      col[0] = b.sub(b.mul(z[1], d[2]), b.mul(z[2], d[1]));
-      col[1] = b.sub(b.mul(z[2], d[0]), b.mul(z[0], d[2]));
-      col[2] = b.sub(b.mul(z[0], d[1]), b.mul(z[1], d[0]));
-      for (int k = 0; k < 3; ++k) col[3 + k] = z[k];
-    }
+  for (size_t j = 0; j < cols.size(); ++j)
     for (int r = 0; r < 6; ++r)
-      out.push_back(array + "[" + std::to_string(6 * j + r) + "] = " + b.as_output(col[r]) + ";");
-  }
+      out.push_back(array + "[" + std::to_string(6 * j + r) + "] = " + b.as_output(cols[j][r]) +
+                    ";");
   return out;
 }
 
@@ -253,18 +231,18 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
 
 std::string emit_main_header(Analysis& a, const std::string& banner) {
   const Ring& ring = *a.ring;
-  const std::string& name = a.spec.name;
-  const int n = a.spec.dof();
+  const std::string& name = a.model.name;
+  const int n = a.model.dof();
   std::string h = banner;
   h += "#pragma once\n\n#include <cmath>\n\nnamespace kinegen::robots::" + name + " {\n\n";
   h += "inline constexpr int dof = " + std::to_string(n) + ";\n";
-  h += "inline constexpr int num_task_rows = " + std::to_string(a.spec.task_rows.size()) + ";\n";
+  h += "inline constexpr int num_task_rows = " + std::to_string(a.model.task_rows.size()) + ";\n";
   h += "inline constexpr int task_rows[] = {";
-  for (size_t i = 0; i < a.spec.task_rows.size(); ++i)
-    h += (i ? ", " : "") + std::to_string(a.spec.task_rows[i]);
+  for (size_t i = 0; i < a.model.task_rows.size(); ++i)
+    h += (i ? ", " : "") + std::to_string(a.model.task_rows[i]);
   h += "};  // 0..5 = vx vy vz wx wy wz\n\n";
   h += "// Link parameters, defaulting to the spec's values (metres, radians).\nstruct Params {\n";
-  for (const auto& p : a.spec.parameters)
+  for (const auto& p : a.model.parameters)
     h += "  double " + p.name + " = " + CodeBuilder::literal(p.value.to_double()) + ";\n";
   h += "};\n\n";
   // Parameters by name without a table of member pointers: what calibration code (and the
@@ -273,8 +251,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
   for (const char* constness : {"", "const "}) {
     h +=
         "template <class F>\nvoid visit_params(" + std::string(constness) + "Params& p, F&& f) {\n";
-    if (a.spec.parameters.empty()) h += "  (void)p;\n  (void)f;\n";
-    for (const auto& p : a.spec.parameters)
+    if (a.model.parameters.empty()) h += "  (void)p;\n  (void)f;\n";
+    for (const auto& p : a.model.parameters)
       h += "  f(" + CodeBuilder::quote(p.name) + ", p." + p.name + ");\n";
     h += "}\n";
   }
@@ -303,7 +281,7 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     CodeBuilder b;
     Lowering low(ring, b);
     auto P = poses(b, low, a.chain);
-    const std::vector<std::string> out = jacobian_outputs(b, a.chain, P, "J");
+    const std::vector<std::string> out = jacobian_outputs(b, low, a.chain, P, "J");
     h += "// Geometric Jacobian, 6 x dof column-major, base frame, tool origin; rows vx vy vz wx "
          "wy wz.\n";
     h += render_function(a, "void jacobian(const S* q, const Params& p, S* J)", b, out) + "\n";
@@ -313,7 +291,7 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     Lowering low(ring, b);
     auto P = poses(b, low, a.chain);
     std::vector<std::string> out = pose_outputs(b, P.back(), "T", 0);
-    for (auto& l : jacobian_outputs(b, a.chain, P, "J")) out.push_back(std::move(l));
+    for (auto& l : jacobian_outputs(b, low, a.chain, P, "J")) out.push_back(std::move(l));
     h += "// forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than "
          "both.\n";
     h += render_function(a, "void forward_and_jacobian(const S* q, const Params& p, S* T, S* J)", b,
@@ -323,46 +301,13 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
   {  // twist by link-by-link velocity propagation (the paper's method), base frame, tool origin
     CodeBuilder b;
     Lowering low(ring, b);
-    CodeValue w[3] = {CodeBuilder::num(0), CodeBuilder::num(0), CodeBuilder::num(0)};
-    CodeValue v[3] = {CodeBuilder::num(0), CodeBuilder::num(0), CodeBuilder::num(0)};
-    CPose P = identity();
-    for (const auto& e : a.chain.ops) {
-      const CodeValue rate = e.joint >= 0
-                                 ? CodeBuilder::sym("qd[" + std::to_string(e.joint) + "]", false)
-                                 : CodeBuilder::num(0);
-      if (e.kind == Kind::Rz || e.kind == Kind::Rx) {
-        // omega' = R^T (omega + qd z); v' = R^T v
-        CodeValue c = low.value(e.c), sn = low.value(e.s);
-        w[2] = b.add(w[2], rate);
-        const int i = e.kind == Kind::Rz ? 0 : 1, j = i + 1;
-        for (CodeValue* x : {w, v}) {
-          CodeValue xi = b.add(b.mul(c, x[i]), b.mul(sn, x[j]));
-          CodeValue xj = b.sub(b.mul(c, x[j]), b.mul(sn, x[i]));
-          x[i] = xi, x[j] = xj;
-        }
-      } else {
-        // v' = v + omega x p (+ qd z for a prismatic joint), p along x or z
-        CodeValue len = low.value(e.length);
-        if (e.kind == Kind::Tx) {
-          v[1] = b.add(v[1], b.mul(w[2], len));
-          v[2] = b.sub(v[2], b.mul(w[1], len));
-        } else {
-          v[0] = b.add(v[0], b.mul(w[1], len));
-          v[1] = b.sub(v[1], b.mul(w[0], len));
-          v[2] = b.add(v[2], rate);
-        }
-      }
-      P = apply(b, low, P, e);
-    }
+    CodeAlgebra alg{b, low};
+    const auto prop = propagate_chain_velocities(alg, a.chain);
     std::vector<std::string> out;
     for (int r = 0; r < 3; ++r) {
-      CodeValue vr = CodeBuilder::num(0), wr = CodeBuilder::num(0);
-      for (int k = 0; k < 3; ++k) {
-        vr = b.add(vr, b.mul(P.R[r][k], v[k]));
-        wr = b.add(wr, b.mul(P.R[r][k], w[k]));
-      }
-      out.push_back("v[" + std::to_string(r) + "] = " + b.as_output(vr) + ";");
-      out.push_back("v[" + std::to_string(3 + r) + "] = " + b.as_output(wr) + ";");
+      out.push_back("v[" + std::to_string(r) + "] = " + b.as_output(prop.tool_twist[r]) + ";");
+      out.push_back("v[" + std::to_string(3 + r) + "] = " + b.as_output(prop.tool_twist[3 + r]) +
+                    ";");
     }
     std::sort(out.begin(), out.end());
     h += "// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating "
@@ -426,7 +371,7 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
 }
 
 std::string emit_spec_header(const Analysis& a, const std::string& banner) {
-  const std::string& name = a.spec.name;
+  const std::string& name = a.model.name;
   std::string h = banner;
   h += "#pragma once\n\n#include <kinegen/runtime/dh_table.hpp>\n\n";
   h += "// The numeric DH table at the default parameters, for the runtime's independent "
@@ -434,38 +379,51 @@ std::string emit_spec_header(const Analysis& a, const std::string& banner) {
   h += "namespace kinegen::robots::" + name + "::spec {\n\n";
   auto len = [&](const LengthValue& v) {
     double x = v.param.empty() ? v.number.to_double()
-                               : v.sign * a.spec.find_parameter(v.param)->value.to_double();
+                               : v.sign * a.model.find_parameter(v.param)->value.to_double();
     return CodeBuilder::literal(x);
   };
   auto ang = [&](const AngleValue& v) {
     double x = v.kind == AngleValue::Kind::Param
-                   ? v.sign * a.spec.find_parameter(v.param)->value.to_double()
+                   ? v.sign * a.model.find_parameter(v.param)->value.to_double()
                    : v.number.to_double() * (v.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
     return CodeBuilder::literal(x);
   };
   h += "using kinegen::runtime::Convention;\nusing kinegen::runtime::JointType;\n\n";
+  if (!a.model.dh) throw std::logic_error("emit_spec_header: the arm was not described by DH");
+  const DhOrigin& dh = *a.model.dh;
   h += "inline constexpr kinegen::runtime::DhRow rows[] = {\n";
   h += "    // type, a, alpha, d, theta\n";
-  for (const auto& j : a.spec.joints)
+  for (const auto& j : dh.rows)
     h += std::string("    {") +
          (j.type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic") + ", " +
          len(j.a) + ", " + ang(j.alpha) + ", " + len(j.d) + ", " + ang(j.theta) + "},\n";
   h += "};\n";
+  // base: and tool: as the spec wrote them, for the reference to apply on its own.
+  std::string frames;
+  for (const auto& [which, f] : {std::pair{"base", &dh.base}, std::pair{"tool", &dh.tool}}) {
+    if (!*f) continue;
+    h += std::string("inline constexpr double ") + which + "[6] = {";
+    for (int k = 0; k < 3; ++k) h += len((*f)->xyz[k]) + ", ";
+    for (int k = 0; k < 3; ++k) h += ang((*f)->rpy[k]) + (k < 2 ? ", " : "");
+    h += "};  // x y z (m), roll pitch yaw (rad)\n";
+  }
+  if (dh.base || dh.tool)
+    frames =
+        std::string(", ") + (dh.base ? "base" : "nullptr") + ", " + (dh.tool ? "tool" : "nullptr");
   h += std::string("inline constexpr kinegen::runtime::DhTable table{") +
-       (a.spec.convention == Convention::Standard ? "Convention::Standard"
-                                                  : "Convention::Modified") +
-       ", " + std::to_string(a.spec.dof()) + ", rows};\n";
+       (dh.convention == Convention::Standard ? "Convention::Standard" : "Convention::Modified") +
+       ", " + std::to_string(a.model.dof()) + ", rows" + frames + "};\n";
   h += "inline constexpr int task_rows[] = {";
-  for (size_t i = 0; i < a.spec.task_rows.size(); ++i)
-    h += (i ? ", " : "") + std::to_string(a.spec.task_rows[i]);
+  for (size_t i = 0; i < a.model.task_rows.size(); ++i)
+    h += (i ? ", " : "") + std::to_string(a.model.task_rows[i]);
   h += "};\n";
   h += "inline constexpr bool has_limits[] = {";
-  for (size_t i = 0; i < a.spec.joints.size(); ++i)
-    h += (i ? ", " : "") + std::string(a.spec.joints[i].limits ? "true" : "false");
+  for (size_t i = 0; i < a.model.joints.size(); ++i)
+    h += (i ? ", " : "") + std::string(a.model.joints[i].limits ? "true" : "false");
   h += "};\n";
   h += "inline constexpr double limits[][2] = {";
-  for (size_t i = 0; i < a.spec.joints.size(); ++i) {
-    const auto& l = a.spec.joints[i].limits;
+  for (size_t i = 0; i < a.model.joints.size(); ++i) {
+    const auto& l = a.model.joints[i].limits;
     h +=
         (i ? ", " : "") + std::string("{") +
         (l ? CodeBuilder::literal(l->first) + ", " + CodeBuilder::literal(l->second) : "0.0, 0.0") +
@@ -480,16 +438,16 @@ std::string emit_spec_header(const Analysis& a, const std::string& banner) {
 std::map<std::string, std::string> emit_robot_files(Analysis& a) {
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016llx",
-                static_cast<unsigned long long>(fnv1a(a.spec.source_text)));
-  const std::string file = std::filesystem::path(a.spec.file).filename().string();
+                static_cast<unsigned long long>(fnv1a(a.model.source_text)));
+  const std::string file = std::filesystem::path(a.model.file).filename().string();
   const std::string banner = std::string("// generated by kinegen ") + kKinegenVersion + " from " +
                              file + " (fnv1a-64 " + hash +
                              ") -- generated, do not edit.\n"
                              "// Regenerate with: kinegen generate " +
                              file + " -o <dir>\n\n";
   std::map<std::string, std::string> files;
-  files["kinegen/robots/" + a.spec.name + ".hpp"] = emit_main_header(a, banner);
-  files["kinegen/robots/" + a.spec.name + "_spec.hpp"] = emit_spec_header(a, banner);
+  files["kinegen/robots/" + a.model.name + ".hpp"] = emit_main_header(a, banner);
+  files["kinegen/robots/" + a.model.name + "_spec.hpp"] = emit_spec_header(a, banner);
   return files;
 }
 

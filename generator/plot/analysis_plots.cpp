@@ -27,8 +27,8 @@ std::string file_part(const std::string& s) {
 // Joints whose motion changes the singular values of the task Jacobian.
 std::vector<int> joints_changing_singular_values(const Analysis& a) {
   const Ring& ring = *a.ring;
-  const int n = a.spec.dof();
-  const auto& rows = a.spec.task_rows;
+  const int n = a.model.dof();
+  const auto& rows = a.model.task_rows;
   NumericEvaluator ev(ring);
   std::vector<NumericEvaluator::Compiled> entries;
   for (int r : rows)
@@ -48,14 +48,14 @@ std::vector<int> joints_changing_singular_values(const Analysis& a) {
   for (int s = 0; s < 3; ++s) {
     std::vector<double> q(n);
     for (int j = 0; j < n; ++j)
-      q[j] = a.spec.joints[j].type == JointType::Revolute ? ang(rng) : ext(rng);
+      q[j] = a.model.joints[j].type == JointType::Revolute ? ang(rng) : ext(rng);
     samples.push_back(q);
   }
   for (int j = 0; j < n; ++j) {
     bool changes = false;
     for (const auto& q : samples) {
       auto q2 = q;
-      q2[j] += a.spec.joints[j].type == JointType::Revolute ? 0.7 : 0.1;
+      q2[j] += a.model.joints[j].type == JointType::Revolute ? 0.7 : 0.1;
       const auto s1 = sv(q), s2 = sv(q2);
       if ((s1 - s2).norm() > 1e-9 * std::max(1.0, s1.norm())) changes = true;
     }
@@ -69,7 +69,7 @@ std::vector<int> joints_changing_singular_values(const Analysis& a) {
 std::vector<std::pair<int, int>> analysis_plot_pairs(Analysis& a) {
   std::set<std::pair<int, int>> pairs;
   const Ring& ring = *a.ring;
-  const int n = a.spec.dof();
+  const int n = a.model.dof();
   if (a.square && !a.identically_singular) {
     std::vector<int> single, in_factor;
     for (const auto& c : a.conditions) {
@@ -110,8 +110,8 @@ std::vector<std::string> write_analysis_plots(Analysis& a, const std::string& di
     req.y = y;
     const plot::PlotResult r = plot::make_plot(a, req);  // moves unset joints off a singular view
     const std::string path =
-        (fs::path(dir) / (file_part(a.spec.name) + "_" + file_part(a.spec.joints[x].name) + "_" +
-                          file_part(a.spec.joints[y].name) + ".svg"))
+        (fs::path(dir) / (file_part(a.model.name) + "_" + file_part(a.model.joints[x].name) + "_" +
+                          file_part(a.model.joints[y].name) + ".svg"))
             .string();
     write_file_atomically(path, r.svg);
     written.push_back(path);

@@ -28,7 +28,7 @@ void trace(const Analysis& a, ViewEvaluator& ev, const ex& factor, const Solutio
     // every grid node across, so each vertex lies on a grid line.
     const bool along_x = sol.joint == v.x;
     const double lo = along_x ? v.x_lo : v.y_lo, hi = along_x ? v.x_hi : v.y_hi;
-    const bool rev = a.spec.joints[sol.joint].type == JointType::Revolute;
+    const bool rev = a.model.joints[sol.joint].type == JointType::Revolute;
     std::vector<double> at;
     for (double q0 : sol.values) {
       for (int k = -3; k <= 3; ++k) {
@@ -145,8 +145,8 @@ std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJa
     m[t.c] = c;
     m[t.s] = s;
   }
-  const auto& rows = a.spec.task_rows;
-  const int M = static_cast<int>(rows.size()), N = a.spec.dof();
+  const auto& rows = a.model.task_rows;
+  const int M = static_cast<int>(rows.size()), N = a.model.dof();
   SymMatrix J(M, std::vector<ex>(N));
   for (int r = 0; r < M; ++r)
     for (int c = 0; c < N; ++c) J[r][c] = ring.reduce(a.jacobian[rows[r]][c].subs(m));

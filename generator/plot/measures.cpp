@@ -5,9 +5,9 @@
 namespace kinegen::plot {
 
 ViewJacobian::ViewJacobian(const Analysis& a, ViewEvaluator& ev) : ev_(ev) {
-  const auto& rows = a.spec.task_rows;
+  const auto& rows = a.model.task_rows;
   rows_ = static_cast<int>(rows.size());
-  cols_ = a.spec.dof();
+  cols_ = a.model.dof();
   if (cols_ > kMaxPlotJoints)
     throw std::invalid_argument("plot: at most " + std::to_string(kMaxPlotJoints) + " joints");
   for (int r : rows)

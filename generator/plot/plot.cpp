@@ -38,7 +38,7 @@ bool parse_double(const std::string& s, double& x) {
   }
 }
 
-std::string joint_names(const RobotSpec& spec) {
+std::string joint_names(const ArmModel& spec) {
   std::string s;
   for (const auto& j : spec.joints) s += (s.empty() ? "" : ", ") + j.name;
   return s;
@@ -130,20 +130,20 @@ double parse_joint_value(const std::string& text, JointType type, const std::str
   throw PlotError(what + ": '" + raw + "' is not an angle; " + valid);
 }
 
-int find_joint(const RobotSpec& spec, const std::string& name, const std::string& option) {
+int find_joint(const ArmModel& spec, const std::string& name, const std::string& option) {
   for (int i = 0; i < spec.dof(); ++i)
     if (spec.joints[i].name == name) return i;
   throw PlotError("unknown joint '" + name + "' in " + option + "; the joints of " + spec.name +
                   " are " + joint_names(spec));
 }
 
-double default_joint_value(const JointSpec& j) {
+double default_joint_value(const ModelJoint& j) {
   if (j.limits && (j.limits->first > 0 || j.limits->second < 0))
     return 0.5 * (j.limits->first + j.limits->second);
   return 0;
 }
 
-std::pair<double, double> default_range(const JointSpec& j) {
+std::pair<double, double> default_range(const ModelJoint& j) {
   if (j.limits && j.limits->second > j.limits->first) return *j.limits;
   return j.type == JointType::Revolute ? std::make_pair(-M_PI, M_PI) : std::make_pair(-1.0, 1.0);
 }
@@ -153,7 +153,7 @@ namespace {
 PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
-  const RobotSpec& spec = a.spec;
+  const ArmModel& spec = a.model;
   const int n = spec.dof();
   if (req.x < 0 || req.x >= n || req.y < 0 || req.y >= n)
     throw PlotError("plot: joint index out of range");
@@ -390,7 +390,7 @@ bool whole_view_singular(const PlotResult& r, std::vector<int>* joints) {
   return any;
 }
 
-double moved_value(const JointSpec& j) {
+double moved_value(const ModelJoint& j) {
   return j.type == JointType::Revolute
              ? M_PI / 6
              : (j.limits ? 0.5 * (j.limits->first + j.limits->second) : 0.2);
@@ -400,7 +400,7 @@ double moved_value(const JointSpec& j) {
 
 PlotResult make_plot(Analysis& a, const PlotRequest& req) {
   PlotResult r = make_plot_at(a, req);
-  const int n = a.spec.dof();
+  const int n = a.model.dof();
   auto is_set = [&](int j) {
     return j < static_cast<int>(req.fixed.size()) && req.fixed[j].has_value();
   };
@@ -417,7 +417,7 @@ PlotResult make_plot(Analysis& a, const PlotRequest& req) {
   auto with = [&](const std::vector<int>& js) {
     PlotRequest q = req;
     q.fixed.resize(n);
-    for (int j : js) q.fixed[j] = moved_value(a.spec.joints[j]);
+    for (int j : js) q.fixed[j] = moved_value(a.model.joints[j]);
     return q;
   };
   std::vector<std::vector<int>> tries;
@@ -434,9 +434,9 @@ PlotResult make_plot(Analysis& a, const PlotRequest& req) {
     if (whole_view_singular(t, nullptr)) continue;
     std::string names, was;
     for (int j : js) {
-      names += (names.empty() ? "" : ", ") + a.spec.joints[j].name;
-      was += (was.empty() ? "" : ", ") + a.spec.joints[j].name + " = " +
-             format_joint_value(default_joint_value(a.spec.joints[j]), a.spec.joints[j].type);
+      names += (names.empty() ? "" : ", ") + a.model.joints[j].name;
+      was += (was.empty() ? "" : ", ") + a.model.joints[j].name + " = " +
+             format_joint_value(default_joint_value(a.model.joints[j]), a.model.joints[j].type);
     }
     t.moved_note =
         "not fixed by the user: " + names + "; at " + was +

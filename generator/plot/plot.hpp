@@ -31,7 +31,7 @@ std::string measure_name(Measure m);  // "det", "abs_det", ...
 // "2*pi/3"; prismatic "0.1", "0.1m", "100mm". Throws PlotError naming `what`.
 double parse_joint_value(const std::string& text, JointType type, const std::string& what);
 // The index of the joint called `name`; throws PlotError listing the joints, naming `option`.
-int find_joint(const RobotSpec& spec, const std::string& name, const std::string& option);
+int find_joint(const ArmModel& spec, const std::string& name, const std::string& option);
 
 struct PlotRequest {
   int x = -1, y = -1;                        // joint indices
@@ -77,7 +77,7 @@ PlotResult make_plot(Analysis& a, const PlotRequest& r);
 
 // Default value of a joint that is not plotted and not fixed: 0, or the middle of its limits when
 // 0 is outside them.
-double default_joint_value(const JointSpec& j);
-std::pair<double, double> default_range(const JointSpec& j);
+double default_joint_value(const ModelJoint& j);
+std::pair<double, double> default_range(const ModelJoint& j);
 
 }  // namespace kinegen::plot

@@ -245,7 +245,7 @@ ColourScale colour_scale(Measure m, double lo, double hi) {
   return s;
 }
 
-std::string render_svg(const PlotResult& r, const RobotSpec& spec, Style style,
+std::string render_svg(const PlotResult& r, const ArmModel& spec, Style style,
                        const SvgText& text) {
   const View& v = r.view;
   const auto& jx = spec.joints[v.x];

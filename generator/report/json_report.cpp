@@ -54,8 +54,8 @@ void doubles(JsonWriter& w, const std::vector<double>& v) {
 std::vector<std::string> names_of(const Analysis& a, const std::vector<int>& idx, bool joints) {
   std::vector<std::string> out;
   for (int i : idx)
-    out.push_back(joints ? a.spec.joints[i].name
-                         : kTaskRowNames[a.spec.task_rows.size() == 6 ? i : a.spec.task_rows[i]]);
+    out.push_back(joints ? a.model.joints[i].name
+                         : kTaskRowNames[a.model.task_rows.size() == 6 ? i : a.model.task_rows[i]]);
   return out;
 }
 
@@ -85,7 +85,7 @@ void factorization_keys(JsonWriter& w, Analysis& a, int sign,
     w.key("latex").value(print_polynomial(ring, c.display, Notation::Latex));
     w.key("solution").begin_object();
     w.key("kind").value(solution_kind(c.solution.kind));
-    if (c.solution.joint >= 0) w.key("joint").value(a.spec.joints[c.solution.joint].name);
+    if (c.solution.joint >= 0) w.key("joint").value(a.model.joints[c.solution.joint].name);
     if (c.solution.kind == SolutionSet::Kind::JointValues) {
       w.key("values");
       doubles(w, c.solution.values);
@@ -109,16 +109,18 @@ void factorization(JsonWriter& w, Analysis& a, int sign,
 
 std::string render_json(Analysis& a, const ReportOptions& opt) {
   Ring& ring = *a.ring;
-  const int n = a.spec.dof();
+  const int n = a.model.dof();
   JsonWriter w;
   w.begin_object();
   w.key("kinegen_version").value(kKinegenVersion);
-  w.key("robot").value(a.spec.name);
-  w.key("spec").value(a.spec.file);
-  w.key("convention").value(a.spec.convention == Convention::Standard ? "standard" : "modified");
+  w.key("robot").value(a.model.name);
+  w.key("spec").value(a.model.file);
+  w.key("convention")
+      .value((!a.model.dh || a.model.dh->convention == Convention::Standard) ? "standard"
+                                                                             : "modified");
   w.key("dof").value(n);
   w.key("joints").begin_array();
-  for (const auto& j : a.spec.joints) {
+  for (const auto& j : a.model.joints) {
     w.begin_object();
     w.key("name").value(j.name);
     w.key("type").value(j.type == JointType::Revolute ? "revolute" : "prismatic");
@@ -130,10 +132,10 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
   }
   w.end_array();
   w.key("parameters").begin_object();
-  for (const auto& p : a.spec.parameters) w.key(p.name).number(fmt_double(p.value.to_double()));
+  for (const auto& p : a.model.parameters) w.key(p.name).number(fmt_double(p.value.to_double()));
   w.end_object();
   w.key("task_rows").begin_array();
-  for (int r : a.spec.task_rows) w.value(kTaskRowNames[r]);
+  for (int r : a.model.task_rows) w.value(kTaskRowNames[r]);
   w.end_array();
   w.key("square").value(a.square);
   w.key("generic_rank").value(a.generic_rank);
@@ -201,7 +203,7 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
       w.key("rank").value(d.rank);
       w.key("rank_exact").value(d.rank_exact);
       if (d.branch_joint >= 0) {  // the values of one joint this row covers, each checked
-        w.key("branch_joint").value(a.spec.joints[d.branch_joint].name);
+        w.key("branch_joint").value(a.model.joints[d.branch_joint].name);
         w.key("branch_values");
         doubles(w, d.branch_values);
       }
@@ -245,7 +247,7 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
     w.key("locked_joint_determinants").begin_array();
     for (const auto& lj : a.rank_drop->locked) {
       w.begin_object();
-      w.key("locked").value(a.spec.joints[lj.joint].name);
+      w.key("locked").value(a.model.joints[lj.joint].name);
       w.key("determinant");
       factorization(w, a, lj.det.sign, lj.conditions);
       w.end_object();
@@ -269,7 +271,7 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
     w.end_object();
   }
   w.key("joint_limits").begin_array();
-  for (const auto& j : a.spec.joints) {
+  for (const auto& j : a.model.joints) {
     if (!j.limits) continue;
     w.begin_object();
     w.key("joint").value(j.name);

@@ -19,8 +19,8 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
     return print_polynomial(ring, rewrite_angle_sums(ring, e), Notation::Latex);
   };
   std::string s;
-  s += "% kinegen analysis of " + a.spec.name + " (" + a.spec.file + ")\n";
-  s += "\\section*{Kinematics of \\texttt{" + tex_escape(a.spec.name) + "}}\n";
+  s += "% kinegen analysis of " + a.model.name + " (" + a.model.file + ")\n";
+  s += "\\section*{Kinematics of \\texttt{" + tex_escape(a.model.name) + "}}\n";
   const size_t first = opt.all_frames ? 0 : a.frames.size() - 1;
   for (size_t i = first; i < a.frames.size(); ++i) {
     s += "\\[ T_0^{" + std::to_string(i + 1) + "} = \\begin{bmatrix}\n";
@@ -33,7 +33,7 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
   }
   s += "\\[ J = \\begin{bmatrix}\n";
   for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < a.spec.dof(); ++c) s += (c ? " & " : "") + tex(a.jacobian[r][c]);
+    for (int c = 0; c < a.model.dof(); ++c) s += (c ? " & " : "") + tex(a.jacobian[r][c]);
     s += " \\\\\n";
   }
   s += "\\end{bmatrix} \\]\n";

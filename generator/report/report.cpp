@@ -27,10 +27,10 @@ std::string fmt_double(double x) { return shortest_double(x); }
 
 namespace {
 Eigen::VectorXd singular_values(const Analysis& a, const std::vector<double>& q) {
-  const auto& rows = a.spec.task_rows;
-  Eigen::MatrixXd J(rows.size(), a.spec.dof());
+  const auto& rows = a.model.task_rows;
+  Eigen::MatrixXd J(rows.size(), a.model.dof());
   for (size_t r = 0; r < rows.size(); ++r)
-    for (int c = 0; c < a.spec.dof(); ++c) J(r, c) = a.ring->evaluate(a.jacobian[rows[r]][c], q);
+    for (int c = 0; c < a.model.dof(); ++c) J(r, c) = a.ring->evaluate(a.jacobian[rows[r]][c], q);
   return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
 }
 }  // namespace
@@ -49,14 +49,14 @@ int numeric_rank_at(const Analysis& a, const std::vector<double>& q) {
 
 std::string joint_types(const Analysis& a) {
   std::string s;
-  for (const auto& j : a.spec.joints) s += j.type == JointType::Revolute ? 'R' : 'P';
+  for (const auto& j : a.model.joints) s += j.type == JointType::Revolute ? 'R' : 'P';
   return s;
 }
 
 std::string task_row_list(const Analysis& a, const std::string& sep) {
   std::string s;
-  for (size_t i = 0; i < a.spec.task_rows.size(); ++i)
-    s += (i ? sep : "") + std::string(kTaskRowNames[a.spec.task_rows[i]]);
+  for (size_t i = 0; i < a.model.task_rows.size(); ++i)
+    s += (i ? sep : "") + std::string(kTaskRowNames[a.model.task_rows[i]]);
   return s;
 }
 

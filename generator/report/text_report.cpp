@@ -65,16 +65,17 @@ void print_transform(Analysis& a, Out& o, const Transform& T) {
 std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
   Out o{md, {}};
   Ring& ring = *a.ring;
-  const int n = a.spec.dof();
-  o.line(std::string(md ? "# " : "") + "kinegen analysis: " + a.spec.name);
-  if (!md) o.line(std::string(("kinegen analysis: " + a.spec.name).size(), '='));
+  const int n = a.model.dof();
+  o.line(std::string(md ? "# " : "") + "kinegen analysis: " + a.model.name);
+  if (!md) o.line(std::string(("kinegen analysis: " + a.model.name).size(), '='));
   o.line("");
-  o.line(std::string(md ? "- " : "") + "spec: " + a.spec.file);
+  o.line(std::string(md ? "- " : "") + "spec: " + a.model.file);
   o.line(std::string(md ? "- " : "") + "convention: " +
-         (a.spec.convention == Convention::Standard ? "standard DH" : "modified DH (Craig)") +
+         ((!a.model.dh || a.model.dh->convention == Convention::Standard) ? "standard DH"
+                                                                          : "modified DH (Craig)") +
          ", " + std::to_string(n) + " joints (" + joint_types(a) + ")");
   o.line(std::string(md ? "- " : "") + "task rows: " + task_row_list(a, " ") + " (" +
-         std::to_string(a.spec.task_rows.size()) + " x " + std::to_string(n) +
+         std::to_string(a.model.task_rows.size()) + " x " + std::to_string(n) +
          (a.square ? ", square)" : ", not square)"));
   o.line(std::string(md ? "- " : "") + "generic rank: " + std::to_string(a.generic_rank) +
          " (exact, at random rational configurations)");
@@ -115,7 +116,7 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
 
   if (!a.square) {
     o.heading("Determinant");
-    o.line("The task Jacobian is " + std::to_string(a.spec.task_rows.size()) + " x " +
+    o.line("The task Jacobian is " + std::to_string(a.model.task_rows.size()) + " x " +
            std::to_string(n) + ": it has no determinant. Generic rank " +
            std::to_string(a.generic_rank) + ".");
   } else if (a.identically_singular) {
@@ -202,8 +203,8 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     std::string rows, cols;
     for (int i : r.witness.rows)
       rows += std::string(rows.empty() ? "" : " ") +
-              kTaskRowNames[a.spec.task_rows.size() == 6 ? i : a.spec.task_rows[i]];
-    for (int i : r.witness.cols) cols += (cols.empty() ? "" : " ") + a.spec.joints[i].name;
+              kTaskRowNames[a.model.task_rows.size() == 6 ? i : a.model.task_rows[i]];
+    for (int i : r.witness.cols) cols += (cols.empty() ? "" : " ") + a.model.joints[i].name;
     o.line("generic rank " + std::to_string(r.rank) + ", proven exactly: the " +
            std::to_string(r.rank) + "x" + std::to_string(r.rank) + " minor on rows [" + rows +
            "] and joints [" + cols + "] is nonzero at a rational configuration, and J has rank " +
@@ -217,7 +218,7 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
           "without column k:");
       for (const auto& lj : r.locked) {
         std::vector<SingularCondition> cs = lj.conditions;
-        o.code("lock " + a.spec.joints[lj.joint].name + ": det = " + product(lj.det, cs));
+        o.code("lock " + a.model.joints[lj.joint].name + ": det = " + product(lj.det, cs));
       }
     }
     o.heading("Where the rank drops below " + std::to_string(r.rank));
@@ -238,10 +239,10 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     o.line("search: " + r.search_statement + ".");
   }
   bool any_limits = false;
-  for (const auto& j : a.spec.joints) any_limits |= j.limits.has_value();
+  for (const auto& j : a.model.joints) any_limits |= j.limits.has_value();
   if (any_limits) {
     o.heading("Joint limits (workspace boundary, not factors of det J)");
-    for (const auto& j : a.spec.joints)
+    for (const auto& j : a.model.joints)
       if (j.limits)
         o.line(bullet + j.name + " = " + fmt_double(j.limits->first) + " or " + j.name + " = " +
                fmt_double(j.limits->second) + (j.type == JointType::Prismatic ? " m" : " rad") +

@@ -1,15 +1,10 @@
 #include "symbolic/chain.hpp"
 
+#include <stdexcept>
+
 namespace kinegen {
 
 namespace {
-
-using Kind = ElementaryTransform::Kind;
-
-ElementaryTransform rotation(Kind k, std::pair<ex, ex> cs, int joint = -1) {
-  return {k, cs.first, cs.second, 0, joint};
-}
-ElementaryTransform translation(Kind k, ex len, int joint = -1) { return {k, 1, 0, len, joint}; }
 
 // cos/sin of q + offset, with q's own c/s symbols, expanded by the angle-addition formulas.
 std::pair<ex, ex> joint_angle(const JointVariable& v, std::pair<ex, ex> offset) {
@@ -19,32 +14,34 @@ std::pair<ex, ex> joint_angle(const JointVariable& v, std::pair<ex, ex> offset) 
 
 }  // namespace
 
-Chain lower_to_chain(const RobotSpec& spec, Ring& ring) {
+Chain lower_to_chain(const ArmModel& model, Ring& ring) {
   Chain ch;
   const auto& vars = ring.joints();
-  for (int i = 0; i < spec.dof(); ++i) {
-    const JointSpec& j = spec.joints[i];
-    const JointVariable& v = vars[i];
-    const bool revolute = j.type == JointType::Revolute;
-    auto theta = revolute ? joint_angle(v, ring.cos_sin(j.theta)) : ring.cos_sin(j.theta);
-    ex d = revolute ? ring.length(j.d) : ex(v.q) + ring.length(j.d);
-    auto add_rz_tz = [&] {
-      ch.ops.push_back(rotation(Kind::Rz, theta, revolute ? i : -1));
-      if (revolute) ch.joint_op.push_back(static_cast<int>(ch.ops.size()) - 1);
-      ch.ops.push_back(translation(Kind::Tz, d, revolute ? -1 : i));
-      if (!revolute) ch.joint_op.push_back(static_cast<int>(ch.ops.size()) - 1);
-    };
-    if (spec.convention == Convention::Standard) {
-      add_rz_tz();
-      ch.ops.push_back(translation(Kind::Tx, ring.length(j.a)));
-      ch.ops.push_back(rotation(Kind::Rx, ring.cos_sin(j.alpha)));
-    } else {
-      ch.ops.push_back(rotation(Kind::Rx, ring.cos_sin(j.alpha)));
-      ch.ops.push_back(translation(Kind::Tx, ring.length(j.a)));
-      add_rz_tz();
+  ch.joint_op.assign(model.dof(), -1);
+  for (const ChainOp& op : model.ops) {
+    ElementaryTransform e{op.kind, 1, 0, 0, op.joint};
+    if (op.joint >= 0) {
+      const bool revolute = vars[op.joint].type == JointType::Revolute;
+      if (revolute != op.is_rotation() || ch.joint_op[op.joint] >= 0)
+        throw std::logic_error("arm model: joint " + std::to_string(op.joint + 1) +
+                               " must move exactly one op of its kind");
+      ch.joint_op[op.joint] = static_cast<int>(ch.ops.size());
     }
-    ch.link_end.push_back(static_cast<int>(ch.ops.size()));
+    if (op.is_rotation()) {
+      auto cs = ring.cos_sin(op.angle);
+      if (op.joint >= 0) cs = joint_angle(vars[op.joint], cs);
+      e.c = cs.first;
+      e.s = cs.second;
+    } else {
+      e.length = ring.length(op.length);
+      if (op.joint >= 0) e.length = ex(vars[op.joint].q) + e.length;
+    }
+    ch.ops.push_back(e);
   }
+  for (int j = 0; j < model.dof(); ++j)
+    if (ch.joint_op[j] < 0)
+      throw std::logic_error("arm model: joint " + std::to_string(j + 1) + " moves no op");
+  ch.link_end = model.link_end;
   return ch;
 }
 

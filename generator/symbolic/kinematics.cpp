@@ -6,71 +6,18 @@
 
 namespace kinegen {
 
-using Kind = ElementaryTransform::Kind;
-
-namespace {
-
-// A * E (or A * E^-1): only the affected columns change, each reduced once.
-Transform times(const Ring& ring, const Transform& A, const ElementaryTransform& e, bool inverse) {
-  Transform B = A;
-  const ex s = inverse ? -e.s : e.s;
-  const ex len = inverse ? -e.length : e.length;
-  auto rotate_cols = [&](int i, int j) {
-    for (int r = 0; r < 3; ++r) {
-      B.R[r][i] = ring.reduce(A.R[r][i] * e.c + A.R[r][j] * s);
-      B.R[r][j] = ring.reduce(A.R[r][j] * e.c - A.R[r][i] * s);
-    }
-  };
-  switch (e.kind) {
-    case Kind::Rz:
-      rotate_cols(0, 1);
-      break;
-    case Kind::Rx:
-      rotate_cols(1, 2);
-      break;
-    case Kind::Tx:
-    case Kind::Tz: {
-      const int col = e.kind == Kind::Tx ? 0 : 2;
-      // Translation then rotation inverse: (Tx)^-1 = Tx(-a) as well, so both cases are A * T.
-      for (int r = 0; r < 3; ++r) B.p[r] = ring.reduce(A.p[r] + A.R[r][col] * len);
-      break;
-    }
-  }
-  return B;
-}
-
-std::array<ex, 3> cross(const Ring& ring, const std::array<ex, 3>& a, const std::array<ex, 3>& b) {
-  return {ring.reduce(a[1] * b[2] - a[2] * b[1]), ring.reduce(a[2] * b[0] - a[0] * b[2]),
-          ring.reduce(a[0] * b[1] - a[1] * b[0])};
-}
-
-}  // namespace
-
 std::vector<Transform> poses_relative_to(const Ring& ring, const Chain& chain, int frame) {
-  const int M = static_cast<int>(chain.ops.size());
-  std::vector<Transform> rel(M + 1);
-  for (int m = frame + 1; m <= M; ++m) rel[m] = times(ring, rel[m - 1], chain.ops[m - 1], false);
-  for (int m = frame - 1; m >= 0; --m) rel[m] = times(ring, rel[m + 1], chain.ops[m], true);
-  return rel;
+  RingAlgebra alg{ring};
+  return chain_poses(alg, chain, frame);
 }
 
 SymMatrix jacobian_about(const Ring& ring, const Chain& chain, const std::vector<Transform>& rel,
                          int point) {
-  const int n = static_cast<int>(chain.joint_op.size());
-  SymMatrix J(6, std::vector<ex>(n, 0));
-  const auto& r = rel[point].p;
-  for (int j = 0; j < n; ++j) {
-    const Transform& A = rel[chain.joint_op[j]];
-    std::array<ex, 3> z{A.R[0][2], A.R[1][2], A.R[2][2]};
-    if (chain.ops[chain.joint_op[j]].kind == Kind::Tz) {
-      for (int k = 0; k < 3; ++k) J[k][j] = z[k];
-    } else {
-      std::array<ex, 3> d{ring.reduce(r[0] - A.p[0]), ring.reduce(r[1] - A.p[1]),
-                          ring.reduce(r[2] - A.p[2])};
-      auto v = cross(ring, z, d);
-      for (int k = 0; k < 3; ++k) J[k][j] = v[k], J[3 + k][j] = z[k];
-    }
-  }
+  RingAlgebra alg{ring};
+  const auto cols = jacobian_columns(alg, chain, rel, point);
+  SymMatrix J(6, std::vector<ex>(cols.size(), 0));
+  for (size_t j = 0; j < cols.size(); ++j)
+    for (int r = 0; r < 6; ++r) J[r][j] = cols[j][r];
   return J;
 }
 

@@ -4,13 +4,28 @@
 #include <array>
 #include <vector>
 
-#include "symbolic/chain.hpp"
+#include "symbolic/chain_algorithm.hpp"
 
 namespace kinegen {
 
-struct Transform {
-  std::array<std::array<ex, 3>, 3> R{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  std::array<ex, 3> p{0, 0, 0};
+using Transform = PoseOf<ex>;
+
+// The ring as an algebra for the chain algorithm: products built as they come, every kept value
+// reduced to normal form once.
+struct RingAlgebra {
+  using Value = ex;
+  const Ring& ring;
+  ex zero() const { return 0; }
+  ex one() const { return 1; }
+  ex add(const ex& a, const ex& b) const { return a + b; }
+  ex sub(const ex& a, const ex& b) const { return a - b; }
+  ex mul(const ex& a, const ex& b) const { return a * b; }
+  ex neg(const ex& a) const { return -a; }
+  ex finish(const ex& a) const { return ring.reduce(a); }
+  ex cos_of(const ElementaryTransform& e) const { return e.c; }
+  ex sin_of(const ElementaryTransform& e) const { return e.s; }
+  ex length_of(const ElementaryTransform& e) const { return e.length; }
+  ex rate(int joint) const { return ring.joints()[joint].qd; }
 };
 
 // 6 x n, rows vx vy vz wx wy wz; m[row][col].
@@ -24,9 +39,9 @@ std::vector<Transform> poses_relative_to(const Ring& ring, const Chain& chain, i
 SymMatrix jacobian_about(const Ring& ring, const Chain& chain, const std::vector<Transform>& rel,
                          int point);
 
-// T_0^i of every link frame (i = 1..n): base frame.
+// T_0^i of every link frame (i = 1..n): world (base) frame.
 std::vector<Transform> link_frames(const Ring& ring, const Chain& chain);
-// The Jacobian a user means: base frame, tool origin.
+// The Jacobian a user means: world (base) frame, tool point.
 SymMatrix base_jacobian(const Ring& ring, const Chain& chain);
 
 SymMatrix select_rows(const SymMatrix& m, const std::vector<int>& rows);

@@ -12,7 +12,7 @@ namespace kinegen {
 
 using namespace GiNaC;
 
-Ring::Ring(const RobotSpec& spec) {
+Ring::Ring(const ArmModel& spec) {
   int rank = 0;
   for (const auto& p : spec.parameters) {
     symbol s(p.name);
@@ -87,12 +87,12 @@ std::string pi_multiple_text(const numeric& k, bool latex) {
 
 }  // namespace
 
-void Ring::group_radian_angles(const RobotSpec& spec) {
+void Ring::group_radian_angles(const ArmModel& model) {
   std::vector<numeric> values;
-  for (const auto& j : spec.joints)
-    for (const AngleValue* a : {&j.alpha, &j.theta})
-      if (a->kind == AngleValue::Kind::Radians && !a->number.is_zero())
-        values.push_back(abs(a->number));
+  for (const ChainOp& op : model.ops)
+    if (op.is_rotation() && op.angle.kind == AngleValue::Kind::Radians &&
+        !op.angle.number.is_zero())
+      values.push_back(abs(op.angle.number));
   std::sort(values.begin(), values.end(), [](auto& x, auto& y) { return x < y; });
   values.erase(std::unique(values.begin(), values.end(), [](auto& x, auto& y) { return x == y; }),
                values.end());

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/robot_spec.hpp"
+#include "model/arm_model.hpp"
 
 namespace kinegen {
 
@@ -53,7 +53,7 @@ struct JointVariable {
 
 class Ring {
  public:
-  explicit Ring(const RobotSpec& spec);
+  explicit Ring(const ArmModel& model);
 
   const std::vector<JointVariable>& joints() const { return joints_; }
   const std::vector<TrigPair>& trig_pairs() const { return trig_; }
@@ -94,7 +94,7 @@ class Ring {
   const symbol& algebraic(int square);
   int constant_pair(const std::string& key, const std::string& arg, const std::string& latex_arg,
                     double value, const std::string& param, bool inexact);
-  void group_radian_angles(const RobotSpec& spec);
+  void group_radian_angles(const ArmModel& model);
 
   struct RadianGroup {
     GiNaC::numeric base;  // every member is an integer multiple of it

@@ -16,7 +16,7 @@ struct LinkVelocity {
 
 struct VelocityPropagation {
   std::vector<LinkVelocity> links;  // frames 1..n
-  std::array<ex, 6> tool_twist;     // base frame, tool origin: vx vy vz wx wy wz
+  std::array<ex, 6> tool_twist;     // world frame, tool point: vx vy vz wx wy wz
 };
 
 VelocityPropagation propagate_velocities(const Ring& ring, const Chain& chain);

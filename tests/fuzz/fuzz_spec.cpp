@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "spec/dh_model.hpp"
 #include "spec/spec_error.hpp"
 #include "spec/spec_parser.hpp"
 #include "symbolic/chain.hpp"
@@ -19,8 +20,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const kinegen::SpecError&) {
     return 0;
   }
-  kinegen::Ring ring(spec);
-  kinegen::Chain chain = kinegen::lower_to_chain(spec, ring);
+  const kinegen::ArmModel model = kinegen::dh_arm_model(spec);
+  kinegen::Ring ring(model);
+  kinegen::Chain chain = kinegen::lower_to_chain(model, ring);
   if (chain.joint_op.size() != spec.joints.size() || chain.link_end.size() != spec.joints.size())
     __builtin_trap();
   // Forward kinematics too, for small arms (cheap enough to keep the fuzzer fast).

@@ -22,11 +22,15 @@ struct DhRow {
 };
 
 // Non-owning so it stays a literal type; `rows` must point at `dof` rows that outlive the table
-// (in generated specs both have static storage).
+// (in generated specs both have static storage). `base` and `tool`, where set, are constant
+// frames {x, y, z, roll, pitch, yaw} (metres, radians; T = Trans(x, y, z) Rz(yaw) Ry(pitch)
+// Rx(roll), URDF's origin): world to frame 0, and frame n to the tool point.
 struct DhTable {
   Convention convention;
   int dof;
   const DhRow* rows;
+  const double* base = nullptr;
+  const double* tool = nullptr;
 };
 
 // Saves spelling the row count twice, which is how a table and its rows drift apart.

@@ -27,8 +27,16 @@
 
 namespace kinegen::runtime {
 
+// {x, y, z, roll, pitch, yaw}: KDL's RPY is the same Rz(yaw) Ry(pitch) Rx(roll).
+inline KDL::Frame kdl_frame(const double* f) {
+  return KDL::Frame(KDL::Rotation::RPY(f[3], f[4], f[5]), KDL::Vector(f[0], f[1], f[2]));
+}
+
 inline KDL::Chain kdl_chain(const DhTable& table) {
   KDL::Chain chain;
+  // A fixed segment for each constant frame: KDL's base is the world frame, its tip the tool.
+  if (table.base)
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), kdl_frame(table.base)));
   for (int i = 0; i < table.dof; ++i) {
     const DhRow& row = table.rows[i];
     const bool revolute = row.type == JointType::Revolute;
@@ -42,6 +50,8 @@ inline KDL::Chain kdl_chain(const DhTable& table) {
           tip));
     }
   }
+  if (table.tool)
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), kdl_frame(table.tool)));
   return chain;
 }
 

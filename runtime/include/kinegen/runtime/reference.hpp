@@ -53,6 +53,26 @@ inline Eigen::Matrix4d trans_z(double distance) {
   return t;
 }
 
+inline Eigen::Matrix4d rot_y(double angle) {
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  const double c = std::cos(angle), s = std::sin(angle);
+  t(0, 0) = c;
+  t(0, 2) = s;
+  t(2, 0) = -s;
+  t(2, 2) = c;
+  return t;
+}
+
+// {x, y, z, roll, pitch, yaw} as a transform; identity for nullptr.
+inline Eigen::Matrix4d xyz_rpy(const double* f) {
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  if (f == nullptr) return t;
+  t(0, 3) = f[0];
+  t(1, 3) = f[1];
+  t(2, 3) = f[2];
+  return t * rot_z(f[5]) * rot_y(f[4]) * rot_x(f[3]);
+}
+
 inline void check_table(const DhTable& table) {
   if (table.dof < 0) throw std::invalid_argument("DhTable: negative dof");
   if (table.dof > 0 && table.rows == nullptr) throw std::invalid_argument("DhTable: rows is null");
@@ -72,12 +92,12 @@ inline Eigen::Matrix4d link_transform(Convention convention, const DhRow& row, d
          detail::trans_z(d);
 }
 
-// T_0^i for i = 1..dof (element i-1 is T_0^i).
+// T_0^i for i = 1..dof (element i-1 is T_0^i), in the world frame (the table's base applied).
 inline std::vector<Eigen::Matrix4d> frames(const DhTable& table, const double* q) {
   detail::check_table(table);
   std::vector<Eigen::Matrix4d> result;
   result.reserve(static_cast<std::size_t>(table.dof));
-  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d t = detail::xyz_rpy(table.base);
   for (int i = 0; i < table.dof; ++i) {
     t = t * link_transform(table.convention, table.rows[i], q[i]);
     result.push_back(t);
@@ -85,17 +105,18 @@ inline std::vector<Eigen::Matrix4d> frames(const DhTable& table, const double* q
   return result;
 }
 
-// T_0^n: the tool frame is frame n (identity for a table without rows).
+// The tool pose in the world frame: base * T_0^n * tool (without base and tool, T_0^n: the tool
+// frame is frame n; identity for a table without rows).
 inline Eigen::Matrix4d forward(const DhTable& table, const double* q) {
   detail::check_table(table);
-  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d t = detail::xyz_rpy(table.base);
   for (int i = 0; i < table.dof; ++i) {
     t = t * link_transform(table.convention, table.rows[i], q[i]);
   }
-  return t;
+  return t * detail::xyz_rpy(table.tool);
 }
 
-// 6 x dof geometric Jacobian in the base frame at the tool origin, rows vx vy vz wx wy wz.
+// 6 x dof geometric Jacobian in the world frame at the tool point, rows vx vy vz wx wy wz.
 // Column i: revolute [z x (p_e - o); z], prismatic [z; 0], with z/o the axis of joint i and a
 // point on it: frame i-1 for standard DH, frame i for modified DH. (For modified DH, frame i
 // already contains Rz(theta_i) Tz(d_i), but neither moves the z axis as a line.)
@@ -104,8 +125,8 @@ inline Eigen::MatrixXd jacobian(const DhTable& table, const double* q) {
   const int n = table.dof;
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, n);
   if (n == 0) return j;
-  const Eigen::Vector3d p_e = f.back().block<3, 1>(0, 3);
-  const Eigen::Matrix4d base = Eigen::Matrix4d::Identity();
+  const Eigen::Vector3d p_e = (f.back() * detail::xyz_rpy(table.tool)).block<3, 1>(0, 3);
+  const Eigen::Matrix4d base = detail::xyz_rpy(table.base);
   for (std::size_t k = 0; k < f.size(); ++k) {
     const Eigen::Matrix4d& axis_frame =
         table.convention == Convention::Modified ? f[k] : (k == 0 ? base : f[k - 1]);

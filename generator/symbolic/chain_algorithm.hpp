@@ -1,0 +1,153 @@
+// The kinematics of a chain written once, over any algebra: the symbolic core runs it on ring
+// polynomials (kinematics.cpp, velocity.cpp), the emitter on code values (codegen/), so that the
+// generated code computes exactly what the analysis derived.
+//
+// An algebra provides `Value`, zero(), one(), add, sub, mul, neg; cos_of(op), sin_of(op) and
+// length_of(op) (the op's constants, a joint's variable folded in); rate(joint) (dq/dt); and
+// finish(v), applied to every value the algorithm keeps (the ring's normal form: one reduction per
+// entry instead of one per product; code values need none).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "symbolic/chain.hpp"
+
+namespace kinegen {
+
+template <class V>
+struct PoseOf {
+  std::array<std::array<V, 3>, 3> R;
+  std::array<V, 3> p;
+};
+
+template <class Alg>
+PoseOf<typename Alg::Value> identity_pose(Alg& alg) {
+  PoseOf<typename Alg::Value> P;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) P.R[r][c] = r == c ? alg.one() : alg.zero();
+    P.p[r] = alg.zero();
+  }
+  return P;
+}
+
+// A * E, or A * E^-1: only the affected columns change. A rotation about axis k turns columns
+// i = k+1 and j = k+2 (mod 3); a translation along k moves p by column k.
+template <class Alg>
+PoseOf<typename Alg::Value> apply_op(Alg& alg, const PoseOf<typename Alg::Value>& A,
+                                     const ElementaryTransform& e, bool inverse = false) {
+  using V = typename Alg::Value;
+  PoseOf<V> B = A;
+  const int k = e.axis();
+  if (e.is_rotation()) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    V c = alg.cos_of(e), s = alg.sin_of(e);
+    if (inverse) s = alg.neg(s);
+    for (int r = 0; r < 3; ++r) {
+      B.R[r][i] = alg.finish(alg.add(alg.mul(A.R[r][i], c), alg.mul(A.R[r][j], s)));
+      B.R[r][j] = alg.finish(alg.sub(alg.mul(A.R[r][j], c), alg.mul(A.R[r][i], s)));
+    }
+  } else {
+    // (T_k(a))^-1 = T_k(-a): both cases are A * T.
+    V len = alg.length_of(e);
+    if (inverse) len = alg.neg(len);
+    for (int r = 0; r < 3; ++r) B.p[r] = alg.finish(alg.add(A.p[r], alg.mul(A.R[r][k], len)));
+  }
+  return B;
+}
+
+// Pose m (after m ops, m = 0..ops.size()) expressed in pose `frame`.
+template <class Alg>
+std::vector<PoseOf<typename Alg::Value>> chain_poses(Alg& alg, const Chain& chain, int frame = 0) {
+  const int M = static_cast<int>(chain.ops.size());
+  std::vector<PoseOf<typename Alg::Value>> rel(M + 1, identity_pose(alg));
+  for (int m = frame + 1; m <= M; ++m) rel[m] = apply_op(alg, rel[m - 1], chain.ops[m - 1]);
+  for (int m = frame - 1; m >= 0; --m) rel[m] = apply_op(alg, rel[m + 1], chain.ops[m], true);
+  return rel;
+}
+
+// The geometric Jacobian in the frame of `rel`, about the origin of pose `point`, as 6 columns per
+// joint (rows vx vy vz wx wy wz): revolute [z x (r - o); z], prismatic [z; 0], z the joint's axis
+// and o the origin of the pose its op starts from.
+template <class Alg>
+std::vector<std::array<typename Alg::Value, 6>> jacobian_columns(
+    Alg& alg, const Chain& chain, const std::vector<PoseOf<typename Alg::Value>>& rel, int point) {
+  using V = typename Alg::Value;
+  std::vector<std::array<V, 6>> cols;
+  const auto& r = rel[point].p;
+  for (size_t j = 0; j < chain.joint_op.size(); ++j) {
+    const PoseOf<V>& A = rel[chain.joint_op[j]];
+    const int axis = chain.joint_axis(static_cast<int>(j));
+    const V z[3] = {A.R[0][axis], A.R[1][axis], A.R[2][axis]};
+    std::array<V, 6> col;
+    if (chain.prismatic(static_cast<int>(j))) {
+      for (int k = 0; k < 3; ++k) col[k] = z[k], col[3 + k] = alg.zero();
+    } else {
+      V d[3];
+      for (int k = 0; k < 3; ++k) d[k] = alg.finish(alg.sub(r[k], A.p[k]));
+      col[0] = alg.finish(alg.sub(alg.mul(z[1], d[2]), alg.mul(z[2], d[1])));
+      col[1] = alg.finish(alg.sub(alg.mul(z[2], d[0]), alg.mul(z[0], d[2])));
+      col[2] = alg.finish(alg.sub(alg.mul(z[0], d[1]), alg.mul(z[1], d[0])));
+      for (int k = 0; k < 3; ++k) col[3 + k] = z[k];
+    }
+    cols.push_back(col);
+  }
+  return cols;
+}
+
+// Velocity propagation op by op (the seed paper's section V): angular and linear velocity of each
+// frame in its own coordinates, and the tool twist in the world frame.
+template <class V>
+struct PropagatedVelocities {
+  std::vector<std::array<V, 3>> omega, v;  // at each link frame, in its coordinates
+  std::array<V, 6> tool_twist;             // vx vy vz wx wy wz, world frame, tool point
+};
+
+template <class Alg>
+PropagatedVelocities<typename Alg::Value> propagate_chain_velocities(Alg& alg, const Chain& chain) {
+  using V = typename Alg::Value;
+  PropagatedVelocities<V> out;
+  std::array<V, 3> w{alg.zero(), alg.zero(), alg.zero()}, v{alg.zero(), alg.zero(), alg.zero()};
+  PoseOf<V> P = identity_pose(alg);
+  size_t link = 0;
+  for (size_t m = 0; m < chain.ops.size(); ++m) {
+    const ElementaryTransform& e = chain.ops[m];
+    const V rate = e.joint >= 0 ? alg.rate(e.joint) : alg.zero();
+    const int k = e.axis(), i = (k + 1) % 3, j = (k + 2) % 3;
+    if (e.is_rotation()) {
+      // omega' = R^T (omega + qd e_k), v' = R^T v: a revolute joint turns about its axis.
+      V c = alg.cos_of(e), s = alg.sin_of(e);
+      w[k] = alg.finish(alg.add(w[k], rate));
+      for (std::array<V, 3>* x : {&w, &v}) {
+        V xi = alg.finish(alg.add(alg.mul(c, (*x)[i]), alg.mul(s, (*x)[j])));
+        V xj = alg.finish(alg.sub(alg.mul(c, (*x)[j]), alg.mul(s, (*x)[i])));
+        (*x)[i] = xi, (*x)[j] = xj;
+      }
+    } else {
+      // v' = v + omega x (len e_k) (+ qd e_k for a prismatic joint).
+      V len = alg.length_of(e);
+      v[i] = alg.finish(alg.add(v[i], alg.mul(w[j], len)));
+      v[j] = alg.finish(alg.sub(v[j], alg.mul(w[i], len)));
+      v[k] = alg.finish(alg.add(v[k], rate));
+    }
+    P = apply_op(alg, P, e);
+    if (link < chain.link_end.size() && static_cast<int>(m + 1) == chain.link_end[link]) {
+      out.omega.push_back(w);
+      out.v.push_back(v);
+      ++link;
+    }
+  }
+  // Into the world frame with the tool's rotation.
+  for (int r = 0; r < 3; ++r) {
+    V vr = alg.zero(), wr = alg.zero();
+    for (int c = 0; c < 3; ++c) {
+      vr = alg.add(vr, alg.mul(P.R[r][c], v[c]));
+      wr = alg.add(wr, alg.mul(P.R[r][c], w[c]));
+    }
+    out.tool_twist[r] = alg.finish(vr);
+    out.tool_twist[3 + r] = alg.finish(wr);
+  }
+  return out;
+}
+
+}  // namespace kinegen
