@@ -198,13 +198,19 @@ TEST(AnalysisLimits, MaxSecondsStopsWithinASecondOfTheLimit) {
   const fs::path spec = dir.path / "large.yaml";
   std::ofstream(spec) << slow_symbolic_6r_spec("large");
   for (const char* limit : {"1", "3"}) {
+    // What starting and ending a process costs on this machine now (a sanitized build on a loaded
+    // machine takes most of a second): not part of how late the limit stops the analysis.
+    const auto s0 = std::chrono::steady_clock::now();
+    (void)run_kinegen("--version");
+    const double startup =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     const auto t0 = std::chrono::steady_clock::now();
     const CliResult r =
         run_kinegen("generate --quiet --max-seconds " + std::string(limit) + " " +
                     quote(spec.string()) + " -o " + quote((dir.path / "gen").string()));
     const double late =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
-        std::stod(limit);
+        std::stod(limit) - startup;
     EXPECT_EQ(r.status, 3) << r.err;
     const std::string line = normalise_limit_line(first_line(r.err));
     const std::string limit_text = std::string(limit) + ".0";
