@@ -10,6 +10,7 @@ add_library(kinegen_core STATIC
   symbolic/numeric_eval.cpp
   symbolic/exact_rank.cpp
   symbolic/velocity.cpp
+  symbolic/trig_equation.cpp
   analysis/progress.cpp
   analysis/budget.cpp
   analysis/singular_conditions.cpp
