@@ -18,6 +18,8 @@ add_library(kinegen_core STATIC
   analysis/rank_analysis.cpp
   analysis/block_decoupling.cpp
   report/report.cpp
+  report/solution_text.cpp
+  report/text_layout.cpp
   report/text_report.cpp
   report/latex_report.cpp
   report/json_report.cpp

@@ -13,6 +13,7 @@
 
 #include "analysis/analysis.hpp"
 #include "report/report.hpp"
+#include "report/solution_text.hpp"
 #include "support/random_limited_arm.hpp"
 #include "support/robots.hpp"
 #include "symbolic/numeric_eval.hpp"
@@ -105,7 +106,7 @@ class LimitsCheckFixture {
     NumericEvaluator ev(*analysis.ring);
     std::mt19937_64 rng(404);
     for (const auto& cond : conds) {
-      const std::string what = cond.solution.statement.text;
+      const std::string what = solution_statement(*analysis.ring, cond.solution).text;
       const auto js = analysis.ring->joints_in(cond.factor.expr);
       bool limited = false;
       for (int j : js) limited |= robot.spec.joints[j].limits.has_value();

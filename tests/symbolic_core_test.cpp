@@ -7,6 +7,7 @@
 #include <random>
 
 #include "analysis/analysis.hpp"
+#include "report/solution_text.hpp"
 #include "support/random_arm.hpp"
 #include "support/robots.hpp"
 #include "symbolic/numeric_eval.hpp"
@@ -131,16 +132,17 @@ class SymbolicCore : public ::testing::TestWithParam<std::string> {
             auto q = robot.random_q(rng);
             q[c.solution.joint] = v;
             EXPECT_LT(runtime::sigma_min(ref_task_jacobian(q)), 1e-9)
-                << c.solution.statement.text << " at value " << v;
+                << solution_statement(*analysis.ring, c.solution).text << " at value " << v;
             ++checked;
           }
       }
       if (c.solution.kind == SolutionSet::Kind::Implicit) {
-        ASSERT_FALSE(c.sample.empty()) << "no sample on " << c.solution.statement.text;
+        ASSERT_FALSE(c.sample.empty())
+            << "no sample on " << solution_statement(*analysis.ring, c.solution).text;
       }
       if (!c.sample.empty()) {
         EXPECT_LT(runtime::sigma_min(ref_task_jacobian(c.sample)), 1e-9)
-            << c.solution.statement.text;
+            << solution_statement(*analysis.ring, c.solution).text;
         ++checked;
       }
     }

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "report/solution_text.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
@@ -351,11 +352,11 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     ra.common_factors.push_back(sc);
     RankDrop d;
     d.source = "common factor of the minors";
-    d.cls = sc.cls;
+    d.cls = to_string(sc.cls);
     d.limits = sc.limits;
     const SolutionSet& sol = sc.solution;
     if (sol.kind != SolutionSet::Kind::JointValues || sol.values.empty()) {
-      d.conditions.push_back(sol.statement);
+      d.conditions.push_back(solution_statement(ring, sol));
       d.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
       d.sample = sc.sample;
       d.rank = d.sample.empty() ? rank - 1 : numeric_rank_at(numeric_J, d.sample);
@@ -378,7 +379,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       row.branch_joint = sol.joint;
       for (const auto& b : group) row.branch_values.push_back(b.value);
       if (by_rank.size() == 1) {
-        row.conditions.push_back(sol.statement);
+        row.conditions.push_back(solution_statement(ring, sol));
         row.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
       } else {
         row.conditions.push_back(branch_statement(ring, sol.joint, row.branch_values));
@@ -530,7 +531,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     // wrist singularity at once, say) is "other".
     d.cls.clear();
     for (int j : js) {
-      const std::string cls = classify_joint_set(ring, {j}, roles).cls;
+      const std::string cls = to_string(classify_joint_set(ring, {j}, roles).cls);
       d.cls = d.cls.empty() || d.cls == cls ? cls : "other";
     }
     // Each joint at one of its merged values inside its limits (any turn), where there is one.

@@ -19,23 +19,6 @@ std::string joint_list(const Ring& ring, const std::vector<int>& js) {
   return s;
 }
 
-Statement poly_statement(const Ring& ring, const ex& e) {
-  return {print_polynomial(ring, e, Notation::Text), print_polynomial(ring, e, Notation::Plain),
-          print_polynomial(ring, e, Notation::Latex)};
-}
-
-std::string fmt_angle(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g rad (%.4g deg)", x, x * 180 / M_PI);
-  return buf;
-}
-
-double wrap(double x) {
-  while (x > M_PI) x -= 2 * M_PI;
-  while (x <= -M_PI) x += 2 * M_PI;
-  return x;
-}
-
 // f = A c + B s + E with A, B, E free of joint symbols; false if f is not of that form.
 bool linear_in_joint(const Ring& ring, const ex& f, const JointVariable& v, ex& A, ex& B, ex& E) {
   ex e = expand(f);
@@ -54,102 +37,57 @@ double at_defaults(const Ring& ring, const ex& e) {
 
 SolutionSet solve(const Ring& ring, const ex& f) {
   SolutionSet out;
-  auto js = ring.joints_in(f);
+  out.joints = ring.joints_in(f);
+  const auto& js = out.joints;
   if (f.is_zero()) {
     out.kind = SolutionSet::Kind::Always;
-    out.statement = {"always (identically zero)", "always", "\\text{always}"};
+    out.form = SolutionSet::Form::Identity;
     return out;
   }
   if (ring.is_number(f)) {  // nonzero: the normal form is an exact zero test
     out.kind = SolutionSet::Kind::Never;
-    out.statement = {"never", "never", "\\text{never}"};
+    out.form = SolutionSet::Form::Nonzero;
     return out;
   }
   if (js.empty()) {
     out.kind = SolutionSet::Kind::Never;
-    Statement p = poly_statement(ring, f);
-    out.statement = {"never, unless " + p.text + " = 0", "never, unless " + p.plain + " = 0",
-                     "\\text{never, unless } " + p.latex + " = 0"};
+    out.form = SolutionSet::Form::Parameters;
+    out.expr = f;
     return out;
   }
   if (js.size() == 1) {
     const int j = js[0];
     const JointVariable& v = ring.joints()[j];
-    const std::string& q = v.name;
-    const std::string ql = ring.names(v.type == JointType::Revolute ? ex(v.c) : ex(v.q)).latex;
-    const std::string qtex = v.type == JointType::Revolute
-                                 ? (ql.size() > 2 && ql[0] == 'c' ? "q" + ql.substr(1) : q)
-                                 : ql;
     out.joint = j;
     if (v.type == JointType::Prismatic) {
       ex e = expand(f);
       if (e.degree(v.q) == 1) {
         ex A = e.coeff(v.q, 1), E = e.coeff(v.q, 0);
         out.kind = SolutionSet::Kind::JointValues;
-        ex sol = -E / A;
-        out.values = {at_defaults(ring, sol)};
-        Statement s = poly_statement(ring, normal(sol) == 0 ? ex(0) : expand(sol));
-        if (E.is_zero()) {
-          out.statement = {q + " = 0 (zero extension)", q + " = 0", qtex + " = 0"};
-        } else {
-          out.statement = {q + " = " + to_string(sol), q + " = " + to_string(sol),
-                           qtex + " = " + to_string(sol)};
-        }
+        out.form = SolutionSet::Form::Prismatic;
+        out.expr = -E / A;
+        out.values = {at_defaults(ring, out.expr)};
         return out;
       }
     } else {
       ex A, B, E;
       if (linear_in_joint(ring, f, v, A, B, E)) {
-        out.kind = SolutionSet::Kind::JointValues;
-        if (A.is_zero() && E.is_zero()) {
-          out.values = {0.0, M_PI};
-          out.statement = {q + " in {0, pi}", q + " in {0, pi}", qtex + " \\in \\{0, \\pi\\}"};
-          return out;
-        }
-        if (B.is_zero() && E.is_zero()) {
-          out.values = {M_PI / 2, -M_PI / 2};
-          out.statement = {q + " = +-pi/2", q + " = +-pi/2", qtex + " = \\pm \\pi/2"};
-          return out;
-        }
-        Statement a = poly_statement(ring, A), b = poly_statement(ring, B);
-        Statement ma = poly_statement(ring, -A);
-        const double av = at_defaults(ring, A), bv = at_defaults(ring, B),
-                     evv = at_defaults(ring, E);
-        if (E.is_zero()) {
-          const double q0 = std::atan2(-av, bv);
-          out.values = {wrap(q0), wrap(q0 + M_PI)};
-          out.statement = {
-              q + " = atan2(" + ma.text + ", " + b.text + ") mod pi  [" + fmt_angle(out.values[0]) +
-                  "]",
-              q + " = atan2(" + ma.plain + ", " + b.plain + ") mod pi",
-              qtex + " = \\operatorname{atan2}(" + ma.latex + ", " + b.latex + ") \\bmod \\pi"};
-          return out;
-        }
-        Statement me = poly_statement(ring, -E);
-        const double R = std::hypot(av, bv);
-        const std::string t = q + " = atan2(" + b.text + ", " + a.text + ") +- acos((" + me.text +
-                              ")/sqrt((" + a.text + ")^2 + (" + b.text + ")^2))";
-        const std::string p = q + " = atan2(" + b.plain + ", " + a.plain + ") +- acos((" +
-                              me.plain + ")/sqrt((" + a.plain + ")^2 + (" + b.plain + ")^2))";
-        const std::string l = qtex + " = \\operatorname{atan2}(" + b.latex + ", " + a.latex +
-                              ") \\pm \\arccos\\frac{" + me.latex + "}{\\sqrt{(" + a.latex +
-                              ")^2 + (" + b.latex + ")^2}}";
-        if (std::fabs(evv) <= R) {
-          const double phi = std::atan2(bv, av), w = std::acos(-evv / R);
-          out.values = {wrap(phi + w), wrap(phi - w)};
-          out.statement = {t, p, l};
-        } else {
-          out.kind = SolutionSet::Kind::Never;
-          out.statement = {t + " (no real solution at the default parameters)", p, l};
-        }
+        out.form = SolutionSet::Form::Trig;
+        out.trig = solve_trig_equation(A, B, E);
+        const TrigRoots r =
+            out.trig.at(at_defaults(ring, A), at_defaults(ring, B), at_defaults(ring, E));
+        out.values = r.q;
+        // No real value at the default parameters: the closed form is still stated.
+        out.kind = r.all
+                       ? SolutionSet::Kind::Always
+                       : (r.q.empty() ? SolutionSet::Kind::Never : SolutionSet::Kind::JointValues);
         return out;
       }
     }
   }
   out.kind = SolutionSet::Kind::Implicit;
-  Statement p = poly_statement(ring, f);
-  out.statement = {"implicit surface in " + joint_list(ring, js) + ": " + p.text + " = 0",
-                   p.plain + " = 0", p.latex + " = 0"};
+  out.form = SolutionSet::Form::Implicit;
+  out.expr = f;
   return out;
 }
 
@@ -236,6 +174,26 @@ Sample sample_on(const Ring& ring, const ex& f, const SolutionSet& sol, uint64_t
 
 }  // namespace
 
+std::string to_string(SingularClass c) {
+  switch (c) {
+    case SingularClass::Constant:
+      return "constant";
+    case SingularClass::Parameter:
+      return "parameter";
+    case SingularClass::Wrist:
+      return "wrist";
+    case SingularClass::Elbow:
+      return "elbow";
+    case SingularClass::Shoulder:
+      return "shoulder";
+    case SingularClass::Other:
+      return "other";
+    case SingularClass::IdenticallySingular:
+      return "identically_singular";
+  }
+  return "";
+}
+
 JointBox joint_box(const RobotSpec& spec) {
   JointBox box;
   for (const auto& j : spec.joints) box.push_back(j.limits);
@@ -316,16 +274,18 @@ JointSetClass classify_joint_set(const Ring& ring, const std::vector<int>& js,
   auto in_wrist = [&](int j) {
     return std::find(roles.wrist.begin(), roles.wrist.end(), j) != roles.wrist.end();
   };
-  if (js.empty()) return {"parameter", "depends only on link parameters"};
+  if (js.empty()) return {SingularClass::Parameter, "depends only on link parameters"};
   if (!roles.wrist.empty() && std::all_of(js.begin(), js.end(), in_wrist))
-    return {"wrist", "depends only on wrist joints " + joint_list(ring, roles.wrist)};
-  if (std::find(js.begin(), js.end(), 0) != js.end()) return {"other", "involves the first joint"};
+    return {SingularClass::Wrist, "depends only on wrist joints " + joint_list(ring, roles.wrist)};
+  if (std::find(js.begin(), js.end(), 0) != js.end())
+    return {SingularClass::Other, "involves the first joint"};
   if (n >= 6 && std::find(js.begin(), js.end(), 1) != js.end())
-    return {"shoulder", "involves the second joint (" + joint_list(ring, js) +
-                            "): where the wrist meets the first axis"};
+    return {SingularClass::Shoulder, "involves the second joint (" + joint_list(ring, js) +
+                                         "): where the wrist meets the first axis"};
   if (std::any_of(js.begin(), js.end(), in_wrist))
-    return {"other", "mixes arm and wrist joints " + joint_list(ring, js)};
-  return {"elbow", "depends only on arm joints " + joint_list(ring, js) + " after the first"};
+    return {SingularClass::Other, "mixes arm and wrist joints " + joint_list(ring, js)};
+  return {SingularClass::Elbow,
+          "depends only on arm joints " + joint_list(ring, js) + " after the first"};
 }
 
 SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRoles& roles,
@@ -334,10 +294,10 @@ SingularCondition describe_factor(Ring& ring, const RingFactor& f, const JointRo
   c.factor = f;
   c.display = rewrite_angle_sums(ring, f.expr);
   if (f.expr.is_zero()) {
-    c.cls = "identically_singular";
+    c.cls = SingularClass::IdenticallySingular;
     c.class_rule = "the determinant vanishes at every configuration";
   } else if (ring.is_number(f.expr)) {
-    c.cls = "constant";
+    c.cls = SingularClass::Constant;
     c.class_rule = "a number";
   } else {
     const JointSetClass k = classify_joint_set(ring, ring.joints_in(f.expr), roles);

@@ -9,18 +9,44 @@
 
 #include "symbolic/factorization.hpp"
 #include "symbolic/ring.hpp"
+#include "symbolic/trig_equation.hpp"
 
 namespace kinegen {
 
-struct Statement {  // one statement in each output notation
+struct Statement {  // one statement in each output notation (the rank-drop rows)
   std::string text, plain, latex;
 };
 
+// What a factor of det J (or of the minors) says about the arm.
+enum class SingularClass {
+  Constant,
+  Parameter,
+  Wrist,
+  Elbow,
+  Shoulder,
+  Other,
+  IdenticallySingular
+};
+// constant | parameter | wrist | elbow | shoulder | other | identically_singular: the words of the
+// JSON, the text reports and the generated headers.
+std::string to_string(SingularClass c);
+
+// Where a factor vanishes, as expressions: the reports (report/solution_text.hpp) state it.
 struct SolutionSet {
   enum class Kind { Never, JointValues, Implicit, Always } kind = Kind::Never;
-  int joint = -1;              // JointValues: which joint
+  enum class Form {
+    Identity,    // the factor is 0
+    Nonzero,     // a nonzero number
+    Parameters,  // link parameters only: never, unless `expr` = 0
+    Prismatic,   // linear in prismatic joint `joint`: q = `expr` (0: zero extension)
+    Trig,        // A cos q + B sin q + E in revolute joint `joint`: `trig`
+    Implicit,    // a surface in `joints`: `expr` = 0
+  } form = Form::Nonzero;
+  int joint = -1;              // the factor's one joint, where it has one
+  std::vector<int> joints;     // the joints the factor involves
+  ex expr;                     // Parameters, Implicit: the factor; Prismatic: the joint's value
+  TrigSolution trig;           // Trig: the closed form (no real value at the defaults: Never)
   std::vector<double> values;  // JointValues: the joint's values at the default parameters
-  Statement statement;         // "q5 in {0, pi}", "never, unless a2 = 0", "implicit surface"
 };
 
 // The spec's joint limits, one entry per joint (radians or metres), nullopt where a joint has
@@ -46,8 +72,8 @@ std::optional<double> value_within_limits(const JointBox& box, JointType type, i
 
 struct SingularCondition {
   RingFactor factor;
-  ex display;              // factor with angle sums, for printing (equal to factor.expr)
-  std::string cls;         // constant | parameter | wrist | elbow | shoulder | other
+  ex display;  // factor with angle sums, for printing (equal to factor.expr)
+  SingularClass cls = SingularClass::Constant;
   std::string class_rule;  // the rule that gave the class, in words
   SolutionSet solution;
   // A singular configuration (empty where there is none): inside the joint limits unless `limits`
@@ -70,7 +96,8 @@ JointRoles joint_roles(const Ring& ring, const std::function<bool(int, int)>& ax
 // The class of a singular set that depends on joints `js` (0-based): wrist, shoulder, elbow or
 // other, and the rule that gave it, in words. `js` empty: parameter.
 struct JointSetClass {
-  std::string cls, rule;
+  SingularClass cls;
+  std::string rule;
 };
 JointSetClass classify_joint_set(const Ring& ring, const std::vector<int>& js,
                                  const JointRoles& roles);

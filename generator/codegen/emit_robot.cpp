@@ -390,7 +390,7 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     if (!a.identically_singular)
       for (const auto& c : a.conditions) {
         texts.push_back(print_polynomial(ring, c.display, Notation::Text));
-        classes.push_back(c.cls);
+        classes.push_back(to_string(c.cls));
       }
     h += string_switch("singular_factor_name", texts) +
          string_switch("singular_factor_class", classes) + "\n";

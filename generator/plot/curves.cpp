@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "report/solution_text.hpp"
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/determinant.hpp"
@@ -105,11 +106,11 @@ std::vector<Curve> factor_curves(Analysis& a, ViewEvaluator& ev) {
   std::vector<Curve> out;
   const Ring& ring = *a.ring;
   for (const auto& cond : a.conditions) {
-    if (cond.cls == "constant" || cond.cls == "parameter") continue;
+    if (cond.cls == SingularClass::Constant || cond.cls == SingularClass::Parameter) continue;
     Curve c;
-    c.cls = cond.cls;
+    c.cls = to_string(cond.cls);
     c.formula = print_polynomial(ring, cond.display, Notation::Text);
-    c.statement = cond.solution.statement.text;
+    c.statement = solution_statement(ring, cond.solution).text;
     c.joints = ring.joints_in(cond.factor.expr);
     trace(a, ev, cond.factor.expr, cond.solution, c);
     // A factor that does not involve the plotted joints is drawn only where it vanishes on the
@@ -195,9 +196,9 @@ std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJa
     if (is_a<numeric>(f.expr) || !involves_view(ring, f.expr, v)) continue;
     SingularCondition cond = describe_factor(ring, {f.expr, 1}, a.roles, seed++);
     Curve c;
-    c.cls = cond.cls;
+    c.cls = to_string(cond.cls);
     c.formula = print_polynomial(ring, cond.display, Notation::Text);
-    c.statement = cond.solution.statement.text;
+    c.statement = solution_statement(ring, cond.solution).text;
     c.rank_drop = true;
     c.joints = ring.joints_in(f.expr);
     trace(a, ev, f.expr, cond.solution, c);

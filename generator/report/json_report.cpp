@@ -1,5 +1,6 @@
 #include "report/json_writer.hpp"
 #include "report/report.hpp"
+#include "report/solution_text.hpp"
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
 #include "version.hpp"
@@ -8,7 +9,7 @@ namespace kinegen::report_detail {
 
 namespace {
 
-std::string plain(Analysis& a, const ex& e) {
+std::string plain(const Analysis& a, const ex& e) {
   return print_polynomial(*a.ring, rewrite_angle_sums(*a.ring, e), Notation::Plain);
 }
 
@@ -66,7 +67,7 @@ void strings(JsonWriter& w, const std::vector<std::string>& v) {
 }
 
 // sign, expr, factors: [{expr, power, class, class_rule, condition, ...}] (inside an object)
-void factorization_keys(JsonWriter& w, Analysis& a, int sign,
+void factorization_keys(JsonWriter& w, const Analysis& a, int sign,
                         const std::vector<SingularCondition>& conds) {
   Ring& ring = *a.ring;
   w.key("sign").value(sign);
@@ -78,9 +79,10 @@ void factorization_keys(JsonWriter& w, Analysis& a, int sign,
     w.begin_object();
     w.key("expr").value(print_polynomial(ring, c.display, Notation::Plain));
     w.key("power").value(c.factor.power);
-    w.key("class").value(c.cls);
+    w.key("class").value(to_string(c.cls));
     w.key("class_rule").value(c.class_rule);
-    w.key("condition").value(c.solution.statement.plain);
+    const Statement st = solution_statement(ring, c.solution);
+    w.key("condition").value(st.plain);
     w.key("text").value(print_polynomial(ring, c.display, Notation::Text));
     w.key("latex").value(print_polynomial(ring, c.display, Notation::Latex));
     w.key("solution").begin_object();
@@ -90,7 +92,7 @@ void factorization_keys(JsonWriter& w, Analysis& a, int sign,
       w.key("values");
       doubles(w, c.solution.values);
     }
-    w.key("statement").value(c.solution.statement.text);
+    w.key("statement").value(st.text);
     w.end_object();
     limits_keys(w, c.limits);
     w.end_object();
@@ -98,7 +100,7 @@ void factorization_keys(JsonWriter& w, Analysis& a, int sign,
   w.end_array();
 }
 
-void factorization(JsonWriter& w, Analysis& a, int sign,
+void factorization(JsonWriter& w, const Analysis& a, int sign,
                    const std::vector<SingularCondition>& conds) {
   w.begin_object();
   factorization_keys(w, a, sign, conds);
@@ -107,7 +109,7 @@ void factorization(JsonWriter& w, Analysis& a, int sign,
 
 }  // namespace
 
-std::string render_json(Analysis& a, const ReportOptions& opt) {
+std::string render_json(const Analysis& a, const ReportOptions& opt) {
   Ring& ring = *a.ring;
   const int n = a.spec.dof();
   JsonWriter w;
@@ -222,8 +224,8 @@ std::string render_json(Analysis& a, const ReportOptions& opt) {
       strings(w, {print_polynomial(ring, c.display, Notation::Plain)});
       w.key("rank").value(numeric_rank_at(a, c.sample));
       w.key("statement");
-      strings(w, {c.solution.statement.text});
-      w.key("class").value(c.cls);
+      strings(w, {solution_statement(ring, c.solution).text});
+      w.key("class").value(to_string(c.cls));
       w.key("source").value("factor of det J");
       limits_keys(w, c.limits);
       w.end_object();

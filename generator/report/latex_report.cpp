@@ -1,4 +1,5 @@
 #include "report/report.hpp"
+#include "report/solution_text.hpp"
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
 
@@ -13,7 +14,7 @@ std::string tex_escape(const std::string& s) {
 }
 }  // namespace
 
-std::string render_latex(Analysis& a, const ReportOptions& opt) {
+std::string render_latex(const Analysis& a, const ReportOptions& opt) {
   Ring& ring = *a.ring;
   auto tex = [&](const ex& e) {
     return print_polynomial(ring, rewrite_angle_sums(ring, e), Notation::Latex);
@@ -53,7 +54,8 @@ std::string render_latex(Analysis& a, const ReportOptions& opt) {
     s += "\\begin{tabular}{lll}\nfactor & singular when & class \\\\ \\hline\n";
     for (auto& c : a.conditions)
       s += "$" + print_factor(ring, c.display, c.factor.power, Notation::Latex) + "$ & $" +
-           c.solution.statement.latex + "$" + limits_suffix(c.limits) + " & " + c.cls + " \\\\\n";
+           solution_statement(ring, c.solution).latex + "$" + limits_suffix(c.limits) + " & " +
+           to_string(c.cls) + " \\\\\n";
     s += "\\end{tabular}\n";
   }
   auto product = [&](const RingFactorization& f, const std::vector<SingularCondition>& cs) {

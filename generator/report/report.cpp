@@ -7,7 +7,7 @@
 
 namespace kinegen {
 
-std::string render_report(Analysis& a, ReportFormat f, const ReportOptions& o) {
+std::string render_report(const Analysis& a, ReportFormat f, const ReportOptions& o) {
   switch (f) {
     case ReportFormat::Text:
       return report_detail::render_text(a, false, o);

@@ -15,13 +15,13 @@ struct ReportOptions {
   bool velocities = false;  // omega_i and v_i per link by velocity propagation
 };
 
-std::string render_report(Analysis& a, ReportFormat f, const ReportOptions& o = {});
+std::string render_report(const Analysis& a, ReportFormat f, const ReportOptions& o = {});
 
 // Shared pieces of the renderers.
 namespace report_detail {
-std::string render_text(Analysis& a, bool markdown, const ReportOptions& o);
-std::string render_latex(Analysis& a, const ReportOptions& o);
-std::string render_json(Analysis& a, const ReportOptions& o);
+std::string render_text(const Analysis& a, bool markdown, const ReportOptions& o);
+std::string render_latex(const Analysis& a, const ReportOptions& o);
+std::string render_json(const Analysis& a, const ReportOptions& o);
 std::string fmt_double(double x);
 double sigma_min_at(const Analysis& a, const std::vector<double>& q);
 int numeric_rank_at(const Analysis& a, const std::vector<double>& q);  // of the task J, SVD

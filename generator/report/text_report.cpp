@@ -2,6 +2,8 @@
 #include <algorithm>
 
 #include "report/report.hpp"
+#include "report/solution_text.hpp"
+#include "report/text_layout.hpp"
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/velocity.hpp"
@@ -10,49 +12,11 @@ namespace kinegen::report_detail {
 
 namespace {
 
-struct Out {
-  bool md;
-  std::string s;
-  void heading(const std::string& h) {
-    s += md ? "\n## " + h + "\n\n" : "\n" + h + "\n" + std::string(h.size(), '-') + "\n";
-  }
-  void line(const std::string& l) { s += l + "\n"; }
-  void code(const std::string& l) { s += md ? "    " + l + "\n" : "  " + l + "\n"; }
-  void table(const std::vector<std::string>& head,
-             const std::vector<std::vector<std::string>>& rows) {
-    if (md) {
-      auto row = [&](const std::vector<std::string>& r) {
-        std::string x = "|";
-        for (auto& c : r) x += " " + c + " |";
-        line(x);
-      };
-      row(head);
-      std::string sep = "|";
-      for (size_t i = 0; i < head.size(); ++i) sep += " --- |";
-      line(sep);
-      for (auto& r : rows) row(r);
-      return;
-    }
-    std::vector<size_t> w(head.size());
-    for (size_t i = 0; i < head.size(); ++i) w[i] = head[i].size();
-    for (auto& r : rows)
-      for (size_t i = 0; i < r.size(); ++i) w[i] = std::max(w[i], r[i].size());
-    auto row = [&](const std::vector<std::string>& r) {
-      std::string x = " ";
-      for (size_t i = 0; i < r.size(); ++i)
-        x += " " + r[i] + (i + 1 < r.size() ? std::string(w[i] - r[i].size() + 2, ' ') : "");
-      line(x);
-    };
-    row(head);
-    for (auto& r : rows) row(r);
-  }
-};
-
-std::string entry(Analysis& a, const ex& e) {
+std::string entry(const Analysis& a, const ex& e) {
   return print_polynomial(*a.ring, rewrite_angle_sums(*a.ring, e), Notation::Text);
 }
 
-void print_transform(Analysis& a, Out& o, const Transform& T) {
+void print_transform(const Analysis& a, TextPage& o, const Transform& T) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c)
       o.code("T[" + std::to_string(r + 1) + "," + std::to_string(c + 1) +
@@ -60,10 +24,29 @@ void print_transform(Analysis& a, Out& o, const Transform& T) {
   o.code("T[4,1..4] = 0 0 0 1");
 }
 
+// Factors longer than this are named (F2 for the second): the table keeps room for the condition.
+constexpr size_t kInlineFactor = 40;
+
+std::vector<std::string> factor_names(const Ring& ring, const std::vector<SingularCondition>& cs) {
+  std::vector<std::string> names;
+  for (size_t i = 0; i < cs.size(); ++i) {
+    const bool is_long =
+        print_factor(ring, cs[i].display, cs[i].factor.power, Notation::Text).size() >
+        kInlineFactor;
+    names.push_back(is_long ? "F" + std::to_string(i + 1) : "");
+  }
+  return names;
+}
+
+std::string factor_text(const Ring& ring, const SingularCondition& c, const std::string& name) {
+  if (name.empty()) return print_factor(ring, c.display, c.factor.power, Notation::Text);
+  return c.factor.power == 1 ? name : name + "^" + std::to_string(c.factor.power);
+}
+
 }  // namespace
 
-std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
-  Out o{md, {}};
+std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
+  TextPage o{md, {}};
   Ring& ring = *a.ring;
   const int n = a.spec.dof();
   o.line(std::string(md ? "# " : "") + "kinegen analysis: " + a.spec.name);
@@ -129,20 +112,27 @@ std::string render_text(Analysis& a, bool md, const ReportOptions& opt) {
     o.line("computed in " + a.pose_name(a.det_frame.frame) + " about the origin of " +
            a.pose_name(a.det_frame.point) + " (" + std::to_string(a.det_frame.terms) +
            " terms in J there; det J does not change with the frame or the reference point)");
-    std::vector<RingFactor> shown;
-    for (auto& c : a.conditions) shown.push_back({c.display, c.factor.power});
-    o.code("det J = " + print_product(ring, a.factorization.sign, shown, Notation::Text));
+    // A long factor is written once, under its name, and the product and the table use the name.
+    const std::vector<std::string> names = factor_names(ring, a.conditions);
+    std::string product = a.factorization.sign < 0 ? "-" : "";
+    for (size_t i = 0; i < a.conditions.size(); ++i)
+      product += (i ? "*" : "") + factor_text(ring, a.conditions[i], names[i]);
+    if (a.conditions.empty()) product += "1";
+    o.code("det J = " + product);
+    for (size_t i = 0; i < a.conditions.size(); ++i)
+      if (!names[i].empty())
+        o.code(names[i] + " = " + print_polynomial(ring, a.conditions[i].display, Notation::Text));
     o.line(a.factorization.fell_back
                ? "warning: the half-angle factorisation did not split det J; it is shown whole"
                : "verified: the product of the factors equals det J in normal form");
 
     o.heading("Singularities");
     std::vector<std::vector<std::string>> t;
-    int k = 1;
-    for (auto& c : a.conditions) {
-      std::string f = print_factor(ring, c.display, c.factor.power, Notation::Text);
-      t.push_back(
-          {std::to_string(k++), f, c.solution.statement.text + limits_suffix(c.limits), c.cls});
+    for (size_t i = 0; i < a.conditions.size(); ++i) {
+      const auto& c = a.conditions[i];
+      t.push_back({std::to_string(i + 1), factor_text(ring, c, names[i]),
+                   solution_statement(ring, c.solution, names[i]).text + limits_suffix(c.limits),
+                   to_string(c.cls)});
     }
     o.table({"#", "factor", "singular when", "class"}, t);
     o.line("");
