@@ -12,6 +12,7 @@ add_library(kinegen_core STATIC
   symbolic/numeric_eval.cpp
   symbolic/exact_rank.cpp
   symbolic/velocity.cpp
+  symbolic/trig_equation.cpp
   analysis/progress.cpp
   analysis/budget.cpp
   analysis/singular_conditions.cpp
@@ -19,6 +20,8 @@ add_library(kinegen_core STATIC
   analysis/rank_analysis.cpp
   analysis/block_decoupling.cpp
   report/report.cpp
+  report/solution_text.cpp
+  report/text_layout.cpp
   report/text_report.cpp
   report/latex_report.cpp
   report/json_report.cpp

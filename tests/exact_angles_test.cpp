@@ -38,6 +38,11 @@ int quad_generic_rank(const RobotSpec& spec) {
   return rank;
 }
 
+// The DH spec an analysis was made from, for the quad-precision reference (which reads DH rows).
+RobotSpec spec_of(const Analysis& a) {
+  return parse_robot_spec_text(a.model.source_text, a.model.file);
+}
+
 std::vector<double> to_double(const std::vector<quad>& q) {
   return std::vector<double>(q.begin(), q.end());
 }
@@ -53,16 +58,16 @@ void expect_factors_give_det(const Analysis& a) {
   std::vector<std::pair<double, double>> got_want;
   double scale = 1e-300;
   for (int k = 0; k < 50; ++k) {
-    const auto q = quad_random_q(a.spec, rng);
+    const auto q = quad_random_q(spec_of(a), rng);
     const auto slots = ev.slots(to_double(q));
     double got = a.factorization.sign;
     for (size_t i = 0; i < fs.size(); ++i)
       got *= std::pow(NumericEvaluator::eval(fs[i], slots), a.factorization.factors[i].power);
-    const double want = static_cast<double>(quad_det(quad_task_jacobian(a.spec, q)));
+    const double want = static_cast<double>(quad_det(quad_task_jacobian(spec_of(a), q)));
     got_want.emplace_back(got, want);
     scale = std::max(scale, std::fabs(want));
   }
-  for (auto [got, want] : got_want) EXPECT_NEAR(got, want, 1e-9 * scale) << a.spec.name;
+  for (auto [got, want] : got_want) EXPECT_NEAR(got, want, 1e-9 * scale) << a.model.name;
 }
 
 // No factor is zero as a polynomial, nor numerically at every configuration.
@@ -70,13 +75,13 @@ void expect_no_zero_factor(const Analysis& a) {
   NumericEvaluator ev(*a.ring);
   std::mt19937_64 rng(8);
   for (const auto& f : a.factorization.factors) {
-    EXPECT_FALSE(a.ring->reduce(f.expr).is_zero()) << a.spec.name;
+    EXPECT_FALSE(a.ring->reduce(f.expr).is_zero()) << a.model.name;
     const auto c = ev.compile(f.expr);
     double largest = 0;
     for (int k = 0; k < 20; ++k)
       largest = std::max(largest, std::fabs(NumericEvaluator::eval(
-                                      c, ev.slots(to_double(quad_random_q(a.spec, rng))))));
-    EXPECT_GT(largest, 1e-9) << a.spec.name << ": a factor vanishes everywhere";
+                                      c, ev.slots(to_double(quad_random_q(spec_of(a), rng))))));
+    EXPECT_GT(largest, 1e-9) << a.model.name << ": a factor vanishes everywhere";
   }
 }
 
@@ -90,7 +95,7 @@ TEST(ExactAngles, FortyFiveDegreeTwistsMakeDetIdenticallyZero) {
       "  - {type: prismatic, a: 0.3, alpha: 60deg, theta: 45deg}\n"
       "task_rows: [vx, vy, vz, wz]\n";
   const Analysis a = analyze_text(spec, "case45", true);
-  EXPECT_EQ(quad_generic_rank(a.spec), 3);
+  EXPECT_EQ(quad_generic_rank(spec_of(a)), 3);
   EXPECT_EQ(a.generic_rank, 3);
   EXPECT_TRUE(a.identically_singular);
   EXPECT_TRUE(a.factorization.factors.empty());
@@ -104,7 +109,7 @@ TEST(ExactAngles, RprWith45And135DegreeTwistsHasTheTrueRank) {
       "  - {type: revolute, a: 0.1, alpha: 45deg, d: 0.3}\n"
       "task_rows: [vx, wy, wz]\n";
   const Analysis a = analyze_text(spec, "rpr", true);
-  EXPECT_EQ(a.generic_rank, quad_generic_rank(a.spec));
+  EXPECT_EQ(a.generic_rank, quad_generic_rank(spec_of(a)));
   EXPECT_EQ(a.identically_singular, a.generic_rank < 3);
   if (!a.identically_singular) expect_factors_give_det(a);
 }
@@ -117,7 +122,7 @@ TEST(ExactAngles, TinyTwistOnTheSeedArmGivesFullRank) {
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "{type: revolute, a: 0, alpha: 5e-7, d: H");
   const Analysis a = analyze_text(text, "seed_tiny");
-  EXPECT_EQ(quad_generic_rank(a.spec), 6);
+  EXPECT_EQ(quad_generic_rank(spec_of(a)), 6);
   EXPECT_EQ(a.generic_rank, 6);
   EXPECT_FALSE(a.identically_singular);
   expect_factors_give_det(a);
@@ -132,7 +137,7 @@ TEST(ExactAngles, TinyTwistInAWristGivesFullRank) {
       "  - {type: revolute}\n"
       "task_rows: [wx, wy, wz]\n";
   const Analysis a = analyze_text(spec, "wrist_tiny");
-  EXPECT_EQ(quad_generic_rank(a.spec), 3);
+  EXPECT_EQ(quad_generic_rank(spec_of(a)), 3);
   EXPECT_EQ(a.generic_rank, 3);
   expect_factors_give_det(a);
 }
@@ -165,7 +170,7 @@ TEST(ExactAngles, CommensurableRadianTwistsKeepTheirIdentities) {
   EXPECT_NEAR(ring.evaluate(s7, q), std::sin(-0.7), 1e-13);
   EXPECT_NEAR(ring.evaluate(sd, q), std::sin(1e-6), 1e-20);
   const Analysis a = analyze_text(spec, "commensurable", true);
-  EXPECT_EQ(a.generic_rank, quad_generic_rank(a.spec));
+  EXPECT_EQ(a.generic_rank, quad_generic_rank(spec_of(a)));
 
   // A parameter and its negation share one pair: Rx(tw) Rx(-tw) is the identity in the ring.
   const std::string param_spec =
@@ -244,8 +249,8 @@ void check_unusual_arms(uint64_t first_seed, int count, UnusualArmOptions option
       continue;
     }
     ++done;
-    const int rows = static_cast<int>(a.spec.task_rows.size());
-    EXPECT_EQ(a.generic_rank, quad_generic_rank(a.spec));
+    const int rows = static_cast<int>(spec_of(a).task_rows.size());
+    EXPECT_EQ(a.generic_rank, quad_generic_rank(spec_of(a)));
     if (a.square) {
       EXPECT_EQ(a.identically_singular, a.generic_rank < rows);
       if (!a.identically_singular) {
