@@ -8,6 +8,7 @@ add_library(kinegen_core STATIC
   symbolic/canonical.cpp
   symbolic/angle_sums.cpp
   symbolic/numeric_eval.cpp
+  symbolic/numeric_jacobian.cpp
   symbolic/exact_rank.cpp
   symbolic/velocity.cpp
   analysis/progress.cpp
@@ -15,6 +16,7 @@ add_library(kinegen_core STATIC
   analysis/singular_conditions.cpp
   analysis/analysis.cpp
   analysis/rank_analysis.cpp
+  analysis/rank_branches.cpp
   analysis/block_decoupling.cpp
   report/report.cpp
   report/text_report.cpp

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "symbolic/exact_rank.hpp"
+#include "symbolic/numeric_jacobian.hpp"
 
 namespace kinegen {
 
@@ -45,14 +46,9 @@ struct AxisSamples {
 
   AxisSamples(const Ring& ring, const Chain& chain) {
     auto rel = poses_relative_to(ring, chain, 0);
-    const int n = static_cast<int>(chain.joint_op.size());
     std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> u(-M_PI, M_PI);
-    for (int k = 0; k < 3; ++k) {
-      std::vector<double> q(n);
-      for (auto& x : q) x = u(rng);
-      samples.push_back(axes_at(ring, chain, rel, q));
-    }
+    for (int k = 0; k < 3; ++k)
+      samples.push_back(axes_at(ring, chain, rel, random_configuration(ring, rng)));
   }
   bool parallel(int i, int j) const {
     for (auto& s : samples)
@@ -141,6 +137,7 @@ Analysis analyze(const RobotSpec& spec, const AnalysisOptions& opt) {
   a.jacobian = base_jacobian(ring, a.chain);
   const SymMatrix task = select_rows(a.jacobian, spec.task_rows);
   a.square = task.size() == static_cast<size_t>(spec.dof());
+  a.numeric_task = std::make_shared<const NumericJacobian>(ring, task);
 
   budget_check("Jacobian");
   progress.phase("generic rank");

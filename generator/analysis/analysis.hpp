@@ -15,6 +15,7 @@
 #include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
 #include "symbolic/kinematics.hpp"
+#include "symbolic/numeric_jacobian.hpp"
 
 namespace kinegen {
 
@@ -34,8 +35,10 @@ struct Analysis {
   Chain chain;
   std::vector<Transform> frames;  // T_0^i, i = 1..n, base frame
   SymMatrix jacobian;             // 6 x n, base frame, tool origin
-  bool square = false;            // task Jacobian square
-  int generic_rank = 0;           // of the task Jacobian
+  // The task rows of `jacobian`, compiled once for the numeric checks of the reports and plots.
+  std::shared_ptr<const NumericJacobian> numeric_task;
+  bool square = false;   // task Jacobian square
+  int generic_rank = 0;  // of the task Jacobian
   bool identically_singular = false;
   DeterminantFrame det_frame;
   ex det;  // of the task Jacobian, normal form (square only)

@@ -7,6 +7,7 @@
 
 #include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
+#include "symbolic/numeric_jacobian.hpp"
 
 namespace kinegen {
 
@@ -56,12 +57,10 @@ std::optional<BlockAnalysis> analyze_blocks(Ring& ring, const Chain& chain, cons
   std::optional<int> wrist_pose;
   if (revolute_wrist) {
     std::mt19937_64 rng(41);
-    std::uniform_real_distribution<double> u(-M_PI, M_PI);
     std::set<int> at_centre = candidates;
     bool meets = true;
     for (int k = 0; k < 3 && meets; ++k) {
-      std::vector<double> q(6);
-      for (auto& x : q) x = u(rng);
+      const std::vector<double> q = random_configuration(ring, rng);
       auto eval3 = [&](const std::array<ex, 3>& v) {
         return Eigen::Vector3d(ring.evaluate(v[0], q), ring.evaluate(v[1], q),
                                ring.evaluate(v[2], q));

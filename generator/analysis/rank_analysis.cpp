@@ -7,11 +7,12 @@
 #include <map>
 #include <set>
 
+#include "analysis/rank_branches.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
 #include "symbolic/kinematics.hpp"
-#include "symbolic/numeric_eval.hpp"
+#include "symbolic/numeric_jacobian.hpp"
 
 namespace kinegen {
 
@@ -89,52 +90,11 @@ int rank_on(const Ring& ring, const SymMatrix& J, const std::vector<JointValue>&
   return r;
 }
 
-// A configuration: revolute joints uniform in (-pi, pi), prismatic joints at 0.2 m; joints with
-// limits in `box` uniform within them (samples that are printed).
-std::vector<double> random_joint_values(const Ring& ring, std::mt19937_64& rng,
-                                        const JointBox& box = {}) {
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  std::vector<double> q(ring.joints().size());
-  for (size_t j = 0; j < q.size(); ++j) {
-    if (has_limits(box, static_cast<int>(j)))
-      q[j] = std::uniform_real_distribution<double>(box[j]->first, box[j]->second)(rng);
-    else
-      q[j] = ring.joints()[j].type == JointType::Revolute ? angle(rng) : 0.2;
-  }
-  return q;
-}
-
-// J compiled once for numeric evaluation at many configurations.
-class NumericMatrix {
- public:
-  NumericMatrix(const Ring& ring, const SymMatrix& J)
-      : evaluator_(ring),
-        rows_(static_cast<int>(J.size())),
-        cols_(J.empty() ? 0 : static_cast<int>(J[0].size())) {
-    for (const auto& row : J)
-      for (const auto& e : row) entries_.push_back(evaluator_.compile(e));
-  }
-  Eigen::MatrixXd at(const std::vector<double>& q) const {
-    const std::vector<double> slots = evaluator_.slots(q);
-    Eigen::MatrixXd M(rows_, cols_);
-    for (int r = 0; r < rows_; ++r)
-      for (int c = 0; c < cols_; ++c)
-        M(r, c) = NumericEvaluator::eval(entries_[r * cols_ + c], slots);
-    return M;
-  }
-  const NumericEvaluator& evaluator() const { return evaluator_; }
-
- private:
-  NumericEvaluator evaluator_;
-  int rows_, cols_;
-  std::vector<NumericEvaluator::Compiled> entries_;
-};
-
-std::vector<std::string> explain_null_space(const Ring& ring, const NumericMatrix& J, int rank) {
+std::vector<std::string> explain_null_space(const Ring& ring, const NumericJacobian& J, int rank) {
   const int n = static_cast<int>(ring.joints().size());
   if (rank >= n) return {};
   std::mt19937_64 rng(3);
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(J.at(random_joint_values(ring, rng)));
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(J.at(random_configuration(ring, rng)));
   lu.setThreshold(1e-9);
   Eigen::MatrixXd N = lu.kernel();  // n x k
   // Reduced row echelon form of N^T gives a sparse basis of the null space.
@@ -184,66 +144,6 @@ std::vector<std::string> explain_null_space(const Ring& ring, const NumericMatri
   return out;
 }
 
-int numeric_rank_at(const NumericMatrix& J, const std::vector<double>& q) {
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(J.at(q)).singularValues();
-  int rank = 0;
-  for (Eigen::Index i = 0; i < s.size(); ++i) rank += s[i] > 1e-9 * std::max(1.0, s[0]);
-  return rank;
-}
-
-// One branch q_j = v of a rank-drop condition: its rank, exact where v is a multiple of 15deg at
-// which the factor vanishes exactly (cos and sin of v are then numbers of the ring), else the
-// largest numeric rank at three points of the branch (the rank there at a generic point).
-struct Branch {
-  double value;
-  int rank;
-  bool exact;
-  std::vector<double> sample;
-};
-
-Branch branch_rank(Ring& ring, const SymMatrix& J, const NumericMatrix& numeric_J, const ex& factor,
-                   int joint, double value, std::mt19937_64& rng) {
-  Branch b{value, 0, false, {}};
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> q = random_joint_values(ring, rng);
-    q[joint] = value;
-    const int r = numeric_rank_at(numeric_J, q);
-    if (k == 0 || r > b.rank) b.rank = r, b.sample = q;
-  }
-  const JointVariable& v = ring.joints()[joint];
-  const double m = value / (M_PI / 12);
-  if (v.type != JointType::Revolute || std::fabs(m - std::round(m)) > 1e-9) return b;
-  auto [c, s] = ring.multiple_of_15deg(static_cast<int>(std::lround(m)));
-  exmap fixed{{v.c, c}, {v.s, s}};
-  if (!ring.reduce(factor.subs(fixed)).is_zero() || ring.has_joint_symbols(factor.subs(fixed)))
-    return b;
-  int r = 0;
-  for (int k = 0; k < 2; ++k) {
-    exmap point = random_rational_point(ring, rng);
-    for (auto& [sym, val] : fixed) point[sym] = val;
-    r = std::max(r, exact_rank(ring, J, point).rank);
-  }
-  b.rank = r;
-  b.exact = true;
-  return b;
-}
-
-Statement branch_statement(const Ring& ring, int joint, const std::vector<double>& values) {
-  const std::string& q = ring.joints()[joint].name;
-  std::string text, plain, latex;
-  for (double v : values) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%.6g rad (%.6g deg)", v, v * 180 / M_PI);
-    text += (text.empty() ? "" : ", ") + std::string(buf);
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    plain = values.size() == 1 ? q + " - (" + buf + ")"
-                               : plain + (plain.empty() ? "" : "*") + "(" + q + " - (" + buf + "))";
-  }
-  text = values.size() == 1 ? q + " = " + text : q + " in {" + text + "}";
-  latex = text;
-  return {text, plain, latex};
-}
-
 }  // namespace
 
 RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const JointRoles& roles,
@@ -254,7 +154,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   std::mt19937_64 rng(2718);
   for (int k = 0; k < 3 && ra.witness.rank < rank; ++k)
     ra.witness = exact_rank(ring, J, random_rational_point(ring, rng));
-  const NumericMatrix numeric_J(ring, J);
+  const NumericJacobian numeric_J(ring, J);
   const NumericEvaluator& evaluator = numeric_J.evaluator();
   ra.null_motion = explain_null_space(ring, numeric_J, rank);
   if (rank == 0) return ra;
@@ -325,7 +225,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     for (int k = 0; k < 4; ++k)
       scale =
           std::max(scale, std::fabs(NumericEvaluator::eval(
-                              compiled, evaluator.slots(random_joint_values(ring, scale_rng)))));
+                              compiled, evaluator.slots(random_configuration(ring, scale_rng)))));
     for (const auto& f : common) {
       auto it = point_on.find(f.expr);
       if (it == point_on.end())
@@ -358,7 +258,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       d.conditions.push_back(sol.statement);
       d.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
       d.sample = sc.sample;
-      d.rank = d.sample.empty() ? rank - 1 : numeric_rank_at(numeric_J, d.sample);
+      d.rank = d.sample.empty() ? rank - 1 : numeric_J.rank_at(d.sample);
       d.rank_exact = false;
       ra.drops.push_back(d);
       continue;
@@ -393,7 +293,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
         std::optional<double> inside;
         for (const auto& b : group)
           if (!inside) inside = value_within_limits(box, type, sol.joint, b.value);
-        row.sample = random_joint_values(ring, branch_rng, box);
+        row.sample = random_configuration(ring, branch_rng, box);
         row.sample[sol.joint] = inside ? *inside : group.front().value;
         row.limits = !has_limits(box, sol.joint) ? sc.limits
                      : inside                    ? LimitsCheck::Inside
@@ -441,9 +341,9 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   // from seconds to milliseconds.
   std::mt19937_64 numeric_rng(1618);
   auto clearly_full_rank = [&](const std::vector<JointValue>& values) {
-    std::vector<double> q = random_joint_values(ring, numeric_rng);
+    std::vector<double> q = random_configuration(ring, numeric_rng);
     for (const auto& v : values) q[v.joint] = kind_value(v.kind);
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(numeric_J.at(q)).singularValues();
+    const Eigen::VectorXd sv = numeric_J.singular_values(q);
     return sv.size() >= rank && sv[rank - 1] > 1e-6 * std::max(1.0, sv[0]);
   };
   std::vector<JointValue> cur;
@@ -534,7 +434,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       d.cls = d.cls.empty() || d.cls == cls ? cls : "other";
     }
     // Each joint at one of its merged values inside its limits (any turn), where there is one.
-    d.sample = random_joint_values(ring, rng, box);
+    d.sample = random_configuration(ring, rng, box);
     bool limited = false, outside = false;
     for (size_t i = 0; i < d.values.size(); ++i) {
       const int j = d.values[i].joint;

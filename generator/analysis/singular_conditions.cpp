@@ -6,6 +6,7 @@
 
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
+#include "symbolic/numeric_jacobian.hpp"
 
 namespace kinegen {
 
@@ -163,23 +164,15 @@ struct Sample {
 // Without limits the draws are those of the search before limits were known (same output).
 Sample sample_on(const Ring& ring, const ex& f, const SolutionSet& sol, uint64_t seed,
                  const JointBox& box) {
-  const int n = static_cast<int>(ring.joints().size());
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> ang(-M_PI, M_PI), ext(0.05, 0.5);
   auto js = ring.joints_in(f);
-  auto in_f = [&](int i) { return std::find(js.begin(), js.end(), i) != js.end(); };
   const bool limited = std::any_of(js.begin(), js.end(), [&](int j) { return has_limits(box, j); });
+  JointBox others_only = box;  // the limits of the joints f does not involve
+  for (int j : js)
+    if (has_limits(others_only, j)) others_only[j].reset();
   // within_limits false: the joints of f from the default ranges (only the others in the box).
   auto random_q = [&](bool within_limits) {
-    std::vector<double> q(n);
-    for (int i = 0; i < n; ++i) {
-      if (has_limits(box, i) && (within_limits || !in_f(i))) {
-        q[i] = std::uniform_real_distribution<double>(box[i]->first, box[i]->second)(rng);
-      } else {
-        q[i] = ring.joints()[i].type == JointType::Revolute ? ang(rng) : ext(rng);
-      }
-    }
-    return q;
+    return random_configuration(ring, rng, within_limits ? box : others_only);
   };
   if (sol.kind == SolutionSet::Kind::JointValues && !sol.values.empty()) {
     auto q = random_q(true);

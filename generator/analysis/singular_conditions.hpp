@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "symbolic/factorization.hpp"
+#include "symbolic/joint_box.hpp"
 #include "symbolic/ring.hpp"
 
 namespace kinegen {
@@ -23,9 +24,7 @@ struct SolutionSet {
   Statement statement;         // "q5 in {0, pi}", "never, unless a2 = 0", "implicit surface"
 };
 
-// The spec's joint limits, one entry per joint (radians or metres), nullopt where a joint has
-// none; empty where no joint has limits. Samples of singular sets are drawn inside them.
-using JointBox = std::vector<std::optional<std::pair<double, double>>>;
+// The spec's joint limits (JointBox: symbolic/joint_box.hpp).
 JointBox joint_box(const RobotSpec& spec);
 
 // Where a singular set lies with respect to the joint limits. Only a set of exact joint values can

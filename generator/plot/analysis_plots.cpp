@@ -11,7 +11,7 @@
 
 #include "cli/atomic_file.hpp"
 #include "plot/plot.hpp"
-#include "symbolic/numeric_eval.hpp"
+#include "symbolic/numeric_jacobian.hpp"
 
 namespace kinegen {
 
@@ -26,31 +26,12 @@ std::string file_part(const std::string& s) {
 
 // Joints whose motion changes the singular values of the task Jacobian.
 std::vector<int> joints_changing_singular_values(const Analysis& a) {
-  const Ring& ring = *a.ring;
   const int n = a.spec.dof();
-  const auto& rows = a.spec.task_rows;
-  NumericEvaluator ev(ring);
-  std::vector<NumericEvaluator::Compiled> entries;
-  for (int r : rows)
-    for (int c = 0; c < n; ++c) entries.push_back(ev.compile(a.jacobian[r][c]));
-  auto sv = [&](const std::vector<double>& q) {
-    const auto slots = ev.slots(q);
-    Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), n);
-    for (size_t r = 0; r < rows.size(); ++r)
-      for (int c = 0; c < n; ++c)
-        J(static_cast<Eigen::Index>(r), c) = NumericEvaluator::eval(entries[r * n + c], slots);
-    return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().eval();
-  };
+  auto sv = [&](const std::vector<double>& q) { return a.numeric_task->singular_values(q); };
   std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<double> ang(-M_PI, M_PI), ext(0.05, 0.5);
   std::vector<int> out;
   std::vector<std::vector<double>> samples;
-  for (int s = 0; s < 3; ++s) {
-    std::vector<double> q(n);
-    for (int j = 0; j < n; ++j)
-      q[j] = a.spec.joints[j].type == JointType::Revolute ? ang(rng) : ext(rng);
-    samples.push_back(q);
-  }
+  for (int s = 0; s < 3; ++s) samples.push_back(random_configuration(*a.ring, rng));
   for (int j = 0; j < n; ++j) {
     bool changes = false;
     for (const auto& q : samples) {

@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
-#include "symbolic/determinant.hpp"
 
 namespace kinegen::plot {
 
@@ -67,36 +65,59 @@ bool involves_view(const Ring& ring, const ex& e, const View& v) {
          std::find(js.begin(), js.end(), v.y) != js.end();
 }
 
-// An exact rational within ~1e-12 of x (continued fractions).
-numeric rational_near(double x) {
-  if (!std::isfinite(x)) throw std::invalid_argument("plot: non-finite joint value");
-  const double tol = 1e-12 * std::max(1.0, std::fabs(x));
-  long double r = x;
-  numeric h0 = 0, h1 = 1, k0 = 1, k1 = 0;
-  for (int it = 0; it < 40; ++it) {
-    const long double fl = std::floor(r);
-    const numeric an(static_cast<long>(fl));
-    numeric h2 = an * h1 + h0, k2 = an * k1 + k0;
-    h0 = h1, h1 = h2, k0 = k1, k1 = k2;
-    if (std::fabs((h1 / k1).to_double() - x) <= tol) break;
-    const long double frac = r - fl;
-    if (frac < 1e-18L) break;
-    r = 1 / frac;
+using Kind = JointValue::Kind;
+
+double kind_value(Kind k) {
+  switch (k) {
+    case Kind::Pi:
+      return M_PI;
+    case Kind::HalfPi:
+      return M_PI / 2;
+    case Kind::MinusHalfPi:
+      return -M_PI / 2;
+    default:
+      return 0;
   }
-  return h1 / k1;
 }
 
-// An exact point on the unit circle near angle t: (0, +-1) for multiples of pi/2, else from a
-// rational half-angle tangent.
-std::pair<numeric, numeric> exact_cos_sin(double t) {
-  const double k = std::round(t / (M_PI / 2));
-  if (std::fabs(t - k * M_PI / 2) < 1e-12) {
-    const int m = ((static_cast<int>(std::fmod(k, 4.0)) % 4) + 4) % 4;
-    static const int c[4] = {1, 0, -1, 0}, s[4] = {0, 1, 0, -1};
-    return {c[m], s[m]};
+// Whether the view's fixed value of a joint is one of `kinds` (any turn of a revolute joint).
+bool holds_at(const Ring& ring, const View& v, int joint, const std::vector<Kind>& kinds) {
+  const bool rev = ring.joints()[joint].type == JointType::Revolute;
+  for (Kind k : kinds) {
+    const double d = v.q[joint] - kind_value(k);
+    if (std::fabs(rev ? std::remainder(d, 2 * M_PI) : d) < 1e-12) return true;
   }
-  const numeric u = rational_near(std::tan(t / 2));
-  return {(1 - u * u) / (1 + u * u), 2 * u / (1 + u * u)};
+  return false;
+}
+
+// The polynomial of the ring that vanishes exactly at the joint's values `kinds` (as the
+// factors of a minor have them: sin q for {0, pi}, 1 - cos q for 0, q for zero extension).
+ex value_factor(const Ring& ring, int joint, const std::vector<Kind>& kinds) {
+  const JointVariable& j = ring.joints()[joint];
+  auto has = [&](Kind k) { return std::find(kinds.begin(), kinds.end(), k) != kinds.end(); };
+  if (has(Kind::ZeroExtension)) return j.q;
+  if (has(Kind::Zero) && has(Kind::Pi)) return j.s;
+  if (has(Kind::HalfPi) && has(Kind::MinusHalfPi)) return j.c;
+  switch (kinds.front()) {
+    case Kind::Zero:
+      return 1 - j.c;
+    case Kind::Pi:
+      return 1 + j.c;
+    case Kind::HalfPi:
+      return 1 - j.s;
+    default:
+      return 1 + j.s;
+  }
+}
+
+Curve whole_view(int rank) {  // the rank is below r on the whole view
+  Curve c;
+  c.cls = "rank";
+  c.formula = "every " + std::to_string(rank) + " x " + std::to_string(rank) + " minor";
+  c.statement = "the rank of J is below " + std::to_string(rank) + " at these fixed joint values";
+  c.rank_drop = true;
+  c.everywhere = true;
+  return c;
 }
 
 }  // namespace
@@ -120,80 +141,43 @@ std::vector<Curve> factor_curves(Analysis& a, ViewEvaluator& ev) {
   return out;
 }
 
-std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJacobian& Jv,
-                                    int rank) {
-  std::vector<Curve> out;
+std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, int rank) {
+  if (!a.rank_drop || rank <= 0) return {};
   Ring& ring = *a.ring;
   const View& v = ev.view();
-  // Exact values for everything but the plotted joints.
-  exmap m;
-  for (const auto& [s, val] : ring.parameters()) m[s] = val;
-  for (size_t j = 0; j < ring.joints().size(); ++j) {
-    if (static_cast<int>(j) == v.x || static_cast<int>(j) == v.y) continue;
-    const auto& jv = ring.joints()[j];
-    if (jv.type == JointType::Prismatic) {
-      m[jv.q] = rational_near(v.q[j]);
-    } else {
-      auto [c, s] = exact_cos_sin(v.q[j]);
-      m[jv.c] = c;
-      m[jv.s] = s;
-    }
-  }
-  for (const auto& t : ring.trig_pairs()) {
-    if (t.joint >= 0 || !t.sum_of.empty()) continue;
-    auto [c, s] = exact_cos_sin(t.value);
-    m[t.c] = c;
-    m[t.s] = s;
-  }
-  const auto& rows = a.spec.task_rows;
-  const int M = static_cast<int>(rows.size()), N = a.spec.dof();
-  SymMatrix J(M, std::vector<ex>(N));
-  for (int r = 0; r < M; ++r)
-    for (int c = 0; c < N; ++c) J[r][c] = ring.reduce(a.jacobian[rows[r]][c].subs(m));
-  if (rank <= 0 || rank > std::min(M, N)) return out;
-
-  auto combos = [](int n, int k) {
-    std::vector<std::vector<int>> all;
-    std::vector<int> idx(k);
-    std::iota(idx.begin(), idx.end(), 0);
-    while (true) {
-      all.push_back(idx);
-      int i = k - 1;
-      while (i >= 0 && idx[i] == n - k + i) --i;
-      if (i < 0) break;
-      ++idx[i];
-      for (int j = i + 1; j < k; ++j) idx[j] = idx[j - 1] + 1;
-    }
-    return all;
+  auto in_view = [&](int j) { return j == v.x || j == v.y; };
+  // The factors whose zero sets in this view are rank drops, each once: the common factors of
+  // the r x r minors (every minor, so the rank, drops where one vanishes), and for each
+  // conjunction of joint values the search found whose fixed joints hold theirs here, the factor
+  // of the one plotted joint left (both plotted joints: isolated points, not marked).
+  std::vector<RingFactor> factors;
+  auto add = [&](const ex& f) {
+    if (std::none_of(factors.begin(), factors.end(), [&](auto& g) { return g.expr.is_equal(f); }))
+      factors.push_back({f, 1});
   };
-  ex best;
-  size_t best_terms = 0;
-  bool any = false;
-  for (const auto& rs : combos(M, rank))
-    for (const auto& cs : combos(N, rank)) {
-      SymMatrix sub(rank, std::vector<ex>(rank));
-      for (int i = 0; i < rank; ++i)
-        for (int k = 0; k < rank; ++k) sub[i][k] = J[rs[i]][cs[k]];
-      ex d = determinant(ring, sub);
-      if (d.is_zero()) continue;
-      const size_t n = term_count(d);
-      if (!any || n < best_terms) best = d, best_terms = n, any = true;
-    }
-  if (!any) {  // every r x r minor vanishes: the rank is below r on the whole view
-    Curve c;
-    c.cls = "rank";
-    c.formula = "every " + std::to_string(rank) + " x " + std::to_string(rank) + " minor";
-    c.statement = "the rank of J is below " + std::to_string(rank) + " at these fixed joint values";
-    c.rank_drop = true;
-    c.everywhere = true;
-    out.push_back(c);
-    return out;
+  for (const auto& sc : a.rank_drop->common_factors) {
+    if (ev.compile(sc.factor.expr).numerically_zero()) return {whole_view(rank)};
+    if (involves_view(ring, sc.factor.expr, v)) add(sc.factor.expr);
   }
-  const RingFactorization fz = factor_in_ring(ring, best);
+  for (const auto& d : a.rank_drop->drops) {
+    std::vector<size_t> free;
+    bool holds = !d.values.empty();
+    for (size_t i = 0; i < d.values.size(); ++i) {
+      if (in_view(d.values[i].joint))
+        free.push_back(i);
+      else
+        holds &= holds_at(ring, v, d.values[i].joint, d.value_sets[i]);
+    }
+    if (!holds || free.size() > 1) continue;
+    if (free.empty()) return {whole_view(rank)};
+    add(value_factor(ring, d.values[free[0]].joint, d.value_sets[free[0]]));
+  }
+  // In the canonical order of factors, as a factorization lists them.
+  sort_factors(ring, factors);
+  std::vector<Curve> out;
   uint64_t seed = 101;
-  for (const auto& f : fz.factors) {
-    if (is_a<numeric>(f.expr) || !involves_view(ring, f.expr, v)) continue;
-    SingularCondition cond = describe_factor(ring, {f.expr, 1}, a.roles, seed++);
+  for (const auto& f : factors) {
+    const SingularCondition cond = describe_factor(ring, f, a.roles, seed++);
     Curve c;
     c.cls = cond.cls;
     c.formula = print_polynomial(ring, cond.display, Notation::Text);
@@ -201,19 +185,7 @@ std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJa
     c.rank_drop = true;
     c.joints = ring.joints_in(f.expr);
     trace(a, ev, f.expr, cond.solution, c);
-    if (c.lines.empty()) continue;
-    // Keep the factor only where the rank really drops on it: sigma_r ~ 0 at points along it.
-    bool drops = true;
-    JMat Jn;
-    double s[6];
-    for (const auto& line : c.lines) {
-      for (size_t k = 0; k < line.size() && drops; k += std::max<size_t>(1, line.size() / 7)) {
-        Jv.at(line[k][0], line[k][1], Jn);
-        const int n = singular_values(Jn, rank, s);
-        if (n < rank || !(s[rank - 1] <= 1e-8 * s[0])) drops = false;
-      }
-    }
-    if (drops) out.push_back(std::move(c));
+    if (!c.lines.empty()) out.push_back(std::move(c));
   }
   return out;
 }

@@ -14,11 +14,11 @@ namespace kinegen::plot {
 // squares, refined to the root on every grid edge, elsewhere).
 std::vector<Curve> factor_curves(Analysis& a, ViewEvaluator& ev);
 
-// det J identically zero, or J not square: where the rank drops below the generic rank r. Every
-// r x r minor vanishes there, so the curves are among the factors of one minor (the smallest
-// nonzero one, with the fixed joints substituted exactly); a factor is kept where sigma_r is
-// numerically zero at points on its zero set.
-std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, const ViewJacobian& J,
-                                    int rank);
+// det J identically zero, or J not square: where the rank drops below the generic rank r, from
+// the analysis' rank-drop results (no minor is enumerated or factored here): the zero sets of the
+// common factors of the r x r minors, and the lines of the joint-value conjunctions whose fixed
+// joints hold their values in this view. A view on which the rank is below r everywhere is one
+// curve marked `everywhere`.
+std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, int rank);
 
 }  // namespace kinegen::plot

@@ -278,7 +278,7 @@ PlotResult make_plot_at(Analysis& a, const PlotRequest& req) {
 
   // The singular curves.
   const bool regular = a.square && !a.identically_singular;
-  r.curves = regular ? factor_curves(a, ev) : rank_drop_curves(a, ev, Jv, rank);
+  r.curves = regular ? factor_curves(a, ev) : rank_drop_curves(a, ev, rank);
   r.singular_view =
       std::any_of(r.curves.begin(), r.curves.end(), [](const Curve& c) { return c.everywhere; });
   auto t3 = clock::now();

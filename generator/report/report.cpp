@@ -1,6 +1,5 @@
 #include "report/report.hpp"
 
-#include <Eigen/Dense>
 #include <cstdio>
 
 #include "util/shortest_double.hpp"
@@ -25,26 +24,13 @@ namespace report_detail {
 
 std::string fmt_double(double x) { return shortest_double(x); }
 
-namespace {
-Eigen::VectorXd singular_values(const Analysis& a, const std::vector<double>& q) {
-  const auto& rows = a.spec.task_rows;
-  Eigen::MatrixXd J(rows.size(), a.spec.dof());
-  for (size_t r = 0; r < rows.size(); ++r)
-    for (int c = 0; c < a.spec.dof(); ++c) J(r, c) = a.ring->evaluate(a.jacobian[rows[r]][c], q);
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
-}
-}  // namespace
-
 double sigma_min_at(const Analysis& a, const std::vector<double>& q) {
   // The smallest of min(rows, dof) singular values: 0 where J loses rank.
-  return singular_values(a, q).minCoeff();
+  return a.numeric_task->singular_values(q).minCoeff();
 }
 
 int numeric_rank_at(const Analysis& a, const std::vector<double>& q) {
-  const Eigen::VectorXd s = singular_values(a, q);
-  int rank = 0;
-  for (Eigen::Index i = 0; i < s.size(); ++i) rank += s[i] > 1e-9 * std::max(1.0, s[0]);
-  return rank;
+  return a.numeric_task->rank_at(q);
 }
 
 std::string joint_types(const Analysis& a) {
