@@ -11,8 +11,9 @@ add_library(kinegen_core STATIC
   symbolic/numeric_jacobian.cpp
   symbolic/exact_rank.cpp
   symbolic/velocity.cpp
+  symbolic/budget.cpp
+  symbolic/budget_advice.cpp
   analysis/progress.cpp
-  analysis/budget.cpp
   analysis/singular_conditions.cpp
   analysis/analysis.cpp
   analysis/rank_analysis.cpp
@@ -26,6 +27,8 @@ add_library(kinegen_core STATIC
   codegen/emit_robot.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
+  cli/watchdog.cpp
+  cli/plot_output.cpp
   cli/commands.cpp
   cli/plot_command.cpp
   plot/analysis_plots.cpp

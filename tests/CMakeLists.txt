@@ -26,6 +26,7 @@ kinegen_test(numeric_jacobian_test numeric_jacobian_test.cpp)
 kinegen_test(velocity_test velocity_test.cpp)
 add_dependencies(cli_determinism_test kinegen)
 kinegen_test(plot_svg_test plot_svg_test.cpp)
+kinegen_test(plot_rank_drop_test plot_rank_drop_test.cpp)
 target_link_libraries(plot_svg_test PRIVATE tinyxml2)
 kinegen_test(plot_render_test plot_render_test.cpp)
 kinegen_test(plot_cli_test plot_cli_test.cpp)
@@ -83,6 +84,17 @@ if(KINEGEN_CLANG_FORMAT)
 else()
   message(STATUS "kinegen: no clang-format, so no format_check test")
 endif()
+
+# Layers of generator/ point one way (util < spec < model < symbolic < analysis < report, codegen,
+# plot < cli): no file includes a header of its own level's siblings or above. The second test
+# runs the checker on a tree with one upward include, so that a checker that passes everything
+# fails it.
+add_test(NAME layering_check
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR}/generator)
+add_test(NAME layering_check_rejects_upward_include
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/layers_fixture)
+set_tests_properties(layering_check_rejects_upward_include PROPERTIES WILL_FAIL TRUE)
 
 # An installed kinegen used from another project (find_package + kinegen_generate).
 add_test(NAME consumer_project

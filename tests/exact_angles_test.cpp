@@ -7,11 +7,11 @@
 #include <random>
 
 #include "analysis/analysis.hpp"
-#include "analysis/budget.hpp"
 #include "spec/spec_parser.hpp"
 #include "support/quad_reference.hpp"
 #include "support/robots.hpp"
 #include "support/unusual_arm.hpp"
+#include "symbolic/budget.hpp"
 #include "symbolic/numeric_eval.hpp"
 #include "symbolic/ring.hpp"
 

@@ -5,8 +5,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "analysis/budget.hpp"
 #include "spec/spec_error.hpp"
+#include "symbolic/budget.hpp"
+#include "symbolic/budget_advice.hpp"
 
 namespace kinegen {
 namespace {

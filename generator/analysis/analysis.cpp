@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <random>
 
+#include "symbolic/budget_advice.hpp"
 #include "symbolic/exact_rank.hpp"
 #include "symbolic/numeric_jacobian.hpp"
 

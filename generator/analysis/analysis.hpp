@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "analysis/block_decoupling.hpp"
-#include "analysis/budget.hpp"  // AnalysisLimitError
 #include "analysis/progress.hpp"
 #include "analysis/rank_analysis.hpp"
 #include "analysis/singular_conditions.hpp"
+#include "symbolic/budget.hpp"  // AnalysisLimitError
 #include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
 #include "symbolic/kinematics.hpp"

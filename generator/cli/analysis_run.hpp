@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "analysis/analysis.hpp"
-#include "analysis/budget.hpp"
+#include "cli/watchdog.hpp"
 #include "spec/robot_spec.hpp"
+#include "symbolic/budget.hpp"
+#include "symbolic/budget_advice.hpp"
 
 namespace kinegen::cli {
 

@@ -7,8 +7,8 @@
 #include "analysis/analysis.hpp"
 #include "cli/analysis_run.hpp"
 #include "cli/atomic_file.hpp"
+#include "cli/plot_output.hpp"
 #include "codegen/emit_robot.hpp"
-#include "plot/analysis_plots.hpp"
 #include "report/report.hpp"
 
 namespace kinegen::cli {

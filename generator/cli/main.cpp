@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/budget.hpp"
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "spec/spec_error.hpp"
+#include "symbolic/budget.hpp"
 #include "version.hpp"
 
 namespace {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <random>
 #include <set>
 
-#include "cli/atomic_file.hpp"
 #include "plot/plot.hpp"
 #include "symbolic/numeric_jacobian.hpp"
 
@@ -81,23 +81,20 @@ std::vector<std::pair<int, int>> analysis_plot_pairs(Analysis& a) {
   return {pairs.begin(), pairs.end()};
 }
 
-std::vector<std::string> write_analysis_plots(Analysis& a, const std::string& dir) {
+std::map<std::string, std::string> analysis_plot_files(Analysis& a, const std::string& dir) {
   namespace fs = std::filesystem;
-  create_output_directories(dir, "--plots");
-  std::vector<std::string> written;
+  std::map<std::string, std::string> files;
   for (auto [x, y] : analysis_plot_pairs(a)) {
     plot::PlotRequest req;
     req.x = x;
     req.y = y;
-    const plot::PlotResult r = plot::make_plot(a, req);  // moves unset joints off a singular view
     const std::string path =
         (fs::path(dir) / (file_part(a.spec.name) + "_" + file_part(a.spec.joints[x].name) + "_" +
                           file_part(a.spec.joints[y].name) + ".svg"))
             .string();
-    write_file_atomically(path, r.svg);
-    written.push_back(path);
+    files[path] = plot::make_plot(a, req).svg;  // moves unset joints off a singular view
   }
-  return written;
+  return files;
 }
 
 }  // namespace kinegen

@@ -1,6 +1,7 @@
 // Pictures of an analysis: `kinegen analyze --plots DIR` and `kinegen plot`.
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,8 +18,8 @@ namespace kinegen {
 // turns the whole arm about the base axis does not).
 std::vector<std::pair<int, int>> analysis_plot_pairs(Analysis& a);
 
-// One SVG per pair above, named <robot>_<x>_<y>.svg; det J where it exists, else sigma_min.
-// Returns the paths written.
-std::vector<std::string> write_analysis_plots(Analysis& a, const std::string& dir);
+// One SVG per pair above, as path (DIR/<robot>_<x>_<y>.svg) to content; det J where it exists,
+// else sigma_min. Nothing is written here: the command line writes the files.
+std::map<std::string, std::string> analysis_plot_files(Analysis& a, const std::string& dir);
 
 }  // namespace kinegen

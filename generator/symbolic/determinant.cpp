@@ -2,7 +2,7 @@
 
 #include <unordered_map>
 
-#include "analysis/budget.hpp"
+#include "symbolic/budget.hpp"
 
 namespace kinegen {
 

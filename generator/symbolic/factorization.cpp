@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "analysis/budget.hpp"
+#include "symbolic/budget.hpp"
 #include "symbolic/canonical.hpp"
 
 namespace kinegen {

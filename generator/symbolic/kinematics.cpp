@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "analysis/budget.hpp"
+#include "symbolic/budget.hpp"
 
 namespace kinegen {
 

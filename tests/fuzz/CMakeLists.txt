@@ -29,7 +29,7 @@ add_executable(spec_fuzzer
   ${KINEGEN_ROOT}/generator/symbolic/numeric_eval.cpp
   ${KINEGEN_ROOT}/generator/symbolic/chain.cpp
   ${KINEGEN_ROOT}/generator/symbolic/kinematics.cpp
-  ${KINEGEN_ROOT}/generator/analysis/budget.cpp)
+  ${KINEGEN_ROOT}/generator/symbolic/budget.cpp)
 target_include_directories(spec_fuzzer PRIVATE ${KINEGEN_ROOT}/generator)
 target_compile_options(spec_fuzzer PRIVATE ${sanitizers} -Wall -Wextra)
 target_link_options(spec_fuzzer PRIVATE ${sanitizers})

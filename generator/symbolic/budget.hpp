@@ -9,11 +9,8 @@
 
 #include <chrono>
 #include <cstddef>
-#include <memory>
 #include <stdexcept>
 #include <string>
-
-#include "spec/robot_spec.hpp"
 
 namespace kinegen {
 
@@ -32,12 +29,9 @@ inline constexpr long kDefaultMaxTerms = 200000;
 // (kinegen_generate) would run on without end instead of failing with advice.
 inline constexpr double kDefaultMaxSeconds = 600;
 
-// What to do about a limit that was hit, for the end of its message. With a spec, only what
-// applies to it: numeric values where it names length parameters, right angles where it has other
-// constant angles, fewer task rows where it has more than three (or more than its joints); and
-// always "or raise the limit".
+// What to do about a limit that was hit, for the end of its message, for any spec (the advice for
+// one spec: symbolic/budget_advice.hpp).
 std::string budget_advice();
-std::string budget_advice(const RobotSpec& spec);
 
 class Budget {
  public:
@@ -74,25 +68,5 @@ class Budget {
 // Checks the current budget, if any: time, and (with e) the size of e.
 void budget_check(const char* phase);
 void budget_check(const char* phase, const GiNaC::ex& e);
-
-// A hard wall-clock deadline for code that cannot check the budget itself (one GiNaC factor()
-// call runs for many seconds on a large arm): past the limit and a grace period it calls
-// `before_exit` (if any; it must be async-signal-safe: it runs while the other thread is anywhere),
-// prints the limit message with `advice` on stderr and ends the process with `exit_status`
-// (std::_Exit: no destructors, which could wait on the busy thread). Only for the CLI, around the
-// analysis, before any output file is written.
-class Watchdog {
- public:
-  // Fires `grace` seconds after `limit` (the --max-seconds value); limit <= 0: does nothing.
-  Watchdog(double limit, double grace, int exit_status, std::string advice = budget_advice(),
-           void (*before_exit)() = nullptr);
-  ~Watchdog();
-  Watchdog(const Watchdog&) = delete;
-  Watchdog& operator=(const Watchdog&) = delete;
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
-};
 
 }  // namespace kinegen
