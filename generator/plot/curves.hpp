@@ -18,7 +18,8 @@ std::vector<Curve> factor_curves(Analysis& a, ViewEvaluator& ev);
 // the analysis' rank-drop results (no minor is enumerated or factored here): the zero sets of the
 // common factors of the r x r minors, and the lines of the joint-value conjunctions whose fixed
 // joints hold their values in this view. A view on which the rank is below r everywhere is one
-// curve marked `everywhere`.
+// curve marked `everywhere`. An analysis run without its rank-drop phase
+// (AnalysisOptions::rank_drop false) has none of these: no curves.
 std::vector<Curve> rank_drop_curves(Analysis& a, ViewEvaluator& ev, int rank);
 
 }  // namespace kinegen::plot
