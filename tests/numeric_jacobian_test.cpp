@@ -110,8 +110,8 @@ TEST(RandomConfiguration, StaysInsideTheJointBox) {
     EXPECT_GE(q[2], 0.1);
     EXPECT_LE(q[2], 1.0);
     wide |= q[2] > kPrismaticDrawHi;  // the box, not the default range, bounds the draw
-    EXPECT_GT(q[0], -M_PI);
-    EXPECT_LE(q[0], M_PI);
+    EXPECT_GE(q[0], -M_PI);
+    EXPECT_LT(q[0], M_PI);
   }
   EXPECT_TRUE(wide);
 }

@@ -44,7 +44,7 @@ class NumericJacobian {
 inline constexpr double kPrismaticDrawLo = 0.05, kPrismaticDrawHi = 0.5;
 
 // A configuration drawn in joint order, one draw per joint: a joint with limits in `box` uniform
-// within them, else a revolute joint uniform in (-pi, pi) and a prismatic one uniform in
+// within them, else a revolute joint uniform in [-pi, pi) and a prismatic one uniform in
 // [kPrismaticDrawLo, kPrismaticDrawHi).
 std::vector<double> random_configuration(const Ring& ring, std::mt19937_64& rng,
                                          const JointBox& box = {});
