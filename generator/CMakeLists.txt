@@ -10,14 +10,17 @@ add_library(kinegen_core STATIC
   symbolic/canonical.cpp
   symbolic/angle_sums.cpp
   symbolic/numeric_eval.cpp
+  symbolic/numeric_jacobian.cpp
   symbolic/exact_rank.cpp
   symbolic/velocity.cpp
   symbolic/trig_equation.cpp
+  symbolic/budget.cpp
+  symbolic/budget_advice.cpp
   analysis/progress.cpp
-  analysis/budget.cpp
   analysis/singular_conditions.cpp
   analysis/analysis.cpp
   analysis/rank_analysis.cpp
+  analysis/rank_branches.cpp
   analysis/block_decoupling.cpp
   report/report.cpp
   report/solution_text.cpp
@@ -29,6 +32,8 @@ add_library(kinegen_core STATIC
   codegen/emit_robot.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
+  cli/watchdog.cpp
+  cli/plot_output.cpp
   cli/commands.cpp
   cli/plot_command.cpp
   plot/analysis_plots.cpp
