@@ -1,5 +1,12 @@
 add_library(kinegen_core STATIC
   spec/spec_parser.cpp
+  spec/yaml_guard.cpp
+  spec/value_grammar.cpp
+  spec/names.cpp
+  spec/text_util.cpp
+  spec/spec_reader.cpp
+  spec/dh_front_end.cpp
+  spec/frame_entries.cpp
   symbolic/ring.cpp
   symbolic/chain.cpp
   symbolic/kinematics.cpp

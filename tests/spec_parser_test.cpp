@@ -7,6 +7,7 @@
 
 #include "analysis/budget.hpp"
 #include "spec/spec_error.hpp"
+#include "spec/value_grammar.hpp"
 
 namespace kinegen {
 namespace {
@@ -119,6 +120,122 @@ TEST(SpecParser, UnusedParametersAreWarningsWithTheirPosition) {
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_EQ(s.warnings[0],
             "x.yaml:4:3: warning: parameter 'L9' is defined but not used by any joint");
+}
+
+TEST(SpecParser, BaseAndToolFramesInTheValueGrammar) {
+  RobotSpec s = parse_robot_spec_text(
+      "name: x\nparameters:\n  h: 0.089\n  yaw0: 0.25\njoints:\n"
+      "  - {type: revolute}\n"
+      "base: {xyz: [0, -0.5, h], rpy: [0, -pi/2, 90deg]}\n"
+      "tool:\n  rpy: [yaw0, 0, -yaw0]\n",
+      "x.yaml");
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];  // h and yaw0 are used, by the frames only
+  ASSERT_TRUE(s.base && s.tool);
+  EXPECT_EQ(s.base->pos.line, 7);
+  EXPECT_EQ(s.base->xyz[0].number, 0);
+  EXPECT_EQ(s.base->xyz[1].number, GiNaC::numeric(-1, 2));
+  EXPECT_EQ(s.base->xyz[2].param, "h");
+  EXPECT_EQ(s.base->xyz[2].pos.line, 7);
+  EXPECT_EQ(s.base->xyz[2].pos.column, 23);
+  EXPECT_EQ(s.base->rpy[1].kind, AngleValue::Kind::PiMultiple);
+  EXPECT_EQ(s.base->rpy[1].number, GiNaC::numeric(-1, 2));
+  EXPECT_EQ(s.base->rpy[2].number, GiNaC::numeric(1, 2));
+  EXPECT_EQ(s.base->rpy[2].text, "90deg");
+  // xyz left out: zeros.
+  for (const auto& x : s.tool->xyz) EXPECT_TRUE(x.is_zero());
+  EXPECT_EQ(s.tool->rpy[0].kind, AngleValue::Kind::Param);
+  EXPECT_EQ(s.tool->rpy[2].param, "yaw0");
+  EXPECT_EQ(s.tool->rpy[2].sign, -1);
+  EXPECT_EQ(s.tool->rpy[1].text, "0");
+  // Both keys left out, and no frames at all.
+  RobotSpec e = parse_robot_spec_text("name: x\njoints: [{type: revolute}]\ntool: {}\n", "x.yaml");
+  ASSERT_TRUE(e.tool);
+  EXPECT_FALSE(e.base);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(e.tool->xyz[i].is_zero() && e.tool->rpy[i].is_zero());
+  EXPECT_FALSE(parse_robot_spec_text(kGood, "arm.yaml").tool);
+}
+
+TEST(SpecParser, BadBaseAndToolEntriesSayWhereAndWhatIsValid) {
+  const std::string arm = "name: x\nparameters:\n  h: 0.1\njoints:\n  - {type: revolute, d: h}\n";
+  EXPECT_EQ(error_of(arm + "base: {xyz: [0, 0, 0], rot: [0, 0, 0]}\n"),
+            "bad.yaml:6:24: base: unknown key 'rot' (did you mean 'rpy'?); valid keys: xyz, rpy");
+  EXPECT_EQ(error_of(arm + "tool: {xyz: [0, 0]}\n"),
+            "bad.yaml:6:13: tool: 'xyz' must be a list of three values [x, y, z] in metres "
+            "(numbers or parameters); found 2 values");
+  EXPECT_EQ(error_of(arm + "tool: {rpy: 0}\n"),
+            "bad.yaml:6:13: tool: 'rpy' must be a list of three values [roll, pitch, yaw] "
+            "(angles such as 0, 90deg, pi/2); found a value");
+  EXPECT_EQ(error_of(arm + "tool: [0, 0, 0.1]\n"),
+            "bad.yaml:6:7: tool must be a mapping {xyz: [x, y, z], rpy: [roll, pitch, yaw]} "
+            "(either key may be left out for zeros); found a list");
+  EXPECT_EQ(error_of(arm + "base: {xyz: [0, 0, 90deg]}\n"),
+            "bad.yaml:6:20: base: xyz[2] (z) is a length: it must be a number in metres or a "
+            "parameter name such as 'a2' or '-a2'; found the angle '90deg'");
+  EXPECT_EQ(error_of(arm + "base: {xyz: [0, 0, hh]}\n"),
+            "bad.yaml:6:20: base: xyz[2] (z): parameter 'hh' is not defined under 'parameters' "
+            "(did you mean 'h'?); defined parameters: h");
+  EXPECT_EQ(error_of(arm + "tool: {rpy: [0, 1.5rad, 0]}\n"),
+            "bad.yaml:6:17: tool: rpy[1] (pitch) is '1.5rad', but plain numbers are already "
+            "radians: write '1.5' without the unit (degrees are written '90deg')");
+  EXPECT_EQ(error_of(arm + "tool: {rpy: [0, 0, q1]}\n"),
+            "bad.yaml:6:20: tool: rpy[2] (yaw) must be a constant; found 'q1', which uses the "
+            "variable of joint 1 (q1): the tool frame is fixed (write a number, an angle or a "
+            "parameter)");
+  EXPECT_EQ(error_of(arm + "tool: {xyz: [0, 0, 0]}\ntool: {xyz: [0, 0, 1]}\n"),
+            "bad.yaml:7:1: robot spec: duplicate key 'tool' (first at line 6, column 1); YAML "
+            "would silently use only one of them: remove one");
+  EXPECT_NE(error_of(arm + "tool: {xyz: [0, 0, 1e7]}\n")
+                .find("bad.yaml:6:20: tool: xyz[2] (z): "
+                      "'1e7' is too large"),
+            std::string::npos);
+  EXPECT_NE(error_of(arm + "tool: {xyz: [0, , 0]}\n").find("bad.yaml:6:"), std::string::npos);
+}
+
+TEST(ValueGrammar, BareTextTakesWhatASpecTakes) {
+  const RobotSpec s = parse_robot_spec_text(
+      "name: x\nparameters:\n  off: 0.5\n  ext: 0.2\njoints:\n"
+      "  - {type: revolute, theta: off}\n  - {type: prismatic, a: ext}\n",
+      "x.yaml");
+  const auto R = JointType::Revolute, P = JointType::Prismatic;
+  auto value = [&](const std::string& t, JointType type) {
+    return read_joint_value(t, type, s, "--fix q1", nullptr);
+  };
+  EXPECT_DOUBLE_EQ(value("-90deg", R), -M_PI / 2);
+  EXPECT_DOUBLE_EQ(value(" pi/2 ", R), M_PI / 2);
+  EXPECT_DOUBLE_EQ(value("3*pi/4", R), 3 * M_PI / 4);
+  EXPECT_DOUBLE_EQ(value("-pi", R), -M_PI);  // not reduced: a position, not a DH angle
+  EXPECT_DOUBLE_EQ(value("0.25", R), 0.25);
+  EXPECT_DOUBLE_EQ(value("-off", R), -0.5);
+  EXPECT_DOUBLE_EQ(value("0.1", P), 0.1);
+  EXPECT_DOUBLE_EQ(value("-ext", P), -0.2);
+  auto error = [&](const std::string& t, JointType type) -> std::pair<std::string, bool> {
+    try {
+      value(t, type);
+    } catch (const ValueError& e) {
+      return {e.what(), e.generic()};
+    }
+    return {"accepted", false};
+  };
+  // What specs reject, the command line rejects, for the same reasons.
+  EXPECT_EQ(error("1.5rad", R).first,
+            "--fix q1 is '1.5rad', but plain numbers are already radians: write '1.5' without the "
+            "unit (degrees are written '90deg')");
+  EXPECT_EQ(error("90°", R).first,
+            "--fix q1 has an unknown angle unit '°' in '90°'; write degrees as '90deg', or use "
+            "'pi/2' or a number in radians");
+  EXPECT_EQ(error("3pi/4", R).first,
+            "--fix q1 must be an angle (a number in radians, '90deg', 'pi/2', 'pi') or a "
+            "parameter; found '3pi/4' (write '3*pi')");
+  EXPECT_EQ(error("100mm", P).first,
+            "--fix q1 is '100mm', but lengths are plain numbers in metres: write '0.1' without "
+            "the unit");
+  EXPECT_EQ(error("90deg", P).first.find("--fix q1 is a length"), 0u);
+  for (const char* generic : {"", "ninety", "1.2.3"}) EXPECT_TRUE(error(generic, R).second);
+  EXPECT_FALSE(error("pi/0", R).second);
+  std::vector<std::string> warnings;
+  EXPECT_DOUBLE_EQ(read_joint_value("90", R, s, "--fix q1", &warnings), 90);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("write '90deg'"), std::string::npos) << warnings[0];
 }
 
 TEST(SpecParser, ShippedRobotsHaveNoWarnings) {

@@ -7,6 +7,7 @@
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
 #include "plot/plot.hpp"
+#include "spec/value_grammar.hpp"
 
 namespace kinegen::cli {
 
@@ -41,10 +42,32 @@ int positive_int(const std::string& opt, const std::string& v, int lo, int hi) {
                    std::to_string(hi) + "; found '" + v + "'");
 }
 
+// A joint position in the spec's value grammar (what a spec's `limits` take), so that a value
+// written in a spec can be pasted on the command line and back.
+double joint_value(const std::string& text, const RobotSpec& spec, int j, const std::string& what) {
+  const bool angle = spec.joints[j].type == JointType::Revolute;
+  std::vector<std::string> warnings;
+  try {
+    const double v = read_joint_value(text, spec.joints[j].type, spec, what, &warnings);
+    for (const auto& w : warnings) std::fprintf(stderr, "kinegen: %s\n", w.c_str());
+    return v;
+  } catch (const ValueError& e) {
+    if (!e.generic()) throw UsageError(e.what());
+    std::string names;
+    for (const auto& p : spec.parameters) names += (names.empty() ? "" : ", ") + p.name;
+    throw UsageError(what + ": '" + trim(text) + "' is not " + (angle ? "an angle" : "a length") +
+                     "; write " +
+                     (angle ? "radians (1.57), degrees (90deg) or a multiple of pi (pi/2, 3*pi/4)"
+                            : "metres (0.1)") +
+                     (names.empty() ? "" : ", or a parameter of the spec (" + names + ")"));
+  }
+}
+
 const char* kPlotUsage =
     "usage: kinegen plot SPEC --x JOINT --y JOINT -o FILE.svg [options]\n"
-    "  --fix q1=0,q2=-90deg      values of other joints (radians, 90deg, pi/2; prismatic: 0.1, "
-    "100mm);\n"
+    "  --fix q1=0,q2=-90deg      values of other joints, as in a spec (radians, 90deg, pi/2, "
+    "3*pi/4,\n"
+    "                            a parameter; prismatic: metres);\n"
     "                            unset joints are 0 (or mid-limits), moved to 30deg where 0 would "
     "make\n"
     "                            the whole view singular\n"
@@ -162,8 +185,7 @@ int plot(const std::vector<std::string>& args) {
           throw UsageError("--fix " + name + ": " + name + " is plotted (--" +
                            (j == req.x ? "x" : "y") + "); it cannot also be fixed");
         if (req.fixed[j]) throw UsageError("--fix gives " + name + " twice");
-        const double val =
-            plot::parse_joint_value(it.substr(eq + 1), spec.joints[j].type, "--fix " + name);
+        const double val = joint_value(it.substr(eq + 1), spec, j, "--fix " + name);
         const auto& lim = spec.joints[j].limits;
         if (lim && (val < lim->first - 1e-12 || val > lim->second + 1e-12))
           std::fprintf(stderr,
@@ -177,8 +199,8 @@ int plot(const std::vector<std::string>& args) {
       const auto parts = split(text, ':');
       if (parts.size() != 2)
         throw UsageError(opt + " takes LO:HI (e.g. -90deg:90deg); found '" + text + "'");
-      const double lo = plot::parse_joint_value(parts[0], spec.joints[j].type, opt);
-      const double hi = plot::parse_joint_value(parts[1], spec.joints[j].type, opt);
+      const double lo = joint_value(parts[0], spec, j, opt);
+      const double hi = joint_value(parts[1], spec, j, opt);
       if (!(hi > lo)) throw UsageError(opt + " needs LO < HI; found '" + text + "'");
       return std::make_pair(lo, hi);
     };

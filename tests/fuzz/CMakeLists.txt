@@ -21,9 +21,11 @@ find_package(yaml-cpp REQUIRED)
 
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
+# Every file of the spec parser (it is split by job: YAML guard, value grammar, names, front ends).
+file(GLOB spec_sources CONFIGURE_DEPENDS ${KINEGEN_ROOT}/generator/spec/*.cpp)
 add_executable(spec_fuzzer
   fuzz_spec.cpp
-  ${KINEGEN_ROOT}/generator/spec/spec_parser.cpp
+  ${spec_sources}
   ${KINEGEN_ROOT}/generator/symbolic/ring.cpp
   ${KINEGEN_ROOT}/generator/symbolic/canonical.cpp
   ${KINEGEN_ROOT}/generator/symbolic/numeric_eval.cpp

@@ -1,0 +1,8 @@
+# bad spec: an angle where the tool offset needs a length
+name: arm
+parameters:
+  d1: 0.089
+joints:
+  - {type: revolute, a: 0, alpha: 90deg, d: d1, theta: 0}
+  - {type: revolute, a: 0.4, alpha: 0, d: 0, theta: 0}
+tool: {xyz: [0, 0, 90deg]}
