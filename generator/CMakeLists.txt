@@ -31,6 +31,7 @@ add_library(kinegen_core STATIC
   codegen/emit_robot.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
+  cli/command_line.cpp
   cli/commands.cpp
   cli/plot_command.cpp
   plot/analysis_plots.cpp
@@ -45,6 +46,7 @@ add_library(kinegen_core STATIC
 target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
+target_link_libraries(kinegen_core PRIVATE CLI11::CLI11)
 find_package(Threads REQUIRED)
 target_link_libraries(kinegen_core PUBLIC Threads::Threads)
 if(KINEGEN_SANITIZE)

@@ -166,3 +166,71 @@ TEST(PlotCli, PrintsSpecWarnings) {
 
 }  // namespace
 }  // namespace kinegen::test
+
+namespace kinegen::test {
+namespace {
+
+// One grammar for every verb: `--opt value` and `--opt=value` mean the same, values may begin
+// with '-', and the joint values are written as in a spec.
+TEST(CliOptions, EitherSpellingValuesStartingWithMinusAndSpecValues) {
+  TempDir t;
+  const fs::path a = t.path / "a.svg", b = t.path / "b.svg";
+  ASSERT_EQ(
+      run_kinegen("plot " + robot_path("ur5") +
+                  " --x q3 --y q5 --fix q1=0,q2=-90deg,q4=0,q6=0 --resolution 24 -o " + a.string())
+          .status,
+      0);
+  const CliResult r = run_kinegen("plot " + robot_path("ur5") +
+                                  " --x=q3 --y q5 --fix=q1=0 --fix q2=-pi/2 --fix=q4=0,q6=0 "
+                                  "--resolution=24 --output=" +
+                                  b.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_file(b), read_file(a));
+  const fs::path c = t.path / "c.svg";
+  const CliResult range = run_kinegen("plot " + robot_path("ur5") +
+                                      " --x q3 --y q5 --x-range -90deg:90deg --y-range=-pi:0 "
+                                      "--resolution 16 -o " +
+                                      c.string());
+  EXPECT_EQ(range.status, 0) << range.err;
+  EXPECT_NE(read_file(c).find("<svg"), std::string::npos);
+  const CliResult json =
+      run_kinegen("analyze --quiet --format=json --max-seconds=60 " + robot_path("planar3r"));
+  EXPECT_EQ(json.status, 0) << json.err;
+  EXPECT_EQ(json.out.rfind("{", 0), 0u);
+}
+
+TEST(CliOptions, EachVerbHasHelpAndNamesWhatItRejects) {
+  for (const char* verb : {"analyze", "generate", "plot"}) {
+    const CliResult h = run_kinegen(std::string(verb) + " --help");
+    EXPECT_EQ(h.status, 0) << verb;
+    EXPECT_NE(h.out.find("\nUsage: kinegen " + std::string(verb) + " [OPTIONS] [SPEC]\n"),
+              std::string::npos)
+        << h.out;
+    EXPECT_NE(h.out.find("--max-terms N"), std::string::npos) << h.out;
+    EXPECT_EQ(run_kinegen(std::string(verb) + " -h").out, h.out);
+  }
+  EXPECT_NE(run_kinegen("analyze --help").out.find("--format F"), std::string::npos);
+  EXPECT_NE(run_kinegen("plot --help").out.find("--fix Q=V"), std::string::npos);
+  EXPECT_NE(run_kinegen("--help").out.find("kinegen analyze|generate|plot --help"),
+            std::string::npos);
+  const std::string ur5 = robot_path("ur5");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"analyze --frobnicate=3 " + ur5, "kinegen: unknown option '--frobnicate'"},
+      {"generate " + ur5 + " --format json -o x", "kinegen: unknown option '--format'"},
+      {"analyze " + ur5 + " --format", "kinegen: --format needs a value"},
+      {"analyze --format=pdf " + ur5,
+       "kinegen: --format must be text, markdown, latex or json; found 'pdf'"},
+      {"analyze --max-seconds=-1 " + ur5, "kinegen: --max-seconds needs a non-negative number"},
+      {"analyze " + ur5 + " " + ur5, "kinegen: more than one spec file given"},
+      {"plot " + ur5 + " --x q3 --y q5 --resolution=lots -o x.svg",
+       "kinegen: --resolution needs a whole number"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CliResult r = run_kinegen(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(first_line(r.err).rfind(message, 0), 0u) << args << "\n" << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace kinegen::test

@@ -7,6 +7,7 @@
 #include "analysis/analysis.hpp"
 #include "cli/analysis_run.hpp"
 #include "cli/atomic_file.hpp"
+#include "cli/command_line.hpp"
 #include "codegen/emit_robot.hpp"
 #include "plot/analysis_plots.hpp"
 #include "report/report.hpp"
@@ -15,49 +16,8 @@ namespace kinegen::cli {
 
 namespace {
 
-struct Parsed {
-  std::string spec, output, format = "text", plots_dir;
-  bool quiet = false, frames = false, timings = false, velocities = false;
-  Limits limits;
-};
-
-Parsed parse_args(const std::vector<std::string>& args, bool allow_format) {
-  Parsed p;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--quiet" || a == "-q")
-      p.quiet = true;
-    else if (allow_format && a == "--frames")
-      p.frames = true;
-    else if (allow_format && a == "--velocities")
-      p.velocities = true;
-    else if (allow_format && a == "--format")
-      p.format = value();
-    else if (allow_format && a == "--plots")
-      p.plots_dir = value();
-    else if (a == "--timings")
-      p.timings = true;
-    else if (parse_limit_option(args, i, p.limits)) {
-    } else if (allow_format && a.rfind("--format=", 0) == 0)
-      p.format = a.substr(9);
-    else if (a == "-o" || a == "--output")
-      p.output = value();
-    else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option '" + a + "'");
-    else if (p.spec.empty())
-      p.spec = a;
-    else
-      throw UsageError("more than one spec file given ('" + p.spec + "', '" + a + "')");
-  }
-  if (p.spec.empty()) throw UsageError("no spec file given");
-  return p;
-}
-
-AnalysisOptions options_of(const Parsed& p) {
+template <class Args>
+AnalysisOptions options_of(const Args& p) {
   AnalysisOptions o;
   o.quiet = p.quiet;
   o.print_timings = p.timings;
@@ -67,7 +27,9 @@ AnalysisOptions options_of(const Parsed& p) {
 }  // namespace
 
 int analyze(const std::vector<std::string>& args) {
-  Parsed p = parse_args(args, true);
+  const auto parsed = parse_analyze_args(args);
+  if (!parsed) return 0;  // --help
+  const AnalyzeArgs& p = *parsed;
   ReportFormat f;
   if (p.format == "text")
     f = ReportFormat::Text;
@@ -91,7 +53,9 @@ int analyze(const std::vector<std::string>& args) {
 }
 
 int generate(const std::vector<std::string>& args) {
-  Parsed p = parse_args(args, false);
+  const auto parsed = parse_generate_args(args);
+  if (!parsed) return 0;  // --help
+  const GenerateArgs& p = *parsed;
   if (p.output.empty()) throw UsageError("generate needs -o DIR");
   RobotSpec spec = read_spec(p.spec);
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);

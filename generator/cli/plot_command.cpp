@@ -1,10 +1,11 @@
-// kinegen plot SPEC --x Q --y Q [...] -o FILE.svg
+// kinegen plot SPEC --x Q --y Q [...] -o FILE.svg: checks the values of the options and plots.
 #include <cstdio>
 #include <optional>
 
 #include "analysis/analysis.hpp"
 #include "cli/analysis_run.hpp"
 #include "cli/atomic_file.hpp"
+#include "cli/command_line.hpp"
 #include "cli/commands.hpp"
 #include "plot/plot.hpp"
 #include "spec/value_grammar.hpp"
@@ -63,97 +64,12 @@ double joint_value(const std::string& text, const RobotSpec& spec, int j, const 
   }
 }
 
-const char* kPlotUsage =
-    "usage: kinegen plot SPEC --x JOINT --y JOINT -o FILE.svg [options]\n"
-    "  --fix q1=0,q2=-90deg      values of other joints, as in a spec (radians, 90deg, pi/2, "
-    "3*pi/4,\n"
-    "                            a parameter; prismatic: metres);\n"
-    "                            unset joints are 0 (or mid-limits), moved to 30deg where 0 would "
-    "make\n"
-    "                            the whole view singular\n"
-    "  --measure M               det (default where det J exists), abs_det, sigma_min (default\n"
-    "                            otherwise), manipulability, condition (log scale)\n"
-    "  --style S                 heatmap (default), contour, both\n"
-    "  --resolution N[xM]        grid nodes per axis, 8..2000 (default 200)\n"
-    "  --x-range LO:HI, --y-range LO:HI\n"
-    "                            default: the joint's limits, else -pi..pi (prismatic: -1..1 m)\n"
-    "  --csv FILE                also write the grid: x,y,value per node (radians / metres)\n"
-    "  --timings                 phase timings on stderr\n"
-    "  --max-seconds S, --max-terms N\n"
-    "                            limits of the analysis, as for analyze (default 600 s, 200000)\n";
-
-struct Args {
-  std::string spec, output, csv, x, y, measure, style = "heatmap", resolution, x_range, y_range;
-  std::vector<std::string> fix;
-  bool timings = false, help = false;
-  Limits limits;
-};
-
-Args parse(const std::vector<std::string>& args) {
-  Args p;
-  for (size_t i = 0; i < args.size(); ++i) {
-    std::string a = args[i];
-    std::optional<std::string> inline_value;
-    if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) {
-      inline_value = a.substr(a.find('=') + 1);
-      a = a.substr(0, a.find('='));
-    }
-    auto value = [&]() -> std::string {
-      if (inline_value) return *inline_value;
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      p.help = true;
-      return p;
-    }
-    if (a == "--x")
-      p.x = value();
-    else if (a == "--y")
-      p.y = value();
-    else if (a == "--fix")
-      p.fix.push_back(value());
-    else if (a == "--measure")
-      p.measure = value();
-    else if (a == "--style")
-      p.style = value();
-    else if (a == "--resolution")
-      p.resolution = value();
-    else if (a == "--x-range")
-      p.x_range = value();
-    else if (a == "--y-range")
-      p.y_range = value();
-    else if (a == "--csv")
-      p.csv = value();
-    else if (a == "-o" || a == "--output")
-      p.output = value();
-    else if (a == "--timings")
-      p.timings = true;
-    else if (!inline_value && parse_limit_option(args, i, p.limits)) {
-    } else if (a == "--quiet" || a == "-q") {
-    } else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option '" + a + "' for plot");
-    else if (p.spec.empty())
-      p.spec = a;
-    else
-      throw UsageError("more than one spec file given ('" + p.spec + "', '" + a + "')");
-  }
-  if (p.spec.empty()) throw UsageError("plot: no spec file given");
-  if (p.x.empty() || p.y.empty())
-    throw UsageError("plot needs --x JOINT and --y JOINT (the two joints to vary)");
-  if (p.output.empty())
-    throw UsageError("plot needs -o FILE.svg (kinegen plot --help lists the options)");
-  return p;
-}
-
 }  // namespace
 
 int plot(const std::vector<std::string>& args) {
-  const Args p = parse(args);
-  if (p.help) {
-    std::fputs(kPlotUsage, stdout);
-    return 0;
-  }
+  const auto parsed = parse_plot_args(args);
+  if (!parsed) return 0;  // --help
+  const PlotArgs& p = *parsed;
   try {
     // Everything about the arguments is checked before the analysis runs.
     plot::PlotRequest req;
