@@ -35,6 +35,7 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_subdirectory(runtime)
 add_subdirectory(generator)

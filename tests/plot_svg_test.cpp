@@ -4,6 +4,7 @@
 // embedded heat map's pixels are the colour map of the grid.
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
+#include <zlib.h>
 
 #include <Eigen/Dense>
 #include <chrono>
@@ -357,69 +358,28 @@ TEST(PlotSvg, ColourBarRangeIsTheGridMinAndMax) {
   }
 }
 
-// A small inflater for the fixed-Huffman deflate the PNG writer emits (and stored blocks).
-std::string inflate_fixed(const std::string& z) {
-  size_t bit = 16;  // after the zlib header
-  auto get = [&](int n) {
-    uint32_t v = 0;
-    for (int i = 0; i < n; ++i, ++bit)
-      v |= ((static_cast<unsigned char>(z[bit / 8]) >> (bit % 8)) & 1u) << i;
-    return v;
-  };
-  auto code = [&](int n) {
-    uint32_t v = 0;
-    for (int i = 0; i < n; ++i) v = (v << 1) | get(1);
-    return v;
-  };
-  static const int lb[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                             31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-  static const int le[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                             2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-  static const int db[30] = {1,    2,    3,    4,    5,    7,    9,    13,    17,    25,
-                             33,   49,   65,   97,   129,  193,  257,  385,   513,   769,
-                             1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-  static const int de[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
-                             6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+// The zlib stream's bytes through zlib's inflate, which checks the stream's Adler-32 too.
+std::string inflate_zlib(const std::string& z) {
+  z_stream st{};
+  if (inflateInit(&st) != Z_OK) throw std::runtime_error("inflateInit failed");
+  st.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(z.data()));
+  st.avail_in = static_cast<uInt>(z.size());
   std::string out;
-  bool last = false;
-  while (!last) {
-    last = get(1);
-    const uint32_t type = get(2);
-    if (type == 0) {
-      bit = (bit + 7) / 8 * 8;
-      const uint32_t len = get(16);
-      get(16);
-      for (uint32_t i = 0; i < len; ++i) out.push_back(static_cast<char>(get(8)));
-      continue;
+  std::vector<char> buf(1 << 16);
+  int rc = Z_OK;
+  while (rc != Z_STREAM_END) {
+    st.next_out = reinterpret_cast<Bytef*>(buf.data());
+    st.avail_out = static_cast<uInt>(buf.size());
+    rc = inflate(&st, Z_NO_FLUSH);
+    if (rc != Z_OK && rc != Z_STREAM_END) {
+      inflateEnd(&st);
+      throw std::runtime_error("not a valid zlib stream (inflate: " + std::to_string(rc) + ")");
     }
-    if (type != 1) throw std::runtime_error("not a fixed-Huffman block");
-    while (true) {
-      uint32_t c = code(7);
-      int sym;
-      if (c <= 23)
-        sym = 256 + static_cast<int>(c);
-      else {
-        c = (c << 1) | get(1);
-        if (c >= 0x30 && c <= 0xbf)
-          sym = static_cast<int>(c - 0x30);
-        else if (c >= 0xc0 && c <= 0xc7)
-          sym = 280 + static_cast<int>(c - 0xc0);
-        else
-          sym = 144 + static_cast<int>(((c << 1) | get(1)) - 0x190);
-      }
-      if (sym < 256)
-        out.push_back(static_cast<char>(sym));
-      else if (sym == 256)
-        break;
-      else {
-        const int li = sym - 257;
-        const int len = lb[li] + static_cast<int>(get(le[li]));
-        const int di = static_cast<int>(code(5));
-        const int dist = db[di] + static_cast<int>(get(de[di]));
-        for (int k = 0; k < len; ++k) out.push_back(out[out.size() - dist]);
-      }
-    }
+    out.append(buf.data(), buf.size() - st.avail_out);
   }
+  const bool trailing = st.avail_in != 0;
+  inflateEnd(&st);
+  if (trailing) throw std::runtime_error("bytes after the end of the zlib stream");
   return out;
 }
 
@@ -464,12 +424,16 @@ std::vector<uint8_t> decode_png(const std::string& png, int& w, int& h) {
   for (size_t at = 8; at + 12 <= png.size();) {
     const uint32_t len = be32(png, at);
     const std::string type = png.substr(at + 4, 4);
+    const std::string body = png.substr(at + 4, 4 + len);
+    EXPECT_EQ(be32(png, at + 8 + len), crc32(0L, reinterpret_cast<const Bytef*>(body.data()),
+                                             static_cast<uInt>(body.size())))
+        << type << " chunk CRC";
     if (type == "IHDR")
       w = static_cast<int>(be32(png, at + 8)), h = static_cast<int>(be32(png, at + 12));
     if (type == "IDAT") idat += png.substr(at + 8, len);
     at += 12 + len;
   }
-  const std::string raw = inflate_fixed(idat);
+  const std::string raw = inflate_zlib(idat);
   const size_t stride = static_cast<size_t>(w) * 3;
   EXPECT_EQ(raw.size(), (stride + 1) * h);
   std::vector<uint8_t> px(stride * h);
@@ -521,11 +485,12 @@ TEST(PlotSvg, HeatmapPixelsAreTheColourMapOfTheGrid) {
         ASSERT_EQ(p[2], c.b);
       }
   }
-  // The writer's deflate on awkward input: long runs, no repeats, empty.
+  // The writer's deflate on awkward input (long runs, no repeats, empty), and it compresses.
   for (const std::string& s :
        {std::string(100000, 'a'), std::string("abcabcabcabcabcxyz"), std::string()}) {
-    EXPECT_EQ(inflate_fixed(plot::zlib_compress(s)), s);
+    EXPECT_EQ(inflate_zlib(plot::zlib_compress(s)), s);
   }
+  EXPECT_LT(plot::zlib_compress(std::string(100000, 'a')).size(), 1000u);
 }
 
 TEST(PlotSvg, SelfContainedValidXmlForEveryMeasureAndStyle) {
