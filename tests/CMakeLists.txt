@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# The tests read kinegen's JSON with a real parser.
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime_tests.cmake)
@@ -107,3 +109,4 @@ endif()
 
 # Singular samples and sets against the joint limits (issue 19 item 3).
 kinegen_test(joint_limits_test joint_limits_test.cpp)
+target_link_libraries(joint_limits_test PRIVATE nlohmann_json::nlohmann_json)

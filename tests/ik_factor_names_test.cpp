@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <memory>
-#include <regex>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,37 +30,13 @@ std::string analyze_json(std::string_view robot) {
   return out;
 }
 
-// The "text" of each factor of det J, in order: the first "factors" array (later sections of the
-// report, such as block determinants, have factor lists of their own).
+// The "text" of each factor of det J, in order (determinant.factors; the blocks of the report
+// have factor lists of their own).
 std::vector<std::string> factor_texts(const std::string& json) {
   std::vector<std::string> texts;
-  const std::size_t key = json.find("\"factors\"");
-  const std::size_t open = key == std::string::npos ? key : json.find('[', key);
-  if (open == std::string::npos) return texts;
-  std::size_t close = open;
-  bool in_string = false;
-  for (int depth = 0; close < json.size(); ++close) {
-    const char c = json[close];
-    if (in_string) {
-      if (c == '\\') {
-        ++close;  // an escaped character, perhaps a quote
-      } else if (c == '"') {
-        in_string = false;
-      }
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[') {
-      ++depth;
-    } else if (c == ']' && --depth == 0) {
-      break;
-    }
-  }
-  const std::string array = json.substr(open, close - open);
-  const std::regex text(R"re("text": "([^"]*)")re");
-  for (auto it = std::sregex_iterator(array.begin(), array.end(), text);
-       it != std::sregex_iterator(); ++it) {
-    texts.push_back((*it)[1]);
-  }
+  const nlohmann::json report = nlohmann::json::parse(json);  // outlives the loop over its parts
+  for (const auto& f : report.at("determinant").at("factors"))
+    texts.push_back(f.at("text").get<std::string>());
   return texts;
 }
 

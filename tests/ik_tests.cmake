@@ -18,6 +18,7 @@ kinegen_ik_test(ik_resolved_rate_test)
 
 # The generated headers' factor names against the analyzer's output.
 kinegen_ik_test(ik_factor_names_test)
+target_link_libraries(ik_factor_names_test PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(ik_factor_names_test PRIVATE
   KINEGEN_EXE="$<TARGET_FILE:kinegen>" KINEGEN_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 add_dependencies(ik_factor_names_test kinegen)

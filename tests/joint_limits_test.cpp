@@ -3,11 +3,11 @@
 // only where no value of it (any turn) lies inside them, checked here by an independent wrap and a
 // dense scan. On SCARA, Stanford and iiwa7 variants and on seeded random arms with limits.
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <Eigen/Dense>
 #include <kinegen/runtime/measures.hpp>
 #include <kinegen/runtime/reference.hpp>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
@@ -70,18 +70,18 @@ class LimitsCheckFixture {
   // Every sample in the JSON report and in the text report: inside the limits, singular.
   void check_printed_samples(Checked& c) const {
     Analysis& a = const_cast<Analysis&>(analysis);
-    const YAML::Node js = YAML::Load(render_report(a, ReportFormat::Json));
-    for (const auto& s : js["samples"]) {
-      const auto q = s["q"].as<std::vector<double>>();
+    const nlohmann::json js = nlohmann::json::parse(render_report(a, ReportFormat::Json));
+    for (const auto& s : js.at("samples")) {
+      const auto q = s.at("q").get<std::vector<double>>();
       ASSERT_EQ(q.size(), static_cast<size_t>(robot.spec.dof()));
       EXPECT_TRUE(inside_limits(robot.spec, q))
-          << "JSON sample outside the limits: " << s["condition"].as<std::string>() << " at "
+          << "JSON sample outside the limits: " << s.at("condition").get<std::string>() << " at "
           << show(q);
       if (analysis.rank_drop) {
         EXPECT_LT(runtime::numeric_rank(ref_J(q)), analysis.generic_rank)
-            << s["condition"].as<std::string>() << " at " << show(q);
+            << s.at("condition").get<std::string>() << " at " << show(q);
       } else {
-        expect_singular(q, s["condition"].as<std::string>());
+        expect_singular(q, s.at("condition").get<std::string>());
       }
       ++c.samples;
     }
@@ -215,17 +215,17 @@ TEST(JointLimits, ScaraElbowOutsideItsLimitsIsMarkedAndItsSampleIsNotPrinted) {
   const std::string text = render_report(a, ReportFormat::Text);
   EXPECT_NE(text.find("q2 in {0, pi} (outside the joint limits)"), std::string::npos) << text;
   EXPECT_NE(text.find("none: outside the joint limits"), std::string::npos) << text;
-  const YAML::Node js = YAML::Load(render_report(a, ReportFormat::Json));
+  const nlohmann::json js = nlohmann::json::parse(render_report(a, ReportFormat::Json));
   int marked = 0;
-  for (const auto& fac : js["determinant"]["factors"])
-    if (fac["within_limits"]) {
-      EXPECT_EQ(fac["solution"]["joint"].as<std::string>(), "q2");
-      EXPECT_FALSE(fac["within_limits"].as<bool>());
-      EXPECT_EQ(fac["limits_note"].as<std::string>(), "outside the joint limits");
+  for (const auto& fac : js.at("determinant").at("factors"))
+    if (fac.contains("within_limits")) {
+      EXPECT_EQ(fac.at("solution").at("joint").get<std::string>(), "q2");
+      EXPECT_FALSE(fac.at("within_limits").get<bool>());
+      EXPECT_EQ(fac.at("limits_note").get<std::string>(), "outside the joint limits");
       ++marked;
     }
   EXPECT_EQ(marked, 1);
-  for (const auto& s : js["samples"]) EXPECT_NE(s["condition"].as<std::string>(), "sin(q2)");
+  for (const auto& s : js.at("samples")) EXPECT_NE(s.at("condition").get<std::string>(), "sin(q2)");
 }
 
 TEST(JointLimits, ScaraSamplesLieInsideTheLimitsWhereTheSetMeetsThem) {
@@ -243,10 +243,10 @@ TEST(JointLimits, ScaraSamplesLieInsideTheLimitsWhereTheSetMeetsThem) {
       EXPECT_LE(cond.sample[2], 0.2);
     }
   Analysis& a = f.analysis;
-  const YAML::Node js = YAML::Load(render_report(a, ReportFormat::Json));
-  for (const auto& fac : js["determinant"]["factors"])
-    if (fac["within_limits"]) {
-      EXPECT_TRUE(fac["within_limits"].as<bool>());
+  const nlohmann::json js = nlohmann::json::parse(render_report(a, ReportFormat::Json));
+  for (const auto& fac : js.at("determinant").at("factors"))
+    if (fac.contains("within_limits")) {
+      EXPECT_TRUE(fac.at("within_limits").get<bool>());
     }
 }
 
