@@ -46,7 +46,7 @@ add_library(kinegen_core STATIC
 target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
-target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB)
+target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB fmt::fmt)
 find_package(Threads REQUIRED)
 target_link_libraries(kinegen_core PUBLIC Threads::Threads)
 if(KINEGEN_SANITIZE)

@@ -1,8 +1,9 @@
 #include "spec/value_grammar.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "spec/spec_parser.hpp"
 #include "spec/text_util.hpp"
@@ -199,11 +200,12 @@ LengthValue read_length(const std::string& text, const std::string& field, Value
                      "'");
   if (const std::size_t k = number_prefix(s)) {
     const std::string unit = trim(s.substr(k));
-    const double scale = unit == "m" ? 1 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 0;
-    if (scale != 0) {
-      char metres_text[32];
-      std::snprintf(metres_text, sizeof metres_text, "%s%.12g", v.sign < 0 ? "-" : "",
-                    read_number(s.substr(0, k)).value.to_double() * scale);
+    const int per_metre = unit == "m" ? 1 : unit == "cm" ? 100 : unit == "mm" ? 1000 : 0;
+    if (per_metre != 0) {
+      // Divided exactly, then the shortest decimal of the double (0.3, not 0.30000000000000004).
+      const std::string metres_text =
+          fmt::format("{}{}", v.sign < 0 ? "-" : "",
+                      (read_number(s.substr(0, k)).value / per_metre).to_double());
       throw ValueError(field + " is '" + raw +
                        "', but lengths are plain numbers in metres: write '" + metres_text +
                        "' without the unit");

@@ -1,7 +1,8 @@
 #include "spec/yaml_guard.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <cstdio>
 #include <map>
 
 #include "spec/spec_error.hpp"
@@ -20,11 +21,7 @@ SourcePos pos_at(const std::string& text, std::size_t offset) {
   return {line, static_cast<int>(offset - start) + 1};
 }
 
-std::string hex_byte(unsigned char c) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "0x%02x", c);
-  return buf;
-}
+std::string hex_byte(unsigned char c) { return fmt::format("0x{:02x}", c); }
 
 // Length of the well-formed UTF-8 sequence at s[i] (no overlongs, surrogates or > U+10FFFF), or 0.
 std::size_t utf8_length(const std::string& s, std::size_t i) {

@@ -18,6 +18,7 @@ get_filename_component(KINEGEN_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
 
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
@@ -35,4 +36,4 @@ add_executable(spec_fuzzer
 target_include_directories(spec_fuzzer PRIVATE ${KINEGEN_ROOT}/generator)
 target_compile_options(spec_fuzzer PRIVATE ${sanitizers} -Wall -Wextra)
 target_link_options(spec_fuzzer PRIVATE ${sanitizers})
-target_link_libraries(spec_fuzzer PRIVATE PkgConfig::GINAC yaml-cpp)
+target_link_libraries(spec_fuzzer PRIVATE PkgConfig::GINAC yaml-cpp fmt::fmt)
