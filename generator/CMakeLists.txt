@@ -2,6 +2,13 @@ add_library(kinegen_core STATIC
   spec/spec_parser.cpp
   spec/dh_model.cpp
   model/arm_model.cpp
+  spec/yaml_guard.cpp
+  spec/value_grammar.cpp
+  spec/names.cpp
+  spec/text_util.cpp
+  spec/spec_reader.cpp
+  spec/dh_front_end.cpp
+  spec/frame_entries.cpp
   symbolic/ring.cpp
   symbolic/chain.cpp
   symbolic/kinematics.cpp
@@ -34,6 +41,7 @@ add_library(kinegen_core STATIC
   cli/atomic_file.cpp
   cli/watchdog.cpp
   cli/plot_output.cpp
+  cli/command_line.cpp
   cli/commands.cpp
   cli/plot_command.cpp
   plot/analysis_plots.cpp
@@ -48,6 +56,7 @@ add_library(kinegen_core STATIC
 target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
+target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB fmt::fmt)
 find_package(Threads REQUIRED)
 target_link_libraries(kinegen_core PUBLIC Threads::Threads)
 if(KINEGEN_SANITIZE)

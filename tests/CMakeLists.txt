@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# The tests read kinegen's JSON with a real parser.
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime_tests.cmake)
@@ -30,7 +32,7 @@ kinegen_test(text_report_test text_report_test.cpp)
 add_dependencies(cli_determinism_test kinegen)
 kinegen_test(plot_svg_test plot_svg_test.cpp)
 kinegen_test(plot_rank_drop_test plot_rank_drop_test.cpp)
-target_link_libraries(plot_svg_test PRIVATE tinyxml2)
+target_link_libraries(plot_svg_test PRIVATE tinyxml2 ZLIB::ZLIB)
 kinegen_test(plot_render_test plot_render_test.cpp)
 kinegen_test(plot_cli_test plot_cli_test.cpp)
 add_dependencies(plot_cli_test kinegen)
@@ -123,3 +125,4 @@ endif()
 
 # Singular samples and sets against the joint limits (issue 19 item 3).
 kinegen_test(joint_limits_test joint_limits_test.cpp)
+target_link_libraries(joint_limits_test PRIVATE nlohmann_json::nlohmann_json)

@@ -18,12 +18,15 @@ get_filename_component(KINEGEN_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
 
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
+# Every file of the spec parser (it is split by job: YAML guard, value grammar, names, front ends).
+file(GLOB spec_sources CONFIGURE_DEPENDS ${KINEGEN_ROOT}/generator/spec/*.cpp)
 add_executable(spec_fuzzer
   fuzz_spec.cpp
-  ${KINEGEN_ROOT}/generator/spec/spec_parser.cpp
+  ${spec_sources}
   ${KINEGEN_ROOT}/generator/symbolic/ring.cpp
   ${KINEGEN_ROOT}/generator/symbolic/canonical.cpp
   ${KINEGEN_ROOT}/generator/symbolic/numeric_eval.cpp
@@ -33,4 +36,4 @@ add_executable(spec_fuzzer
 target_include_directories(spec_fuzzer PRIVATE ${KINEGEN_ROOT}/generator)
 target_compile_options(spec_fuzzer PRIVATE ${sanitizers} -Wall -Wextra)
 target_link_options(spec_fuzzer PRIVATE ${sanitizers})
-target_link_libraries(spec_fuzzer PRIVATE PkgConfig::GINAC yaml-cpp)
+target_link_libraries(spec_fuzzer PRIVATE PkgConfig::GINAC yaml-cpp fmt::fmt)
