@@ -90,8 +90,8 @@ else()
   message(STATUS "kinegen: no clang-format, so no format_check test")
 endif()
 
-# Layers of generator/ point one way (util < spec < model < symbolic < analysis < report, codegen,
-# plot < cli): no file includes a header of its own level's siblings or above. The second test
+# Layers of generator/ point one way (util < model < spec, symbolic < analysis < report, codegen
+# < plot < cli): no file includes a header of its own level's siblings or above. The second test
 # runs the checker on a tree with one upward include, so that a checker that passes everything
 # fails it.
 add_test(NAME layering_check

@@ -20,14 +20,6 @@ LengthValue parameter(const std::string& name) { return {0, name, 1, {}}; }
 AngleValue pi_times(GiNaC::numeric k) { return {AngleValue::Kind::PiMultiple, k, "", 1, "", {}}; }
 AngleValue radians(GiNaC::numeric x) { return {AngleValue::Kind::Radians, x, "", 1, "", {}}; }
 
-double value(const RobotSpec& spec, const LengthValue& v) {
-  return v.param.empty() ? v.number.to_double()
-                         : v.sign * spec.find_parameter(v.param)->value.to_double();
-}
-double value(const AngleValue& v) {
-  return v.number.to_double() * (v.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
-}
-
 // Exact constants of each kind the ring handles: rationals, a length parameter, multiples of
 // 15 degrees (30deg, -pi/2, pi/4, 150deg) and rational radians.
 FrameSpec base_frame() {
@@ -43,30 +35,14 @@ FrameSpec tool_frame() {
           {}};
 }
 
-struct WithFrames {
-  test::NumericRobot robot;
-  double base[6], tool[6];
-  runtime::DhTable table() const {
-    runtime::DhTable t = robot.table();
-    t.base = base;
-    t.tool = tool;
-    return t;
-  }
-};
-
-WithFrames with_frames(const std::string& name) {
+// The robot with both frames; its numeric table carries them (test::NumericRobot reads them from
+// the spec's numbers, nothing of the symbolic core).
+test::NumericRobot with_frames(const std::string& name) {
   RobotSpec spec = parse_robot_spec_file(test::robot_path(name));
   spec.parameters.push_back({"tool_length", GiNaC::numeric(3, 20), {}});
   spec.base = base_frame();
   spec.tool = tool_frame();
-  WithFrames w{test::numeric_robot_of(spec), {}, {}};
-  for (int k = 0; k < 3; ++k) {
-    w.base[k] = value(spec, spec.base->xyz[k]);
-    w.base[3 + k] = value(spec.base->rpy[k]);
-    w.tool[k] = value(spec, spec.tool->xyz[k]);
-    w.tool[3 + k] = value(spec.tool->rpy[k]);
-  }
-  return w;
+  return test::numeric_robot_of(spec);
 }
 
 double eval(const Analysis& a, const ex& e, const std::vector<double>& q) {
@@ -76,13 +52,13 @@ double eval(const Analysis& a, const ex& e, const std::vector<double>& q) {
 class BaseTool : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BaseTool, ForwardAndJacobianMatchTheReference) {
-  const WithFrames w = with_frames(GetParam());
-  const Analysis a = analyze(w.robot.spec, {true});
+  const test::NumericRobot w = with_frames(GetParam());
+  const Analysis a = analyze(w.spec, {true});
   const auto rel = poses_relative_to(*a.ring, a.chain, 0);
   const runtime::DhTable table = w.table();
   std::mt19937_64 rng(12);
   for (int trial = 0; trial < 50; ++trial) {
-    const std::vector<double> q = w.robot.random_q(rng);
+    const std::vector<double> q = w.random_q(rng);
     const auto frames = runtime::frames(table, q.data());
     for (size_t i = 0; i < frames.size(); ++i)
       for (int r = 0; r < 3; ++r) {
@@ -98,7 +74,7 @@ TEST_P(BaseTool, ForwardAndJacobianMatchTheReference) {
     }
     const Eigen::MatrixXd J = runtime::jacobian(table, q.data());
     for (int r = 0; r < 6; ++r)
-      for (int j = 0; j < w.robot.spec.dof(); ++j)
+      for (int j = 0; j < w.spec.dof(); ++j)
         EXPECT_NEAR(eval(a, a.jacobian[r][j], q), J(r, j), 1e-12) << r << "," << j;
   }
 }
@@ -106,21 +82,22 @@ TEST_P(BaseTool, ForwardAndJacobianMatchTheReference) {
 TEST_P(BaseTool, TheReferenceAppliesTheFrames) {
   // Not a tautology of the test above: the tool point must really move (else both could ignore
   // the frames and agree).
-  const WithFrames w = with_frames(GetParam());
+  const test::NumericRobot w = with_frames(GetParam());
   std::mt19937_64 rng(3);
-  const std::vector<double> q = w.robot.random_q(rng);
+  const std::vector<double> q = w.random_q(rng);
   const Eigen::Matrix4d with = runtime::forward(w.table(), q.data());
-  const Eigen::Matrix4d without = runtime::forward(w.robot.table(), q.data());
+  const Eigen::Matrix4d without =
+      runtime::forward(test::numeric_robot(GetParam()).table(), q.data());
   EXPECT_GT((with - without).norm(), 0.1);
 }
 
 TEST_P(BaseTool, DeterminantFactorsAndRankDoNotChange) {
-  const WithFrames w = with_frames(GetParam());
-  const Analysis a = analyze(w.robot.spec, {true});
+  const test::NumericRobot w = with_frames(GetParam());
+  const Analysis a = analyze(w.spec, {true});
   const Analysis plain = analyze(test::numeric_robot(GetParam()).spec, {true});
   // The invariance is that of the full 6-row J: a subset of rows in a turned world frame is
   // another task (a SCARA's wz row, say, is zero in a world frame whose z is horizontal).
-  if (w.robot.spec.task_rows.size() != 6) GTEST_SKIP() << "fewer than six task rows";
+  if (w.spec.task_rows.size() != 6) GTEST_SKIP() << "fewer than six task rows";
   EXPECT_EQ(a.generic_rank, plain.generic_rank);
   EXPECT_EQ(a.identically_singular, plain.identically_singular);
   ASSERT_EQ(a.square, plain.square);
@@ -136,23 +113,23 @@ TEST_P(BaseTool, DeterminantFactorsAndRankDoNotChange) {
   EXPECT_EQ(a.factorization.sign, plain.factorization.sign);
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 20; ++trial) {
-    const std::vector<double> q = w.robot.random_q(rng);
+    const std::vector<double> q = w.random_q(rng);
     const double d = eval(a, a.det, q), d0 = eval(plain, plain.det, q);
     EXPECT_NEAR(d, d0, 1e-12 * (1 + std::abs(d0)));
     // and the det of the reference's task J with the frames, independently
-    const Eigen::MatrixXd J = runtime::task_jacobian(w.table(), q.data(), w.robot.spec.task_rows);
+    const Eigen::MatrixXd J = runtime::task_jacobian(w.table(), q.data(), w.spec.task_rows);
     EXPECT_NEAR(J.determinant(), d0, 1e-9 * (1 + std::abs(d0)));
   }
 }
 
 TEST_P(BaseTool, VelocityPropagationIsJTimesRatesExactly) {
-  const WithFrames w = with_frames(GetParam());
-  const Analysis a = analyze(w.robot.spec, {true});
+  const test::NumericRobot w = with_frames(GetParam());
+  const Analysis a = analyze(w.spec, {true});
   const Ring& ring = *a.ring;
   const VelocityPropagation vp = propagate_velocities(ring, a.chain);
   for (int r = 0; r < 6; ++r) {
     ex Jqd = 0;
-    for (int j = 0; j < w.robot.spec.dof(); ++j) Jqd += a.jacobian[r][j] * ring.joints()[j].qd;
+    for (int j = 0; j < w.spec.dof(); ++j) Jqd += a.jacobian[r][j] * ring.joints()[j].qd;
     EXPECT_TRUE(ring.reduce(vp.tool_twist[r] - Jqd).is_zero()) << r;
   }
 }

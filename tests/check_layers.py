@@ -1,17 +1,18 @@
 #!/usr/bin/env python3
 """Fails if a file of generator/ includes a header of a higher layer.
 
-Layers, low to high: util < spec < model < symbolic < analysis < report, codegen, plot < cli.
-report, codegen and plot are one level: none of them may include another's header either, so
-that each depends only on the analysis below it.
+Layers, low to high: util < model < spec, symbolic < analysis < report, codegen < plot < cli.
+The arm model is what the front ends (spec: DH) lower into and the symbolic core reads, so
+neither front end nor core includes the other. Plots state singular sets in the report's words.
+Files of one level may not include each other's headers.
     check_layers.py GENERATOR_DIR
 """
 import pathlib
 import re
 import sys
 
-LEVEL = {"util": 0, "spec": 1, "model": 2, "symbolic": 3, "analysis": 4,
-         "report": 5, "codegen": 5, "plot": 5, "cli": 6}
+LEVEL = {"util": 0, "model": 1, "spec": 2, "symbolic": 2, "analysis": 3,
+         "report": 4, "codegen": 4, "plot": 5, "cli": 6}
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"/]+)/[^"]+"', re.M)
 
 

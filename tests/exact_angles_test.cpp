@@ -180,13 +180,13 @@ TEST(ExactAngles, CommensurableRadianTwistsKeepTheirIdentities) {
       "  - {type: revolute}\n"
       "task_rows: [wx, wy, wz]\n";
   const RobotSpec pp = parse_robot_spec_text(param_spec, "param_twists.yaml");
-  Ring pring(pp);
+  Ring pring(dh_arm_model(pp));
   auto [cp, sp] = pring.cos_sin(pp.joints[0].alpha);
   auto [cm, sm] = pring.cos_sin(pp.joints[1].alpha);
   EXPECT_TRUE(pring.reduce(cp - cm).is_zero());
   EXPECT_TRUE(pring.reduce(sp + sm).is_zero());
   const Analysis b = analyze_text(param_spec, "param_twists", true);
-  EXPECT_EQ(b.generic_rank, quad_generic_rank(b.spec));
+  EXPECT_EQ(b.generic_rank, quad_generic_rank(spec_of(b)));
   EXPECT_EQ(b.identically_singular, b.generic_rank < 3);
 }
 

@@ -89,3 +89,11 @@ endforeach()
 add_test(NAME generated_files_are_fresh
   COMMAND ${CMAKE_COMMAND} -DKINEGEN=$<TARGET_FILE:kinegen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fresh_generated -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_fresh.cmake)
+
+# An arm with base and tool frames (issue 12): the generated code against the reference and KDL,
+# both applying the frames on their own.
+kinegen_generate(base_tool_kin SPEC ${CMAKE_CURRENT_SOURCE_DIR}/robots/base_tool.yaml
+                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/base_tool)
+kinegen_generated_robot_test(base_tool SQUARE 1 SPEC ${CMAKE_CURRENT_SOURCE_DIR}/robots/base_tool.yaml
+                             INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/base_tool
+                             LINK base_tool_kin)

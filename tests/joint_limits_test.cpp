@@ -11,10 +11,10 @@
 #include <random>
 #include <sstream>
 
-#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "report/report.hpp"
 #include "report/solution_text.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/random_limited_arm.hpp"
 #include "support/robots.hpp"
 #include "symbolic/numeric_eval.hpp"
@@ -313,7 +313,7 @@ TEST(JointLimits, RankDropJointValueSearchSamplesInsideLimitsAndMarksTheRest) {
     const LimitsCheck want = !limited ? LimitsCheck::NotLimited
                              : meets  ? LimitsCheck::Inside
                                       : LimitsCheck::Outside;
-    EXPECT_EQ(d.limits, want) << d.conditions.front().text;
+    EXPECT_EQ(d.limits, want) << drop_conditions(*f.analysis.ring, d).front().text;
     outside += d.limits == LimitsCheck::Outside;
     if (d.limits != LimitsCheck::Outside) {
       ++inside;

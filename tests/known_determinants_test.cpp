@@ -5,8 +5,8 @@
 
 #include <map>
 
-#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/robots.hpp"
 
 namespace kinegen::test {

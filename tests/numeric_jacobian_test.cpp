@@ -10,6 +10,7 @@
 #include <random>
 
 #include "analysis/analysis.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/robots.hpp"
 
 namespace kinegen::test {

@@ -10,6 +10,7 @@
 
 #include "analysis/analysis.hpp"
 #include "plot/plot.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/robots.hpp"
 
 namespace kinegen::test {

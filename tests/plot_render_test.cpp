@@ -9,10 +9,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "plot/plot.hpp"
 #include "plot/svg.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/cli_run.hpp"
 #include "support/robots.hpp"
 

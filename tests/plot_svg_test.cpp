@@ -13,12 +13,12 @@
 #include <kinegen/runtime/reference.hpp>
 #include <sstream>
 
-#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "plot/analysis_plots.hpp"
 #include "plot/plot.hpp"
 #include "plot/png.hpp"
 #include "plot/svg.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/robots.hpp"
 
 namespace kinegen::test {
@@ -573,7 +573,7 @@ TEST(PlotSvg, JointValuesAndNames) {
   for (const char* bad : {"", "abc", "90degs", "pi/0", "1.2.3"})
     EXPECT_THROW(parse_joint_value(bad, R, "t"), plot::PlotError) << bad;
   EXPECT_THROW(parse_joint_value("90deg", P, "t"), plot::PlotError);
-  const RobotSpec ur5 = parse_robot_spec_file(robot_path("ur5"));
+  const ArmModel ur5 = dh_arm_model(parse_robot_spec_file(robot_path("ur5")));
   EXPECT_EQ(plot::find_joint(ur5, "q4", "--x"), 3);
   try {
     plot::find_joint(ur5, "q7", "--x");

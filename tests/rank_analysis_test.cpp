@@ -6,8 +6,9 @@
 #include <kinegen/runtime/reference.hpp>
 #include <random>
 
-#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
+#include "report/solution_text.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/robots.hpp"
 #include "symbolic/numeric_eval.hpp"
 
@@ -145,7 +146,7 @@ TEST_P(RankAnalysisAll, EveryBranchOfARankDropRowHasItsRank) {
         best = std::max(
             best, rank_of(runtime::task_jacobian(robot.table(), q.data(), robot.spec.task_rows)));
       }
-      EXPECT_EQ(best, d.rank) << d.conditions[0].text << " at " << v;
+      EXPECT_EQ(best, d.rank) << drop_conditions(*a.ring, d).front().text << " at " << v;
       ++checked;
     }
   }

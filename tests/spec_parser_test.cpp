@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "spec/spec_error.hpp"
 #include "spec/dh_model.hpp"
+#include "spec/spec_error.hpp"
 #include "spec/value_grammar.hpp"
 #include "symbolic/budget.hpp"
 #include "symbolic/budget_advice.hpp"
@@ -340,8 +340,8 @@ TEST(SpecParser, PlainNumbersOfMoreThanATurnAreWarnedAsLikelyDegrees) {
 TEST(SpecParserBudgetAdvice, NamesOnlyWhatTheSpecHas) {
   const std::string head = "the symbolic expressions of this spec grow too large";
   auto advice = [](const std::string& joints, const std::string& rest = "") {
-    return budget_advice(dh_arm_model(
-        parse_robot_spec_text("name: x\n" + rest + "joints:\n" + joints, "x.yaml")));
+    return budget_advice(
+        dh_arm_model(parse_robot_spec_text("name: x\n" + rest + "joints:\n" + joints, "x.yaml")));
   };
   const std::string numeric_right_angles =
       "  - {type: revolute, a: 0.1, alpha: 90deg, d: 0.3}\n"

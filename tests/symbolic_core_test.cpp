@@ -6,9 +6,9 @@
 #include <kinegen/runtime/reference.hpp>
 #include <random>
 
-#include "support/analyze_spec.hpp"
 #include "analysis/analysis.hpp"
 #include "report/solution_text.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/random_arm.hpp"
 #include "support/robots.hpp"
 #include "symbolic/numeric_eval.hpp"

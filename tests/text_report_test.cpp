@@ -10,6 +10,7 @@
 #include "report/report.hpp"
 #include "report/text_layout.hpp"
 #include "spec/spec_parser.hpp"
+#include "support/analyze_spec.hpp"
 #include "symbolic/canonical.hpp"
 
 namespace kinegen {

@@ -1,11 +1,11 @@
 // The twist by link-by-link velocity propagation equals J * qd exactly (normal form), on every
 // robot: the paper's cross-check, done right.
-#include "support/analyze_spec.hpp"
 #include "symbolic/velocity.hpp"
 
 #include <gtest/gtest.h>
 
 #include "analysis/analysis.hpp"
+#include "support/analyze_spec.hpp"
 #include "support/robots.hpp"
 
 namespace kinegen::test {

@@ -8,7 +8,6 @@
 #include <set>
 
 #include "analysis/rank_branches.hpp"
-#include "report/solution_text.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
@@ -256,7 +255,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     d.limits = sc.limits;
     const SolutionSet& sol = sc.solution;
     if (sol.kind != SolutionSet::Kind::JointValues || sol.values.empty()) {
-      d.conditions.push_back(solution_statement(ring, sol));
+      d.solution = sol;
       d.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
       d.sample = sc.sample;
       d.rank = d.sample.empty() ? rank - 1 : numeric_J.rank_at(d.sample);
@@ -279,7 +278,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       row.branch_joint = sol.joint;
       for (const auto& b : group) row.branch_values.push_back(b.value);
       if (by_rank.size() == 1) {
-        row.conditions.push_back(solution_statement(ring, sol));
+        row.solution = sol;
         row.plain.push_back(print_polynomial(ring, sc.display, Notation::Plain));
       } else {
         row.conditions.push_back(branch_statement(ring, sol.joint, row.branch_values));

@@ -4,6 +4,7 @@
 // extension) are searched exactly.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,11 @@
 namespace kinegen {
 
 struct RankDrop {
-  std::vector<Statement> conditions;  // all hold (each "= 0" in plain form)
-  std::vector<std::string> plain;     // the formulas that equal zero
+  // All hold (each "= 0" in plain form). A common factor's row holds its solution set instead,
+  // which the reports state (report/solution_text.hpp: drop_conditions).
+  std::vector<Statement> conditions;
+  std::optional<SolutionSet> solution;
+  std::vector<std::string> plain;  // the formulas that equal zero
   int rank = 0;  // rank on that set: exact (rational point) or numeric (rank_exact false)
   bool rank_exact = true;
   // Common factor solved for one joint: the branches (values of that joint) this row covers, each

@@ -28,7 +28,6 @@ std::string xml_escape(const std::string& s);
 struct SvgText {
   std::string title, subtitle, detail, measure_label;
 };
-std::string render_svg(const PlotResult& r, const ArmModel& spec, Style style,
-                       const SvgText& text);
+std::string render_svg(const PlotResult& r, const ArmModel& spec, Style style, const SvgText& text);
 
 }  // namespace kinegen::plot

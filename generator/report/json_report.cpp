@@ -211,7 +211,7 @@ std::string render_json(const Analysis& a, const ReportOptions& opt) {
       }
       w.key("statement");
       std::vector<std::string> st;
-      for (const auto& c : d.conditions) st.push_back(c.text);
+      for (const auto& c : drop_conditions(*a.ring, d)) st.push_back(c.text);
       strings(w, st);
       w.key("class").value(d.cls);
       w.key("source").value(d.source);

@@ -77,7 +77,8 @@ std::string render_latex(const Analysis& a, const ReportOptions& opt) {
          ". The rank drops where:\n\\begin{itemize}\n";
     for (const auto& d : a.rank_drop->drops) {
       std::string c;
-      for (const auto& x : d.conditions) c += (c.empty() ? "" : " \\wedge ") + x.latex;
+      for (const auto& x : drop_conditions(*a.ring, d))
+        c += (c.empty() ? "" : " \\wedge ") + x.latex;
       s += "\\item $" + c + "$ (rank " + std::to_string(d.rank) + ")" + limits_suffix(d.limits) +
            "\n";
     }

@@ -98,4 +98,9 @@ Statement solution_statement(const Ring& ring, const SolutionSet& s, const std::
           p.plain + " = 0", p.latex + " = 0"};
 }
 
+std::vector<Statement> drop_conditions(const Ring& ring, const RankDrop& d) {
+  if (d.solution) return {solution_statement(ring, *d.solution)};
+  return d.conditions;
+}
+
 }  // namespace kinegen

@@ -220,7 +220,8 @@ std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
     int k = 1;
     for (const auto& d : r.drops) {
       std::string cond;
-      for (const auto& c : d.conditions) cond += (cond.empty() ? "" : " and ") + c.text;
+      for (const auto& c : drop_conditions(*a.ring, d))
+        cond += (cond.empty() ? "" : " and ") + c.text;
       cond += limits_suffix(d.limits);
       t.push_back({std::to_string(k++), cond, std::to_string(d.rank), d.cls, d.source});
     }

@@ -12,10 +12,20 @@ std::string budget_advice(const ArmModel& spec) {
   // angle other than a multiple of 90deg brings its own sine and cosine symbols (ring.cpp), and
   // each task row is one more row of J. Advice about anything the spec does not have misleads.
   std::vector<std::string> lengths;
+  std::vector<SourcePos> first_use;  // of each length parameter: names in the order written
   std::set<std::string> odd_angles;  // distinct, as the ring shares one (c, s) pair per value
+  const auto before = [](const SourcePos& a, const SourcePos& b) {
+    return a.line != b.line ? a.line < b.line : a.column < b.column;
+  };
   auto use_length = [&](const LengthValue& v) {
-    if (!v.param.empty() && std::find(lengths.begin(), lengths.end(), v.param) == lengths.end())
+    if (v.param.empty()) return;
+    const auto it = std::find(lengths.begin(), lengths.end(), v.param);
+    if (it == lengths.end()) {
       lengths.push_back(v.param);
+      first_use.push_back(v.pos);
+    } else if (before(v.pos, first_use[it - lengths.begin()])) {
+      first_use[it - lengths.begin()] = v.pos;
+    }
   };
   auto use_angle = [&](const AngleValue& v) {
     if (v.kind == AngleValue::Kind::Param)
@@ -29,6 +39,15 @@ std::string budget_advice(const ArmModel& spec) {
       use_angle(op.angle);
     else
       use_length(op.length);
+  }
+  {  // the order they are written in (the model's op order puts a DH row's d before its a)
+    std::vector<size_t> order(lengths.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t x, size_t y) { return before(first_use[x], first_use[y]); });
+    std::vector<std::string> sorted;
+    for (size_t i : order) sorted.push_back(lengths[i]);
+    lengths = std::move(sorted);
   }
   std::vector<std::string> items;
   if (!lengths.empty()) {

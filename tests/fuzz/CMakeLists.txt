@@ -27,6 +27,7 @@ file(GLOB spec_sources CONFIGURE_DEPENDS ${KINEGEN_ROOT}/generator/spec/*.cpp)
 add_executable(spec_fuzzer
   fuzz_spec.cpp
   ${spec_sources}
+  ${KINEGEN_ROOT}/generator/model/arm_model.cpp
   ${KINEGEN_ROOT}/generator/symbolic/ring.cpp
   ${KINEGEN_ROOT}/generator/symbolic/canonical.cpp
   ${KINEGEN_ROOT}/generator/symbolic/numeric_eval.cpp

@@ -2,10 +2,12 @@
 // The table is built from the parsed spec's numbers; nothing of the symbolic core is used.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <kinegen/runtime/dh_table.hpp>
 #include <kinegen/runtime/sampling.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,10 +30,13 @@ inline std::string robot_path(const std::string& name) {
 struct NumericRobot {
   RobotSpec spec;
   std::vector<runtime::DhRow> rows;
+  // The spec's base and tool frames as {x, y, z, roll, pitch, yaw}, where it has them.
+  std::optional<std::array<double, 6>> base, tool;
   runtime::DhTable table() const {
     return {spec.convention == Convention::Standard ? runtime::Convention::Standard
                                                     : runtime::Convention::Modified,
-            static_cast<int>(rows.size()), rows.data()};
+            static_cast<int>(rows.size()), rows.data(), base ? base->data() : nullptr,
+            tool ? tool->data() : nullptr};
   }
   // Revolute joints over (-pi, pi]; prismatic joints within their limits (else 0.05..0.5 m).
   std::vector<double> random_q(std::mt19937_64& rng) const {
@@ -45,7 +50,7 @@ struct NumericRobot {
 };
 
 inline NumericRobot numeric_robot_of(RobotSpec spec) {
-  NumericRobot r{std::move(spec), {}};
+  NumericRobot r{std::move(spec), {}, {}, {}};
   auto len = [&](const LengthValue& v) {
     return v.param.empty() ? v.number.to_double()
                            : v.sign * r.spec.find_parameter(v.param)->value.to_double();
@@ -60,6 +65,13 @@ inline NumericRobot numeric_robot_of(RobotSpec spec) {
     r.rows.push_back({j.type == JointType::Revolute ? runtime::JointType::Revolute
                                                     : runtime::JointType::Prismatic,
                       len(j.a), ang(j.alpha), len(j.d), ang(j.theta)});
+  auto frame = [&](const std::optional<FrameSpec>& f) -> std::optional<std::array<double, 6>> {
+    if (!f) return std::nullopt;
+    return std::array<double, 6>{len(f->xyz[0]), len(f->xyz[1]), len(f->xyz[2]),
+                                 ang(f->rpy[0]), ang(f->rpy[1]), ang(f->rpy[2])};
+  };
+  r.base = frame(r.spec.base);
+  r.tool = frame(r.spec.tool);
   return r;
 }
 

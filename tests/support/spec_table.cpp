@@ -22,6 +22,8 @@ SpecTable spec_table(const std::string& path, const std::map<std::string, double
   NumericRobot r = numeric_robot_of(std::move(spec));
   t.convention = r.table().convention;
   t.rows = r.rows;
+  t.base = r.base;
+  t.tool = r.tool;
   return t;
 }
 

@@ -4,8 +4,10 @@
 // generated-code tests stay plain runtime + Eigen code.
 #pragma once
 
+#include <array>
 #include <kinegen/runtime/dh_table.hpp>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,10 +16,12 @@ namespace kinegen::test {
 struct SpecTable {
   runtime::Convention convention = runtime::Convention::Standard;
   std::vector<runtime::DhRow> rows;
-  std::vector<std::string> parameter_names;  // in the spec's order
-  std::vector<double> parameter_values;      // as used for rows
+  std::vector<std::string> parameter_names;         // in the spec's order
+  std::vector<double> parameter_values;             // as used for rows
+  std::optional<std::array<double, 6>> base, tool;  // {x, y, z, roll, pitch, yaw}
   runtime::DhTable table() const {
-    return {convention, static_cast<int>(rows.size()), rows.data()};
+    return {convention, static_cast<int>(rows.size()), rows.data(), base ? base->data() : nullptr,
+            tool ? tool->data() : nullptr};
   }
 };
 
