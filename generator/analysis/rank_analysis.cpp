@@ -64,22 +64,6 @@ Statement value_statement(const Ring& ring, int joint, const std::vector<Kind>& 
   }
 }
 
-double kind_value(Kind k) {
-  switch (k) {
-    case Kind::Zero:
-      return 0;
-    case Kind::Pi:
-      return M_PI;
-    case Kind::HalfPi:
-      return M_PI / 2;
-    case Kind::MinusHalfPi:
-      return -M_PI / 2;
-    case Kind::ZeroExtension:
-      return 0;
-  }
-  return 0;
-}
-
 // Exact rank on the set where `values` hold, at two random rational points of the rest.
 int rank_on(const Ring& ring, const SymMatrix& J, const std::vector<JointValue>& values,
             std::mt19937_64& rng) {
@@ -317,7 +301,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
     for (const auto& c : ra.common_factors)
       if (c.solution.kind == SolutionSet::Kind::JointValues && c.solution.joint == a.joint)
         for (double v : c.solution.values)
-          if (std::fabs(std::remainder(v - kind_value(a.kind), 2 * M_PI)) < 1e-12) return true;
+          if (std::fabs(std::remainder(v - joint_value_of(a.kind), 2 * M_PI)) < 1e-12) return true;
     return false;
   };
   const int max_size = n <= 7 ? 3 : 2;
@@ -342,7 +326,7 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   std::mt19937_64 numeric_rng(1618);
   auto clearly_full_rank = [&](const std::vector<JointValue>& values) {
     std::vector<double> q = random_configuration(ring, numeric_rng);
-    for (const auto& v : values) q[v.joint] = kind_value(v.kind);
+    for (const auto& v : values) q[v.joint] = joint_value_of(v.kind);
     const Eigen::VectorXd sv = numeric_J.singular_values(q);
     return sv.size() >= rank && sv[rank - 1] > 1e-6 * std::max(1.0, sv[0]);
   };
@@ -440,10 +424,10 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
       const int j = d.values[i].joint;
       std::optional<double> v;
       for (Kind k : d.value_sets[i])
-        if (!v) v = value_within_limits(box, ring.joints()[j].type, j, kind_value(k));
+        if (!v) v = value_within_limits(box, ring.joints()[j].type, j, joint_value_of(k));
       limited |= has_limits(box, j);
       outside |= !v;
-      d.sample[j] = v ? *v : kind_value(d.values[i].kind);
+      d.sample[j] = v ? *v : joint_value_of(d.values[i].kind);
     }
     if (limited) d.limits = outside ? LimitsCheck::Outside : LimitsCheck::Inside;
     ra.drops.push_back(d);

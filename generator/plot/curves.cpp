@@ -68,24 +68,11 @@ bool involves_view(const Ring& ring, const ex& e, const View& v) {
 
 using Kind = JointValue::Kind;
 
-double kind_value(Kind k) {
-  switch (k) {
-    case Kind::Pi:
-      return M_PI;
-    case Kind::HalfPi:
-      return M_PI / 2;
-    case Kind::MinusHalfPi:
-      return -M_PI / 2;
-    default:
-      return 0;
-  }
-}
-
 // Whether the view's fixed value of a joint is one of `kinds` (any turn of a revolute joint).
 bool holds_at(const Ring& ring, const View& v, int joint, const std::vector<Kind>& kinds) {
   const bool rev = ring.joints()[joint].type == JointType::Revolute;
   for (Kind k : kinds) {
-    const double d = v.q[joint] - kind_value(k);
+    const double d = v.q[joint] - joint_value_of(k);
     if (std::fabs(rev ? std::remainder(d, 2 * M_PI) : d) < 1e-12) return true;
   }
   return false;

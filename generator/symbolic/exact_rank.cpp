@@ -111,6 +111,21 @@ ExactRank exact_rank(const Ring& ring, const SymMatrix& m, const exmap& point) {
   return out;
 }
 
+double joint_value_of(JointValue::Kind k) {
+  switch (k) {
+    case JointValue::Kind::Pi:
+      return M_PI;
+    case JointValue::Kind::HalfPi:
+      return M_PI / 2;
+    case JointValue::Kind::MinusHalfPi:
+      return -M_PI / 2;
+    case JointValue::Kind::Zero:
+    case JointValue::Kind::ZeroExtension:
+      return 0;
+  }
+  return 0;
+}
+
 exmap substitution(const Ring& ring, const std::vector<JointValue>& values) {
   exmap m;
   for (const auto& v : values) {

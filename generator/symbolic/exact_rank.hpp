@@ -27,5 +27,7 @@ struct JointValue {
   enum class Kind { Zero, Pi, HalfPi, MinusHalfPi, ZeroExtension } kind;
 };
 GiNaC::exmap substitution(const Ring& ring, const std::vector<JointValue>& values);
+// The joint's value for the kind: 0, pi, pi/2, -pi/2 (radians) or 0 (metres).
+double joint_value_of(JointValue::Kind k);
 
 }  // namespace kinegen
