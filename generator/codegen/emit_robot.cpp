@@ -218,7 +218,9 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
       head += "  const double " + r + " = " +
               CodeBuilder::literal(std::sqrt(static_cast<double>(alg.square))) + ";\n";
   }
-  if (b.uses_zero()) head += "  const S kg_zero = q[0] * 0.0;\n";
+  // A zero of type S shaped like q[0] (an Eigen array scalar has a size, so S(0) would not do);
+  // + 0.0 because q[0] * 0.0 is -0.0 where q[0] < 0.
+  if (b.uses_zero()) head += "  const S kg_zero = q[0] * 0.0 + 0.0;\n";
   const auto used_head = words_of(head);
   auto uses_anywhere = [&](const std::string& name) {
     return used.count(name) || used_head.count(name);
@@ -241,9 +243,16 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
   for (size_t i = 0; i < a.model.task_rows.size(); ++i)
     h += (i ? ", " : "") + std::to_string(a.model.task_rows[i]);
   h += "};  // 0..5 = vx vy vz wx wy wz\n\n";
-  h += "// Link parameters, defaulting to the spec's values (metres, radians).\nstruct Params {\n";
+  // A parameter the chain turns by is an angle; every other one is a length.
+  std::set<std::string> angle_params;
+  for (const ChainOp& op : a.model.ops)
+    if (op.is_rotation() && op.angle.kind == AngleValue::Kind::Param)
+      angle_params.insert(op.angle.param);
+  h += "// Link parameters, defaulting to the spec's values. Set any of them at run time: every\n"
+       "// function below reads them from here.\nstruct Params {\n";
   for (const auto& p : a.model.parameters)
-    h += "  double " + p.name + " = " + CodeBuilder::literal(p.value.to_double()) + ";\n";
+    h += "  double " + p.name + " = " + CodeBuilder::literal(p.value.to_double()) + ";  // " +
+         (angle_params.count(p.name) ? "rad" : "m") + "\n";
   h += "};\n\n";
   // Parameters by name without a table of member pointers: what calibration code (and the
   // generated-code tests, which set every field) needs to walk Params.
@@ -263,7 +272,9 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     Lowering low(ring, b);
     auto P = poses(b, low, a.chain);
     const std::vector<std::string> out = pose_outputs(b, P.back(), "T", 0);
-    h += "// T_0^n: 16 values, column-major.\n";
+    h += "// Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],\n"
+         "// T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,\n"
+         "// radians for revolute joints, metres for prismatic ones).\n";
     h += render_function(a, "void forward(const S* q, const Params& p, S* T)", b, out) + "\n";
   }
   {  // frames: every T_0^i
@@ -274,7 +285,10 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     for (int i = 0; i < n; ++i)
       for (auto& l : pose_outputs(b, P[a.chain.link_end[i]], "T", 16 * i))
         out.push_back(std::move(l));
-    h += "// T_0^i for i = 1..dof: 16 * dof values, each column-major.\n";
+    h +=
+        "// The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame "
+        "i\n"
+        "// at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.\n";
     h += render_function(a, "void frames(const S* q, const Params& p, S* T)", b, out) + "\n";
   }
   {  // jacobian: base frame, tool origin
@@ -282,8 +296,9 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     Lowering low(ring, b);
     auto P = poses(b, low, a.chain);
     const std::vector<std::string> out = jacobian_outputs(b, low, a.chain, P, "J");
-    h += "// Geometric Jacobian, 6 x dof column-major, base frame, tool origin; rows vx vy vz wx "
-         "wy wz.\n";
+    h += "// Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * "
+         "j]),\n"
+         "// rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).\n";
     h += render_function(a, "void jacobian(const S* q, const Params& p, S* J)", b, out) + "\n";
   }
   {  // forward and jacobian in one pass: one sin/cos per joint and the chain's temporaries shared
@@ -310,9 +325,10 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
                     ";");
     }
     std::sort(out.begin(), out.end());
-    h += "// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating "
-         "angular and\n"
-         "// linear velocity link by link; equals J(q) * qd.\n";
+    h += "// Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) "
+         "at\n"
+         "// joint values q and rates qd (dof values), by propagating angular and linear velocity\n"
+         "// link by link; equals J(q) * qd.\n";
     h += render_function(a, "void twist(const S* q, const S* qd, const Params& p, S* v)", b, out) +
          "\n";
   }
@@ -351,8 +367,9 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     if (nf == 0) out.push_back("(void)f;");
     std::string fn =
         render_function(a, "void singular_factors(const S* q, const Params& p, S* f)", b, out);
-    h +=
-        "// Values of the factors of det J (empty where det J vanishes identically).\n" + fn + "\n";
+    h += "// Values f (num_singular_factors of them) of the factors of det J at joint values q,\n"
+         "// in the order of singular_factor_name (none where det J vanishes identically).\n" +
+         fn + "\n";
 
     CodeBuilder b2;
     Lowering low2(ring, b2);
@@ -363,7 +380,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
         for (int k = 0; k < f.power; ++k) det = b2.mul(det, v);
       }
     std::vector<std::string> out2{"return " + b2.as_output(det) + ";"};
-    h += "// det of the task Jacobian, evaluated from its factored form.\n";
+    h += "// det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,\n"
+         "// evaluated from its factored form.\n";
     h += render_function(a, "S det_jacobian(const S* q, const Params& p)", b2, out2) + "\n";
   }
   h += "}  // namespace kinegen::robots::" + name + "\n";

@@ -11,12 +11,13 @@ inline constexpr int dof = 6;
 inline constexpr int num_task_rows = 6;
 inline constexpr int task_rows[] = {0, 1, 2, 3, 4, 5};  // 0..5 = vx vy vz wx wy wz
 
-// Link parameters, defaulting to the spec's values (metres, radians).
+// Link parameters, defaulting to the spec's values. Set any of them at run time: every
+// function below reads them from here.
 struct Params {
-  double a2 = 0.4318;
-  double a3 = 0.0203;
-  double d3 = 0.15005;
-  double d4 = 0.4318;
+  double a2 = 0.4318;  // m
+  double a3 = 0.0203;  // m
+  double d3 = 0.15005;  // m
+  double d4 = 0.4318;  // m
 };
 
 // Calls f(name, field) for each field of Params, in order: to set or list them by name.
@@ -35,7 +36,9 @@ void visit_params(const Params& p, F&& f) {
   f("d4", p.d4);
 }
 
-// T_0^n: 16 values, column-major.
+// Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
+// T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
+// radians for revolute joints, metres for prismatic ones).
 template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
@@ -52,7 +55,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -162,7 +165,8 @@ void forward(const S* q, const Params& p, S* T) {
   T[15] = kg_zero + 1.0;
 }
 
-// T_0^i for i = 1..dof: 16 * dof values, each column-major.
+// The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
+// at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
 template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
@@ -179,7 +183,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -369,7 +373,8 @@ void frames(const S* q, const Params& p, S* T) {
   T[95] = kg_zero + 1.0;
 }
 
-// Geometric Jacobian, 6 x dof column-major, base frame, tool origin; rows vx vy vz wx wy wz.
+// Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
+// rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
 template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
@@ -384,7 +389,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -529,7 +534,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -700,8 +705,9 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[35] = t72;
 }
 
-// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating angular and
-// linear velocity link by link; equals J(q) * qd.
+// Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
+// joint values q and rates qd (dof values), by propagating angular and linear velocity
+// link by link; equals J(q) * qd.
 template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
@@ -904,7 +910,8 @@ inline constexpr const char* singular_factor_class(int i) {
   return i >= 0 && i < 4 ? names[i] : "";
 }
 
-// Values of the factors of det J (empty where det J vanishes identically).
+// Values f (num_singular_factors of them) of the factors of det J at joint values q,
+// in the order of singular_factor_name (none where det J vanishes identically).
 template <class S>
 void singular_factors(const S* q, const Params& p, S* f) {
   using std::cos;
@@ -914,7 +921,7 @@ void singular_factors(const S* q, const Params& p, S* f) {
   const S c3 = cos(q[2]);
   const S s3 = sin(q[2]);
   const S s5 = sin(q[4]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c3 * p.d4;
   const S t1 = p.a3 * s3;
   const S t2 = t0 + t1;
@@ -937,7 +944,8 @@ void singular_factors(const S* q, const Params& p, S* f) {
   f[3] = t15;
 }
 
-// det of the task Jacobian, evaluated from its factored form.
+// det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,
+// evaluated from its factored form.
 template <class S>
 S det_jacobian(const S* q, const Params& p) {
   using std::cos;

@@ -11,11 +11,12 @@ inline constexpr int dof = 4;
 inline constexpr int num_task_rows = 4;
 inline constexpr int task_rows[] = {0, 1, 2, 5};  // 0..5 = vx vy vz wx wy wz
 
-// Link parameters, defaulting to the spec's values (metres, radians).
+// Link parameters, defaulting to the spec's values. Set any of them at run time: every
+// function below reads them from here.
 struct Params {
-  double L1 = 0.325;
-  double L2 = 0.275;
-  double d4 = 0.1;
+  double L1 = 0.325;  // m
+  double L2 = 0.275;  // m
+  double d4 = 0.1;  // m
 };
 
 // Calls f(name, field) for each field of Params, in order: to set or list them by name.
@@ -32,7 +33,9 @@ void visit_params(const Params& p, F&& f) {
   f("d4", p.d4);
 }
 
-// T_0^n: 16 values, column-major.
+// Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
+// T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
+// radians for revolute joints, metres for prismatic ones).
 template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
@@ -43,7 +46,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S s2 = sin(q[1]);
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c1 * p.L1;
   const S t1 = p.L1 * s1;
   const S t2 = s1 * s2;
@@ -81,7 +84,8 @@ void forward(const S* q, const Params& p, S* T) {
   T[15] = kg_zero + 1.0;
 }
 
-// T_0^i for i = 1..dof: 16 * dof values, each column-major.
+// The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
+// at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
 template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
@@ -92,7 +96,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S s2 = sin(q[1]);
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c1 * p.L1;
   const S t1 = p.L1 * s1;
   const S t2 = s1 * s2;
@@ -178,7 +182,8 @@ void frames(const S* q, const Params& p, S* T) {
   T[63] = kg_zero + 1.0;
 }
 
-// Geometric Jacobian, 6 x dof column-major, base frame, tool origin; rows vx vy vz wx wy wz.
+// Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
+// rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
 template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
@@ -187,7 +192,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c1 * p.L1;
   const S t1 = p.L1 * s1;
   const S t2 = s1 * s2;
@@ -239,7 +244,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S s2 = sin(q[1]);
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = c1 * p.L1;
   const S t1 = p.L1 * s1;
   const S t2 = s1 * s2;
@@ -303,8 +308,9 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[23] = kg_zero + -1.0;
 }
 
-// End-effector twist (vx vy vz wx wy wz, base frame, tool origin) by propagating angular and
-// linear velocity link by link; equals J(q) * qd.
+// Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
+// joint values q and rates qd (dof values), by propagating angular and linear velocity
+// link by link; equals J(q) * qd.
 template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
@@ -315,7 +321,7 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S s2 = sin(q[1]);
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   const S t0 = p.L1 * qd[0];
   const S t3 = qd[0] + qd[1];
   const S t4 = s2 * t0;
@@ -367,19 +373,21 @@ inline constexpr const char* singular_factor_class(int i) {
   return i >= 0 && i < 3 ? names[i] : "";
 }
 
-// Values of the factors of det J (empty where det J vanishes identically).
+// Values f (num_singular_factors of them) of the factors of det J at joint values q,
+// in the order of singular_factor_name (none where det J vanishes identically).
 template <class S>
 void singular_factors(const S* q, const Params& p, S* f) {
   using std::cos;
   using std::sin;
   const S s2 = sin(q[1]);
-  const S kg_zero = q[0] * 0.0;
+  const S kg_zero = q[0] * 0.0 + 0.0;
   f[0] = kg_zero + p.L1;
   f[1] = kg_zero + p.L2;
   f[2] = s2;
 }
 
-// det of the task Jacobian, evaluated from its factored form.
+// det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,
+// evaluated from its factored form.
 template <class S>
 S det_jacobian(const S* q, const Params& p) {
   using std::cos;
