@@ -3,8 +3,16 @@
 // checked against the Jacobian computed in quadruple precision straight from the DH numbers
 // (tests/support/quad_reference.hpp), never against the symbolic core itself.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <random>
+#include <thread>
 
 #include "analysis/analysis.hpp"
 #include "spec/spec_parser.hpp"
@@ -225,6 +233,41 @@ TEST(ExactAngles, TaskRowOrderGivesTheSignOfDet) {
   }
 }
 
+// What became of one arm, reported by the child process that analysed it.
+enum ArmOutcome { kChecked = 0, kFailed = 1, kStopped = 2, kCheckedSquare = 3 };
+
+// Runs `body` in a child process and returns its outcome; an arm still running `deadline`
+// seconds later is killed and counts as stopped. The budget alone cannot bound an arm: one GiNaC
+// factor() call does not check it, and took over 20 minutes once on a loaded machine.
+ArmOutcome run_bounded(double deadline, const std::function<ArmOutcome()>& body) {
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const auto* result = ::testing::UnitTest::GetInstance()->current_test_info()->result();
+    const int parts_before = result->total_part_count();
+    ArmOutcome out = body();
+    if (result->total_part_count() > parts_before) out = kFailed;  // an EXPECT failed here
+    std::fflush(nullptr);
+    std::_Exit(out);  // no destructors, no leak check of the parent's state
+  }
+  if (pid < 0) {
+    ADD_FAILURE() << "fork failed";
+    return kFailed;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+        deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return kStopped;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return WIFEXITED(status) ? static_cast<ArmOutcome>(WEXITSTATUS(status)) : kFailed;
+}
+
 // Seeded random arms with unusual constants: the generic rank, identically_singular and
 // sign * prod(factors) against the quad-precision reference. Arms whose analysis takes longer
 // than the budget are counted, not silently passed; most must finish.
@@ -240,25 +283,30 @@ void check_unusual_arms(uint64_t first_seed, int count, UnusualArmOptions option
 #endif
   for (uint64_t seed = first_seed; seed < first_seed + count; ++seed) {
     const std::string text = unusual_arm_spec(seed, options);
-    SCOPED_TRACE(text);
-    Analysis a;
-    try {
-      a = analyze_text(text, "unusual_" + std::to_string(seed), false, budget);
-    } catch (const AnalysisLimitError&) {
-      ++stopped;
-      continue;
-    }
-    ++done;
-    const int rows = static_cast<int>(spec_of(a).task_rows.size());
-    EXPECT_EQ(a.generic_rank, quad_generic_rank(spec_of(a)));
-    if (a.square) {
-      EXPECT_EQ(a.identically_singular, a.generic_rank < rows);
-      if (!a.identically_singular) {
-        expect_factors_give_det(a);
-        expect_no_zero_factor(a);
-        ++square_checked;
+    const ArmOutcome out = run_bounded(3 * budget + 30, [&] {
+      SCOPED_TRACE(text);
+      Analysis a;
+      try {
+        a = analyze_text(text, "unusual_" + std::to_string(seed), false, budget);
+      } catch (const AnalysisLimitError&) {
+        return kStopped;
       }
-    }
+      const int rows = static_cast<int>(spec_of(a).task_rows.size());
+      EXPECT_EQ(a.generic_rank, quad_generic_rank(spec_of(a)));
+      if (a.square) {
+        EXPECT_EQ(a.identically_singular, a.generic_rank < rows);
+        if (!a.identically_singular) {
+          expect_factors_give_det(a);
+          expect_no_zero_factor(a);
+          return kCheckedSquare;
+        }
+      }
+      return kChecked;
+    });
+    if (out == kFailed) ADD_FAILURE() << "seed " << seed << " (its messages are above):\n" << text;
+    done += out == kChecked || out == kCheckedSquare;
+    square_checked += out == kCheckedSquare;
+    stopped += out == kStopped;
   }
   std::printf("unusual arms: %d analysed (%d with a factored det), %d stopped at the time limit\n",
               done, square_checked, stopped);
