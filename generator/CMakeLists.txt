@@ -51,6 +51,8 @@ add_library(kinegen_core STATIC
   plot/view.cpp
   plot/measures.cpp
   plot/curves.cpp
+  plot/ticks.cpp
+  plot/colour_scale.cpp
   plot/svg.cpp
   plot/plot.cpp)
 target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
