@@ -49,7 +49,7 @@ std::vector<Problem> problems(int n) {
   for (int k = 0; k < n; ++k) {
     const std::vector<double> q = rt::random_configuration(R::table(), rng, ranges);
     Problem p{Eigen::Matrix4d::Identity(), rt::random_configuration(R::table(), rng, ranges)};
-    R::forward(q.data(), p.target.data());
+    R{}.forward(q.data(), p.target.data());
     out.push_back(std::move(p));
   }
   return out;
@@ -67,7 +67,7 @@ struct Outcome {
 template <class R>
 Outcome judge(const Eigen::Matrix4d& target, const double* q) {
   Eigen::Matrix4d t;
-  R::forward(q, t.data());
+  R{}.forward(q, t.data());
   const rt::Twist e = rt::pose_error(target, t);
   Outcome o;
   const double position = e.head<3>().norm(), rotation = e.tail<3>().norm();

@@ -5,6 +5,7 @@ add_library(kinegen_core STATIC
   spec/yaml_guard.cpp
   spec/value_grammar.cpp
   spec/names.cpp
+  api/generated_api.cpp
   spec/text_util.cpp
   spec/spec_reader.cpp
   spec/dh_front_end.cpp
@@ -37,6 +38,18 @@ add_library(kinegen_core STATIC
   report/json_report.cpp
   codegen/code_builder.cpp
   codegen/emit_robot.cpp
+  codegen/lowering.cpp
+  codegen/render_function.cpp
+  codegen/functions/function_table.cpp
+  codegen/functions/forward.cpp
+  codegen/functions/frames.cpp
+  codegen/functions/jacobian.cpp
+  codegen/functions/forward_and_jacobian.cpp
+  codegen/functions/twist.cpp
+  codegen/functions/singular_factor_names.cpp
+  codegen/functions/singular_factors.cpp
+  codegen/functions/det_jacobian.cpp
+  codegen/functions/factor_form.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
   cli/watchdog.cpp

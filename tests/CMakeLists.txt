@@ -2,6 +2,38 @@ find_package(GTest REQUIRED)
 # The tests read kinegen's JSON with a real parser.
 find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
+find_package(orocos_kdl REQUIRED)
+
+# The headers nearly every test includes (GoogleTest, Eigen, KDL; GiNaC for the tests that link
+# the generator's core), compiled once per build and reused by each test: parsing them took about
+# 10 s in each of the ~70 test files, the largest part of CI's build time. Two sets, because
+# GiNaC's header has static initialisers that need the library linked.
+# kinegen_use_test_pch(target [CORE]) opts a test in. GCC 12 reports a -Wstringop-overflow false
+# positive in std::char_traits (GCC bug 105651, and -Warray-bounds the same) once these headers
+# come first; tests only.
+set(KINEGEN_TEST_PCH_HEADERS <gtest/gtest.h> <Eigen/Dense> <kdl/chain.hpp>
+    <kdl/chainfksolverpos_recursive.hpp> <kdl/chainjnttojacsolver.hpp>)
+foreach(kind runtime core)
+  set(pch kinegen_test_pch_${kind})
+  add_library(${pch} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/pch_anchor.cpp)
+  target_link_libraries(${pch} PRIVATE kinegen::runtime GTest::gtest)
+  target_include_directories(${pch} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_compile_options(${pch} PRIVATE ${KINEGEN_WARNINGS} -Wno-stringop-overflow -Wno-array-bounds)
+  set(headers ${KINEGEN_TEST_PCH_HEADERS})
+  if(kind STREQUAL "core")
+    target_link_libraries(${pch} PRIVATE kinegen_core)
+    list(APPEND headers <ginac/ginac.h>)
+  endif()
+  target_precompile_headers(${pch} PRIVATE ${headers})
+endforeach()
+function(kinegen_use_test_pch target)
+  set(kind runtime)
+  if("CORE" IN_LIST ARGN)
+    set(kind core)
+  endif()
+  target_precompile_headers(${target} REUSE_FROM kinegen_test_pch_${kind})
+  target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime_tests.cmake)
 
@@ -16,6 +48,7 @@ function(kinegen_test name)
     KINEGEN_ROBOTS_DIR="${KINEGEN_ROBOTS_DIR}"
     KINEGEN_EXE="$<TARGET_FILE:kinegen>"
     KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  kinegen_use_test_pch(${name} CORE)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -28,6 +61,7 @@ kinegen_test(numeric_jacobian_test numeric_jacobian_test.cpp)
 kinegen_test(velocity_test velocity_test.cpp)
 kinegen_test(base_tool_test base_tool_test.cpp)
 kinegen_test(trig_equation_test trig_equation_test.cpp)
+kinegen_test(generated_api_test generated_api_test.cpp)
 kinegen_test(text_report_test text_report_test.cpp)
 add_dependencies(cli_determinism_test kinegen)
 kinegen_test(plot_svg_test plot_svg_test.cpp)

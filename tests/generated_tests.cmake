@@ -28,6 +28,7 @@ function(kinegen_generated_robot_test ROBOT)
                                         ${orocos_kdl_LIBRARIES} ${KG_LINK})
   target_include_directories(${test} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_compile_options(${test} PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
+  kinegen_use_test_pch(${test} CORE)
   gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60)
   # The same code, every scalar type, under clang++ with -Wpedantic -Werror as well.
   if(KINEGEN_CLANGXX)

@@ -54,7 +54,7 @@ Trace run(std::vector<double> q, const Eigen::Matrix4d& target, const rt::Resolv
 template <class R>
 Eigen::Matrix4d fk(const std::vector<double>& q) {
   Eigen::Matrix4d t;
-  R::forward(q.data(), t.data());
+  R{}.forward(q.data(), t.data());
   return t;
 }
 

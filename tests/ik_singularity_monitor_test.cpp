@@ -20,7 +20,7 @@ using namespace kinegen::test::ik;
 template <class R>
 rt::TaskJacobian task_jacobian(const std::vector<double>& q) {
   double j[6 * rt::kMaxDof];
-  R::jacobian(q.data(), j);
+  R{}.jacobian(q.data(), j);
   return rt::select_rows(j, R::dof, R::task_rows());
 }
 
@@ -32,7 +32,7 @@ void expect_normalised(int samples) {
   for (int k = 0; k < samples; ++k) {
     const std::vector<double> q = rt::random_configuration(R::table(), rng, ranges);
     double raw[R::num_singular_factors], normalised[R::num_singular_factors];
-    R::singular_factors(q.data(), raw);
+    R{}.singular_factors(q.data(), raw);
     monitor.normalised_factors(q.data(), normalised);
     for (int i = 0; i < R::num_singular_factors; ++i) {
       EXPECT_DOUBLE_EQ(normalised[i], raw[i] / monitor.scale(i));

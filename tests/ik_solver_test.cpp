@@ -24,7 +24,7 @@ using namespace kinegen::test::ik;
 template <class R>
 Eigen::Matrix4d fk(const std::vector<double>& q) {
   Eigen::Matrix4d t;
-  R::forward(q.data(), t.data());
+  R{}.forward(q.data(), t.data());
   return t;
 }
 
@@ -178,7 +178,7 @@ TEST(IkSolver, PositionOnlyIgnoresOrientation) {
     EXPECT_LT(r.position_error, 1e-10);
     EXPECT_EQ(r.orientation_error, 0.0);  // not part of the task
     Eigen::Matrix4d t;
-    Ur5::forward(r.q.data(), t.data());
+    Ur5{}.forward(r.q.data(), t.data());
     EXPECT_LT((t.block<3, 1>(0, 3) - target.block<3, 1>(0, 3)).norm(), 1e-10);
   }
   EXPECT_GE(reached, 495);
@@ -277,13 +277,13 @@ TEST(IkSolver, UnreachableTargetIsNotConvergedWithTheNearestPoseError) {
   // The best found is the arm stretched towards the target: its error is the distance past the
   // reach, and no random configuration does better.
   Eigen::Matrix4d t;
-  Ur5::forward(r.q.data(), t.data());
+  Ur5{}.forward(r.q.data(), t.data());
   EXPECT_NEAR((t.block<3, 1>(0, 3) - target.block<3, 1>(0, 3)).norm(), r.position_error, 1e-12);
   std::mt19937_64 rng(3);
   double best_sampled = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 20000; ++k) {
     const std::vector<double> q = rt::random_configuration(Ur5::table(), rng);
-    Ur5::forward(q.data(), t.data());
+    Ur5{}.forward(q.data(), t.data());
     const rt::Twist e = rt::pose_error(target, t);
     best_sampled = std::min(best_sampled, e.norm());
   }

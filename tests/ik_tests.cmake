@@ -9,6 +9,7 @@ function(kinegen_ik_test name)
                                              ${CMAKE_CURRENT_LIST_DIR})
   target_link_libraries(${name} PRIVATE kinegen::runtime GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${KINEGEN_WARNINGS})
+  kinegen_use_test_pch(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -9,4 +9,5 @@ add_executable(runtime_reference_test ${CMAKE_CURRENT_LIST_DIR}/runtime_referenc
 target_include_directories(runtime_reference_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(runtime_reference_test
   PRIVATE kinegen::runtime GTest::gtest_main ${orocos_kdl_LIBRARIES})
+kinegen_use_test_pch(runtime_reference_test)
 gtest_discover_tests(runtime_reference_test)

@@ -21,22 +21,8 @@ namespace {
 namespace r = kinegen::robots::ur5;
 namespace rt = kinegen::runtime;
 
-// How an application binds a generated robot for the runtime (see runtime/robot.hpp).
-struct Ur5 {
-  static rt::DhTable table() { return r::spec::table; }
-  static void forward(const double* q, double* t) { r::forward(q, r::Params{}, t); }
-  static void jacobian(const double* q, double* j) { r::jacobian(q, r::Params{}, j); }
-  static constexpr int num_singular_factors = r::num_singular_factors;
-  static void singular_factors(const double* q, double* f) {
-    r::singular_factors(q, r::Params{}, f);
-  }
-  // The factors' text from `kinegen analyze`, until the generated header carries it.
-  static std::string_view singular_factor_name(int i) {
-    static constexpr std::string_view names[] = {"a2", "a3", "s3", "s5",
-                                                 "a2*c2 + a3*c23 + d5*s234"};
-    return names[i];
-  }
-};
+// The generated adapter binds the robot (at the spec's parameters) for the runtime's solvers.
+using Ur5 = r::spec::Robot;
 constexpr int kWrist = 3;  // index of s5 in singular_factors()
 
 struct Summary {
@@ -90,7 +76,7 @@ Summary run(const std::vector<double>& q0, const Eigen::Matrix4d& target,
   s.done = controller.done();
   s.duration = cycle * options.dt;
   Eigen::Matrix4d t;
-  Ur5::forward(q.data(), t.data());
+  Ur5{}.forward(q.data(), t.data());
   const rt::Twist e = rt::pose_error(target, t);
   s.final_position_error = e.head<3>().norm();
   s.final_orientation_error = e.tail<3>().norm();
@@ -112,14 +98,14 @@ int main() {
   const double eps = 0.01;
   const std::vector<double> zero(6, 0.0);
   Eigen::Matrix4d home;
-  Ur5::forward(zero.data(), home.data());
+  Ur5{}.forward(zero.data(), home.data());
   const Eigen::Matrix3d orientation =
       Eigen::AngleAxisd(eps, Eigen::Vector3d::UnitX()).toRotationMatrix() * home.block<3, 3>(0, 0);
   const std::vector<double> guess_a{-0.4, -1.3, 1.6, -1.9, 0.4, 0.0};
   const std::vector<double> guess_b{0.4, -1.3, 1.6, -1.9, -0.4, 0.0};
   Eigen::Matrix4d a, b;
-  Ur5::forward(guess_a.data(), a.data());
-  Ur5::forward(guess_b.data(), b.data());
+  Ur5{}.forward(guess_a.data(), a.data());
+  Ur5{}.forward(guess_b.data(), b.data());
   a.block<3, 3>(0, 0) = orientation;
   b.block<3, 3>(0, 0) = orientation;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "api/generated_api.hpp"
 #include "spec/text_util.hpp"
 
 namespace kinegen::spec_detail {
@@ -120,53 +121,14 @@ bool is_prefix_number(const std::string& n, const std::string& prefix) {
   return n.size() > prefix.size() && n.rfind(prefix, 0) == 0 && all_digits(n.substr(prefix.size()));
 }
 
-// Why a name would clash with something kinegen generates (code or formulas), or "".
+// Why a name would clash with something kinegen generates (code or formulas), or "": the
+// generated API's names come from its table (api/generated_api.hpp).
 std::string generated_clash(const std::string& n) {
-  static const std::set<std::string> exact = {"q",
-                                              "p",
-                                              "T",
-                                              "J",
-                                              "f",
-                                              "S",
-                                              "kg_zero",
-                                              "dof",
-                                              "Params",
-                                              "num_task_rows",
-                                              "task_rows",
-                                              "num_singular_factors",
-                                              "forward",
-                                              "frames",
-                                              "jacobian",
-                                              "singular_factors",
-                                              "det_jacobian",
-                                              "rows",
-                                              "table",
-                                              "has_limits",
-                                              "limits",
-                                              "spec",
-                                              "std",
-                                              "kinegen",
-                                              "robots",
-                                              "runtime",
-                                              "Convention",
-                                              "JointType",
-                                              "DhRow",
-                                              "DhTable"};
   if (n == "pi" || n == "deg") return "it is reserved for angle literals (pi/2, 90deg)";
   static const std::set<std::string> math = {"sin", "cos", "tan", "atan2", "sqrt", "exp",
                                              "log", "abs", "inf", "nan",   "rad"};
   if (math.count(n)) return "it is a function or constant name in the printed formulas";
-  if (exact.count(n))
-    return "it is a name in the generated code (q, p, T, J, f, S, kg_zero, dof, Params, "
-           "task_rows, forward, jacobian, ...)";
-  if (is_prefix_number(n, "c") || is_prefix_number(n, "s"))
-    return "kinegen names the cosines and sines of joint angles c1, s1, c23, ...";
-  if (is_prefix_number(n, "t"))
-    return "kinegen names the temporaries of the generated code t0, t1, ...";
-  if (is_prefix_number(n, "kc") || is_prefix_number(n, "ks") || is_prefix_number(n, "ca") ||
-      is_prefix_number(n, "sa"))
-    return "kinegen names the cosines and sines of constant angles kc0, ks0, ca0, sa0, ...";
-  return "";
+  return api::clash_reason(n);
 }
 
 // A name like `name` that passes the checks, for "rename it (e.g. ...)".

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <span>
 
 namespace kinegen::robots::iiwa7 {
 
@@ -36,6 +37,11 @@ void visit_params(const Params& p, F&& f) {
   f("d7", p.d7);
 }
 
+// Every function is a template on the scalar type S (double, float, an autodiff or SIMD
+// type) and takes pointers to the layouts documented above it; the overload after it takes
+// std::span of exactly those sizes instead (S is deduced from spans; with std::array
+// arguments name it: forward<double>(q, p, T)).
+
 // Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
 // T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
 // radians for revolute joints, metres for prismatic ones).
@@ -43,6 +49,7 @@ template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (14)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -57,7 +64,9 @@ void forward(const S* q, const Params& p, S* T) {
   const S s6 = sin(q[5]);
   const S c7 = cos(q[6]);
   const S s7 = sin(q[6]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (106)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -164,6 +173,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S t103 = t102 + t61;
   const S t104 = p.d7 * t81;
   const S t105 = t104 + t63;
+  // outputs (16)
   T[0] = t84;
   T[1] = t90;
   T[2] = t96;
@@ -181,6 +191,10 @@ void forward(const S* q, const Params& p, S* T) {
   T[14] = t105;
   T[15] = kg_zero + 1.0;
 }
+template <class S>
+void forward(std::span<const S, dof> q, const Params& p, std::span<S, 16> T) {
+  forward(q.data(), p, T.data());
+}
 
 // The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
 // at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
@@ -188,6 +202,7 @@ template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (14)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -202,7 +217,9 @@ void frames(const S* q, const Params& p, S* T) {
   const S s6 = sin(q[5]);
   const S c7 = cos(q[6]);
   const S s7 = sin(q[6]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (106)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -309,6 +326,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S t103 = t102 + t61;
   const S t104 = p.d7 * t81;
   const S t105 = t104 + t63;
+  // outputs (112)
   T[0] = c1;
   T[1] = s1;
   T[2] = kg_zero;
@@ -422,6 +440,10 @@ void frames(const S* q, const Params& p, S* T) {
   T[110] = t105;
   T[111] = kg_zero + 1.0;
 }
+template <class S>
+void frames(std::span<const S, dof> q, const Params& p, std::span<S, 16 * dof> T) {
+  frames(q.data(), p, T.data());
+}
 
 // Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
 // rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
@@ -429,6 +451,7 @@ template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -441,7 +464,9 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (136)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -578,6 +603,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S t160 = t142 * t75;
   const S t161 = t143 * t69;
   const S t162 = t161 - t160;
+  // outputs (42)
   J[0] = -t103;
   J[1] = t101;
   J[2] = kg_zero;
@@ -621,12 +647,17 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[40] = t75;
   J[41] = t81;
 }
+template <class S>
+void jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof> J) {
+  jacobian(q.data(), p, J.data());
+}
 
 // forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.
 template <class S>
 void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (14)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -641,7 +672,9 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S s6 = sin(q[5]);
   const S c7 = cos(q[6]);
   const S s7 = sin(q[6]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (163)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -805,6 +838,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S t160 = t142 * t75;
   const S t161 = t143 * t69;
   const S t162 = t161 - t160;
+  // outputs (58)
   T[0] = t84;
   T[1] = t90;
   T[2] = t96;
@@ -864,6 +898,10 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[40] = t75;
   J[41] = t81;
 }
+template <class S>
+void forward_and_jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 16> T, std::span<S, 6 * dof> J) {
+  forward_and_jacobian(q.data(), p, T.data(), J.data());
+}
 
 // Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
 // joint values q and rates qd (dof values), by propagating angular and linear velocity
@@ -872,6 +910,7 @@ template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
   using std::sin;
+  // sines and cosines (14)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -886,6 +925,7 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S s6 = sin(q[5]);
   const S c7 = cos(q[6]);
   const S s7 = sin(q[6]);
+  // intermediate terms (187)
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = c1 * c2;
@@ -1073,12 +1113,17 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S t200 = t196 - t199;
   const S t201 = t131 * t132;
   const S t202 = t198 + t201;
+  // outputs (6)
   v[0] = t180;
   v[1] = t190;
   v[2] = t200;
   v[3] = t182;
   v[4] = t192;
   v[5] = t202;
+}
+template <class S>
+void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> v) {
+  twist(q.data(), qd.data(), p, v.data());
 }
 
 }  // namespace kinegen::robots::iiwa7

@@ -4,6 +4,12 @@
 #pragma once
 
 #include <kinegen/runtime/dh_table.hpp>
+#include <limits>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "iiwa7.hpp"
 
 // The numeric DH table at the default parameters, for the runtime's independent reference.
 namespace kinegen::robots::iiwa7::spec {
@@ -25,5 +31,24 @@ inline constexpr kinegen::runtime::DhTable table{Convention::Standard, 7, rows};
 inline constexpr int task_rows[] = {0, 1, 2, 3, 4, 5};
 inline constexpr bool has_limits[] = {true, true, true, true, true, true, true};
 inline constexpr double limits[][2] = {{-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-3.0543261909900767, 3.0543261909900767}};
+
+// This robot as the runtime's solvers take it (kinegen::runtime::KinematicRobot; see
+// kinegen/runtime/robot.hpp), at parameters p (the spec's values unless set):
+//   kinegen::runtime::IkSolver<Robot> solver;  or  IkSolver solver(Robot{calibrated});
+struct Robot {
+  static constexpr std::string_view name = "iiwa7";
+  static constexpr int dof = kinegen::robots::iiwa7::dof;
+  kinegen::robots::iiwa7::Params p{};
+
+  // Joint types, for the solvers' sampling and angle wrapping (never their kinematics).
+  static kinegen::runtime::DhTable table() { return kinegen::robots::iiwa7::spec::table; }
+  void forward(const double* q, double* T) const { kinegen::robots::iiwa7::forward(q, p, T); }
+  void jacobian(const double* q, double* J) const { kinegen::robots::iiwa7::jacobian(q, p, J); }
+  // (lo, hi) per joint, +-infinity where the spec gives none.
+  static std::vector<std::pair<double, double>> limits() {
+    return {{-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-3.0543261909900767, 3.0543261909900767}};
+  }
+  static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
+};
 
 }  // namespace kinegen::robots::iiwa7::spec

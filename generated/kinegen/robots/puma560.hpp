@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <span>
 
 namespace kinegen::robots::puma560 {
 
@@ -36,6 +37,11 @@ void visit_params(const Params& p, F&& f) {
   f("d4", p.d4);
 }
 
+// Every function is a template on the scalar type S (double, float, an autodiff or SIMD
+// type) and takes pointers to the layouts documented above it; the overload after it takes
+// std::span of exactly those sizes instead (S is deduced from spans; with std::array
+// arguments name it: forward<double>(q, p, T)).
+
 // Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
 // T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
 // radians for revolute joints, metres for prismatic ones).
@@ -43,6 +49,7 @@ template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -55,7 +62,9 @@ void forward(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (91)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -147,6 +156,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S t88 = s6 * t69;
   const S t89 = c6 * t48;
   const S t90 = t88 + t89;
+  // outputs (16)
   T[0] = t75;
   T[1] = t81;
   T[2] = t87;
@@ -164,6 +174,10 @@ void forward(const S* q, const Params& p, S* T) {
   T[14] = t54;
   T[15] = kg_zero + 1.0;
 }
+template <class S>
+void forward(std::span<const S, dof> q, const Params& p, std::span<S, 16> T) {
+  forward(q.data(), p, T.data());
+}
 
 // The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
 // at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
@@ -171,6 +185,7 @@ template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -183,7 +198,9 @@ void frames(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (91)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -275,6 +292,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S t88 = s6 * t69;
   const S t89 = c6 * t48;
   const S t90 = t88 + t89;
+  // outputs (96)
   T[0] = c1;
   T[1] = s1;
   T[2] = kg_zero;
@@ -372,6 +390,10 @@ void frames(const S* q, const Params& p, S* T) {
   T[94] = t54;
   T[95] = kg_zero + 1.0;
 }
+template <class S>
+void frames(std::span<const S, dof> q, const Params& p, std::span<S, 16 * dof> T) {
+  frames(q.data(), p, T.data());
+}
 
 // Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
 // rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
@@ -379,6 +401,7 @@ template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -389,7 +412,9 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (89)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -479,6 +504,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S t113 = t104 * t18;
   const S t114 = t105 * t12;
   const S t115 = t113 - t114;
+  // outputs (36)
   J[0] = -t52;
   J[1] = t50;
   J[2] = kg_zero;
@@ -516,12 +542,17 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[34] = -t66;
   J[35] = t72;
 }
+template <class S>
+void jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof> J) {
+  jacobian(q.data(), p, J.data());
+}
 
 // forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.
 template <class S>
 void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -534,7 +565,9 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (116)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -651,6 +684,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S t113 = t104 * t18;
   const S t114 = t105 * t12;
   const S t115 = t113 - t114;
+  // outputs (52)
   T[0] = t75;
   T[1] = t81;
   T[2] = t87;
@@ -704,6 +738,10 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[34] = -t66;
   J[35] = t72;
 }
+template <class S>
+void forward_and_jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 16> T, std::span<S, 6 * dof> J) {
+  forward_and_jacobian(q.data(), p, T.data(), J.data());
+}
 
 // Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
 // joint values q and rates qd (dof values), by propagating angular and linear velocity
@@ -712,6 +750,7 @@ template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -724,6 +763,7 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // intermediate terms (166)
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = c1 * c2;
@@ -890,12 +930,17 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S t182 = t178 + t181;
   const S t183 = t123 * t124;
   const S t184 = t180 + t183;
+  // outputs (6)
   v[0] = t162;
   v[1] = t172;
   v[2] = t182;
   v[3] = t164;
   v[4] = t174;
   v[5] = t184;
+}
+template <class S>
+void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> v) {
+  twist(q.data(), qd.data(), p, v.data());
 }
 
 // The factors of det J in the order `kinegen analyze` prints them.
@@ -916,32 +961,34 @@ template <class S>
 void singular_factors(const S* q, const Params& p, S* f) {
   using std::cos;
   using std::sin;
+  // sines and cosines (7)
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c3 = cos(q[2]);
   const S s3 = sin(q[2]);
   const S s5 = sin(q[4]);
+  const S c23 = c2 * c3 - s2 * s3;
+  const S s23 = s2 * c3 + c2 * s3;
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (8)
   const S t0 = c3 * p.d4;
   const S t1 = p.a3 * s3;
   const S t2 = t0 + t1;
   const S t3 = c2 * p.a2;
-  const S t4 = c2 * p.a3;
-  const S t5 = c3 * t4;
-  const S t6 = t3 + t5;
-  const S t7 = c2 * p.d4;
-  const S t8 = s3 * t7;
-  const S t9 = t6 - t8;
-  const S t10 = p.d4 * s2;
-  const S t11 = c3 * t10;
-  const S t12 = t9 - t11;
-  const S t13 = p.a3 * s2;
-  const S t14 = s3 * t13;
-  const S t15 = t12 - t14;
+  const S t4 = c23 * p.a3;
+  const S t5 = t3 + t4;
+  const S t6 = p.d4 * s23;
+  const S t7 = t5 - t6;
+  // outputs (4)
   f[0] = kg_zero + p.a2;
   f[1] = t2;
   f[2] = s5;
-  f[3] = t15;
+  f[3] = t7;
+}
+template <class S>
+void singular_factors(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors> f) {
+  singular_factors(q.data(), p, f.data());
 }
 
 // det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,
@@ -950,31 +997,32 @@ template <class S>
 S det_jacobian(const S* q, const Params& p) {
   using std::cos;
   using std::sin;
+  // sines and cosines (7)
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c3 = cos(q[2]);
   const S s3 = sin(q[2]);
   const S s5 = sin(q[4]);
+  const S c23 = c2 * c3 - s2 * s3;
+  const S s23 = s2 * c3 + c2 * s3;
+  // intermediate terms (11)
   const S t0 = c3 * p.d4;
   const S t1 = p.a3 * s3;
   const S t2 = t0 + t1;
   const S t3 = p.a2 * t2;
   const S t4 = s5 * t3;
   const S t5 = c2 * p.a2;
-  const S t6 = c2 * p.a3;
-  const S t7 = c3 * t6;
-  const S t8 = t5 + t7;
-  const S t9 = c2 * p.d4;
-  const S t10 = s3 * t9;
-  const S t11 = t8 - t10;
-  const S t12 = p.d4 * s2;
-  const S t13 = c3 * t12;
-  const S t14 = t11 - t13;
-  const S t15 = p.a3 * s2;
-  const S t16 = s3 * t15;
-  const S t17 = t14 - t16;
-  const S t18 = t17 * t4;
-  return t18;
+  const S t6 = c23 * p.a3;
+  const S t7 = t5 + t6;
+  const S t8 = p.d4 * s23;
+  const S t9 = t7 - t8;
+  const S t10 = t4 * t9;
+  // outputs (1)
+  return t10;
+}
+template <class S>
+S det_jacobian(std::span<const S, dof> q, const Params& p) {
+  return det_jacobian(q.data(), p);
 }
 
 }  // namespace kinegen::robots::puma560

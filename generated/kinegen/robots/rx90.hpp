@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <span>
 
 namespace kinegen::robots::rx90 {
 
@@ -30,6 +31,11 @@ void visit_params(const Params& p, F&& f) {
   f("RL4", p.RL4);
 }
 
+// Every function is a template on the scalar type S (double, float, an autodiff or SIMD
+// type) and takes pointers to the layouts documented above it; the overload after it takes
+// std::span of exactly those sizes instead (S is deduced from spans; with std::array
+// arguments name it: forward<double>(q, p, T)).
+
 // Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
 // T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
 // radians for revolute joints, metres for prismatic ones).
@@ -37,6 +43,7 @@ template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -49,7 +56,9 @@ void forward(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (81)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -131,6 +140,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S t78 = s6 * t59;
   const S t79 = c6 * t38;
   const S t80 = t79 - t78;
+  // outputs (16)
   T[0] = t65;
   T[1] = t71;
   T[2] = t77;
@@ -148,6 +158,10 @@ void forward(const S* q, const Params& p, S* T) {
   T[14] = -t44;
   T[15] = kg_zero + 1.0;
 }
+template <class S>
+void forward(std::span<const S, dof> q, const Params& p, std::span<S, 16> T) {
+  forward(q.data(), p, T.data());
+}
 
 // The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
 // at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
@@ -155,6 +169,7 @@ template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -167,7 +182,9 @@ void frames(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (81)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -249,6 +266,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S t78 = s6 * t59;
   const S t79 = c6 * t38;
   const S t80 = t79 - t78;
+  // outputs (96)
   T[0] = c1;
   T[1] = s1;
   T[2] = kg_zero;
@@ -346,6 +364,10 @@ void frames(const S* q, const Params& p, S* T) {
   T[94] = -t44;
   T[95] = kg_zero + 1.0;
 }
+template <class S>
+void frames(std::span<const S, dof> q, const Params& p, std::span<S, 16 * dof> T) {
+  frames(q.data(), p, T.data());
+}
 
 // Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
 // rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
@@ -353,6 +375,7 @@ template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -363,7 +386,9 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (76)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -440,6 +465,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S t100 = t18 * t86;
   const S t101 = t12 * t87;
   const S t102 = t101 - t100;
+  // outputs (36)
   J[0] = -t42;
   J[1] = t40;
   J[2] = kg_zero;
@@ -477,12 +503,17 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[34] = t56;
   J[35] = -t62;
 }
+template <class S>
+void jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof> J) {
+  jacobian(q.data(), p, J.data());
+}
 
 // forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.
 template <class S>
 void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -495,7 +526,9 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (103)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -599,6 +632,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S t100 = t18 * t86;
   const S t101 = t12 * t87;
   const S t102 = t101 - t100;
+  // outputs (52)
   T[0] = t65;
   T[1] = t71;
   T[2] = t77;
@@ -652,6 +686,10 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[34] = t56;
   J[35] = -t62;
 }
+template <class S>
+void forward_and_jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 16> T, std::span<S, 6 * dof> J) {
+  forward_and_jacobian(q.data(), p, T.data(), J.data());
+}
 
 // Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
 // joint values q and rates qd (dof values), by propagating angular and linear velocity
@@ -660,6 +698,7 @@ template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -672,6 +711,7 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // intermediate terms (158)
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = c1 * c2;
@@ -830,12 +870,17 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S t164 = t160 + t163;
   const S t165 = t105 * t106;
   const S t166 = t162 - t165;
+  // outputs (6)
   v[0] = t144;
   v[1] = t154;
   v[2] = t164;
   v[3] = t146;
   v[4] = t156;
   v[5] = t166;
+}
+template <class S>
+void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> v) {
+  twist(q.data(), qd.data(), p, v.data());
 }
 
 // The factors of det J in the order `kinegen analyze` prints them.
@@ -856,12 +901,15 @@ template <class S>
 void singular_factors(const S* q, const Params& p, S* f) {
   using std::cos;
   using std::sin;
+  // sines and cosines (5)
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c3 = cos(q[2]);
   const S s3 = sin(q[2]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (7)
   const S t0 = c2 * p.D3;
   const S t1 = c2 * p.RL4;
   const S t2 = s3 * t1;
@@ -869,11 +917,16 @@ void singular_factors(const S* q, const Params& p, S* f) {
   const S t4 = p.RL4 * s2;
   const S t5 = c3 * t4;
   const S t6 = t3 + t5;
+  // outputs (5)
   f[0] = kg_zero + p.D3;
   f[1] = kg_zero + p.RL4;
   f[2] = c3;
   f[3] = s5;
   f[4] = t6;
+}
+template <class S>
+void singular_factors(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors> f) {
+  singular_factors(q.data(), p, f.data());
 }
 
 // det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,
@@ -882,11 +935,13 @@ template <class S>
 S det_jacobian(const S* q, const Params& p) {
   using std::cos;
   using std::sin;
+  // sines and cosines (5)
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c3 = cos(q[2]);
   const S s3 = sin(q[2]);
   const S s5 = sin(q[4]);
+  // intermediate terms (11)
   const double t0 = p.D3 * p.RL4;
   const S t1 = c3 * t0;
   const S t2 = s5 * t1;
@@ -898,7 +953,12 @@ S det_jacobian(const S* q, const Params& p) {
   const S t8 = c3 * t7;
   const S t9 = t6 + t8;
   const S t10 = t2 * t9;
+  // outputs (1)
   return t10;
+}
+template <class S>
+S det_jacobian(std::span<const S, dof> q, const Params& p) {
+  return det_jacobian(q.data(), p);
 }
 
 }  // namespace kinegen::robots::rx90

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <span>
 
 namespace kinegen::robots::scara {
 
@@ -33,6 +34,11 @@ void visit_params(const Params& p, F&& f) {
   f("d4", p.d4);
 }
 
+// Every function is a template on the scalar type S (double, float, an autodiff or SIMD
+// type) and takes pointers to the layouts documented above it; the overload after it takes
+// std::span of exactly those sizes instead (S is deduced from spans; with std::array
+// arguments name it: forward<double>(q, p, T)).
+
 // Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
 // T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
 // radians for revolute joints, metres for prismatic ones).
@@ -40,13 +46,16 @@ template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (6)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (19)
   const S t0 = c1 * p.L1;
   const S t1 = p.L1 * s1;
   const S t2 = s1 * s2;
@@ -66,6 +75,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S t16 = c4 * t7;
   const S t17 = t16 - t15;
   const S t18 = p.d4 + q[2];
+  // outputs (16)
   T[0] = t14;
   T[1] = t17;
   T[2] = kg_zero;
@@ -83,6 +93,10 @@ void forward(const S* q, const Params& p, S* T) {
   T[14] = -t18;
   T[15] = kg_zero + 1.0;
 }
+template <class S>
+void forward(std::span<const S, dof> q, const Params& p, std::span<S, 16> T) {
+  forward(q.data(), p, T.data());
+}
 
 // The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
 // at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
@@ -90,13 +104,16 @@ template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (6)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (19)
   const S t0 = c1 * p.L1;
   const S t1 = p.L1 * s1;
   const S t2 = s1 * s2;
@@ -116,6 +133,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S t16 = c4 * t7;
   const S t17 = t16 - t15;
   const S t18 = p.d4 + q[2];
+  // outputs (64)
   T[0] = c1;
   T[1] = s1;
   T[2] = kg_zero;
@@ -181,6 +199,10 @@ void frames(const S* q, const Params& p, S* T) {
   T[62] = -t18;
   T[63] = kg_zero + 1.0;
 }
+template <class S>
+void frames(std::span<const S, dof> q, const Params& p, std::span<S, 16 * dof> T) {
+  frames(q.data(), p, T.data());
+}
 
 // Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
 // rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
@@ -188,11 +210,14 @@ template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (4)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (14)
   const S t0 = c1 * p.L1;
   const S t1 = p.L1 * s1;
   const S t2 = s1 * s2;
@@ -207,6 +232,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S t11 = t1 + t10;
   const S t19 = t9 - t0;
   const S t20 = t11 - t1;
+  // outputs (24)
   J[0] = -t11;
   J[1] = t9;
   J[2] = kg_zero;
@@ -232,19 +258,26 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[22] = kg_zero;
   J[23] = kg_zero + -1.0;
 }
+template <class S>
+void jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof> J) {
+  jacobian(q.data(), p, J.data());
+}
 
 // forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.
 template <class S>
 void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (6)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (21)
   const S t0 = c1 * p.L1;
   const S t1 = p.L1 * s1;
   const S t2 = s1 * s2;
@@ -266,6 +299,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S t18 = p.d4 + q[2];
   const S t19 = t9 - t0;
   const S t20 = t11 - t1;
+  // outputs (40)
   T[0] = t14;
   T[1] = t17;
   T[2] = kg_zero;
@@ -307,6 +341,10 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[22] = kg_zero;
   J[23] = kg_zero + -1.0;
 }
+template <class S>
+void forward_and_jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 16> T, std::span<S, 6 * dof> J) {
+  forward_and_jacobian(q.data(), p, T.data(), J.data());
+}
 
 // Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
 // joint values q and rates qd (dof values), by propagating angular and linear velocity
@@ -315,13 +353,16 @@ template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
   using std::sin;
+  // sines and cosines (6)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (31)
   const S t0 = p.L1 * qd[0];
   const S t3 = qd[0] + qd[1];
   const S t4 = s2 * t0;
@@ -353,12 +394,17 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S t35 = t21 * t30;
   const S t36 = t24 * t27;
   const S t37 = t35 + t36;
+  // outputs (6)
   v[0] = t34;
   v[1] = t37;
   v[2] = -qd[2];
   v[3] = kg_zero;
   v[4] = kg_zero;
   v[5] = -t18;
+}
+template <class S>
+void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> v) {
+  twist(q.data(), qd.data(), p, v.data());
 }
 
 // The factors of det J in the order `kinegen analyze` prints them.
@@ -379,11 +425,18 @@ template <class S>
 void singular_factors(const S* q, const Params& p, S* f) {
   using std::cos;
   using std::sin;
+  // sines and cosines (1)
   const S s2 = sin(q[1]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // outputs (3)
   f[0] = kg_zero + p.L1;
   f[1] = kg_zero + p.L2;
   f[2] = s2;
+}
+template <class S>
+void singular_factors(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors> f) {
+  singular_factors(q.data(), p, f.data());
 }
 
 // det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,
@@ -392,10 +445,17 @@ template <class S>
 S det_jacobian(const S* q, const Params& p) {
   using std::cos;
   using std::sin;
+  // sines and cosines (1)
   const S s2 = sin(q[1]);
+  // intermediate terms (2)
   const double t0 = p.L1 * p.L2;
   const S t1 = s2 * t0;
+  // outputs (1)
   return t1;
+}
+template <class S>
+S det_jacobian(std::span<const S, dof> q, const Params& p) {
+  return det_jacobian(q.data(), p);
 }
 
 }  // namespace kinegen::robots::scara

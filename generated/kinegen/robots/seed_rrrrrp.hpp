@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <span>
 
 namespace kinegen::robots::seed_rrrrrp {
 
@@ -39,6 +40,11 @@ void visit_params(const Params& p, F&& f) {
   f("L4", p.L4);
 }
 
+// Every function is a template on the scalar type S (double, float, an autodiff or SIMD
+// type) and takes pointers to the layouts documented above it; the overload after it takes
+// std::span of exactly those sizes instead (S is deduced from spans; with std::array
+// arguments name it: forward<double>(q, p, T)).
+
 // Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
 // T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
 // radians for revolute joints, metres for prismatic ones).
@@ -46,6 +52,7 @@ template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -56,7 +63,9 @@ void forward(const S* q, const Params& p, S* T) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (67)
   const S t0 = s1 * s2;
   const S t1 = c1 * c2;
   const S t2 = t1 - t0;
@@ -124,6 +133,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S t64 = t57 + t63;
   const S t65 = t2 * t62;
   const S t66 = t59 - t65;
+  // outputs (16)
   T[0] = t40;
   T[1] = t46;
   T[2] = t52;
@@ -141,6 +151,10 @@ void forward(const S* q, const Params& p, S* T) {
   T[14] = t61;
   T[15] = kg_zero + 1.0;
 }
+template <class S>
+void forward(std::span<const S, dof> q, const Params& p, std::span<S, 16> T) {
+  forward(q.data(), p, T.data());
+}
 
 // The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
 // at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
@@ -148,6 +162,7 @@ template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -158,7 +173,9 @@ void frames(const S* q, const Params& p, S* T) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (67)
   const S t0 = s1 * s2;
   const S t1 = c1 * c2;
   const S t2 = t1 - t0;
@@ -226,6 +243,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S t64 = t57 + t63;
   const S t65 = t2 * t62;
   const S t66 = t59 - t65;
+  // outputs (96)
   T[0] = c1;
   T[1] = s1;
   T[2] = kg_zero;
@@ -323,6 +341,10 @@ void frames(const S* q, const Params& p, S* T) {
   T[94] = t61;
   T[95] = kg_zero + 1.0;
 }
+template <class S>
+void frames(std::span<const S, dof> q, const Params& p, std::span<S, 16 * dof> T) {
+  frames(q.data(), p, T.data());
+}
 
 // Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
 // rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
@@ -330,6 +352,7 @@ template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -340,7 +363,9 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (80)
   const S t0 = s1 * s2;
   const S t1 = c1 * c2;
   const S t2 = t1 - t0;
@@ -421,6 +446,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S t86 = t2 * t81;
   const S t87 = t5 * t82;
   const S t88 = t86 + t87;
+  // outputs (36)
   J[0] = -t66;
   J[1] = t64;
   J[2] = kg_zero;
@@ -458,12 +484,17 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[34] = kg_zero;
   J[35] = kg_zero;
 }
+template <class S>
+void jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof> J) {
+  jacobian(q.data(), p, J.data());
+}
 
 // forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.
 template <class S>
 void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -474,7 +505,9 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (89)
   const S t0 = s1 * s2;
   const S t1 = c1 * c2;
   const S t2 = t1 - t0;
@@ -564,6 +597,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S t86 = t2 * t81;
   const S t87 = t5 * t82;
   const S t88 = t86 + t87;
+  // outputs (52)
   T[0] = t40;
   T[1] = t46;
   T[2] = t52;
@@ -617,6 +651,10 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[34] = kg_zero;
   J[35] = kg_zero;
 }
+template <class S>
+void forward_and_jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 16> T, std::span<S, 6 * dof> J) {
+  forward_and_jacobian(q.data(), p, T.data(), J.data());
+}
 
 // Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
 // joint values q and rates qd (dof values), by propagating angular and linear velocity
@@ -625,6 +663,7 @@ template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -635,6 +674,7 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // intermediate terms (113)
   const S t0 = qd[0] + qd[1];
   const S t1 = s1 * s2;
   const S t2 = c1 * c2;
@@ -748,12 +788,17 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S t130 = t127 + t129;
   const S t131 = t62 * t86;
   const S t132 = t128 + t131;
+  // outputs (6)
   v[0] = t114;
   v[1] = t124;
   v[2] = t130;
   v[3] = t116;
   v[4] = t126;
   v[5] = t132;
+}
+template <class S>
+void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> v) {
+  twist(q.data(), qd.data(), p, v.data());
 }
 
 // The factors of det J in the order `kinegen analyze` prints them.
@@ -776,7 +821,12 @@ void singular_factors(const S* q, const Params& p, S* f) {
   using std::sin;
   (void)p;
   (void)q;
+  // outputs (1)
   (void)f;
+}
+template <class S>
+void singular_factors(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors> f) {
+  singular_factors(q.data(), p, f.data());
 }
 
 // det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,
@@ -785,9 +835,15 @@ template <class S>
 S det_jacobian(const S* q, const Params& p) {
   using std::cos;
   using std::sin;
-  const S kg_zero = q[0] * 0.0 + 0.0;
   (void)p;
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // outputs (1)
   return kg_zero;
+}
+template <class S>
+S det_jacobian(std::span<const S, dof> q, const Params& p) {
+  return det_jacobian(q.data(), p);
 }
 
 }  // namespace kinegen::robots::seed_rrrrrp

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <span>
 
 namespace kinegen::robots::stanford {
 
@@ -30,6 +31,11 @@ void visit_params(const Params& p, F&& f) {
   f("d6", p.d6);
 }
 
+// Every function is a template on the scalar type S (double, float, an autodiff or SIMD
+// type) and takes pointers to the layouts documented above it; the overload after it takes
+// std::span of exactly those sizes instead (S is deduced from spans; with std::array
+// arguments name it: forward<double>(q, p, T)).
+
 // Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
 // T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
 // radians for revolute joints, metres for prismatic ones).
@@ -37,6 +43,7 @@ template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -47,7 +54,9 @@ void forward(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (67)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -115,6 +124,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S t64 = t63 + t9;
   const S t65 = p.d6 * t42;
   const S t66 = t10 - t65;
+  // outputs (16)
   T[0] = t45;
   T[1] = t51;
   T[2] = t57;
@@ -132,6 +142,10 @@ void forward(const S* q, const Params& p, S* T) {
   T[14] = t66;
   T[15] = kg_zero + 1.0;
 }
+template <class S>
+void forward(std::span<const S, dof> q, const Params& p, std::span<S, 16> T) {
+  forward(q.data(), p, T.data());
+}
 
 // The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
 // at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
@@ -139,6 +153,7 @@ template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -149,7 +164,9 @@ void frames(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (67)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -217,6 +234,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S t64 = t63 + t9;
   const S t65 = p.d6 * t42;
   const S t66 = t10 - t65;
+  // outputs (96)
   T[0] = c1;
   T[1] = s1;
   T[2] = kg_zero;
@@ -314,6 +332,10 @@ void frames(const S* q, const Params& p, S* T) {
   T[94] = t66;
   T[95] = kg_zero + 1.0;
 }
+template <class S>
+void frames(std::span<const S, dof> q, const Params& p, std::span<S, 16 * dof> T) {
+  frames(q.data(), p, T.data());
+}
 
 // Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
 // rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
@@ -321,6 +343,7 @@ template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (8)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -329,7 +352,9 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (75)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -405,6 +430,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S t99 = t36 * t72;
   const S t100 = t30 * t73;
   const S t101 = t100 - t99;
+  // outputs (36)
   J[0] = -t64;
   J[1] = t62;
   J[2] = kg_zero;
@@ -442,12 +468,17 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[34] = t36;
   J[35] = -t42;
 }
+template <class S>
+void jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof> J) {
+  jacobian(q.data(), p, J.data());
+}
 
 // forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.
 template <class S>
 void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -458,7 +489,9 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (102)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -561,6 +594,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S t99 = t36 * t72;
   const S t100 = t30 * t73;
   const S t101 = t100 - t99;
+  // outputs (52)
   T[0] = t45;
   T[1] = t51;
   T[2] = t57;
@@ -614,6 +648,10 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[34] = t36;
   J[35] = -t42;
 }
+template <class S>
+void forward_and_jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 16> T, std::span<S, 6 * dof> J) {
+  forward_and_jacobian(q.data(), p, T.data(), J.data());
+}
 
 // Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
 // joint values q and rates qd (dof values), by propagating angular and linear velocity
@@ -622,6 +660,7 @@ template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -632,6 +671,7 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // intermediate terms (135)
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = c1 * c2;
@@ -767,12 +807,17 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S t145 = t141 - t144;
   const S t146 = t76 * t77;
   const S t147 = t143 - t146;
+  // outputs (6)
   v[0] = t125;
   v[1] = t135;
   v[2] = t145;
   v[3] = t127;
   v[4] = t137;
   v[5] = t147;
+}
+template <class S>
+void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> v) {
+  twist(q.data(), qd.data(), p, v.data());
 }
 
 // The factors of det J in the order `kinegen analyze` prints them.
@@ -793,12 +838,18 @@ template <class S>
 void singular_factors(const S* q, const Params& p, S* f) {
   using std::cos;
   using std::sin;
+  (void)p;
+  // sines and cosines (2)
   const S s2 = sin(q[1]);
   const S s5 = sin(q[4]);
-  (void)p;
+  // outputs (3)
   f[0] = s2;
   f[1] = q[2];
   f[2] = s5;
+}
+template <class S>
+void singular_factors(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors> f) {
+  singular_factors(q.data(), p, f.data());
 }
 
 // det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,
@@ -807,13 +858,20 @@ template <class S>
 S det_jacobian(const S* q, const Params& p) {
   using std::cos;
   using std::sin;
+  (void)p;
+  // sines and cosines (2)
   const S s2 = sin(q[1]);
   const S s5 = sin(q[4]);
-  (void)p;
+  // intermediate terms (3)
   const S t0 = q[2] * s2;
   const S t1 = q[2] * t0;
   const S t2 = s5 * t1;
+  // outputs (1)
   return t2;
+}
+template <class S>
+S det_jacobian(std::span<const S, dof> q, const Params& p) {
+  return det_jacobian(q.data(), p);
 }
 
 }  // namespace kinegen::robots::stanford

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <span>
 
 namespace kinegen::robots::ur5 {
 
@@ -42,6 +43,11 @@ void visit_params(const Params& p, F&& f) {
   f("d6", p.d6);
 }
 
+// Every function is a template on the scalar type S (double, float, an autodiff or SIMD
+// type) and takes pointers to the layouts documented above it; the overload after it takes
+// std::span of exactly those sizes instead (S is deduced from spans; with std::array
+// arguments name it: forward<double>(q, p, T)).
+
 // Tool pose in the world frame: T (16 values, column-major 4x4: rotation in T[0..2],
 // T[4..6], T[8..10], position in T[12..14], metres) at joint values q (dof values,
 // radians for revolute joints, metres for prismatic ones).
@@ -49,6 +55,7 @@ template <class S>
 void forward(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -61,7 +68,9 @@ void forward(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (98)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -160,6 +169,7 @@ void forward(const S* q, const Params& p, S* T) {
   const S t95 = t71 - t94;
   const S t96 = p.d6 * t67;
   const S t97 = t73 - t96;
+  // outputs (16)
   T[0] = t76;
   T[1] = t82;
   T[2] = t88;
@@ -177,6 +187,10 @@ void forward(const S* q, const Params& p, S* T) {
   T[14] = t97;
   T[15] = kg_zero + 1.0;
 }
+template <class S>
+void forward(std::span<const S, dof> q, const Params& p, std::span<S, 16> T) {
+  forward(q.data(), p, T.data());
+}
 
 // The pose of every link frame i = 1..dof in the world frame: T (16 * dof values, frame i
 // at T[16 * (i - 1)], each column-major 4x4 as forward() writes it) at joint values q.
@@ -184,6 +198,7 @@ template <class S>
 void frames(const S* q, const Params& p, S* T) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -196,7 +211,9 @@ void frames(const S* q, const Params& p, S* T) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (98)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -295,6 +312,7 @@ void frames(const S* q, const Params& p, S* T) {
   const S t95 = t71 - t94;
   const S t96 = p.d6 * t67;
   const S t97 = t73 - t96;
+  // outputs (96)
   T[0] = c1;
   T[1] = s1;
   T[2] = kg_zero;
@@ -392,6 +410,10 @@ void frames(const S* q, const Params& p, S* T) {
   T[94] = t97;
   T[95] = kg_zero + 1.0;
 }
+template <class S>
+void frames(std::span<const S, dof> q, const Params& p, std::span<S, 16 * dof> T) {
+  frames(q.data(), p, T.data());
+}
 
 // Geometric Jacobian at joint values q: J (6 x dof, column-major: column j at J[6 * j]),
 // rows vx vy vz wx wy wz, world frame, about the tool point (J * qd is twist()).
@@ -399,6 +421,7 @@ template <class S>
 void jacobian(const S* q, const Params& p, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -409,7 +432,9 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S s4 = sin(q[3]);
   const S c5 = cos(q[4]);
   const S s5 = sin(q[4]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (118)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -528,6 +553,7 @@ void jacobian(const S* q, const Params& p, S* J) {
   const S t140 = t131 * t65;
   const S t141 = t132 * t59;
   const S t142 = t140 + t141;
+  // outputs (36)
   J[0] = -t95;
   J[1] = t93;
   J[2] = kg_zero;
@@ -565,12 +591,17 @@ void jacobian(const S* q, const Params& p, S* J) {
   J[34] = -t65;
   J[35] = -t67;
 }
+template <class S>
+void jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof> J) {
+  jacobian(q.data(), p, J.data());
+}
 
 // forward() and jacobian() together, sharing sin/cos and temporaries: cheaper than both.
 template <class S>
 void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -583,7 +614,9 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (143)
   const S t0 = c1 * c2;
   const S t1 = c1 * s2;
   const S t2 = c2 * s1;
@@ -727,6 +760,7 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   const S t140 = t131 * t65;
   const S t141 = t132 * t59;
   const S t142 = t140 + t141;
+  // outputs (52)
   T[0] = t76;
   T[1] = t82;
   T[2] = t88;
@@ -780,6 +814,10 @@ void forward_and_jacobian(const S* q, const Params& p, S* T, S* J) {
   J[34] = -t65;
   J[35] = -t67;
 }
+template <class S>
+void forward_and_jacobian(std::span<const S, dof> q, const Params& p, std::span<S, 16> T, std::span<S, 6 * dof> J) {
+  forward_and_jacobian(q.data(), p, T.data(), J.data());
+}
 
 // Tool twist v (6 values: vx vy vz in m/s, wx wy wz in rad/s; world frame, tool point) at
 // joint values q and rates qd (dof values), by propagating angular and linear velocity
@@ -788,6 +826,7 @@ template <class S>
 void twist(const S* q, const S* qd, const Params& p, S* v) {
   using std::cos;
   using std::sin;
+  // sines and cosines (12)
   const S c1 = cos(q[0]);
   const S s1 = sin(q[0]);
   const S c2 = cos(q[1]);
@@ -800,6 +839,7 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S s5 = sin(q[4]);
   const S c6 = cos(q[5]);
   const S s6 = sin(q[5]);
+  // intermediate terms (170)
   const S t0 = qd[0] * s2;
   const S t1 = c2 * qd[0];
   const S t2 = c1 * c2;
@@ -970,12 +1010,17 @@ void twist(const S* q, const S* qd, const Params& p, S* v) {
   const S t193 = t189 + t192;
   const S t194 = t114 * t125;
   const S t195 = t191 - t194;
+  // outputs (6)
   v[0] = t173;
   v[1] = t183;
   v[2] = t193;
   v[3] = t175;
   v[4] = t185;
   v[5] = t195;
+}
+template <class S>
+void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> v) {
+  twist(q.data(), qd.data(), p, v.data());
 }
 
 // The factors of det J in the order `kinegen analyze` prints them.
@@ -996,6 +1041,7 @@ template <class S>
 void singular_factors(const S* q, const Params& p, S* f) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c3 = cos(q[2]);
@@ -1003,33 +1049,27 @@ void singular_factors(const S* q, const Params& p, S* f) {
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
   const S s5 = sin(q[4]);
+  const S c23 = c2 * c3 - s2 * s3;
+  const S s23 = s2 * c3 + c2 * s3;
+  const S s234 = s23 * c4 + c23 * s4;
+  // constants (1)
   const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (5)
   const S t0 = c2 * p.a2;
-  const S t1 = c2 * p.a3;
-  const S t2 = c3 * t1;
-  const S t3 = t0 + t2;
-  const S t4 = c2 * p.d5;
-  const S t5 = c3 * t4;
-  const S t6 = s4 * t5;
-  const S t7 = t3 + t6;
-  const S t8 = s3 * t4;
-  const S t9 = c4 * t8;
-  const S t10 = t7 + t9;
-  const S t11 = p.d5 * s2;
-  const S t12 = c3 * t11;
-  const S t13 = c4 * t12;
-  const S t14 = t10 + t13;
-  const S t15 = p.a3 * s2;
-  const S t16 = s3 * t15;
-  const S t17 = t14 - t16;
-  const S t18 = s3 * t11;
-  const S t19 = s4 * t18;
-  const S t20 = t17 - t19;
+  const S t1 = c23 * p.a3;
+  const S t2 = t0 + t1;
+  const S t3 = p.d5 * s234;
+  const S t4 = t2 + t3;
+  // outputs (5)
   f[0] = kg_zero + p.a2;
   f[1] = kg_zero + p.a3;
   f[2] = s3;
   f[3] = s5;
-  f[4] = t20;
+  f[4] = t4;
+}
+template <class S>
+void singular_factors(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors> f) {
+  singular_factors(q.data(), p, f.data());
 }
 
 // det of the task Jacobian (the rows task_rows of J, in that order) at joint values q,
@@ -1038,6 +1078,7 @@ template <class S>
 S det_jacobian(const S* q, const Params& p) {
   using std::cos;
   using std::sin;
+  // sines and cosines (10)
   const S c2 = cos(q[1]);
   const S s2 = sin(q[1]);
   const S c3 = cos(q[2]);
@@ -1045,32 +1086,25 @@ S det_jacobian(const S* q, const Params& p) {
   const S c4 = cos(q[3]);
   const S s4 = sin(q[3]);
   const S s5 = sin(q[4]);
+  const S c23 = c2 * c3 - s2 * s3;
+  const S s23 = s2 * c3 + c2 * s3;
+  const S s234 = s23 * c4 + c23 * s4;
+  // intermediate terms (9)
   const double t0 = p.a2 * p.a3;
   const S t1 = s3 * t0;
   const S t2 = s5 * t1;
   const S t3 = c2 * p.a2;
-  const S t4 = c2 * p.a3;
-  const S t5 = c3 * t4;
-  const S t6 = t3 + t5;
-  const S t7 = c2 * p.d5;
-  const S t8 = c3 * t7;
-  const S t9 = s4 * t8;
-  const S t10 = t6 + t9;
-  const S t11 = s3 * t7;
-  const S t12 = c4 * t11;
-  const S t13 = t10 + t12;
-  const S t14 = p.d5 * s2;
-  const S t15 = c3 * t14;
-  const S t16 = c4 * t15;
-  const S t17 = t13 + t16;
-  const S t18 = p.a3 * s2;
-  const S t19 = s3 * t18;
-  const S t20 = t17 - t19;
-  const S t21 = s3 * t14;
-  const S t22 = s4 * t21;
-  const S t23 = t20 - t22;
-  const S t24 = t2 * t23;
-  return t24;
+  const S t4 = c23 * p.a3;
+  const S t5 = t3 + t4;
+  const S t6 = p.d5 * s234;
+  const S t7 = t5 + t6;
+  const S t8 = t2 * t7;
+  // outputs (1)
+  return t8;
+}
+template <class S>
+S det_jacobian(std::span<const S, dof> q, const Params& p) {
+  return det_jacobian(q.data(), p);
 }
 
 }  // namespace kinegen::robots::ur5

@@ -4,6 +4,12 @@
 #pragma once
 
 #include <kinegen/runtime/dh_table.hpp>
+#include <limits>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "ur5.hpp"
 
 // The numeric DH table at the default parameters, for the runtime's independent reference.
 namespace kinegen::robots::ur5::spec {
@@ -24,5 +30,28 @@ inline constexpr kinegen::runtime::DhTable table{Convention::Standard, 6, rows};
 inline constexpr int task_rows[] = {0, 1, 2, 3, 4, 5};
 inline constexpr bool has_limits[] = {false, false, false, false, false, false};
 inline constexpr double limits[][2] = {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+
+// This robot as the runtime's solvers take it (kinegen::runtime::KinematicRobot; see
+// kinegen/runtime/robot.hpp), at parameters p (the spec's values unless set):
+//   kinegen::runtime::IkSolver<Robot> solver;  or  IkSolver solver(Robot{calibrated});
+struct Robot {
+  static constexpr std::string_view name = "ur5";
+  static constexpr int dof = kinegen::robots::ur5::dof;
+  kinegen::robots::ur5::Params p{};
+
+  // Joint types, for the solvers' sampling and angle wrapping (never their kinematics).
+  static kinegen::runtime::DhTable table() { return kinegen::robots::ur5::spec::table; }
+  void forward(const double* q, double* T) const { kinegen::robots::ur5::forward(q, p, T); }
+  void jacobian(const double* q, double* J) const { kinegen::robots::ur5::jacobian(q, p, J); }
+  // (lo, hi) per joint, +-infinity where the spec gives none.
+  static std::vector<std::pair<double, double>> limits() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {{-inf, inf}, {-inf, inf}, {-inf, inf}, {-inf, inf}, {-inf, inf}, {-inf, inf}};
+  }
+  static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
+  static constexpr int num_singular_factors = kinegen::robots::ur5::num_singular_factors;
+  void singular_factors(const double* q, double* f) const { kinegen::robots::ur5::singular_factors(q, p, f); }
+  static std::string_view singular_factor_name(int i) { return kinegen::robots::ur5::singular_factor_name(i); }
+};
 
 }  // namespace kinegen::robots::ur5::spec

@@ -1,0 +1,28 @@
+#include <map>
+#include <stdexcept>
+#include <string_view>
+
+#include "codegen/functions/functions.hpp"
+
+namespace kinegen {
+
+std::string emitted_function(const Analysis& a, const api::Function& f) {
+  using Emitter = std::string (*)(const Analysis&, const api::Function&);
+  static const std::map<std::string_view, Emitter> table = {
+      {"forward", emitters::forward},
+      {"frames", emitters::frames},
+      {"jacobian", emitters::jacobian},
+      {"forward_and_jacobian", emitters::forward_and_jacobian},
+      {"twist", emitters::twist},
+      {"singular_factor_name", emitters::singular_factor_name},
+      {"singular_factor_class", emitters::singular_factor_class},
+      {"singular_factors", emitters::singular_factors},
+      {"det_jacobian", emitters::det_jacobian},
+  };
+  const auto it = table.find(f.name);
+  if (it == table.end())
+    throw std::logic_error("no emitter for the generated function " + std::string(f.name));
+  return it->second(a, f);
+}
+
+}  // namespace kinegen
