@@ -29,6 +29,7 @@ add_library(kinegen_core STATIC
   analysis/rank_analysis.cpp
   analysis/rank_branches.cpp
   analysis/block_decoupling.cpp
+  ik/ik_method.cpp
   report/report.cpp
   report/solution_text.cpp
   report/text_layout.cpp
@@ -37,6 +38,8 @@ add_library(kinegen_core STATIC
   report/json_report.cpp
   codegen/code_builder.cpp
   codegen/emit_robot.cpp
+  codegen/emit_inverse.cpp
+  codegen/inverse_kernel.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
   cli/watchdog.cpp

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "codegen/code_builder.hpp"
+#include "codegen/emit_inverse.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/chain_algorithm.hpp"
 #include "version.hpp"
@@ -236,7 +237,9 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
   const std::string& name = a.model.name;
   const int n = a.model.dof();
   std::string h = banner;
-  h += "#pragma once\n\n#include <cmath>\n\nnamespace kinegen::robots::" + name + " {\n\n";
+  const InverseCode inverse = emit_inverse(a);
+  h += "#pragma once\n\n#include <cmath>\n" + inverse.includes +
+       "\nnamespace kinegen::robots::" + name + " {\n\n";
   h += "inline constexpr int dof = " + std::to_string(n) + ";\n";
   h += "inline constexpr int num_task_rows = " + std::to_string(a.model.task_rows.size()) + ";\n";
   h += "inline constexpr int task_rows[] = {";
@@ -384,6 +387,7 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
          "// evaluated from its factored form.\n";
     h += render_function(a, "S det_jacobian(const S* q, const Params& p)", b2, out2) + "\n";
   }
+  h += inverse.code;
   h += "}  // namespace kinegen::robots::" + name + "\n";
   return h;
 }

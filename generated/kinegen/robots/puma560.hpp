@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cmath>
+#include <complex>
+#include <limits>
 
 namespace kinegen::robots::puma560 {
 
@@ -975,6 +977,498 @@ S det_jacobian(const S* q, const Params& p) {
   const S t17 = t14 - t16;
   const S t18 = t17 * t4;
   return t18;
+}
+
+
+// The subproblem solvers inverse() is made of, the same for every arm (Paden-Kahan subproblems
+// on the arm's zero-configuration axes): scalar code, for S = double or float.
+namespace ik_detail {
+
+template <class S>
+struct V3 {
+  S x, y, z;
+};
+template <class S>
+inline V3<S> v3(const double* a) {
+  return {S(a[0]), S(a[1]), S(a[2])};
+}
+template <class S>
+inline V3<S> operator+(const V3<S>& a, const V3<S>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class S>
+inline V3<S> operator-(const V3<S>& a, const V3<S>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class S>
+inline V3<S> operator*(const V3<S>& a, S k) {
+  return {a.x * k, a.y * k, a.z * k};
+}
+template <class S>
+inline S dot(const V3<S>& a, const V3<S>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class S>
+inline V3<S> cross(const V3<S>& a, const V3<S>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+// The part of v perpendicular to the unit vector h.
+template <class S>
+inline V3<S> perp(const V3<S>& h, const V3<S>& v) {
+  return v - h * dot(h, v);
+}
+// Rotation of v about the unit vector h by t.
+template <class S>
+inline V3<S> rot(const V3<S>& h, S t, const V3<S>& v) {
+  using std::cos;
+  using std::sin;
+  const S c = cos(t), s = sin(t);
+  return v * c + cross(h, v) * s + h * (dot(h, v) * (S(1) - c));
+}
+// Rotation about the line (o, h) by t.
+template <class S>
+inline V3<S> rot_about(const V3<S>& o, const V3<S>& h, S t, const V3<S>& x) {
+  return o + rot(h, t, x - o);
+}
+
+template <class S>
+inline S eps() {
+  return std::numeric_limits<S>::epsilon();
+}
+
+// The angle that turns u into v about h (subproblem 1). Where u or v lies on the axis every
+// angle does (a continuum): the rule is 0.
+template <class S>
+inline S sp1(const V3<S>& h, const V3<S>& u, const V3<S>& v) {
+  using std::atan2;
+  using std::sqrt;
+  const V3<S> a = perp(h, u), b = perp(h, v);
+  const S x = dot(a, b), y = dot(h, cross(a, b));
+  const S scale = sqrt(dot(u, u) * dot(v, v));
+  if (!(sqrt(x * x + y * y) > S(64) * eps<S>() * scale)) return S(0);
+  return atan2(y, x);
+}
+
+// The solutions t of A cos t + B sin t + E = 0: two, one tangent (returned twice, merged later),
+// or none. A = B = E = 0 (every t): the rule is t = 0.
+template <class S>
+inline int trig(S A, S B, S E, S* t) {
+  using std::acos;
+  using std::atan2;
+  using std::fabs;
+  using std::sqrt;
+  const S r = sqrt(A * A + B * B), scale = r + fabs(E);
+  if (!(r > S(64) * eps<S>() * scale)) {
+    if (fabs(E) <= sqrt(eps<S>()) * scale || !(scale > S(0))) {
+      t[0] = S(0);
+      return 1;
+    }
+    return 0;
+  }
+  S k = -E / r;
+  const S slack = S(1e4) * eps<S>();
+  if (k > S(1)) {
+    if (k > S(1) + slack) return 0;
+    k = S(1);
+  }
+  if (k < S(-1)) {
+    if (k < S(-1) - slack) return 0;
+    k = S(-1);
+  }
+  const S phi = atan2(B, A), d = acos(k);
+  t[0] = phi + d;
+  t[1] = phi - d;
+  return 2;
+}
+
+// A cos t + B sin t + E with t given, for (A, B, E) the values of linear forms in (1, cos u,
+// sin u): a linear form is {k0, kc, ks}.
+template <class S>
+struct Lin {
+  S k0, kc, ks;
+};
+template <class S>
+inline S at(const Lin<S>& l, S c, S s) {
+  return l.k0 + l.kc * c + l.ks * s;
+}
+template <class S>
+inline Lin<S> lin(const V3<S>& a, const V3<S>& w0, const V3<S>& wc, const V3<S>& ws) {
+  return {dot(a, w0), dot(a, wc), dot(a, ws)};
+}
+template <class S>
+inline Lin<S> operator+(const Lin<S>& a, const Lin<S>& b) {
+  return {a.k0 + b.k0, a.kc + b.kc, a.ks + b.ks};
+}
+template <class S>
+inline Lin<S> operator*(const Lin<S>& a, S k) {
+  return {a.k0 * k, a.kc * k, a.ks * k};
+}
+
+// f0 + f1 cos t + f2 sin t + f3 cos 2t + f4 sin 2t, and the product of two linear forms as one.
+template <class S>
+struct Trig2 {
+  S f[5];
+};
+template <class S>
+inline Trig2<S> product(const Lin<S>& a, const Lin<S>& b) {
+  return {{a.k0 * b.k0 + (a.kc * b.kc + a.ks * b.ks) / S(2), a.k0 * b.kc + a.kc * b.k0,
+           a.k0 * b.ks + a.ks * b.k0, (a.kc * b.kc - a.ks * b.ks) / S(2),
+           (a.kc * b.ks + a.ks * b.kc) / S(2)}};
+}
+template <class S>
+inline S value(const Trig2<S>& F, S t) {
+  using std::cos;
+  using std::sin;
+  return F.f[0] + F.f[1] * cos(t) + F.f[2] * sin(t) + F.f[3] * cos(S(2) * t) +
+         F.f[4] * sin(S(2) * t);
+}
+template <class S>
+inline S slope(const Trig2<S>& F, S t) {
+  using std::cos;
+  using std::sin;
+  return -F.f[1] * sin(t) + F.f[2] * cos(t) - S(2) * F.f[3] * sin(S(2) * t) +
+         S(2) * F.f[4] * cos(S(2) * t);
+}
+
+// The real roots of a degree-2 trigonometric polynomial (at most 4): with z = exp(i t), z^2 F is
+// a complex quartic whose roots on the unit circle are the real roots. Its four roots by
+// simultaneous (Durand-Kerner) iteration, which needs no closed form and no eigen solver and
+// treats t = pi like any other angle (the half-angle substitution does not); a root near the
+// circle is projected onto it and polished by Newton on F itself. A candidate that is not a root
+// is removed by the caller's check of the full pose, so no threshold here decides correctness.
+template <class S>
+inline int trig2_roots(const Trig2<S>& F, S* t) {
+  using std::abs;
+  using std::arg;
+  using std::fabs;
+  using C = std::complex<S>;
+  S scale = S(0);
+  for (S v : F.f) scale = fabs(v) > scale ? fabs(v) : scale;
+  if (!(scale > S(0))) {
+    t[0] = S(0);
+    return 1;
+  }
+  const C c4(F.f[3] / S(2), -F.f[4] / S(2));
+  if (abs(c4) <= S(1e3) * eps<S>() * scale) return trig(F.f[1], F.f[2], F.f[0], t);
+  const C a[5] = {C(F.f[3] / S(2), F.f[4] / S(2)) / c4, C(F.f[1] / S(2), F.f[2] / S(2)) / c4,
+                  C(F.f[0], S(0)) / c4, C(F.f[1] / S(2), -F.f[2] / S(2)) / c4, C(S(1), S(0))};
+  auto P = [&](const C& z) { return (((a[4] * z + a[3]) * z + a[2]) * z + a[1]) * z + a[0]; };
+  C z[4] = {C(S(1), S(0)), C(S(0.4), S(0.9)), C(S(-0.65), S(0.72)), C(S(-0.3), S(-0.95))};
+  for (int it = 0; it < 500; ++it) {
+    S change = S(0);
+    for (int k = 0; k < 4; ++k) {
+      C den(S(1), S(0));
+      for (int j = 0; j < 4; ++j)
+        if (j != k) den *= z[k] - z[j];
+      if (abs(den) == S(0)) den = C(eps<S>(), S(0));
+      const C step = P(z[k]) / den;
+      z[k] -= step;
+      change = abs(step) > change ? abs(step) : change;
+    }
+    if (change <= S(4) * eps<S>()) break;
+  }
+  int n = 0;
+  for (const C& zk : z) {
+    if (fabs(abs(zk) - S(1)) > S(0.05)) continue;
+    S x = arg(zk);
+    for (int it = 0; it < 4; ++it) {
+      const S d = slope(F, x);
+      if (!(fabs(d) > eps<S>() * scale)) break;
+      const S step = value(F, x) / d;
+      if (!(fabs(step) < S(0.1))) break;
+      x -= step;
+    }
+    t[n++] = x;
+  }
+  return n;
+}
+
+template <class S>
+struct Pose {
+  S R[3][3], p[3];
+};
+template <class S>
+inline Pose<S> pose_of(const S* T) {
+  Pose<S> P;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) P.R[r][c] = T[4 * c + r];
+    P.p[r] = T[12 + r];
+  }
+  return P;
+}
+template <class S>
+inline V3<S> apply(const Pose<S>& P, const V3<S>& v) {  // rotation only
+  return {P.R[0][0] * v.x + P.R[0][1] * v.y + P.R[0][2] * v.z,
+          P.R[1][0] * v.x + P.R[1][1] * v.y + P.R[1][2] * v.z,
+          P.R[2][0] * v.x + P.R[2][1] * v.y + P.R[2][2] * v.z};
+}
+template <class S>
+inline V3<S> apply_t(const Pose<S>& P, const V3<S>& v) {  // transposed rotation
+  return {P.R[0][0] * v.x + P.R[1][0] * v.y + P.R[2][0] * v.z,
+          P.R[0][1] * v.x + P.R[1][1] * v.y + P.R[2][1] * v.z,
+          P.R[0][2] * v.x + P.R[1][2] * v.y + P.R[2][2] * v.z};
+}
+template <class S>
+inline V3<S> position(const Pose<S>& P) {
+  return {P.p[0], P.p[1], P.p[2]};
+}
+
+// The arm's geometry at q = 0 and the target: the base-frame motion G = T * M^-1 that the joints'
+// screw motions must compose to.
+template <class S>
+struct Problem {
+  V3<S> h[6], o[6];
+  Pose<S> T, M;
+  V3<S> G(const V3<S>& x) const {  // G applied to a point
+    return apply(T, apply_t(M, x - position(M))) + position(T);
+  }
+  V3<S> Gr(const V3<S>& v) const { return apply(T, apply_t(M, v)); }       // its rotation
+  V3<S> Gr_t(const V3<S>& v) const { return apply(M, apply_t(T, v)); }     // transposed
+};
+
+// The point where the lines (o1, h1) and (o2, h2) meet (the generator proved that they do).
+template <class S>
+inline V3<S> meeting_point(const V3<S>& o1, const V3<S>& h1, const V3<S>& o2, const V3<S>& h2) {
+  const V3<S> n = cross(h1, h2);
+  return o1 + h1 * (dot(cross(o2 - o1, h2), n) / dot(n, n));
+}
+
+// A unit vector perpendicular to the unit vector h.
+template <class S>
+inline V3<S> normal_to(const V3<S>& h) {
+  using std::fabs;
+  using std::sqrt;
+  const V3<S> e = fabs(h.x) <= fabs(h.y) && fabs(h.x) <= fabs(h.z)
+                      ? V3<S>{S(1), S(0), S(0)}
+                      : (fabs(h.y) <= fabs(h.z) ? V3<S>{S(0), S(1), S(0)} : V3<S>{S(0), S(0), S(1)});
+  const V3<S> n = cross(h, e);
+  return n * (S(1) / sqrt(dot(n, n)));
+}
+
+// Collects candidate solutions: each wrapped to [-pi, pi], kept only if its forward kinematics
+// reproduces the target pose, and only once.
+template <class S, class Fk>
+struct Collector {
+  const S* T;
+  Fk& fk;
+  S* q;
+  int n = 0, capacity = 0;
+  void add(const S* c) {
+    using std::fabs;
+    using std::remainder;
+    S x[6], F[16];
+    const S two_pi = S(6.283185307179586476925286766559);
+    for (int k = 0; k < 6; ++k) x[k] = remainder(c[k], two_pi);
+    for (int k = 0; k < 6; ++k)
+      if (!(fabs(x[k]) <= S(4))) return;  // NaN
+    fk(x, F);
+    S err = S(0), size = S(1);
+    for (int k = 0; k < 3; ++k) size += fabs(T[12 + k]);
+    for (int k = 0; k < 15; ++k) {
+      if (k % 4 == 3) continue;
+      const S e = fabs(F[k] - T[k]) / (k >= 12 ? size : S(1));
+      err = e > err ? e : err;
+    }
+    using std::sqrt;
+    if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
+    for (int i = 0; i < n; ++i) {
+      S d = S(0);
+      for (int k = 0; k < 6; ++k) {
+        const S e = fabs(remainder(q[6 * i + k] - x[k], two_pi));
+        d = e > d ? e : d;
+      }
+      if (d <= S(10) * sqrt(eps<S>())) return;
+    }
+    if (n >= capacity) return;
+    for (int k = 0; k < 6; ++k) q[6 * n + k] = x[k];
+    ++n;
+  }
+};
+
+// Joints 4-6 (indices 3-5) for a given first three: R(h3,q3) R(h4,q4) R(h5,q5) = W, W known
+// through `to_wrist` (v -> W v). Joint 5 from h3 . R(h4,q4) h5 = h3 . W h5 (subproblem 4, two),
+// joint 4 by subproblem 1 (rule at the wrist singularity, where h3 and R(h4,q4) h5 line up:
+// joint 4 = 0, and joint 6 takes the whole turn), joint 6 by subproblem 1 on a vector normal to
+// h5.
+template <class S, class Wrist, class Out>
+inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const S* first, Out& out) {
+  const V3<S>&h3 = P.h[3], &h4 = P.h[4], &h5 = P.h[5];
+  const V3<S> Wh5 = to_wrist(h5);
+  S t5[2];
+  const int n5 = trig(dot(h3, perp(h4, h5)), dot(h3, cross(h4, h5)),
+                      dot(h3, h4) * dot(h4, h5) - dot(h3, Wh5), t5);
+  for (int a = 0; a < n5; ++a) {
+    S c[6] = {first[0], first[1], first[2], S(0), t5[a], S(0)};
+    c[3] = sp1(h3, rot(h4, t5[a], h5), Wh5);
+    const V3<S> x = normal_to(h5);
+    c[5] = sp1(h5, x, rot(h4, -c[4], rot(h3, -c[3], to_wrist(x))));
+    out(c);
+  }
+}
+
+// Spherical wrist at joints 4-6: the wrist centre c (where their axes meet) is moved by joints
+// 1-3 alone, to G c. Joint 1 keeps the height along and the distance from its axis, two
+// equations in joints 2 and 3, each A cos q2 + B sin q2 + E = 0 with A, B, E linear in
+// (1, cos q3, sin q3).
+template <class S, class Fk>
+inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero, Collector<S, Fk>& col) {
+  using std::atan2;
+  using std::sqrt;
+  const V3<S>*h = P.h, *o = P.o;
+  const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
+  const V3<S> pw = P.G(c);
+  // w(q3) = (joints 2, 3 applied to c) - o1 = w0 + cos q3 wc + sin q3 ws
+  const V3<S> u = c - o[2];
+  const V3<S> w0 = o[2] - o[1] + h[2] * dot(h[2], u), wc = perp(h[2], u), ws = cross(h[2], u);
+  const V3<S> d = o[1] - o[0];
+  const V3<S> g[2] = {h[0], d * S(2)};
+  const Lin<S> hw = lin(h[1], w0, wc, ws);
+  const Lin<S> ww = {dot(w0, w0) + dot(wc, wc), S(2) * dot(w0, wc), S(2) * dot(w0, ws)};
+  Lin<S> A[2], B[2], E[2];
+  for (int k = 0; k < 2; ++k) {
+    A[k] = lin(perp(h[1], g[k]), w0, wc, ws);
+    B[k] = lin(cross(g[k], h[1]), w0, wc, ws);
+  }
+  E[0] = hw * dot(g[0], h[1]) + Lin<S>{-dot(h[0], pw - o[1]), S(0), S(0)};
+  E[1] = hw * dot(g[1], h[1]) + ww + Lin<S>{dot(d, d) - dot(pw - o[0], pw - o[0]), S(0), S(0)};
+  auto finish = [&](S q2, S q1) {
+    const V3<S> w = w0 + wc * std::cos(q2) + ws * std::sin(q2);
+    const V3<S> y = o[1] + rot(h[1], q1, w);
+    const S q0 = sp1(h[0], y - o[0], pw - o[0]);
+    const S first[3] = {q0, q1, q2};
+    auto to_wrist = [&](const V3<S>& v) {
+      return rot(h[2], -q2, rot(h[1], -q1, rot(h[0], -q0, P.Gr(v))));
+    };
+    auto out = [&](const S* x) { col.add(x); };
+    solve_wrist(P, to_wrist, first, out);
+  };
+  S t3[4];
+  if (rank == 1) {
+    Lin<S> e3 = E[0];
+    int row = 1;
+    if (!first_row_zero) {
+      const V3<S> g0p = perp(h[1], g[0]), g1p = perp(h[1], g[1]);
+      e3 = E[0] * dot(g1p, g0p) + E[1] * (-dot(g0p, g0p));
+      row = 0;
+    }
+    const int n3 = trig(e3.kc, e3.ks, e3.k0, t3);
+    for (int a = 0; a < n3; ++a) {
+      const S cq = std::cos(t3[a]), sq = std::sin(t3[a]);
+      S t2[2];
+      const int n2 = trig(at(A[row], cq, sq), at(B[row], cq, sq), at(E[row], cq, sq), t2);
+      for (int b = 0; b < n2; ++b) finish(t3[a], t2[b]);
+    }
+    return col.n;
+  }
+  // Rank 2: v = Rot(q2) w_perp in the plane normal to h1, with g_k_perp . v = -E_k, solved in
+  // the basis e1 = g0_perp / |g0_perp|, e2 = h1 x e1; then |v|^2 = |w_perp|^2.
+  const V3<S> g0p = perp(h[1], g[0]), g1p = perp(h[1], g[1]);
+  const S n0 = sqrt(dot(g0p, g0p));
+  const V3<S> e1 = g0p * (S(1) / n0), e2 = cross(h[1], e1);
+  const S gx = dot(g1p, e1), gy = dot(g1p, e2);
+  const Lin<S> vx = E[0] * (S(-1) / n0);
+  const Lin<S> vy = (E[1] + vx * gx) * (S(-1) / gy);
+  const Trig2<S> F1 = product(vx, vx), F2 = product(vy, vy), F3 = product(ww, Lin<S>{S(1), S(0), S(0)}),
+                 F4 = product(hw, hw);
+  Trig2<S> F;
+  for (int k = 0; k < 5; ++k) F.f[k] = F1.f[k] + F2.f[k] - F3.f[k] + F4.f[k];
+  const int n3 = trig2_roots(F, t3);
+  for (int a = 0; a < n3; ++a) {
+    const S cq = std::cos(t3[a]), sq = std::sin(t3[a]);
+    const V3<S> w = w0 + wc * cq + ws * sq;
+    const S px = dot(w, e1), py = dot(w, e2), x = at(vx, cq, sq), y = at(vy, cq, sq);
+    finish(t3[a], atan2(px * y - py * x, px * x + py * y));
+  }
+  return col.n;
+}
+
+// Joints 2-4 parallel (axis direction h = h1): every point keeps its height along h under them.
+// Joint 1 from the height of c (where axes 5 and 6 meet), joint 5 from h . R5 h6 (subproblem 4),
+// joint 6 by subproblem 1 (rule at the wrist singularity: 0), then joints 2 and 3 as a planar 2R
+// reaching the point o4 (subproblem 3, then 1), and joint 4 from the total turn about h.
+template <class S, class Fk>
+inline int solve_parallel(const Problem<S>& P, Collector<S, Fk>& col) {
+  const V3<S>*h = P.h, *o = P.o;
+  const V3<S> hh = h[1];
+  const S s2 = dot(h[2], hh) < S(0) ? S(-1) : S(1), s3 = dot(h[3], hh) < S(0) ? S(-1) : S(1);
+  const V3<S> c = meeting_point(o[4], h[4], o[5], h[5]);
+  const V3<S> pt = P.G(c) - o[0];
+  // hh . R(h0, -q0) pt = hh . (c - o0)
+  S t0[2];
+  const int n0 = trig(dot(pt, perp(h[0], hh)), dot(pt, cross(h[0], hh)),
+                      dot(pt, h[0]) * dot(h[0], hh) - dot(hh, c - o[0]), t0);
+  for (int a = 0; a < n0; ++a) {
+    const S q0 = t0[a];
+    // hh . R(h4, q4) h5 = hh . R(h0, -q0) G h5
+    const V3<S> target = rot(h[0], -q0, P.Gr(h[5]));
+    S t4[2];
+    const int n4 = trig(dot(hh, perp(h[4], h[5])), dot(hh, cross(h[4], h[5])),
+                        dot(hh, h[4]) * dot(h[4], h[5]) - dot(hh, target), t4);
+    for (int b = 0; b < n4; ++b) {
+      const S q4 = t4[b];
+      // R(h5, q5) (G^T R(h0, q0) hh) = R(h4, -q4) hh
+      const S q5 = sp1(h[5], P.Gr_t(rot(h[0], q0, hh)), rot(h[4], -q4, hh));
+      // Y = E0^-1 G E5^-1 E4^-1: the motion of joints 2-4.
+      auto Y = [&](const V3<S>& x) {
+        const V3<S> x1 = rot_about(o[4], h[4], -q4, x);
+        const V3<S> x2 = rot_about(o[5], h[5], -q5, x1);
+        return rot_about(o[0], h[0], -q0, P.G(x2));
+      };
+      auto Yr = [&](const V3<S>& v) {
+        return rot(h[0], -q0, P.Gr(rot(h[5], -q5, rot(h[4], -q4, v))));
+      };
+      const V3<S> n = normal_to(hh);
+      const S total = sp1(hh, n, Yr(n));
+      const V3<S> target3 = Y(o[3]) - o[1];
+      const V3<S> a12 = o[2] - o[1], a23 = o[3] - o[2];
+      S t2[2];
+      const int n2 = trig(S(2) * dot(a12, perp(h[2], a23)), S(2) * dot(a12, cross(h[2], a23)),
+                          S(2) * dot(a12, h[2]) * dot(h[2], a23) + dot(a12, a12) +
+                              dot(a23, a23) - dot(target3, target3),
+                          t2);
+      for (int e = 0; e < n2; ++e) {
+        const V3<S> r = a12 + rot(h[2], t2[e], a23);
+        const S q1 = sp1(h[1], r, target3);
+        const S x[6] = {q0, q1, t2[e], s3 * (total - q1 - s2 * t2[e]), q4, q5};
+        col.add(x);
+      }
+    }
+  }
+  return col.n;
+}
+
+}  // namespace ik_detail
+
+// An upper bound of the number of solutions inverse() returns.
+inline constexpr int max_ik_solutions = 8;
+
+// Every joint solution q of forward(q, p) = T, in closed form (spherical wrist at joints 4-6 (wrist centre decoupling); position: joints 1 and 2 meet: joint 3 from the distance, joint 2 from the height; orientation: two wrist solutions).
+// T: a pose in forward()'s layout (16 values, column-major). q: room for max_ik_solutions
+// * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
+// number of solutions: 0 where T is out of reach (never NaN). Each solution is checked
+// against forward() and returned once (two branches that meet give one solution).
+// Singular poses with a continuum of solutions give representatives: where two joint
+// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0
+// and the second takes the whole turn; where a point to be turned lies on the axis
+// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).
+template <class S>
+int inverse(const S* T, const Params& p, S* q) {
+  const double t0 = p.a2 + p.a3;
+  const double h[6][3] = {{0.0, 0.0, 1.0}, {0.0, -1.0, 0.0}, {0.0, -1.0, 0.0}, {0.0, 0.0, 1.0}, {0.0, -1.0, 0.0}, {0.0, 0.0, 1.0}};
+  const double o[6][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {p.a2, 0.0, 0.0}, {t0, -p.d3, 0.0}, {t0, -p.d3, p.d4}, {t0, -p.d3, p.d4}};
+  const double M[16] = {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, t0, -p.d3, p.d4, 1.0};
+  ik_detail::Problem<S> P;
+  for (int k = 0; k < 6; ++k) {
+    P.h[k] = ik_detail::v3<S>(h[k]);
+    P.o[k] = ik_detail::v3<S>(o[k]);
+  }
+  S Ms[16];
+  for (int k = 0; k < 16; ++k) Ms[k] = S(M[k]);
+  P.T = ik_detail::pose_of(T);
+  P.M = ik_detail::pose_of<S>(Ms);
+  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };
+  ik_detail::Collector<S, decltype(fk)> col{T, fk, q, 0, max_ik_solutions};
+  return ik_detail::solve_spherical(P, 1, false, col);
 }
 
 }  // namespace kinegen::robots::puma560

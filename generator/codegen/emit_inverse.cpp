@@ -1,0 +1,125 @@
+#include "codegen/emit_inverse.hpp"
+
+#include <cmath>
+
+#include "codegen/code_builder.hpp"
+#include "ik/ik_method.hpp"
+#include "symbolic/canonical.hpp"
+
+namespace kinegen {
+
+extern const char* const kInverseKernel;
+
+namespace {
+
+// A polynomial in parameters and constant angles (no joint symbol: the geometry is at q = 0) as
+// folded double code.
+class ParamLowering {
+ public:
+  ParamLowering(const Ring& ring, CodeBuilder& b) : ring_(ring), b_(b) {}
+
+  CodeValue value(const ex& e) {
+    CodeValue sum = CodeBuilder::num(0);
+    for (const auto& t : canonical_terms(ring_, e)) {
+      CodeValue term = CodeBuilder::num(t.coeff.to_double());
+      for (const auto& [s, k] : t.symbols)
+        for (int i = 0; i < k; ++i) term = b_.mul(term, symbol_value(s));
+      sum = b_.add(sum, term);
+    }
+    return sum;
+  }
+
+  std::string text(const ex& e) {
+    const CodeValue v = value(e);
+    if (v.kind == CodeValue::Kind::Number) return CodeBuilder::literal(v.number);
+    return (v.negated ? "-" : "") + v.code;
+  }
+
+ private:
+  CodeValue symbol_value(const ex& s) const {
+    for (const auto& [sym, val] : ring_.parameters())
+      if (sym == s) return CodeBuilder::sym("p." + sym.get_name(), true);
+    for (const auto& a : ring_.algebraic_constants())
+      if (a.sym == s) return CodeBuilder::num(std::sqrt(static_cast<double>(a.square)));
+    for (const auto& t : ring_.trig_pairs()) {
+      if (t.joint >= 0 || !t.sum_of.empty()) continue;
+      const bool c = t.c == s;
+      if (!c && t.s != s) continue;
+      if (!t.param.empty())
+        return CodeBuilder::sym(std::string(c ? "std::cos" : "std::sin") + "(p." + t.param + ")",
+                                true);
+      return CodeBuilder::num(c ? std::cos(t.value) : std::sin(t.value));
+    }
+    throw std::logic_error("emit_inverse: a joint symbol in the zero-configuration geometry");
+  }
+
+  const Ring& ring_;
+  CodeBuilder& b_;
+};
+
+}  // namespace
+
+InverseCode emit_inverse(const Analysis& a) {
+  const IkMethod m = derive_ik(*a.ring, a.chain, a.model);
+  if (m.family == IkMethod::Family::None) return {};
+  CodeBuilder b;
+  ParamLowering low(*a.ring, b);
+  auto vec3 = [&](const std::array<ex, 3>& v) {
+    return "{" + low.text(v[0]) + ", " + low.text(v[1]) + ", " + low.text(v[2]) + "}";
+  };
+  std::string h = "  const double h[6][3] = {", o = "  const double o[6][3] = {";
+  for (int j = 0; j < 6; ++j) {
+    h += (j ? ", " : "") + vec3(m.geometry.axis[j]);
+    o += (j ? ", " : "") + vec3(m.geometry.point[j]);
+  }
+  h += "};\n";
+  o += "};\n";
+  std::string M = "  const double M[16] = {";
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      M += std::string(c || r ? ", " : "") +
+           (r == 3 ? (c == 3 ? "1.0" : "0.0")
+                   : low.text(c < 3 ? m.geometry.home.R[r][c] : m.geometry.home.p[r]));
+  M += "};\n";
+  std::string temps;
+  for (const auto& l : b.lines()) temps += "  " + l + "\n";
+
+  const std::string solve = m.family == IkMethod::Family::SphericalWrist
+                                ? "ik_detail::solve_spherical(P, " +
+                                      std::to_string(m.position_rank) + ", " +
+                                      (m.first_row_zero ? "true" : "false") + ", col)"
+                                : std::string("ik_detail::solve_parallel(P, col)");
+  std::string s = kInverseKernel;
+  s += "\n// An upper bound of the number of solutions inverse() returns.\n";
+  s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";
+  s +=
+      "// Every joint solution q of forward(q, p) = T, in closed form (" + m.method +
+      ").\n"
+      "// T: a pose in forward()'s layout (16 values, column-major). q: room for max_ik_solutions\n"
+      "// * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns "
+      "the\n"
+      "// number of solutions: 0 where T is out of reach (never NaN). Each solution is checked\n"
+      "// against forward() and returned once (two branches that meet give one solution).\n"
+      "// Singular poses with a continuum of solutions give representatives: where two joint\n"
+      "// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0\n"
+      "// and the second takes the whole turn; where a point to be turned lies on the axis\n"
+      "// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).\n";
+  s += "template <class S>\nint inverse(const S* T, const Params& p, S* q) {\n";
+  s += temps + h + o + M;
+  s += "  ik_detail::Problem<S> P;\n"
+       "  for (int k = 0; k < 6; ++k) {\n"
+       "    P.h[k] = ik_detail::v3<S>(h[k]);\n"
+       "    P.o[k] = ik_detail::v3<S>(o[k]);\n"
+       "  }\n"
+       "  S Ms[16];\n"
+       "  for (int k = 0; k < 16; ++k) Ms[k] = S(M[k]);\n"
+       "  P.T = ik_detail::pose_of(T);\n"
+       "  P.M = ik_detail::pose_of<S>(Ms);\n"
+       "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
+       "  ik_detail::Collector<S, decltype(fk)> col{T, fk, q, 0, max_ik_solutions};\n"
+       "  return " +
+       solve + ";\n}\n\n";
+  return {"#include <complex>\n#include <limits>\n", s};
+}
+
+}  // namespace kinegen

@@ -1,0 +1,173 @@
+#include "ik/ik_method.hpp"
+
+namespace kinegen {
+
+using namespace GiNaC;
+
+namespace {
+
+using Vec = std::array<ex, 3>;
+
+class Geo {
+ public:
+  explicit Geo(const Ring& ring) : ring_(ring) {}
+  ex r(const ex& e) const { return ring_.reduce(e); }
+  Vec sub(const Vec& a, const Vec& b) const {
+    return {r(a[0] - b[0]), r(a[1] - b[1]), r(a[2] - b[2])};
+  }
+  Vec scale(const Vec& a, const ex& k) const { return {r(a[0] * k), r(a[1] * k), r(a[2] * k)}; }
+  ex dot(const Vec& a, const Vec& b) const { return r(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]); }
+  Vec cross(const Vec& a, const Vec& b) const {
+    return {r(a[1] * b[2] - a[2] * b[1]), r(a[2] * b[0] - a[0] * b[2]),
+            r(a[0] * b[1] - a[1] * b[0])};
+  }
+  bool zero(const ex& e) const { return r(e).is_zero(); }
+  bool zero(const Vec& a) const { return zero(a[0]) && zero(a[1]) && zero(a[2]); }
+  bool parallel(const Vec& a, const Vec& b) const { return zero(cross(a, b)); }
+  // Lines (o1, h1) and (o2, h2), not parallel, meet: their common normal has length zero.
+  bool meet(const Vec& o1, const Vec& h1, const Vec& o2, const Vec& h2) const {
+    return !parallel(h1, h2) && zero(dot(sub(o2, o1), cross(h1, h2)));
+  }
+  // Line (o3, h3) passes through the meeting point of the first two (which meet): with
+  // n = h1 x h2, the point is o1 + t h1, t = ((o2 - o1) x h2) . n / |n|^2; scaled by |n|^2.
+  bool through_meeting_point(const Vec& o1, const Vec& h1, const Vec& o2, const Vec& h2,
+                             const Vec& o3, const Vec& h3) const {
+    const Vec n = cross(h1, h2);
+    const ex nn = dot(n, n), t = dot(cross(sub(o2, o1), h2), n);
+    Vec x;
+    for (int k = 0; k < 3; ++k) x[k] = r((o1[k] - o3[k]) * nn + t * h1[k]);
+    return parallel(x, h3);
+  }
+
+ private:
+  const Ring& ring_;
+};
+
+IkGeometry zero_configuration(const Ring& ring, const Chain& chain) {
+  exmap zero;
+  for (const auto& j : ring.joints()) {
+    if (j.type == JointType::Revolute) {
+      zero[j.c] = 1;
+      zero[j.s] = 0;
+    } else {
+      zero[j.q] = 0;
+    }
+  }
+  RingAlgebra alg{ring};
+  const auto P = chain_poses(alg, chain);
+  auto at0 = [&](const ex& e) { return ring.reduce(e.subs(zero)); };
+  IkGeometry g;
+  for (size_t j = 0; j < chain.joint_op.size(); ++j) {
+    const auto& A = P[chain.joint_op[j]];
+    const int axis = chain.joint_axis(static_cast<int>(j));
+    g.axis.push_back({at0(A.R[0][axis]), at0(A.R[1][axis]), at0(A.R[2][axis])});
+    g.point.push_back({at0(A.p[0]), at0(A.p[1]), at0(A.p[2])});
+  }
+  g.home = P.back();
+  for (auto& row : g.home.R)
+    for (auto& e : row) e = at0(e);
+  for (auto& e : g.home.p) e = at0(e);
+  return g;
+}
+
+}  // namespace
+
+const char* to_string(IkMethod::Family f) {
+  switch (f) {
+    case IkMethod::Family::SphericalWrist:
+      return "spherical wrist";
+    case IkMethod::Family::ParallelAxes:
+      return "three parallel axes";
+    case IkMethod::Family::None:
+      break;
+  }
+  return "none";
+}
+
+IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
+  IkMethod m;
+  if (model.dof() != 6 || model.task_rows.size() != 6) {
+    m.reason = "closed forms are derived for six joints on all six task rows (this arm has " +
+               std::to_string(model.dof()) + " joints and " +
+               std::to_string(model.task_rows.size()) + " task rows)";
+    return m;
+  }
+  for (int j = 0; j < 6; ++j)
+    if (chain.prismatic(j)) {
+      m.reason = "joint " + std::to_string(j + 1) +
+                 " is prismatic; closed forms are derived for six revolute joints";
+      return m;
+    }
+  m.geometry = zero_configuration(ring, chain);
+  const auto& h = m.geometry.axis;
+  const auto& o = m.geometry.point;
+  const Geo g(ring);
+  // Axes move rigidly with the joints before them, and a rotation about an axis through a point
+  // keeps the point, so axes that meet in one point at q = 0 meet in one point everywhere.
+  const bool wrist_end =
+      g.meet(o[3], h[3], o[4], h[4]) && g.through_meeting_point(o[3], h[3], o[4], h[4], o[5], h[5]);
+  if (wrist_end) {
+    const Vec d = g.sub(o[1], o[0]);
+    const Vec g1p = g.sub(h[0], g.scale(h[1], g.dot(h[1], h[0])));
+    const Vec g2p = g.sub(d, g.scale(h[1], g.dot(h[1], d)));
+    if (!g.zero(g.dot(h[1], g.cross(h[0], d)))) {
+      m.position_rank = 2;
+    } else if (!g.zero(g1p) || !g.zero(g2p)) {
+      m.position_rank = 1;
+      m.first_row_zero = g.zero(g1p);
+    } else {
+      m.reason = "spherical wrist at joints 4-6, but the axes of joints 1 and 2 coincide";
+      return m;
+    }
+    m.family = IkMethod::Family::SphericalWrist;
+    m.max_solutions = 8;
+    m.method =
+        std::string("spherical wrist at joints 4-6 (wrist centre decoupling); position: ") +
+        (m.position_rank == 2
+             ? "a degree-2 trigonometric polynomial in joint 3 (quartic), then joints 2 and 1"
+             : (m.first_row_zero ? "joints 1 and 2 parallel: joint 3 from the height, "
+                                   "joint 2 from the distance"
+                                 : "joints 1 and 2 meet: joint 3 from the distance, "
+                                   "joint 2 from the height")) +
+        "; orientation: two wrist solutions";
+    return m;
+  }
+  for (int j = 0; j + 2 < 6; ++j) {
+    if (!g.parallel(h[j], h[j + 1]) || !g.parallel(h[j + 1], h[j + 2])) continue;
+    const std::string which = "joints " + std::to_string(j + 1) + "-" + std::to_string(j + 3);
+    if (j != 1) {
+      m.reason = "three parallel axes at " + which +
+                 "; the closed form is derived for parallel joints 2-4 only";
+      return m;
+    }
+    if (g.parallel(h[0], h[1])) {
+      m.reason = "the axes of joints 1-4 are all parallel";
+      return m;
+    }
+    if (!g.meet(o[4], h[4], o[5], h[5])) {
+      m.reason = "joints 2-4 are parallel, but the axes of joints 5 and 6 do not meet";
+      return m;
+    }
+    if (g.parallel(h[4], h[1])) {
+      m.reason = "joints 2-4 are parallel and joint 5 is parallel to them";
+      return m;
+    }
+    if (g.parallel(g.sub(o[2], o[1]), h[1]) || g.parallel(g.sub(o[3], o[2]), h[1])) {
+      m.reason = "joints 2-4 are parallel, but two of their axes coincide";
+      return m;
+    }
+    m.family = IkMethod::Family::ParallelAxes;
+    m.max_solutions = 8;
+    m.method =
+        "joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting point, "
+        "joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 and joint 4 "
+        "from the sum";
+    return m;
+  }
+  m.reason =
+      "no spherical wrist at joints 4-6 (their axes do not meet in one point) and no three "
+      "consecutive parallel axes; the general 6R solution is issue 15";
+  return m;
+}
+
+}  // namespace kinegen

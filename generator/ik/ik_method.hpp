@@ -1,0 +1,40 @@
+// Which closed-form inverse kinematics an arm has, decided exactly from its model (never from its
+// name), and the zero-configuration screw geometry the solver is written in: each joint's axis
+// direction and a point on it, and the tool pose, all at q = 0 in the base frame, as ring
+// polynomials (parameters stay symbols, so the emitted code reads them from Params).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "symbolic/kinematics.hpp"
+
+namespace kinegen {
+
+struct IkGeometry {
+  std::vector<std::array<ex, 3>> axis, point;  // per joint, q = 0, base frame
+  Transform home;                              // tool pose at q = 0
+};
+
+struct IkMethod {
+  enum class Family { None, SphericalWrist, ParallelAxes } family = Family::None;
+  std::string method;  // one line, for the reports
+  std::string reason;  // Family::None: why there is no closed form here
+  int max_solutions = 0;
+  // Spherical wrist: the rank (1 or 2) of the map (cos, sin of joint 2) -> the two invariants of
+  // joint 1 (height along and distance from its axis); rank 1 with `first_row_zero` when joint
+  // 1's axis is parallel to joint 2's (the height alone then fixes joint 3).
+  int position_rank = 0;
+  bool first_row_zero = false;
+  IkGeometry geometry;
+};
+
+const char* to_string(IkMethod::Family f);
+
+// For six revolute joints on all six task rows: a spherical wrist at the end (joints 4-6 meet in
+// one point) or joints 2-4 parallel (the UR family) with axes 5 and 6 meeting; Family::None with
+// the reason otherwise.
+IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model);
+
+}  // namespace kinegen
