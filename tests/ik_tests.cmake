@@ -22,3 +22,12 @@ target_link_libraries(ik_factor_names_test PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(ik_factor_names_test PRIVATE
   KINEGEN_EXE="$<TARGET_FILE:kinegen>" KINEGEN_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 add_dependencies(ik_factor_names_test kinegen)
+
+# Closed-form inverse(): the robots/ arms that get one, and two test arms generated at build time
+# whose lengths (and twists) are parameters, so that the test draws random arms of each family.
+foreach(arm ik_pieper ik_parallel)
+  kinegen_generate(${arm}_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/${arm}.yaml
+                   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/${arm})
+endforeach()
+kinegen_ik_test(ik_closed_form_test)
+target_link_libraries(ik_closed_form_test PRIVATE ik_pieper_kin ik_parallel_kin)

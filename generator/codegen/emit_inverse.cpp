@@ -9,6 +9,7 @@
 namespace kinegen {
 
 extern const char* const kInverseKernel;
+extern const char* const kInverseSolvers;
 
 namespace {
 
@@ -89,7 +90,7 @@ InverseCode emit_inverse(const Analysis& a) {
                                       std::to_string(m.position_rank) + ", " +
                                       (m.first_row_zero ? "true" : "false") + ", col)"
                                 : std::string("ik_detail::solve_parallel(P, col)");
-  std::string s = kInverseKernel;
+  std::string s = std::string(kInverseKernel) + kInverseSolvers;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
   s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";
   s +=
@@ -116,7 +117,9 @@ InverseCode emit_inverse(const Analysis& a) {
        "  P.T = ik_detail::pose_of(T);\n"
        "  P.M = ik_detail::pose_of<S>(Ms);\n"
        "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
-       "  ik_detail::Collector<S, decltype(fk)> col{T, fk, q, 0, max_ik_solutions};\n"
+       "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
+       "  ik_detail::Collector<S, decltype(fk), decltype(jac)> col{T, fk, jac, q, 0, "
+       "max_ik_solutions};\n"
        "  return " +
        solve + ";\n}\n\n";
   return {"#include <complex>\n#include <limits>\n", s};

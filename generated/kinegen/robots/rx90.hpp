@@ -1169,32 +1169,94 @@ inline V3<S> normal_to(const V3<S>& h) {
   return n * (S(1) / sqrt(dot(n, n)));
 }
 
-// Collects candidate solutions: each wrapped to [-pi, pi], kept only if its forward kinematics
-// reproduces the target pose, and only once.
+// The largest entry of forward(x) - T over the rotation and the position (relative to 1 + |p|).
 template <class S, class Fk>
+inline S pose_residual(const S* T, Fk& fk, const S* x, S* F) {
+  using std::fabs;
+  fk(x, F);
+  S err = S(0), size = S(1);
+  for (int k = 0; k < 3; ++k) size += fabs(T[12 + k]);
+  for (int k = 0; k < 15; ++k) {
+    if (k % 4 == 3) continue;
+    const S e = fabs(F[k] - T[k]) / (k >= 12 ? size : S(1));
+    err = e > err ? e : err;
+  }
+  return err;
+}
+
+// One Gauss-Newton step on the pose for round-off (J dx = pose error, partial pivoting); kept only
+// if it lowers the residual. Skipped where J is singular to working precision.
+template <class S, class Fk, class Jac>
+inline S polish(const S* T, Fk& fk, Jac& jac, S* x, S err) {
+  using std::fabs;
+  S F[16], J[36], A[6][7];
+  fk(x, F);
+  jac(x, J);
+  S e[6];
+  for (int r = 0; r < 3; ++r) e[r] = T[12 + r] - F[12 + r];
+  for (int r = 0; r < 3; ++r) e[3 + r] = S(0);
+  for (int c = 0; c < 3; ++c) {  // 0.5 sum of F_c x T_c: the rotation error, base frame
+    const S* a = F + 4 * c;
+    const S* b = T + 4 * c;
+    e[3] += S(0.5) * (a[1] * b[2] - a[2] * b[1]);
+    e[4] += S(0.5) * (a[2] * b[0] - a[0] * b[2]);
+    e[5] += S(0.5) * (a[0] * b[1] - a[1] * b[0]);
+  }
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) A[r][c] = J[6 * c + r];
+    A[r][6] = e[r];
+  }
+  for (int c = 0; c < 6; ++c) {
+    int best = c;
+    for (int r = c + 1; r < 6; ++r)
+      if (fabs(A[r][c]) > fabs(A[best][c])) best = r;
+    if (!(fabs(A[best][c]) > S(1e3) * eps<S>())) return err;
+    for (int k = 0; k < 7; ++k) {
+      const S tmp = A[c][k];
+      A[c][k] = A[best][k];
+      A[best][k] = tmp;
+    }
+    for (int r = c + 1; r < 6; ++r) {
+      const S f = A[r][c] / A[c][c];
+      for (int k = c; k < 7; ++k) A[r][k] -= f * A[c][k];
+    }
+  }
+  S dx[6], y[6];
+  for (int c = 5; c >= 0; --c) {
+    S v = A[c][6];
+    for (int k = c + 1; k < 6; ++k) v -= A[c][k] * dx[k];
+    dx[c] = v / A[c][c];
+  }
+  for (int k = 0; k < 6; ++k) y[k] = x[k] + dx[k];
+  const S better = pose_residual(T, fk, y, F);
+  if (!(better < err)) return err;
+  for (int k = 0; k < 6; ++k) x[k] = y[k];
+  return better;
+}
+
+// Collects candidate solutions: each wrapped to [-pi, pi], polished once, kept only if its
+// forward kinematics reproduces the target pose, and only once.
+template <class S, class Fk, class Jac>
 struct Collector {
   const S* T;
   Fk& fk;
+  Jac& jac;
   S* q;
   int n = 0, capacity = 0;
   void add(const S* c) {
     using std::fabs;
     using std::remainder;
+    using std::sqrt;
     S x[6], F[16];
     const S two_pi = S(6.283185307179586476925286766559);
     for (int k = 0; k < 6; ++k) x[k] = remainder(c[k], two_pi);
     for (int k = 0; k < 6; ++k)
       if (!(fabs(x[k]) <= S(4))) return;  // NaN
-    fk(x, F);
-    S err = S(0), size = S(1);
-    for (int k = 0; k < 3; ++k) size += fabs(T[12 + k]);
-    for (int k = 0; k < 15; ++k) {
-      if (k % 4 == 3) continue;
-      const S e = fabs(F[k] - T[k]) / (k >= 12 ? size : S(1));
-      err = e > err ? e : err;
-    }
-    using std::sqrt;
+    S err = pose_residual(T, fk, x, F);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
+    if (err > S(16) * eps<S>()) err = polish(T, fk, jac, x, err);
+    if (!(err <= S(1e5) * eps<S>())) return;
+    for (int k = 0; k < 6; ++k) x[k] = remainder(x[k], two_pi);
     for (int i = 0; i < n; ++i) {
       S d = S(0);
       for (int k = 0; k < 6; ++k) {
@@ -1234,8 +1296,8 @@ inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const S* fir
 // 1-3 alone, to G c. Joint 1 keeps the height along and the distance from its axis, two
 // equations in joints 2 and 3, each A cos q2 + B sin q2 + E = 0 with A, B, E linear in
 // (1, cos q3, sin q3).
-template <class S, class Fk>
-inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero, Collector<S, Fk>& col) {
+template <class S, class Fk, class Jac>
+inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero, Collector<S, Fk, Jac>& col) {
   using std::atan2;
   using std::sqrt;
   const V3<S>*h = P.h, *o = P.o;
@@ -1310,8 +1372,8 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero, C
 // Joint 1 from the height of c (where axes 5 and 6 meet), joint 5 from h . R5 h6 (subproblem 4),
 // joint 6 by subproblem 1 (rule at the wrist singularity: 0), then joints 2 and 3 as a planar 2R
 // reaching the point o4 (subproblem 3, then 1), and joint 4 from the total turn about h.
-template <class S, class Fk>
-inline int solve_parallel(const Problem<S>& P, Collector<S, Fk>& col) {
+template <class S, class Fk, class Jac>
+inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> hh = h[1];
   const S s2 = dot(h[2], hh) < S(0) ? S(-1) : S(1), s3 = dot(h[3], hh) < S(0) ? S(-1) : S(1);
@@ -1390,7 +1452,8 @@ int inverse(const S* T, const Params& p, S* q) {
   P.T = ik_detail::pose_of(T);
   P.M = ik_detail::pose_of<S>(Ms);
   auto fk = [&p](const S* x, S* F) { forward(x, p, F); };
-  ik_detail::Collector<S, decltype(fk)> col{T, fk, q, 0, max_ik_solutions};
+  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };
+  ik_detail::Collector<S, decltype(fk), decltype(jac)> col{T, fk, jac, q, 0, max_ik_solutions};
   return ik_detail::solve_spherical(P, 1, false, col);
 }
 

@@ -1,0 +1,333 @@
+// The generated closed-form inverse() tested as IKFast tests its solvers (DESIGN section 10): for
+// random configurations q, inverse(forward(q)) contains q (modulo 2 pi, success rate), every
+// returned solution reproduces the pose (wrong solutions), and no solution the numeric DLS solver
+// finds from many random starts is absent (missing solutions); on the robots/ arms that get an
+// inverse() and on random arms of each family (random lengths and signs set through Params).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <kinegen/robots/ik_parallel.hpp>
+#include <kinegen/robots/ik_parallel_spec.hpp>
+#include <kinegen/robots/ik_pieper.hpp>
+#include <kinegen/robots/ik_pieper_spec.hpp>
+#include <kinegen/robots/puma560.hpp>
+#include <kinegen/robots/puma560_spec.hpp>
+#include <kinegen/robots/rx90.hpp>
+#include <kinegen/robots/rx90_spec.hpp>
+#include <kinegen/robots/ur5.hpp>
+#include <kinegen/robots/ur5_spec.hpp>
+#include <kinegen/runtime/ik.hpp>
+#include <random>
+#include <vector>
+
+namespace {
+
+namespace rt = kinegen::runtime;
+constexpr double kPi = 3.14159265358979323846;
+
+// One arm of a generated namespace with its Params held statically (the DLS solver takes a type).
+#define KINEGEN_IK_ARM(TYPE, NS)                                                          \
+  struct TYPE {                                                                           \
+    static inline kinegen::robots::NS::Params params{};                                   \
+    static constexpr int dof = 6;                                                         \
+    static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions;           \
+    static kinegen::runtime::DhTable table() { return kinegen::robots::NS::spec::table; } \
+    static void forward(const double* q, double* t) {                                     \
+      kinegen::robots::NS::forward(q, params, t);                                         \
+    }                                                                                     \
+    static void jacobian(const double* q, double* j) {                                    \
+      kinegen::robots::NS::jacobian(q, params, j);                                        \
+    }                                                                                     \
+    template <class S>                                                                    \
+    static int inverse(const S* t, S* q) {                                                \
+      return kinegen::robots::NS::inverse(t, params, q);                                  \
+    }                                                                                     \
+    template <class S>                                                                    \
+    static void forward_s(const S* q, S* t) {                                             \
+      kinegen::robots::NS::forward(q, params, t);                                         \
+    }                                                                                     \
+    static kinegen::runtime::JointLimits limits() { return {}; }                          \
+    static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }                    \
+  };
+KINEGEN_IK_ARM(Puma, puma560)
+KINEGEN_IK_ARM(Ur5, ur5)
+KINEGEN_IK_ARM(Rx90, rx90)
+KINEGEN_IK_ARM(Pieper, ik_pieper)
+KINEGEN_IK_ARM(Parallel, ik_parallel)
+#undef KINEGEN_IK_ARM
+
+double wrapped(double a) { return std::fabs(std::remainder(a, 2 * kPi)); }
+
+double pose_error(const double* a, const double* b) {
+  double e = 0;
+  for (int k = 0; k < 15; ++k)
+    if (k % 4 != 3) e = std::max(e, std::fabs(a[k] - b[k]));
+  return e;
+}
+
+double sigma_min(const double* J) {
+  const Eigen::Map<const Eigen::Matrix<double, 6, 6>> m(J);
+  return Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(m).singularValues()(5);
+}
+
+bool contains(const double* sols, int n, const double* q, double tol) {
+  for (int k = 0; k < n; ++k) {
+    double d = 0;
+    for (int j = 0; j < 6; ++j) d = std::max(d, wrapped(sols[6 * k + j] - q[j]));
+    if (d <= tol) return true;
+  }
+  return false;
+}
+
+struct Tally {
+  int samples = 0, found = 0, near_singular = 0, near_singular_missed = 0, wrong = 0, nan = 0;
+  int over_bound = 0;
+  double worst_pose = 0;
+};
+
+// Random q in [-pi, pi]^6: q must be among inverse(forward(q)) to 1e-9 unless the Jacobian's
+// smallest singular value is below 1e-6 (counted apart); every solution reproduces the pose.
+template <class A>
+void ikfast(int samples, std::mt19937_64& rng, Tally& t) {
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  for (int i = 0; i < samples; ++i) {
+    double q[6], T[16], J[36], F[16];
+    std::vector<double> sols(6 * A::max_solutions + 6);
+    for (double& x : q) x = U(rng);
+    A::forward(q, T);
+    A::jacobian(q, J);
+    const int n = A::inverse(T, sols.data());
+    ++t.samples;
+    if (n > A::max_solutions) ++t.over_bound;
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < 6; ++j)
+        if (!std::isfinite(sols[6 * k + j])) ++t.nan;
+      A::forward(sols.data() + 6 * k, F);
+      const double e = pose_error(F, T);
+      t.worst_pose = std::max(t.worst_pose, e);
+      if (!(e <= 1e-10)) ++t.wrong;
+    }
+    const bool ok = contains(sols.data(), n, q, 1e-9);
+    if (sigma_min(J) < 1e-6) {
+      ++t.near_singular;
+      if (!ok) ++t.near_singular_missed;
+    } else if (ok) {
+      ++t.found;
+    } else {
+      std::printf("missed q = %.17g %.17g %.17g %.17g %.17g %.17g (sigma_min %.3g, %d solutions)\n",
+                  q[0], q[1], q[2], q[3], q[4], q[5], sigma_min(J), n);
+    }
+  }
+}
+
+void expect_clean(const char* what, const Tally& t) {
+  std::printf(
+      "%s: %d samples, success %d of %d regular (near-singular %d, of them missed %d), wrong %d, "
+      "worst pose error %.2e\n",
+      what, t.samples, t.found, t.samples - t.near_singular, t.near_singular,
+      t.near_singular_missed, t.wrong, t.worst_pose);
+  EXPECT_EQ(t.found, t.samples - t.near_singular) << what;
+  EXPECT_EQ(t.wrong, 0) << what;
+  EXPECT_EQ(t.nan, 0) << what;
+  EXPECT_EQ(t.over_bound, 0) << what;
+}
+
+// Missing solutions: every distinct converged DLS solution (from `starts` random starts, joint
+// angles wrapped) must be among inverse()'s, to 1e-6.
+template <class A>
+int missing(int poses, int starts, std::mt19937_64& rng, int* dls_total = nullptr) {
+  rt::IkOptions o;
+  o.max_restarts = 0;
+  const rt::IkSolver<A> dls(A{}, o);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  int missed = 0;
+  for (int i = 0; i < poses; ++i) {
+    double q[6], T[16], J[36];
+    for (double& x : q) x = U(rng);
+    A::forward(q, T);
+    A::jacobian(q, J);
+    if (sigma_min(J) < 1e-4) continue;
+    std::vector<double> sols(6 * A::max_solutions);
+    const int n = A::inverse(T, sols.data());
+    for (int s = 0; s < starts; ++s) {
+      double start[6];
+      for (double& x : start) x = U(rng);
+      const rt::IkResult r = dls.solve(T, start);
+      if (r.status != rt::IkStatus::converged) continue;
+      if (dls_total) ++*dls_total;
+      if (!contains(sols.data(), n, r.q.data(), 1e-6)) ++missed;
+    }
+  }
+  return missed;
+}
+
+// A random arm of the family: every length drawn from +-[0.03, 0.5] m, every twist parameter
+// from +-[0.3, 2.8] rad.
+struct Randomize {
+  std::mt19937_64& rng;
+  void operator()(const char* name, double& v) const {
+    std::uniform_real_distribution<double> length(0.03, 0.5), twist(0.3, 2.8);
+    std::bernoulli_distribution sign(0.5);
+    const bool is_twist = name[0] == 't';
+    v = (sign(rng) ? -1 : 1) * (is_twist ? twist(rng) : length(rng));
+  }
+};
+
+template <class A, class Visit>
+void run_family(const char* name, int arms, int samples, Visit visit) {
+  std::mt19937_64 rng(15);
+  Tally t;
+  int missed = 0, dls = 0;
+  for (int a = 0; a < arms; ++a) {
+    A::params = {};
+    visit(A::params, Randomize{rng});
+    ikfast<A>(samples, rng, t);
+    missed += missing<A>(2, 20, rng, &dls);
+  }
+  A::params = {};
+  expect_clean(name, t);
+  EXPECT_EQ(missed, 0) << name;
+  std::printf("%s: %d converged DLS solutions, %d not among inverse()'s\n", name, dls, missed);
+}
+
+template <class A>
+void run_robot(const char* name, int samples) {
+  std::mt19937_64 rng(14);
+  Tally t;
+  ikfast<A>(samples, rng, t);
+  expect_clean(name, t);
+  int dls = 0;
+  EXPECT_EQ(missing<A>(20, 40, rng, &dls), 0) << name;
+  std::printf("%s: %d converged DLS solutions, all among inverse()'s\n", name, dls);
+}
+
+TEST(IkClosedForm, Puma560) { run_robot<Puma>("puma560", 10000); }
+TEST(IkClosedForm, Ur5) { run_robot<Ur5>("ur5", 10000); }
+TEST(IkClosedForm, Rx90) { run_robot<Rx90>("rx90", 10000); }
+
+TEST(IkClosedForm, RandomSphericalWristArms) {
+  run_family<Pieper>("random spherical-wrist arms", 30, 300,
+                     [](auto& p, Randomize r) { kinegen::robots::ik_pieper::visit_params(p, r); });
+}
+TEST(IkClosedForm, RandomParallelAxesArms) {
+  run_family<Parallel>("random joints-2-4-parallel arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_parallel::visit_params(p, r);
+  });
+}
+
+// Every returned solution reproduces T, none is NaN, no two are the same.
+template <class A>
+int check_solutions(const double* T, std::vector<double>& sols) {
+  sols.assign(6 * A::max_solutions, 0.0);
+  const int n = A::inverse(T, sols.data());
+  EXPECT_LE(n, A::max_solutions);
+  for (int k = 0; k < n; ++k) {
+    double F[16];
+    for (int j = 0; j < 6; ++j) EXPECT_TRUE(std::isfinite(sols[6 * k + j]));
+    A::forward(sols.data() + 6 * k, F);
+    EXPECT_LE(pose_error(F, T), 1e-10) << "solution " << k;
+    for (int i = 0; i < k; ++i) {
+      double d = 0;
+      for (int j = 0; j < 6; ++j) d = std::max(d, wrapped(sols[6 * k + j] - sols[6 * i + j]));
+      EXPECT_GT(d, 1e-7) << "solutions " << i << " and " << k << " are the same";
+    }
+  }
+  return n;
+}
+
+// The documented rule at a wrist singularity: of two aligned axes the first is 0, the second
+// takes the whole turn.
+TEST(IkClosedForm, PumaWristSingularity) {
+  const double q[6] = {0.3, -0.5, 0.4, 0.7, 0.0, -0.2};
+  double T[16];
+  Puma::forward(q, T);
+  std::vector<double> sols;
+  const int n = check_solutions<Puma>(T, sols);
+  EXPECT_GE(n, 1);
+  int singular = 0;
+  for (int k = 0; k < n; ++k)
+    if (wrapped(sols[6 * k + 4]) < 1e-9) {
+      ++singular;
+      EXPECT_EQ(sols[6 * k + 3], 0.0);
+    }
+  EXPECT_GE(singular, 1);
+  const double rep[6] = {q[0], q[1], q[2], 0.0, 0.0, q[3] + q[5]};
+  EXPECT_TRUE(contains(sols.data(), n, rep, 1e-9));
+}
+
+TEST(IkClosedForm, Ur5WristSingularity) {
+  const double q[6] = {0.3, -0.9, 1.1, 0.4, 0.0, 0.6};
+  double T[16];
+  Ur5::forward(q, T);
+  std::vector<double> sols;
+  const int n = check_solutions<Ur5>(T, sols);
+  EXPECT_GE(n, 1);
+  int singular = 0;
+  for (int k = 0; k < n; ++k)
+    if (wrapped(sols[6 * k + 4]) < 1e-9) {
+      ++singular;
+      EXPECT_EQ(sols[6 * k + 5], 0.0);
+    }
+  EXPECT_GE(singular, 1);
+}
+
+// The elbow stretched out: the two elbow branches meet and are returned once; q is among them.
+TEST(IkClosedForm, Ur5StretchedElbow) {
+  const double q[6] = {0.3, -0.9, 0.0, 0.4, 0.8, 0.6};
+  double T[16];
+  Ur5::forward(q, T);
+  std::vector<double> sols;
+  const int n = check_solutions<Ur5>(T, sols);
+  EXPECT_TRUE(contains(sols.data(), n, q, 1e-6));
+}
+
+TEST(IkClosedForm, PumaStretchedElbowAndShoulder) {
+  // Elbow: a3 cos q3 = d4 sin q3 puts the wrist centre on the far circle (q3 = atan2(a3, d4)).
+  const double q3 = std::atan2(Puma::params.a3, Puma::params.d4);
+  const double q[6] = {0.2, 0.4, q3, 0.5, 0.9, -0.3};
+  double T[16];
+  Puma::forward(q, T);
+  std::vector<double> sols;
+  const int n = check_solutions<Puma>(T, sols);
+  EXPECT_TRUE(contains(sols.data(), n, q, 1e-6));
+}
+
+TEST(IkClosedForm, OutOfReachGivesNoSolution) {
+  double q[6] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}, T[16];
+  std::vector<double> sols(48);
+  Puma::forward(q, T);
+  T[12] += 5.0;
+  EXPECT_EQ(Puma::inverse(T, sols.data()), 0);
+  Ur5::forward(q, T);
+  T[14] += 5.0;
+  EXPECT_EQ(Ur5::inverse(T, sols.data()), 0);
+}
+
+// inverse<float>: solutions whose FK (in double) reproduces the pose to float accuracy.
+template <class A>
+void float_solves(const char* name) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  int total = 0;
+  for (int i = 0; i < 200; ++i) {
+    float qf[6], Tf[16], sols[6 * A::max_solutions];
+    for (float& x : qf) x = static_cast<float>(U(rng));
+    A::forward_s(qf, Tf);
+    const int n = A::inverse(Tf, sols);
+    total += n;
+    for (int k = 0; k < n; ++k) {
+      double qd[6], F[16], Td[16];
+      for (int j = 0; j < 6; ++j) qd[j] = sols[6 * k + j];
+      for (int j = 0; j < 16; ++j) Td[j] = Tf[j];
+      A::forward(qd, F);
+      EXPECT_LE(pose_error(F, Td), 1e-4) << name;
+    }
+  }
+  EXPECT_GT(total, 200) << name;
+}
+TEST(IkClosedForm, FloatPuma) { float_solves<Puma>("puma560"); }
+TEST(IkClosedForm, FloatUr5) { float_solves<Ur5>("ur5"); }
+
+}  // namespace
