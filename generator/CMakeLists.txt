@@ -39,8 +39,6 @@ add_library(kinegen_core STATIC
   codegen/code_builder.cpp
   codegen/emit_robot.cpp
   codegen/emit_inverse.cpp
-  codegen/inverse_kernel.cpp
-  codegen/inverse_solvers.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
   cli/watchdog.cpp

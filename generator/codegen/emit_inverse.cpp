@@ -8,9 +8,6 @@
 
 namespace kinegen {
 
-extern const char* const kInverseKernel;
-extern const char* const kInverseSolvers;
-
 namespace {
 
 // A polynomial in parameters and constant angles (no joint symbol: the geometry is at q = 0) as
@@ -85,12 +82,12 @@ InverseCode emit_inverse(const Analysis& a) {
   std::string temps;
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
-  const std::string solve = m.family == IkMethod::Family::SphericalWrist
-                                ? "ik_detail::solve_spherical(P, " +
-                                      std::to_string(m.position_rank) + ", " +
-                                      (m.first_row_zero ? "true" : "false") + ", col)"
-                                : std::string("ik_detail::solve_parallel(P, col)");
-  std::string s = std::string(kInverseKernel) + kInverseSolvers;
+  const std::string solve =
+      m.family == IkMethod::Family::SphericalWrist
+          ? "inverse_spherical_wrist(h, o, M, T, fk, jac, " + std::to_string(m.position_rank) +
+                ", " + (m.first_row_zero ? "true" : "false") + ", max_ik_solutions, q)"
+          : std::string("inverse_parallel_axes(h, o, M, T, fk, jac, max_ik_solutions, q)");
+  std::string s;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
   s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";
   s +=
@@ -107,22 +104,11 @@ InverseCode emit_inverse(const Analysis& a) {
       "// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).\n";
   s += "template <class S>\nint inverse(const S* T, const Params& p, S* q) {\n";
   s += temps + h + o + M;
-  s += "  ik_detail::Problem<S> P;\n"
-       "  for (int k = 0; k < 6; ++k) {\n"
-       "    P.h[k] = ik_detail::v3<S>(h[k]);\n"
-       "    P.o[k] = ik_detail::v3<S>(o[k]);\n"
-       "  }\n"
-       "  S Ms[16];\n"
-       "  for (int k = 0; k < 16; ++k) Ms[k] = S(M[k]);\n"
-       "  P.T = ik_detail::pose_of(T);\n"
-       "  P.M = ik_detail::pose_of<S>(Ms);\n"
-       "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
+  s += "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
        "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
-       "  ik_detail::Collector<S, decltype(fk), decltype(jac)> col{T, fk, jac, q, 0, "
-       "max_ik_solutions};\n"
-       "  return " +
+       "  return kinegen::runtime::" +
        solve + ";\n}\n\n";
-  return {"#include <complex>\n#include <limits>\n", s};
+  return {"#include <kinegen/runtime/ik_closed_form.hpp>\n", s};
 }
 
 }  // namespace kinegen

@@ -1,3 +1,4 @@
+#include "ik/ik_method.hpp"
 #include "report/json_writer.hpp"
 #include "report/report.hpp"
 #include "report/solution_text.hpp"
@@ -311,6 +312,15 @@ std::string render_json(const Analysis& a, const ReportOptions& opt) {
     w.end_array();
   }
   w.end_array();
+  {
+    const IkMethod ik = derive_ik(*a.ring, a.chain, a.model);
+    w.key("inverse_kinematics").begin_object();
+    w.key("method").value(ik.family == IkMethod::Family::None ? std::string("none") : ik.method);
+    w.key("family").value(to_string(ik.family));
+    w.key("max_solutions").value(ik.max_solutions);
+    if (ik.family == IkMethod::Family::None) w.key("reason").value(ik.reason);
+    w.end_object();
+  }
   w.end_object();
   return w.str();
 }

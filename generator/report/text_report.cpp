@@ -1,6 +1,7 @@
 // Text and Markdown reports: the same content, two layouts.
 #include <algorithm>
 
+#include "ik/ik_method.hpp"
 #include "report/report.hpp"
 #include "report/solution_text.hpp"
 #include "report/text_layout.hpp"
@@ -186,6 +187,17 @@ std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
                                            "times wrist singularities (J22)"
                                          : "det J11 * det J22 equals det J here")
             : "det J11 * det J22 is not det J here (J is not block triangular about this point)");
+  }
+  {
+    const IkMethod ik = derive_ik(*a.ring, a.chain, a.model);
+    o.heading("Inverse kinematics");
+    o.line(ik.family == IkMethod::Family::None
+               ? "no closed form: " + ik.reason + "."
+               : std::string("closed form (") + to_string(ik.family) + "), at most " +
+                     std::to_string(ik.max_solutions) +
+                     " solutions; `kinegen generate` emits "
+                     "inverse(): " +
+                     ik.method + ".");
   }
   if (a.rank_drop) {
     const RankAnalysis& r = *a.rank_drop;
