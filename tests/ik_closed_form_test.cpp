@@ -31,7 +31,7 @@ constexpr double kPi = 3.14159265358979323846;
 #define KINEGEN_IK_ARM(TYPE, NS)                                                          \
   struct TYPE {                                                                           \
     static inline kinegen::robots::NS::Params params{};                                   \
-    static constexpr int dof = 6;                                                         \
+    [[maybe_unused]] static constexpr int dof = 6;                                        \
     static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions;           \
     static kinegen::runtime::DhTable table() { return kinegen::robots::NS::spec::table; } \
     static void forward(const double* q, double* t) {                                     \

@@ -31,3 +31,12 @@ foreach(arm ik_pieper ik_parallel)
 endforeach()
 kinegen_ik_test(ik_closed_form_test)
 target_link_libraries(ik_closed_form_test PRIVATE ik_pieper_kin ik_parallel_kin)
+# The same test (inverse<double> and inverse<float>) under clang++ with -Wpedantic -Werror.
+if(KINEGEN_CLANGXX)
+  add_test(NAME ik_closed_form_compiles_with_clang
+    COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+            -I${PROJECT_SOURCE_DIR}/generated -I${PROJECT_SOURCE_DIR}/runtime/include
+            -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_pieper
+            -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_parallel
+            -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_closed_form_test.cpp)
+endif()

@@ -531,8 +531,8 @@ inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
 namespace kinegen::runtime {
 
 // The problem of one generated inverse(): axes h and points o of the six joints at q = 0 and the
-// tool pose M at q = 0 (base frame, column-major), the target T, forward() and jacobian().
-template <class S, class Fk, class Jac>
+// tool pose M at q = 0 (base frame, column-major), and the target T.
+template <class S>
 ik_detail::Problem<S> ik_problem(const double (*h)[3], const double (*o)[3], const double* M,
                                  const S* T) {
   ik_detail::Problem<S> P;
@@ -551,7 +551,7 @@ ik_detail::Problem<S> ik_problem(const double (*h)[3], const double (*o)[3], con
 template <class S, class Fk, class Jac>
 int inverse_spherical_wrist(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
                             Fk fk, Jac jac, int rank, bool first_row_zero, int capacity, S* q) {
-  const ik_detail::Problem<S> P = ik_problem<S, Fk, Jac>(h, o, M, T);
+  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
   ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity};
   return ik_detail::solve_spherical(P, rank, first_row_zero, col);
 }
@@ -560,7 +560,7 @@ int inverse_spherical_wrist(const double (*h)[3], const double (*o)[3], const do
 template <class S, class Fk, class Jac>
 int inverse_parallel_axes(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
                           Fk fk, Jac jac, int capacity, S* q) {
-  const ik_detail::Problem<S> P = ik_problem<S, Fk, Jac>(h, o, M, T);
+  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
   ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity};
   return ik_detail::solve_parallel(P, col);
 }

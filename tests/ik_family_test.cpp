@@ -1,0 +1,97 @@
+// The IK family each arm gets, decided exactly from its model: the robots/ arms and the IK test
+// arms, and arms built to sit just off a family (an offset that breaks the wrist's common point,
+// a twist that breaks the parallel axes), which must get no closed form and say why.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "ik/ik_method.hpp"
+#include "spec/dh_model.hpp"
+#include "spec/spec_parser.hpp"
+#include "symbolic/chain.hpp"
+
+namespace kinegen {
+namespace {
+
+IkMethod family_of_model(const ArmModel& model) {
+  Ring ring(model);
+  const Chain chain = lower_to_chain(model, ring);
+  return derive_ik(ring, chain, model);
+}
+IkMethod family_of_file(const std::string& path) {
+  return family_of_model(dh_arm_model(parse_robot_spec_file(path)));
+}
+IkMethod family_of_text(const std::string& text) {
+  return family_of_model(dh_arm_model(parse_robot_spec_text(text, "test.yaml")));
+}
+
+TEST(IkFamily, RobotsDirectory) {
+  const std::string dir = KINEGEN_ROBOTS_DIR;
+  using F = IkMethod::Family;
+  const struct {
+    const char* robot;
+    F family;
+    int rank;
+  } cases[] = {{"puma560", F::SphericalWrist, 1},
+               {"rx90", F::SphericalWrist, 1},
+               {"ur5", F::ParallelAxes, 0},
+               {"stanford", F::None, 0},
+               {"iiwa7", F::None, 0},
+               {"scara", F::None, 0},
+               {"planar3r", F::None, 0},
+               {"seed_rrrrrr", F::None, 0}};
+  for (const auto& c : cases) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const IkMethod m = family_of_file(dir + "/" + c.robot + ".yaml");
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(m.family, c.family) << c.robot << ": " << m.reason;
+    EXPECT_EQ(m.position_rank, c.rank) << c.robot;
+    EXPECT_EQ(m.family == F::None, !m.reason.empty()) << c.robot;
+    EXPECT_EQ(m.max_solutions, m.family == F::None ? 0 : 8) << c.robot;
+    EXPECT_LT(s, 1.0) << c.robot << ": the IK derivation took " << s << " s";
+  }
+}
+
+TEST(IkFamily, TestArms) {
+  const std::string dir = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/";
+  const IkMethod p = family_of_file(dir + "ik_pieper.yaml");
+  EXPECT_EQ(p.family, IkMethod::Family::SphericalWrist);
+  EXPECT_EQ(p.position_rank, 2);  // axes 1 and 2 skew: the quartic case
+  EXPECT_EQ(family_of_file(dir + "ik_parallel.yaml").family, IkMethod::Family::ParallelAxes);
+}
+
+const char* kWrist = R"(name: w
+convention: standard
+parameters: {a2: 0.4, d4: 0.4}
+joints:
+  - {type: revolute, a: 0, alpha: 90deg, d: 0}
+  - {type: revolute, a: a2, alpha: 0, d: 0}
+  - {type: revolute, a: 0, alpha: 90deg, d: 0}
+  - {type: revolute, a: 0, alpha: -90deg, d: d4}
+  - {type: revolute, a: A5, alpha: 90deg, d: 0}
+  - {type: revolute, a: 0, alpha: 0, d: 0.1}
+task_rows: [vx, vy, vz, wx, wy, wz]
+)";
+
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+TEST(IkFamily, JustOffTheFamily) {
+  const IkMethod on = family_of_text(with(kWrist, "A5", "0"));
+  EXPECT_EQ(on.family, IkMethod::Family::SphericalWrist);
+  EXPECT_EQ(on.position_rank, 1);
+  EXPECT_FALSE(on.first_row_zero);  // joints 1 and 2 meet
+  // a5 != 0: axes 5 and 6 no longer meet axis 4's point.
+  const IkMethod off = family_of_text(with(kWrist, "A5", "0.01"));
+  EXPECT_EQ(off.family, IkMethod::Family::None);
+  EXPECT_NE(off.reason.find("no spherical wrist"), std::string::npos) << off.reason;
+  // A parameter offset is off the family for every value but 0, so the exact test says no too.
+  const IkMethod param = family_of_text(
+      with(with(kWrist, "A5", "a5"), "{a2: 0.4, d4: 0.4}", "{a2: 0.4, d4: 0.4, a5: 0}"));
+  EXPECT_EQ(param.family, IkMethod::Family::None);
+}
+
+}  // namespace
+}  // namespace kinegen
