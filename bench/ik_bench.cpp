@@ -205,6 +205,27 @@ void register_robot() {
   })->Unit(benchmark::kMicrosecond);
 }
 
+// The generated closed-form inverse() (every solution) on the same targets.
+template <class R, class Inverse>
+void register_analytic(Inverse inverse) {
+  const std::string name(R::name);
+  benchmark::RegisterBenchmark(("ik/kinegen_analytic/" + name).c_str(), [inverse](
+                                                                            benchmark::State& s) {
+    const std::vector<Problem> ps = problems<R>(1024);
+    double q[8 * 6];
+    std::size_t i = 0;
+    double solutions = 0, calls = 0;
+    for (auto _ : s) {
+      const int k = inverse(ps[i].target.data(), q);
+      benchmark::DoNotOptimize(q);
+      solutions += k;
+      calls += 1;
+      i = (i + 1) % ps.size();
+    }
+    s.counters["solutions"] = calls > 0 ? solutions / calls : 0.0;
+  })->Unit(benchmark::kMicrosecond);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -241,6 +262,15 @@ int main(int argc, char** argv) {
   register_robot<Rx90>();
   register_robot<Stanford>();
   register_robot<Iiwa7>();
+  namespace puma = kinegen::robots::puma560;
+  namespace ur5 = kinegen::robots::ur5;
+  namespace rx90 = kinegen::robots::rx90;
+  register_analytic<Puma560>(
+      [](const double* T, double* q) { return puma::inverse(T, puma::Params{}, q); });
+  register_analytic<Ur5>(
+      [](const double* T, double* q) { return ur5::inverse(T, ur5::Params{}, q); });
+  register_analytic<Rx90>(
+      [](const double* T, double* q) { return rx90::inverse(T, rx90::Params{}, q); });
   int bargc = static_cast<int>(rest.size());
   benchmark::Initialize(&bargc, rest.data());
   benchmark::RunSpecifiedBenchmarks();

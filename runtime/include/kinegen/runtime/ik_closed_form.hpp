@@ -51,6 +51,22 @@ inline V3<S> rot(const V3<S>& h, S t, const V3<S>& v) {
   const S c = cos(t), s = sin(t);
   return v * c + cross(h, v) * s + h * (dot(h, v) * (S(1) - c));
 }
+// A rotation about the unit vector h by t with its cos and sin computed once, for repeated use.
+template <class S>
+struct Turn {
+  V3<S> h;
+  S c, s;
+  Turn(const V3<S>& axis, S t) : h(axis) {
+    using std::cos;
+    using std::sin;
+    c = cos(t);
+    s = sin(t);
+  }
+  V3<S> operator()(const V3<S>& v) const {
+    return v * c + cross(h, v) * s + h * (dot(h, v) * (S(1) - c));
+  }
+};
+
 // Rotation about the line (o, h) by t.
 template <class S>
 inline V3<S> rot_about(const V3<S>& o, const V3<S>& h, S t, const V3<S>& x) {
@@ -337,6 +353,16 @@ inline S polish(const S* T, Fk& fk, Jac& jac, S* x, S err) {
   return better;
 }
 
+// An angle to [-pi, pi]: one fold where |a| <= 3 pi (every candidate angle is a sum of at most
+// two atan2/acos values and a third), std::remainder beyond.
+template <class S>
+inline S wrap(S a) {
+  using std::remainder;
+  const S pi = S(3.141592653589793238462643383279502884), two_pi = S(2) * pi;
+  if (!(a >= S(-3) * pi && a <= S(3) * pi)) return remainder(a, two_pi);
+  return a > pi ? a - two_pi : (a < -pi ? a + two_pi : a);
+}
+
 // Collects candidate solutions: each wrapped to [-pi, pi], polished once, kept only if its
 // forward kinematics reproduces the target pose, and only once.
 template <class S, class Fk, class Jac>
@@ -348,22 +374,20 @@ struct Collector {
   int n = 0, capacity = 0;
   void add(const S* c) {
     using std::fabs;
-    using std::remainder;
     using std::sqrt;
     S x[6], F[16];
-    const S two_pi = S(6.283185307179586476925286766559);
-    for (int k = 0; k < 6; ++k) x[k] = remainder(c[k], two_pi);
+    for (int k = 0; k < 6; ++k) x[k] = wrap(c[k]);
     for (int k = 0; k < 6; ++k)
       if (!(fabs(x[k]) <= S(4))) return;  // NaN
     S err = pose_residual(T, fk, x, F);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
     if (err > S(16) * eps<S>()) err = polish(T, fk, jac, x, err);
     if (!(err <= S(1e5) * eps<S>())) return;
-    for (int k = 0; k < 6; ++k) x[k] = remainder(x[k], two_pi);
+    for (int k = 0; k < 6; ++k) x[k] = wrap(x[k]);
     for (int i = 0; i < n; ++i) {
       S d = S(0);
       for (int k = 0; k < 6; ++k) {
-        const S e = fabs(remainder(q[6 * i + k] - x[k], two_pi));
+        const S e = fabs(wrap(q[6 * i + k] - x[k]));
         d = e > d ? e : d;
       }
       if (d <= S(10) * sqrt(eps<S>())) return;
@@ -425,9 +449,8 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
     const V3<S> y = o[1] + rot(h[1], q1, w);
     const S q0 = sp1(h[0], y - o[0], pw - o[0]);
     const S first[3] = {q0, q1, q2};
-    auto to_wrist = [&](const V3<S>& v) {
-      return rot(h[2], -q2, rot(h[1], -q1, rot(h[0], -q0, P.Gr(v))));
-    };
+    const Turn<S> u0(h[0], -q0), u1(h[1], -q1), u2(h[2], -q2);
+    auto to_wrist = [&](const V3<S>& v) { return u2(u1(u0(P.Gr(v)))); };
     auto out = [&](const S* x) { col.add(x); };
     solve_wrist(P, to_wrist, first, out);
   };
@@ -498,14 +521,13 @@ inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
       // R(h5, q5) (G^T R(h0, q0) hh) = R(h4, -q4) hh
       const S q5 = sp1(h[5], P.Gr_t(rot(h[0], q0, hh)), rot(h[4], -q4, hh));
       // Y = E0^-1 G E5^-1 E4^-1: the motion of joints 2-4.
+      const Turn<S> u0(h[0], -q0), u4(h[4], -q4), u5(h[5], -q5);
       auto Y = [&](const V3<S>& x) {
-        const V3<S> x1 = rot_about(o[4], h[4], -q4, x);
-        const V3<S> x2 = rot_about(o[5], h[5], -q5, x1);
-        return rot_about(o[0], h[0], -q0, P.G(x2));
+        const V3<S> x1 = o[4] + u4(x - o[4]);
+        const V3<S> x2 = o[5] + u5(x1 - o[5]);
+        return o[0] + u0(P.G(x2) - o[0]);
       };
-      auto Yr = [&](const V3<S>& v) {
-        return rot(h[0], -q0, P.Gr(rot(h[5], -q5, rot(h[4], -q4, v))));
-      };
+      auto Yr = [&](const V3<S>& v) { return u0(P.Gr(u5(u4(v)))); };
       const V3<S> n = normal_to(hh);
       const S total = sp1(hh, n, Yr(n));
       const V3<S> target3 = Y(o[3]) - o[1];
