@@ -199,7 +199,7 @@ void run_robot(const char* name, int samples) {
   ikfast<A>(samples, rng, t);
   expect_clean(name, t);
   int dls = 0;
-  EXPECT_EQ(missing<A>(20, 40, rng, &dls), 0) << name;
+  EXPECT_EQ(missing<A>(200, 30, rng, &dls), 0) << name;
   std::printf("%s: %d converged DLS solutions, all among inverse()'s\n", name, dls);
 }
 
@@ -283,7 +283,7 @@ TEST(IkClosedForm, Ur5StretchedElbow) {
   EXPECT_TRUE(contains(sols.data(), n, q, 1e-6));
 }
 
-TEST(IkClosedForm, PumaStretchedElbowAndShoulder) {
+TEST(IkClosedForm, PumaStretchedElbow) {
   // Elbow: a3 cos q3 = d4 sin q3 puts the wrist centre on the far circle (q3 = atan2(a3, d4)).
   const double q3 = std::atan2(Puma::params.a3, Puma::params.d4);
   const double q[6] = {0.2, 0.4, q3, 0.5, 0.9, -0.3};
