@@ -55,6 +55,25 @@ class ParamLowering {
   CodeBuilder& b_;
 };
 
+// Text as // comment lines of at most 100 columns, broken at spaces.
+std::string comment_lines(const std::string& text) {
+  std::string out, line;
+  size_t i = 0;
+  while (i < text.size()) {
+    size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    const std::string word = text.substr(i, j - i);
+    if (!line.empty() && line.size() + 1 + word.size() > 97) {
+      out += "// " + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    i = j + 1;
+  }
+  if (!line.empty()) out += "// " + line + "\n";
+  return out;
+}
+
 }  // namespace
 
 InverseCode emit_inverse(const Analysis& a) {
@@ -91,8 +110,8 @@ InverseCode emit_inverse(const Analysis& a) {
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
   s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";
   s +=
-      "// Every joint solution q of forward(q, p) = T, in closed form (" + m.method +
-      ").\n"
+      "// Every joint solution q of forward(q, p) = T, in closed form.\n" +
+      comment_lines("Method: " + m.method + ".") +
       "// T: a pose in forward()'s layout (16 values, column-major). q: room for max_ik_solutions\n"
       "// * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns "
       "the\n"

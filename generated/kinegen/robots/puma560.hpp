@@ -982,7 +982,9 @@ S det_jacobian(const S* q, const Params& p) {
 // An upper bound of the number of solutions inverse() returns.
 inline constexpr int max_ik_solutions = 8;
 
-// Every joint solution q of forward(q, p) = T, in closed form (spherical wrist at joints 4-6 (wrist centre decoupling); position: joints 1 and 2 meet: joint 3 from the distance, joint 2 from the height; orientation: two wrist solutions).
+// Every joint solution q of forward(q, p) = T, in closed form.
+// Method: spherical wrist at joints 4-6 (wrist centre decoupling); position: joints 1 and 2 meet:
+// joint 3 from the distance, joint 2 from the height; orientation: two wrist solutions.
 // T: a pose in forward()'s layout (16 values, column-major). q: room for max_ik_solutions
 // * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
 // number of solutions: 0 where T is out of reach (never NaN). Each solution is checked

@@ -1078,7 +1078,10 @@ S det_jacobian(const S* q, const Params& p) {
 // An upper bound of the number of solutions inverse() returns.
 inline constexpr int max_ik_solutions = 8;
 
-// Every joint solution q of forward(q, p) = T, in closed form (joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting point, joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 and joint 4 from the sum).
+// Every joint solution q of forward(q, p) = T, in closed form.
+// Method: joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting point,
+// joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 and joint 4 from the
+// sum.
 // T: a pose in forward()'s layout (16 values, column-major). q: room for max_ik_solutions
 // * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
 // number of solutions: 0 where T is out of reach (never NaN). Each solution is checked
