@@ -19,6 +19,7 @@
 #include <kinegen/robots/ur5.hpp>
 #include <kinegen/robots/ur5_spec.hpp>
 #include <kinegen/runtime/ik.hpp>
+#include <kinegen/runtime/ik_select.hpp>
 #include <random>
 #include <vector>
 
@@ -329,5 +330,45 @@ void float_solves(const char* name) {
 }
 TEST(IkClosedForm, FloatPuma) { float_solves<Puma>("puma560"); }
 TEST(IkClosedForm, FloatUr5) { float_solves<Ur5>("ur5"); }
+
+}  // namespace
+
+namespace {
+
+// The runtime's choice among inverse()'s solutions: nearest to a reference within limits +-2 pi
+// (each pose reached by two angles per joint), the 2 pi shift chosen per joint; and nothing where
+// the limits exclude every solution.
+TEST(IkClosedForm, NearestSolutionWithinLimits) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> U(-2 * kPi, 2 * kPi), noise(-0.05, 0.05);
+  const rt::JointLimits limits(6, {-2 * kPi, 2 * kPi});
+  int regular = 0;
+  for (int i = 0; i < 500; ++i) {
+    double q[6], ref[6], T[16], J[36];
+    for (int j = 0; j < 6; ++j) {
+      q[j] = U(rng);
+      ref[j] = q[j] + noise(rng);
+    }
+    Ur5::forward(q, T);
+    Ur5::jacobian(q, J);
+    if (sigma_min(J) < 1e-3) continue;
+    ++regular;
+    double sols[6 * Ur5::max_solutions];
+    const int n = Ur5::inverse(T, sols);
+    const rt::SelectedSolution s = rt::nearest_solution(sols, n, 6, ref, limits);
+    ASSERT_GE(s.index, 0);
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(s.q[j], q[j], 1e-9) << "joint " << j;
+      EXPECT_LE(std::fabs(s.q[j]), 2 * kPi);
+    }
+  }
+  EXPECT_GT(regular, 400);
+  double q[6] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}, T[16], sols[6 * Ur5::max_solutions];
+  Ur5::forward(q, T);
+  const int n = Ur5::inverse(T, sols);
+  rt::JointLimits narrow(6, {-kPi, kPi});
+  narrow[0] = {1.0, 1.1};  // no solution has joint 1 there
+  EXPECT_EQ(rt::nearest_solution(sols, n, 6, q, narrow).index, -1);
+}
 
 }  // namespace
