@@ -16,6 +16,8 @@
 #include <kinegen/robots/puma560_spec.hpp>
 #include <kinegen/robots/rx90.hpp>
 #include <kinegen/robots/rx90_spec.hpp>
+#include <kinegen/robots/stanford.hpp>
+#include <kinegen/robots/stanford_spec.hpp>
 #include <kinegen/robots/ur5.hpp>
 #include <kinegen/robots/ur5_spec.hpp>
 #include <kinegen/runtime/ik.hpp>
@@ -29,34 +31,36 @@ namespace rt = kinegen::runtime;
 constexpr double kPi = 3.14159265358979323846;
 
 // One arm of a generated namespace with its Params held statically (the DLS solver takes a type).
-#define KINEGEN_IK_ARM(TYPE, NS)                                                          \
-  struct TYPE {                                                                           \
-    static inline kinegen::robots::NS::Params params{};                                   \
-    [[maybe_unused]] static constexpr int dof = 6;                                        \
-    static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions;           \
-    static kinegen::runtime::DhTable table() { return kinegen::robots::NS::spec::table; } \
-    static void forward(const double* q, double* t) {                                     \
-      kinegen::robots::NS::forward(q, params, t);                                         \
-    }                                                                                     \
-    static void jacobian(const double* q, double* j) {                                    \
-      kinegen::robots::NS::jacobian(q, params, j);                                        \
-    }                                                                                     \
-    template <class S>                                                                    \
-    static int inverse(const S* t, S* q) {                                                \
-      return kinegen::robots::NS::inverse(t, params, q);                                  \
-    }                                                                                     \
-    template <class S>                                                                    \
-    static void forward_s(const S* q, S* t) {                                             \
-      kinegen::robots::NS::forward(q, params, t);                                         \
-    }                                                                                     \
-    static kinegen::runtime::JointLimits limits() { return {}; }                          \
-    static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }                    \
+#define KINEGEN_IK_ARM(TYPE, NS, PRISMATIC)                                                    \
+  struct TYPE {                                                                                \
+    static inline kinegen::robots::NS::Params params{};                                        \
+    [[maybe_unused]] static constexpr int dof = 6;                                             \
+    static constexpr int prismatic = PRISMATIC; /* a length joint: not compared modulo 2 pi */ \
+    static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions;                \
+    static kinegen::runtime::DhTable table() { return kinegen::robots::NS::spec::table; }      \
+    static void forward(const double* q, double* t) {                                          \
+      kinegen::robots::NS::forward(q, params, t);                                              \
+    }                                                                                          \
+    static void jacobian(const double* q, double* j) {                                         \
+      kinegen::robots::NS::jacobian(q, params, j);                                             \
+    }                                                                                          \
+    template <class S>                                                                         \
+    static int inverse(const S* t, S* q) {                                                     \
+      return kinegen::robots::NS::inverse(t, params, q);                                       \
+    }                                                                                          \
+    template <class S>                                                                         \
+    static void forward_s(const S* q, S* t) {                                                  \
+      kinegen::robots::NS::forward(q, params, t);                                              \
+    }                                                                                          \
+    static kinegen::runtime::JointLimits limits() { return {}; }                               \
+    static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }                         \
   };
-KINEGEN_IK_ARM(Puma, puma560)
-KINEGEN_IK_ARM(Ur5, ur5)
-KINEGEN_IK_ARM(Rx90, rx90)
-KINEGEN_IK_ARM(Pieper, ik_pieper)
-KINEGEN_IK_ARM(Parallel, ik_parallel)
+KINEGEN_IK_ARM(Puma, puma560, -1)
+KINEGEN_IK_ARM(Ur5, ur5, -1)
+KINEGEN_IK_ARM(Rx90, rx90, -1)
+KINEGEN_IK_ARM(Pieper, ik_pieper, -1)
+KINEGEN_IK_ARM(Parallel, ik_parallel, -1)
+KINEGEN_IK_ARM(Stanford, stanford, 2)
 #undef KINEGEN_IK_ARM
 
 double wrapped(double a) { return std::fabs(std::remainder(a, 2 * kPi)); }
@@ -73,10 +77,12 @@ double sigma_min(const double* J) {
   return Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(m).singularValues()(5);
 }
 
-bool contains(const double* sols, int n, const double* q, double tol) {
+bool contains(const double* sols, int n, const double* q, double tol, int prismatic = -1) {
   for (int k = 0; k < n; ++k) {
     double d = 0;
-    for (int j = 0; j < 6; ++j) d = std::max(d, wrapped(sols[6 * k + j] - q[j]));
+    for (int j = 0; j < 6; ++j)
+      d = std::max(
+          d, j == prismatic ? std::fabs(sols[6 * k + j] - q[j]) : wrapped(sols[6 * k + j] - q[j]));
     if (d <= tol) return true;
   }
   return false;
@@ -97,6 +103,7 @@ void ikfast(int samples, std::mt19937_64& rng, Tally& t) {
     double q[6], T[16], J[36], F[16];
     std::vector<double> sols(6 * A::max_solutions + 6);
     for (double& x : q) x = U(rng);
+    if (A::prismatic >= 0) q[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
     A::forward(q, T);
     A::jacobian(q, J);
     const int n = A::inverse(T, sols.data());
@@ -110,7 +117,7 @@ void ikfast(int samples, std::mt19937_64& rng, Tally& t) {
       t.worst_pose = std::max(t.worst_pose, e);
       if (!(e <= 1e-10)) ++t.wrong;
     }
-    const bool ok = contains(sols.data(), n, q, 1e-9);
+    const bool ok = contains(sols.data(), n, q, 1e-9, A::prismatic);
     if (sigma_min(J) < 1e-6) {
       ++t.near_singular;
       if (!ok) ++t.near_singular_missed;
@@ -147,6 +154,7 @@ int missing(int poses, int starts, std::mt19937_64& rng, int* dls_total = nullpt
   for (int i = 0; i < poses; ++i) {
     double q[6], T[16], J[36];
     for (double& x : q) x = U(rng);
+    if (A::prismatic >= 0) q[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
     A::forward(q, T);
     A::jacobian(q, J);
     if (sigma_min(J) < 1e-4) continue;
@@ -158,7 +166,7 @@ int missing(int poses, int starts, std::mt19937_64& rng, int* dls_total = nullpt
       const rt::IkResult r = dls.solve(T, start);
       if (r.status != rt::IkStatus::converged) continue;
       if (dls_total) ++*dls_total;
-      if (!contains(sols.data(), n, r.q.data(), 1e-6)) ++missed;
+      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::prismatic)) ++missed;
     }
   }
   return missed;
@@ -207,6 +215,8 @@ void run_robot(const char* name, int samples) {
 TEST(IkClosedForm, Puma560) { run_robot<Puma>("puma560", 10000); }
 TEST(IkClosedForm, Ur5) { run_robot<Ur5>("ur5", 10000); }
 TEST(IkClosedForm, Rx90) { run_robot<Rx90>("rx90", 10000); }
+// Joint 3 prismatic (stroke 0.1..1 m sampled; inverse() returns the reflected stroke too).
+TEST(IkClosedForm, Stanford) { run_robot<Stanford>("stanford", 10000); }
 
 TEST(IkClosedForm, RandomSphericalWristArms) {
   run_family<Pieper>("random spherical-wrist arms", 30, 300,

@@ -35,7 +35,7 @@ TEST(IkFamily, RobotsDirectory) {
   } cases[] = {{"puma560", F::SphericalWrist, 1},
                {"rx90", F::SphericalWrist, 1},
                {"ur5", F::ParallelAxes, 0},
-               {"stanford", F::None, 0},
+               {"stanford", F::SphericalWrist, 1},
                {"iiwa7", F::None, 0},
                {"scara", F::None, 0},
                {"planar3r", F::None, 0},
@@ -58,6 +58,7 @@ TEST(IkFamily, TestArms) {
   EXPECT_EQ(p.family, IkMethod::Family::SphericalWrist);
   EXPECT_EQ(p.position_rank, 2);  // axes 1 and 2 skew: the quartic case
   EXPECT_EQ(family_of_file(dir + "ik_parallel.yaml").family, IkMethod::Family::ParallelAxes);
+  EXPECT_TRUE(family_of_file(std::string(KINEGEN_ROBOTS_DIR) + "/stanford.yaml").prismatic_third);
 }
 
 const char* kWrist = R"(name: w

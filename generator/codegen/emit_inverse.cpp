@@ -102,7 +102,10 @@ InverseCode emit_inverse(const Analysis& a) {
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
-      m.family == IkMethod::Family::SphericalWrist
+      m.prismatic_third
+          ? std::string(
+                "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, max_ik_solutions, q)")
+      : m.family == IkMethod::Family::SphericalWrist
           ? "inverse_spherical_wrist(h, o, M, T, fk, jac, " + std::to_string(m.position_rank) +
                 ", " + (m.first_row_zero ? "true" : "false") + ", max_ik_solutions, q)"
           : std::string("inverse_parallel_axes(h, o, M, T, fk, jac, max_ik_solutions, q)");

@@ -92,8 +92,9 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
                std::to_string(model.task_rows.size()) + " task rows)";
     return m;
   }
+  const bool third_prismatic = chain.prismatic(2);
   for (int j = 0; j < 6; ++j)
-    if (chain.prismatic(j)) {
+    if (chain.prismatic(j) && j != 2) {
       m.reason = "joint " + std::to_string(j + 1) +
                  " is prismatic; closed forms are derived for six revolute joints";
       return m;
@@ -106,6 +107,23 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
   // keeps the point, so axes that meet in one point at q = 0 meet in one point everywhere.
   const bool wrist_end =
       g.meet(o[3], h[3], o[4], h[4]) && g.through_meeting_point(o[3], h[3], o[4], h[4], o[5], h[5]);
+  if (third_prismatic) {
+    if (!wrist_end || !g.meet(o[0], h[0], o[1], h[1])) {
+      m.reason =
+          "joint 3 is prismatic; a closed form is derived for it only with a spherical wrist at "
+          "joints 4-6 and the axes of joints 1 and 2 meeting";
+      return m;
+    }
+    m.family = IkMethod::Family::SphericalWrist;
+    m.prismatic_third = true;
+    m.position_rank = 1;
+    m.max_solutions = 8;
+    m.method =
+        "spherical wrist at joints 4-6 (wrist centre decoupling), joint 3 prismatic: joint 3 from "
+        "the distance to the meeting point of axes 1 and 2 (a quadratic), joint 2 from the "
+        "height, joint 1; orientation: two wrist solutions";
+    return m;
+  }
   if (wrist_end) {
     const Vec d = g.sub(o[1], o[0]);
     const Vec g1p = g.sub(h[0], g.scale(h[1], g.dot(h[1], h[0])));

@@ -27,6 +27,9 @@ struct IkMethod {
   // 1's axis is parallel to joint 2's (the height alone then fixes joint 3).
   int position_rank = 0;
   bool first_row_zero = false;
+  // Spherical wrist with joint 3 prismatic and the axes of joints 1 and 2 meeting (the Stanford
+  // arm): the distance from their meeting point fixes joint 3 (a quadratic), the height joint 2.
+  bool prismatic_third = false;
   IkGeometry geometry;
 };
 

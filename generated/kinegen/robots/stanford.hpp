@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <kinegen/runtime/ik_closed_form.hpp>
 
 namespace kinegen::robots::stanford {
 
@@ -814,6 +815,32 @@ S det_jacobian(const S* q, const Params& p) {
   const S t1 = q[2] * t0;
   const S t2 = s5 * t1;
   return t2;
+}
+
+
+// An upper bound of the number of solutions inverse() returns.
+inline constexpr int max_ik_solutions = 8;
+
+// Every joint solution q of forward(q, p) = T, in closed form.
+// Method: spherical wrist at joints 4-6 (wrist centre decoupling), joint 3 prismatic: joint 3 from
+// the distance to the meeting point of axes 1 and 2 (a quadratic), joint 2 from the height, joint
+// 1; orientation: two wrist solutions.
+// T: a pose in forward()'s layout (16 values, column-major). q: room for max_ik_solutions
+// * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
+// number of solutions: 0 where T is out of reach (never NaN). Each solution is checked
+// against forward() and returned once (two branches that meet give one solution).
+// Singular poses with a continuum of solutions give representatives: where two joint
+// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0
+// and the second takes the whole turn; where a point to be turned lies on the axis
+// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).
+template <class S>
+int inverse(const S* T, const Params& p, S* q) {
+  const double h[6][3] = {{0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, {0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+  const double o[6][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, p.d2, 0.0}, {0.0, p.d2, 0.0}, {0.0, p.d2, 0.0}, {0.0, p.d2, 0.0}};
+  const double M[16] = {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, p.d2, p.d6, 1.0};
+  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };
+  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };
+  return kinegen::runtime::inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, max_ik_solutions, q);
 }
 
 }  // namespace kinegen::robots::stanford

@@ -372,22 +372,23 @@ struct Collector {
   Jac& jac;
   S* q;
   int n = 0, capacity = 0;
+  int prismatic = -1;  // a joint whose value is a length: neither wrapped nor bounded
   void add(const S* c) {
     using std::fabs;
     using std::sqrt;
     S x[6], F[16];
-    for (int k = 0; k < 6; ++k) x[k] = wrap(c[k]);
+    for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? c[k] : wrap(c[k]);
     for (int k = 0; k < 6; ++k)
-      if (!(fabs(x[k]) <= S(4))) return;  // NaN
+      if (!(fabs(x[k]) <= (k == prismatic ? S(1e6) : S(4)))) return;  // NaN
     S err = pose_residual(T, fk, x, F);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
     if (err > S(16) * eps<S>()) err = polish(T, fk, jac, x, err);
     if (!(err <= S(1e5) * eps<S>())) return;
-    for (int k = 0; k < 6; ++k) x[k] = wrap(x[k]);
+    for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? x[k] : wrap(x[k]);
     for (int i = 0; i < n; ++i) {
       S d = S(0);
       for (int k = 0; k < 6; ++k) {
-        const S e = fabs(wrap(q[6 * i + k] - x[k]));
+        const S e = fabs(k == prismatic ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k]));
         d = e > d ? e : d;
       }
       if (d <= S(10) * sqrt(eps<S>())) return;
@@ -548,6 +549,44 @@ inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
   return col.n;
 }
 
+// Spherical wrist at joints 4-6, joint 3 prismatic along h2 and the axes of joints 1 and 2
+// meeting at m: joints 1 and 2 keep the distance from m, so |c - m + d h2| = |G c - m| is a
+// quadratic in d; joint 2 from the height along h0 (subproblem 4), joint 1 by subproblem 1.
+template <class S, class Fk, class Jac>
+inline int solve_spherical_prismatic(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
+  using std::sqrt;
+  const V3<S>*h = P.h, *o = P.o;
+  const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
+  const V3<S> pw = P.G(c);
+  const V3<S> m = meeting_point(o[0], h[0], o[1], h[1]);
+  const V3<S> u = c - m, r = pw - m;
+  const S b = dot(u, h[2]), k = dot(u, u) - dot(r, r);
+  S disc = b * b - k;
+  const S scale = b * b + (k < S(0) ? -k : k);
+  if (disc < S(0)) {
+    if (disc < -S(1e4) * eps<S>() * scale) return col.n;
+    disc = S(0);
+  }
+  const S ds[2] = {-b + sqrt(disc), -b - sqrt(disc)};
+  for (S d : ds) {
+    const V3<S> v = u + h[2] * d;
+    S t1[2];
+    const int n1 = trig(dot(h[0], perp(h[1], v)), dot(h[0], cross(h[1], v)),
+                        dot(h[0], h[1]) * dot(h[1], v) - dot(h[0], r), t1);
+    for (int a = 0; a < n1; ++a) {
+      const S q1 = t1[a];
+      const Turn<S> u1(h[1], q1);
+      const S q0 = sp1(h[0], u1(v), r);
+      const S first[3] = {q0, q1, d};
+      const Turn<S> b0(h[0], -q0), b1(h[1], -q1);
+      auto to_wrist = [&](const V3<S>& x) { return b1(b0(P.Gr(x))); };
+      auto out = [&](const S* x) { col.add(x); };
+      solve_wrist(P, to_wrist, first, out);
+    }
+  }
+  return col.n;
+}
+
 }  // namespace kinegen::runtime::ik_detail
 
 namespace kinegen::runtime {
@@ -576,6 +615,15 @@ int inverse_spherical_wrist(const double (*h)[3], const double (*o)[3], const do
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
   ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity};
   return ik_detail::solve_spherical(P, rank, first_row_zero, col);
+}
+
+// Spherical wrist at joints 4-6 with joint 3 prismatic and axes 1 and 2 meeting.
+template <class S, class Fk, class Jac>
+int inverse_spherical_wrist_prismatic(const double (*h)[3], const double (*o)[3], const double* M,
+                                      const S* T, Fk fk, Jac jac, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
+  ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity, 2};
+  return ik_detail::solve_spherical_prismatic(P, col);
 }
 
 // Joints 2-4 parallel, axes 5 and 6 meeting.
