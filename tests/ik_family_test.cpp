@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 
 #include "ik/ik_method.hpp"
 #include "spec/dh_model.hpp"
 #include "spec/spec_parser.hpp"
+#include "support/cli_run.hpp"
 #include "symbolic/chain.hpp"
 
 namespace kinegen {
@@ -92,6 +94,29 @@ TEST(IkFamily, JustOffTheFamily) {
   const IkMethod param = family_of_text(
       with(with(kWrist, "A5", "a5"), "{a2: 0.4, d4: 0.4}", "{a2: 0.4, d4: 0.4, a5: 0}"));
   EXPECT_EQ(param.family, IkMethod::Family::None);
+}
+
+// What `kinegen analyze` states: the JSON key inverse_kinematics and the text section.
+TEST(IkFamily, AnalyzeReportsIt) {
+  using test::CliResult;
+  using test::run_kinegen;
+  const CliResult ur5 = run_kinegen("analyze robots/ur5.yaml --format json --quiet");
+  ASSERT_EQ(ur5.status, 0) << ur5.err;
+  const auto ik = nlohmann::json::parse(ur5.out).at("inverse_kinematics");
+  EXPECT_EQ(ik.at("family"), "three parallel axes");
+  EXPECT_EQ(ik.at("max_solutions"), 8);
+  EXPECT_NE(ik.at("method"), "none");
+  EXPECT_FALSE(ik.contains("reason"));
+  const CliResult planar = run_kinegen("analyze robots/planar3r.yaml --format json --quiet");
+  ASSERT_EQ(planar.status, 0) << planar.err;
+  const auto none = nlohmann::json::parse(planar.out).at("inverse_kinematics");
+  EXPECT_EQ(none.at("method"), "none");
+  EXPECT_EQ(none.at("max_solutions"), 0);
+  EXPECT_NE(none.at("reason").get<std::string>().find("six joints"), std::string::npos);
+  const CliResult text = run_kinegen("analyze robots/puma560.yaml --quiet");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("Inverse kinematics"), std::string::npos);
+  EXPECT_NE(text.out.find("closed form (spherical wrist), at most 8 solutions"), std::string::npos);
 }
 
 }  // namespace
