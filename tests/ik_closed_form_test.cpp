@@ -305,6 +305,38 @@ TEST(IkClosedForm, PumaStretchedElbow) {
   EXPECT_TRUE(contains(sols.data(), n, q, 1e-6));
 }
 
+// Shoulder singularities (the factor kinegen analyze names "shoulder" is 0): the two branches of
+// joint 1 meet; every solution is right, none twice, q among them.
+TEST(IkClosedForm, ShoulderSingularities) {
+  {
+    const auto& p = Ur5::params;  // a2 c2 + a3 c23 + d5 s234 = 0
+    const double q2 = -1.5, q3 = 3.1;
+    const double q234 = std::asin(-(p.a2 * std::cos(q2) + p.a3 * std::cos(q2 + q3)) / p.d5);
+    const double q[6] = {0.4, q2, q3, q234 - q2 - q3, 0.7, -0.5};
+    double f[5], T[16];
+    kinegen::robots::ur5::singular_factors(q, p, f);
+    ASSERT_LT(std::fabs(f[4]), 1e-15);
+    Ur5::forward(q, T);
+    std::vector<double> sols;
+    const int n = check_solutions<Ur5>(T, sols);
+    EXPECT_TRUE(contains(sols.data(), n, q, 1e-6));
+  }
+  {
+    const auto& p = Puma::params;  // a2 c2 + a3 c23 - d4 s23 = 0
+    const double q2 = 0.3;
+    const double q23 =
+        std::acos(-p.a2 * std::cos(q2) / std::hypot(p.a3, p.d4)) - std::atan2(p.d4, p.a3);
+    const double q[6] = {-0.6, q2, q23 - q2, 0.5, 0.9, -0.3};
+    double f[4], T[16];
+    kinegen::robots::puma560::singular_factors(q, p, f);
+    ASSERT_LT(std::fabs(f[3]), 1e-15);
+    Puma::forward(q, T);
+    std::vector<double> sols;
+    const int n = check_solutions<Puma>(T, sols);
+    EXPECT_TRUE(contains(sols.data(), n, q, 1e-6));
+  }
+}
+
 TEST(IkClosedForm, OutOfReachGivesNoSolution) {
   double q[6] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}, T[16];
   std::vector<double> sols(48);
