@@ -62,6 +62,8 @@ struct Turn {
     c = cos(t);
     s = sin(t);
   }
+  Turn(const V3<S>& axis, S cos_t, S sin_t) : h(axis), c(cos_t), s(sin_t) {}
+  Turn inverse() const { return Turn(h, c, -s); }
   V3<S> operator()(const V3<S>& v) const {
     return v * c + cross(h, v) * s + h * (dot(h, v) * (S(1) - c));
   }
@@ -410,11 +412,12 @@ inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const S* fir
   S t5[2];
   const int n5 = trig(dot(h3, perp(h4, h5)), dot(h3, cross(h4, h5)),
                       dot(h3, h4) * dot(h4, h5) - dot(h3, Wh5), t5);
+  const V3<S> x = normal_to(h5), Wx = to_wrist(x);
   for (int a = 0; a < n5; ++a) {
     S c[6] = {first[0], first[1], first[2], S(0), t5[a], S(0)};
-    c[3] = sp1(h3, rot(h4, t5[a], h5), Wh5);
-    const V3<S> x = normal_to(h5);
-    c[5] = sp1(h5, x, rot(h4, -c[4], rot(h3, -c[3], to_wrist(x))));
+    const Turn<S> r4(h4, t5[a]);
+    c[3] = sp1(h3, r4(h5), Wh5);
+    c[5] = sp1(h5, x, r4.inverse()(Turn<S>(h3, -c[3])(Wx)));
     out(c);
   }
 }
@@ -446,11 +449,13 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
   E[0] = hw * dot(g[0], h[1]) + Lin<S>{-dot(h[0], pw - o[1]), S(0), S(0)};
   E[1] = hw * dot(g[1], h[1]) + ww + Lin<S>{dot(d, d) - dot(pw - o[0], pw - o[0]), S(0), S(0)};
   auto finish = [&](S q2, S q1) {
-    const V3<S> w = w0 + wc * std::cos(q2) + ws * std::sin(q2);
-    const V3<S> y = o[1] + rot(h[1], q1, w);
+    const S cq2 = std::cos(q2), sq2 = std::sin(q2);
+    const V3<S> w = w0 + wc * cq2 + ws * sq2;
+    const Turn<S> t1(h[1], q1);
+    const V3<S> y = o[1] + t1(w);
     const S q0 = sp1(h[0], y - o[0], pw - o[0]);
     const S first[3] = {q0, q1, q2};
-    const Turn<S> u0(h[0], -q0), u1(h[1], -q1), u2(h[2], -q2);
+    const Turn<S> u0(h[0], -q0), u1 = t1.inverse(), u2(h[2], cq2, -sq2);
     auto to_wrist = [&](const V3<S>& v) { return u2(u1(u0(P.Gr(v)))); };
     auto out = [&](const S* x) { col.add(x); };
     solve_wrist(P, to_wrist, first, out);
