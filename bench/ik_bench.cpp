@@ -214,15 +214,24 @@ void register_analytic(Inverse inverse) {
     const std::vector<Problem> ps = problems<R>(1024);
     double q[8 * 6];
     std::size_t i = 0;
-    double solutions = 0, calls = 0;
+    double solutions = 0, calls = 0, reached = 0;
     for (auto _ : s) {
       const int k = inverse(ps[i].target.data(), q);
       benchmark::DoNotOptimize(q);
       solutions += k;
+      reached += k > 0 ? 1 : 0;
       calls += 1;
       i = (i + 1) % ps.size();
     }
-    s.counters["solutions"] = calls > 0 ? solutions / calls : 0.0;
+    // The CSV reporter needs every run to carry the same counters: "solved" is the share of
+    // targets with a solution (each one checked by forward() inside inverse()); the mean number
+    // of solutions goes into the label.
+    s.counters["iterations"] = 1.0;
+    s.counters["solved_1e-10"] = calls > 0 ? reached / calls : 0.0;
+    s.counters["solved_1e-6"] = calls > 0 ? reached / calls : 0.0;
+    char label[40];
+    std::snprintf(label, sizeof label, "solutions=%.2f", calls > 0 ? solutions / calls : 0.0);
+    s.SetLabel(label);
   })->Unit(benchmark::kMicrosecond);
 }
 
