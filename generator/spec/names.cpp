@@ -141,7 +141,6 @@ std::string generated_clash(const std::string& n) {
                                               "det_jacobian",
                                               "inverse",
                                               "max_ik_solutions",
-                                              "ik_detail",
                                               "rows",
                                               "table",
                                               "has_limits",
