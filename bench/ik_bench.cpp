@@ -205,6 +205,36 @@ void register_robot() {
   })->Unit(benchmark::kMicrosecond);
 }
 
+// The generated closed-form inverse() (every solution) on the same targets.
+template <class R, class Inverse>
+void register_analytic(Inverse inverse) {
+  const std::string name(R::name);
+  benchmark::RegisterBenchmark(("ik/kinegen_analytic/" + name).c_str(), [inverse](
+                                                                            benchmark::State& s) {
+    const std::vector<Problem> ps = problems<R>(1024);
+    double q[8 * 6];
+    std::size_t i = 0;
+    double solutions = 0, calls = 0, reached = 0;
+    for (auto _ : s) {
+      const int k = inverse(ps[i].target.data(), q);
+      benchmark::DoNotOptimize(q);
+      solutions += k;
+      reached += k > 0 ? 1 : 0;
+      calls += 1;
+      i = (i + 1) % ps.size();
+    }
+    // The CSV reporter needs every run to carry the same counters: "solved" is the share of
+    // targets with a solution (each one checked by forward() inside inverse()); the mean number
+    // of solutions goes into the label.
+    s.counters["iterations"] = 1.0;
+    s.counters["solved_1e-10"] = calls > 0 ? reached / calls : 0.0;
+    s.counters["solved_1e-6"] = calls > 0 ? reached / calls : 0.0;
+    char label[40];
+    std::snprintf(label, sizeof label, "solutions=%.2f", calls > 0 ? solutions / calls : 0.0);
+    s.SetLabel(label);
+  })->Unit(benchmark::kMicrosecond);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -241,6 +271,15 @@ int main(int argc, char** argv) {
   register_robot<Rx90>();
   register_robot<Stanford>();
   register_robot<Iiwa7>();
+  namespace puma = kinegen::robots::puma560;
+  namespace ur5 = kinegen::robots::ur5;
+  namespace rx90 = kinegen::robots::rx90;
+  register_analytic<Puma560>(
+      [](const double* T, double* q) { return puma::inverse(T, puma::Params{}, q); });
+  register_analytic<Ur5>(
+      [](const double* T, double* q) { return ur5::inverse(T, ur5::Params{}, q); });
+  register_analytic<Rx90>(
+      [](const double* T, double* q) { return rx90::inverse(T, rx90::Params{}, q); });
   int bargc = static_cast<int>(rest.size());
   benchmark::Initialize(&bargc, rest.data());
   benchmark::RunSpecifiedBenchmarks();

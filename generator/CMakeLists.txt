@@ -30,6 +30,7 @@ add_library(kinegen_core STATIC
   analysis/rank_analysis.cpp
   analysis/rank_branches.cpp
   analysis/block_decoupling.cpp
+  ik/ik_method.cpp
   report/report.cpp
   report/solution_text.cpp
   report/text_layout.cpp
@@ -50,6 +51,7 @@ add_library(kinegen_core STATIC
   codegen/functions/singular_factors.cpp
   codegen/functions/det_jacobian.cpp
   codegen/functions/factor_form.cpp
+  codegen/functions/inverse.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
   cli/watchdog.cpp

@@ -8,21 +8,26 @@ find_package(orocos_kdl REQUIRED)
 # the generator's core), compiled once per build and reused by each test: parsing them took about
 # 10 s in each of the ~70 test files, the largest part of CI's build time. Two sets, because
 # GiNaC's header has static initialisers that need the library linked.
-# kinegen_use_test_pch(target [CORE]) opts a test in. GCC 12 reports a -Wstringop-overflow false
+# kinegen_use_test_pch(target [CORE | PEDANTIC]) opts a test in. GCC 12 reports a -Wstringop-overflow false
 # positive in std::char_traits (GCC bug 105651, and -Warray-bounds the same) once these headers
 # come first; tests only.
 set(KINEGEN_TEST_PCH_HEADERS <gtest/gtest.h> <Eigen/Dense> <kdl/chain.hpp>
     <kdl/chainfksolverpos_recursive.hpp> <kdl/chainjnttojacsolver.hpp>)
-foreach(kind runtime core)
+# A third set for the generated-code tests, which build with -Wpedantic: that flag changes the
+# predefined macros (__cpp_runtime_arrays), and a header precompiled without it is refused.
+foreach(kind runtime core pedantic)
   set(pch kinegen_test_pch_${kind})
   add_library(${pch} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/pch_anchor.cpp)
   target_link_libraries(${pch} PRIVATE kinegen::runtime GTest::gtest)
   target_include_directories(${pch} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_compile_options(${pch} PRIVATE ${KINEGEN_WARNINGS} -Wno-stringop-overflow -Wno-array-bounds)
   set(headers ${KINEGEN_TEST_PCH_HEADERS})
-  if(kind STREQUAL "core")
+  if(NOT kind STREQUAL "runtime")
     target_link_libraries(${pch} PRIVATE kinegen_core)
     list(APPEND headers <ginac/ginac.h>)
+  endif()
+  if(kind STREQUAL "pedantic")
+    target_compile_options(${pch} PRIVATE -Wpedantic)
   endif()
   target_precompile_headers(${pch} PRIVATE ${headers})
 endforeach()
@@ -30,6 +35,8 @@ function(kinegen_use_test_pch target)
   set(kind runtime)
   if("CORE" IN_LIST ARGN)
     set(kind core)
+  elseif("PEDANTIC" IN_LIST ARGN)
+    set(kind pedantic)
   endif()
   target_precompile_headers(${target} REUSE_FROM kinegen_test_pch_${kind})
   target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
@@ -63,6 +70,9 @@ kinegen_test(base_tool_test base_tool_test.cpp)
 kinegen_test(trig_equation_test trig_equation_test.cpp)
 kinegen_test(generated_api_test generated_api_test.cpp)
 kinegen_test(text_report_test text_report_test.cpp)
+kinegen_test(ik_family_test ik_family_test.cpp)
+target_link_libraries(ik_family_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(ik_family_test kinegen)
 add_dependencies(cli_determinism_test kinegen)
 kinegen_test(plot_svg_test plot_svg_test.cpp)
 kinegen_test(plot_rank_drop_test plot_rank_drop_test.cpp)

@@ -23,3 +23,21 @@ target_link_libraries(ik_factor_names_test PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(ik_factor_names_test PRIVATE
   KINEGEN_EXE="$<TARGET_FILE:kinegen>" KINEGEN_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 add_dependencies(ik_factor_names_test kinegen)
+
+# Closed-form inverse(): the robots/ arms that get one, and two test arms generated at build time
+# whose lengths (and twists) are parameters, so that the test draws random arms of each family.
+foreach(arm ik_pieper ik_parallel)
+  kinegen_generate(${arm}_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/${arm}.yaml
+                   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/${arm})
+endforeach()
+kinegen_ik_test(ik_closed_form_test)
+target_link_libraries(ik_closed_form_test PRIVATE ik_pieper_kin ik_parallel_kin)
+# The same test (inverse<double> and inverse<float>) under clang++ with -Wpedantic -Werror.
+if(KINEGEN_CLANGXX)
+  add_test(NAME ik_closed_form_compiles_with_clang
+    COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+            -I${PROJECT_SOURCE_DIR}/generated -I${PROJECT_SOURCE_DIR}/runtime/include
+            -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_pieper
+            -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_parallel
+            -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_closed_form_test.cpp)
+endif()

@@ -52,6 +52,9 @@ constexpr std::array kFunctions{
              "q,\n"
              "// evaluated from its factored form.\n",
              When::SquareTask, true, "dof"},
+    // The documentation names the arm's method, so the emitter writes it.
+    Function{"inverse", "int inverse(const S* T, const Params& p, S* q)", "", When::ClosedFormIk,
+             true, "", "<kinegen/runtime/ik_closed_form.hpp>"},
 };
 
 constexpr std::array kOtherNames{
@@ -60,6 +63,7 @@ constexpr std::array kOtherNames{
     ReservedName{"task_rows", "the generated array of task rows"},
     ReservedName{"num_singular_factors",
                  "the generated constant with the number of det J's factors"},
+    ReservedName{"max_ik_solutions", "the generated bound of inverse()'s solution count"},
     ReservedName{"Params", "the generated struct of link parameters"},
     ReservedName{"visit_params", "the generated walk over Params"},
     ReservedName{"S", "the scalar type of every generated function"},

@@ -16,7 +16,8 @@ namespace kinegen::api {
 // Which arms a function is emitted for.
 enum class When {
   Always,
-  SquareTask,  // the task Jacobian is square: det J and its factors exist
+  SquareTask,    // the task Jacobian is square: det J and its factors exist
+  ClosedFormIk,  // the arm is of a family with a closed-form inverse (generator/ik/)
 };
 
 struct Function {
@@ -28,6 +29,7 @@ struct Function {
   // The extent of each pointer argument, in signature order ("dof", "16", "6 * dof", ...): the
   // std::span overload beside the pointer one. Empty: no span overload (no pointer outputs).
   std::string_view extents;
+  std::string_view include = "";  // a header the function needs, where it is emitted
 };
 
 // The functions of <name>.hpp, in header order.

@@ -29,9 +29,7 @@ uint64_t fnv1a(const std::string& s) {
 std::string emit_main_header(Analysis& a, const std::string& banner) {
   const std::string& name = a.model.name;
   const int n = a.model.dof();
-  std::string h = banner;
-  h += "#pragma once\n\n#include <cmath>\n#include <span>\n\nnamespace kinegen::robots::" + name +
-       " {\n\n";
+  std::string h = "namespace kinegen::robots::" + name + " {\n\n";
   h += "inline constexpr int dof = " + std::to_string(n) + ";\n";
   h += "inline constexpr int num_task_rows = " + std::to_string(a.model.task_rows.size()) + ";\n";
   h += "inline constexpr int task_rows[] = {";
@@ -67,11 +65,15 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
        "takes\n"
        "// std::span of exactly those sizes instead (S is deduced from spans; with std::array\n"
        "// arguments name it: forward<double>(q, p, T)).\n\n";
-  for (const api::Function& f : api::functions())
-    if (f.when == api::When::Always || (f.when == api::When::SquareTask && a.square))
-      h += emitted_function(a, f);
+  std::string includes = "#include <cmath>\n#include <span>\n";
+  for (const api::Function& f : api::functions()) {
+    if (f.when == api::When::SquareTask && !a.square) continue;
+    const std::string text = emitted_function(a, f);  // "" where the arm has no such function
+    h += text;
+    if (!text.empty() && !f.include.empty()) includes += "#include " + std::string(f.include) + "\n";
+  }
   h += "}  // namespace kinegen::robots::" + name + "\n";
-  return h;
+  return banner + "#pragma once\n\n" + includes + "\n" + h;
 }
 
 // The struct the runtime's solvers take (KinematicRobot and, with det J's factors,

@@ -4,7 +4,11 @@
 #pragma once
 
 #include <cmath>
+<<<<<<< HEAD
 #include <span>
+=======
+#include <kinegen/runtime/ik_closed_form.hpp>
+>>>>>>> ik
 
 namespace kinegen::robots::ur5 {
 
@@ -1105,6 +1109,35 @@ S det_jacobian(const S* q, const Params& p) {
 template <class S>
 S det_jacobian(std::span<const S, dof> q, const Params& p) {
   return det_jacobian(q.data(), p);
+}
+
+
+// An upper bound of the number of solutions inverse() returns.
+inline constexpr int max_ik_solutions = 8;
+
+// Every joint solution q of forward(q, p) = T, in closed form.
+// Method: joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting point,
+// joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 and joint 4 from the
+// sum.
+// T: a pose in forward()'s layout (16 values, column-major). q: room for max_ik_solutions
+// * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
+// number of solutions: 0 where T is out of reach (never NaN). Each solution is checked
+// against forward() and returned once (two branches that meet give one solution).
+// Singular poses with a continuum of solutions give representatives: where two joint
+// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0
+// and the second takes the whole turn; where a point to be turned lies on the axis
+// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).
+template <class S>
+int inverse(const S* T, const Params& p, S* q) {
+  const double t0 = p.a2 + p.a3;
+  const double t1 = p.d1 - p.d5;
+  const double t2 = p.d4 + p.d6;
+  const double h[6][3] = {{0.0, 0.0, 1.0}, {0.0, -1.0, 0.0}, {0.0, -1.0, 0.0}, {0.0, -1.0, 0.0}, {0.0, 0.0, -1.0}, {0.0, -1.0, 0.0}};
+  const double o[6][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, p.d1}, {p.a2, 0.0, p.d1}, {t0, 0.0, p.d1}, {t0, -p.d4, p.d1}, {t0, -p.d4, t1}};
+  const double M[16] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, t0, -t2, t1, 1.0};
+  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };
+  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };
+  return kinegen::runtime::inverse_parallel_axes(h, o, M, T, fk, jac, max_ik_solutions, q);
 }
 
 }  // namespace kinegen::robots::ur5

@@ -18,6 +18,7 @@ std::string emitted_function(const Analysis& a, const api::Function& f) {
       {"singular_factor_class", emitters::singular_factor_class},
       {"singular_factors", emitters::singular_factors},
       {"det_jacobian", emitters::det_jacobian},
+      {"inverse", emitters::inverse},
   };
   const auto it = table.find(f.name);
   if (it == table.end())

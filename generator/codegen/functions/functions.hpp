@@ -18,6 +18,7 @@ std::string singular_factor_name(const Analysis& a, const api::Function& f);
 std::string singular_factor_class(const Analysis& a, const api::Function& f);
 std::string singular_factors(const Analysis& a, const api::Function& f);
 std::string det_jacobian(const Analysis& a, const api::Function& f);
+std::string inverse(const Analysis& a, const api::Function& f);
 
 }  // namespace kinegen::emitters
 
