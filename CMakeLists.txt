@@ -37,6 +37,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(fmt REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 add_subdirectory(runtime)
 add_subdirectory(generator)

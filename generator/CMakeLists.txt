@@ -9,6 +9,11 @@ add_library(kinegen_core STATIC
   spec/spec_reader.cpp
   spec/dh_front_end.cpp
   spec/frame_entries.cpp
+  urdf/urdf_xml.cpp
+  urdf/urdf_values.cpp
+  urdf/urdf_tree.cpp
+  urdf/urdf_motion.cpp
+  urdf/urdf_model.cpp
   symbolic/ring.cpp
   symbolic/chain.cpp
   symbolic/kinematics.cpp
@@ -58,7 +63,7 @@ add_library(kinegen_core STATIC
 target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
-target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB fmt::fmt)
+target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB fmt::fmt tinyxml2::tinyxml2)
 find_package(Threads REQUIRED)
 target_link_libraries(kinegen_core PUBLIC Threads::Threads)
 if(KINEGEN_SANITIZE)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fails if a file of generator/ includes a header of a higher layer.
 
-Layers, low to high: util < model < spec, symbolic < analysis < report, codegen < plot < cli.
+Layers, low to high: util < model < spec, urdf, symbolic < analysis < report, codegen < plot < cli.
 The arm model is what the front ends (spec: DH) lower into and the symbolic core reads, so
 neither front end nor core includes the other. Plots state singular sets in the report's words.
 Files of one level may not include each other's headers.
@@ -11,7 +11,7 @@ import pathlib
 import re
 import sys
 
-LEVEL = {"util": 0, "model": 1, "spec": 2, "symbolic": 2, "analysis": 3,
+LEVEL = {"util": 0, "model": 1, "spec": 2, "urdf": 2, "symbolic": 2, "analysis": 3,
          "report": 4, "codegen": 4, "plot": 5, "cli": 6}
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"/]+)/[^"]+"', re.M)
 

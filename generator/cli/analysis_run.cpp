@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "spec/dh_model.hpp"
 #include "spec/spec_parser.hpp"
+#include "urdf/urdf_model.hpp"
 
 namespace kinegen::cli {
 
@@ -21,6 +22,13 @@ double number_arg(const std::string& opt, const std::string& v) {
   } catch (const std::exception&) {
   }
   throw UsageError(opt + " needs a non-negative number; found '" + v + "'");
+}
+
+bool valid_robot_name(const std::string& n) {
+  if (n.empty() || n.size() > 64 || n[0] < 'a' || n[0] > 'z') return false;
+  for (char c : n)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return n.find("__") == std::string::npos;
 }
 
 }  // namespace
@@ -52,7 +60,21 @@ bool parse_limit_option(const std::vector<std::string>& args, size_t& i, Limits&
                    v + "'");
 }
 
-ArmModel read_model(const std::string& path) {
+ArmModel read_model(const std::string& path, const ImportArgs& import) {
+  if (urdf::is_urdf_path(path)) {
+    urdf::UrdfOptions o{import.base, import.tip, import.name, 1e-9};
+    if (!import.snap.empty()) o.snap = number_arg("--snap", import.snap);
+    if (!import.name.empty() && !valid_robot_name(import.name))
+      throw UsageError(
+          "--name must match [a-z][a-z0-9_]* (it names a C++ namespace and files); "
+          "found '" +
+          import.name + "'");
+    ArmModel m = urdf::urdf_arm_model(path, o);
+    for (const auto& w : m.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    return m;
+  }
+  if (import.given())
+    throw UsageError("--base, --tip, --name and --snap apply to URDF files (*.urdf) only");
   const RobotSpec spec = parse_robot_spec_file(path);
   for (const auto& w : spec.warnings) std::fprintf(stderr, "%s\n", w.c_str());
   return dh_arm_model(spec);

@@ -26,9 +26,16 @@ struct Limits {
 // Parses --max-seconds / --max-terms at args[i] (moving i past the value); false for other options.
 bool parse_limit_option(const std::vector<std::string>& args, size_t& i, Limits& limits);
 
-// The robot description at `path` as an arm model. The spec's warnings (unused parameters, ...)
-// go to stderr, even with --quiet: they point at typos.
-ArmModel read_model(const std::string& path);
+// How to read a URDF (--base, --tip, --name, --snap); empty: the defaults.
+struct ImportArgs {
+  std::string base, tip, name, snap;
+  bool given() const { return !base.empty() || !tip.empty() || !name.empty() || !snap.empty(); }
+};
+
+// The robot description at `path` (a YAML robot spec, or a URDF file: *.urdf) as an arm model.
+// The description's warnings (unused parameters, near misses of snapping, ...) go to stderr, even
+// with --quiet: they point at typos.
+ArmModel read_model(const std::string& path, const ImportArgs& import = {});
 
 // How long after --max-seconds the watchdog ends a run that the budget checks have not stopped.
 inline constexpr double kWatchdogGraceSeconds = 0.25;

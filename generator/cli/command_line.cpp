@@ -43,12 +43,27 @@ struct Common {
   std::vector<std::string> extra_specs;  // positional arguments after the first
 };
 
+void add_import(CLI::App& app, ImportArgs& i) {
+  app.add_option("--base", i.base, "URDF: the chain's base link (default: the root)")
+      ->type_name("LINK");
+  app.add_option("--tip", i.tip, "URDF: the chain's tip link (default: the only leaf)")
+      ->type_name("LINK");
+  app.add_option("--name", i.name, "URDF: the robot's name (default: <robot name>)")
+      ->type_name("NAME");
+  app.add_option("--snap", i.snap,
+                 "URDF: read angles within TOL rad of a multiple of\npi/12 (axis components "
+                 "within TOL of 0, +-1, +-1/2,\n+-sqrt(2)/2, +-sqrt(3)/2) as exact; default "
+                 "1e-9, 0: off")
+      ->type_name("TOL");
+}
+
 void add_common(CLI::App& app, Common& c, const std::string& what) {
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.allow_extras();
   app.footer(kExitFooter);
   app.get_formatter()->column_width(30);
-  app.add_option("SPEC", c.spec, "the robot spec (YAML), e.g. robots/ur5.yaml")->type_name("");
+  app.add_option("SPEC", c.spec, "the robot spec (YAML, or a URDF file), e.g. robots/ur5.yaml")
+      ->type_name("");
   app.add_option("--max-seconds", c.max_seconds,
                  "seconds of analysis " + what + ",\ndefault 600, 0 for no limit")
       ->type_name("S");
@@ -104,6 +119,7 @@ std::optional<AnalyzeArgs> parse_analyze_args(const std::vector<std::string>& ar
   CLI::App app("Derives the kinematics of the arm in SPEC and reports its singularities.",
                "kinegen analyze");
   add_common(app, c, "before it stops with status 3");
+  add_import(app, p.import);
   app.add_option("--format", p.format, "text (default), markdown, latex or json")->type_name("F");
   app.add_flag("--frames", p.frames, "also the link frames");
   app.add_flag("--velocities", p.velocities, "also the velocity kinematics");
@@ -123,6 +139,7 @@ std::optional<GenerateArgs> parse_generate_args(const std::vector<std::string>& 
   Common c;
   CLI::App app("Writes the C++ headers of the arm in SPEC into DIR.", "kinegen generate");
   add_common(app, c, "before it stops with status 3");
+  add_import(app, p.import);
   app.add_option("-o,--output", p.output, "the output directory (needed)")->type_name("DIR");
   app.add_flag("-q,--quiet", p.quiet, "no progress on stderr");
   app.add_flag("--timings", p.timings, "phase timings on stderr");
@@ -138,6 +155,7 @@ std::optional<PlotArgs> parse_plot_args(const std::vector<std::string>& args) {
   CLI::App app("Plots a singularity measure of the arm in SPEC over two joints as an SVG.",
                "kinegen plot");
   add_common(app, c, "(as for analyze)");
+  add_import(app, p.import);
   app.add_option("--x", p.x, "the joint on the horizontal axis")->type_name("JOINT");
   app.add_option("--y", p.y, "the joint on the vertical axis")->type_name("JOINT");
   app.add_option("-o,--output", p.output, "the SVG to write")->type_name("FILE.svg");

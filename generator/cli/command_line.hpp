@@ -12,18 +12,21 @@
 namespace kinegen::cli {
 
 struct AnalyzeArgs {
+  ImportArgs import;
   std::string spec, output, format = "text", plots_dir;
   bool quiet = false, frames = false, timings = false, velocities = false;
   Limits limits;
 };
 
 struct GenerateArgs {
+  ImportArgs import;
   std::string spec, output;
   bool quiet = false, timings = false;
   Limits limits;
 };
 
 struct PlotArgs {
+  ImportArgs import;
   std::string spec, output, csv, x, y, measure, style = "heatmap", resolution, x_range, y_range;
   std::vector<std::string> fix;
   bool timings = false;

@@ -41,7 +41,7 @@ int analyze(const std::vector<std::string>& args) {
     f = ReportFormat::Json;
   else
     throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
-  ArmModel spec = read_model(p.spec);
+  ArmModel spec = read_model(p.spec, p.import);
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   std::string out = render_report(a, f, {p.frames, p.velocities});
   if (!p.plots_dir.empty()) write_analysis_plots(a, p.plots_dir);
@@ -57,7 +57,7 @@ int generate(const std::vector<std::string>& args) {
   if (!parsed) return 0;  // --help
   const GenerateArgs& p = *parsed;
   if (p.output.empty()) throw UsageError("generate needs -o DIR");
-  ArmModel spec = read_model(p.spec);
+  ArmModel spec = read_model(p.spec, p.import);
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   auto files = emit_robot_files(a);
   // Everything is rendered before anything is written; each file is renamed into place whole.

@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "spec/spec_error.hpp"
 #include "symbolic/budget.hpp"
+#include "urdf/urdf_error.hpp"
 #include "version.hpp"
 
 namespace {
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const kinegen::cli::UsageError& e) {
     std::fprintf(stderr, "kinegen: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const kinegen::urdf::UrdfError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const kinegen::SpecError& e) {
     std::fprintf(stderr, "%s\n", e.what());

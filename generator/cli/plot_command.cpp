@@ -82,7 +82,7 @@ int plot(const std::vector<std::string>& args) {
       req.nx = positive_int("--resolution", parts[0], 8, 2000);
       req.ny = parts.size() == 2 ? positive_int("--resolution", parts[1], 8, 2000) : req.nx;
     }
-    const ArmModel spec = read_model(p.spec);
+    const ArmModel spec = read_model(p.spec, p.import);
     req.x = plot::find_joint(spec, p.x, "--x");
     req.y = plot::find_joint(spec, p.y, "--y");
     if (req.x == req.y)

@@ -87,6 +87,7 @@ struct CodeAlgebra {
   CodeValue cos_of(const ElementaryTransform& e) const { return low.value(e.c); }
   CodeValue sin_of(const ElementaryTransform& e) const { return low.value(e.s); }
   CodeValue length_of(const ElementaryTransform& e) const { return low.value(e.length); }
+  CodeValue scale_of(const ElementaryTransform& e) const { return low.value(e.scale); }
   CodeValue rate(int joint) const {
     return CodeBuilder::sym("qd[" + std::to_string(joint) + "]", false);
   }

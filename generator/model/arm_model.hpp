@@ -14,13 +14,17 @@
 namespace kinegen {
 
 // One elementary motion: a rotation about or a translation along a coordinate axis of the current
-// frame by a constant, to which a joint's variable adds when `joint` is set (a revolute joint on a
-// rotation, a prismatic joint on a translation).
+// frame by a constant, to which scale * q adds when `joint` is set (a revolute joint on a rotation,
+// a prismatic joint on a translation). Several ops may carry one joint (URDF mimic joints): J's
+// column of the joint sums their contributions. A rotation's scale is 1 or -1 (an axis written
+// negative, a mimic multiplier of -1): cos and sin of any other multiple of q are not polynomials
+// in those of q.
 struct ChainOp {
   enum class Kind { Rx, Ry, Rz, Tx, Ty, Tz } kind = Kind::Rz;
   AngleValue angle;    // rotations
   LengthValue length;  // translations
   int joint = -1;
+  GiNaC::numeric scale = 1;
 
   bool is_rotation() const { return kind == Kind::Rx || kind == Kind::Ry || kind == Kind::Rz; }
   int axis() const { return static_cast<int>(kind) % 3; }  // 0, 1, 2: x, y, z
@@ -47,6 +51,29 @@ struct DhOrigin {
   std::optional<FrameSpec> base, tool;
 };
 
+// A value of an imported description read as an exact special value (or within reach of one).
+struct SnappedValue {
+  std::string element;      // "joint 'elbow' origin rpy[0]"
+  std::string written;      // as in the file
+  std::string exact;        // "pi/2", "sqrt(2)/2"
+  double difference = 0;    // written - exact
+  std::string snap_option;  // near misses: the --snap that would snap it
+  SourcePos pos;
+};
+
+// Where a model imported from a tree description (URDF) came from: the chain chosen in the tree.
+struct ImportedChain {
+  std::string base, tip;
+  std::vector<std::string> folded_fixed;  // fixed joints on the chain, base to tip
+  std::vector<std::string> climbed;       // fixed joints passed upward (base below the root path)
+  std::vector<std::string> ignored_joints, ignored_links;  // off the chain
+  std::vector<std::pair<std::string, std::string>> names;  // joint as written -> identifier
+  std::vector<std::string> mimic;                          // "name = multiplier * master + offset"
+  std::string robot_name_written;
+  double snap_tolerance = 0;
+  std::vector<SnappedValue> snapped, near_misses;
+};
+
 struct ArmModel {
   std::string file;  // path as given, for messages
   std::string name;
@@ -57,8 +84,9 @@ struct ArmModel {
   std::vector<int> link_end;   // per joint: the number of ops applied at its link frame
   std::vector<int> task_rows;  // indices into vx vy vz wx wy wz, in the description's order
   std::optional<DhOrigin> dh;
-  std::string source_text;            // the description's bytes, for hashing
-  std::vector<std::string> warnings;  // complete "FILE:LINE:COL: warning: ..." lines
+  std::optional<ImportedChain> imported;  // URDF arms
+  std::string source_text;                // the description's bytes, for hashing
+  std::vector<std::string> warnings;      // complete "FILE:LINE:COL: warning: ..." lines
 
   const ParameterSpec* find_parameter(const std::string& n) const {
     for (const auto& p : parameters)

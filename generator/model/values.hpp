@@ -24,15 +24,18 @@ struct LengthValue {
 };
 
 // An angle as written. Exact multiples of pi (90deg, pi/2) are kept as such; any other number is
-// an exact rational count of radians; a parameter angle refers to a parameter in radians.
+// an exact rational count of radians; a parameter angle refers to a parameter in radians. A
+// constant angle is known exactly only by its text (atan2(3/5,4/5) turning z onto a URDF axis):
+// its cos and sin are a pair of their own in the ring, `radians` its value for numbers only.
 struct AngleValue {
-  enum class Kind { PiMultiple, Radians, Param } kind = Kind::PiMultiple;
+  enum class Kind { PiMultiple, Radians, Param, Constant } kind = Kind::PiMultiple;
   GiNaC::numeric number = 0;  // PiMultiple: angle / pi; Radians: the angle
   std::string param;
   int sign = 1;
   std::string text;  // as written, for messages and readable output
   SourcePos pos;
-  bool is_zero() const { return kind != Kind::Param && number.is_zero(); }
+  double radians = 0;  // Constant: the angle (sign not applied)
+  bool is_zero() const { return kind != Kind::Param && kind != Kind::Constant && number.is_zero(); }
 };
 
 enum class JointType { Revolute, Prismatic };

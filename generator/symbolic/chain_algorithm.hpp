@@ -3,9 +3,10 @@
 // generated code computes exactly what the analysis derived.
 //
 // An algebra provides `Value`, zero(), one(), add, sub, mul, neg; cos_of(op), sin_of(op) and
-// length_of(op) (the op's constants, a joint's variable folded in); rate(joint) (dq/dt); and
-// finish(v), applied to every value the algorithm keeps (the ring's normal form: one reduction per
-// entry instead of one per product; code values need none).
+// length_of(op) (the op's constants, a joint's variable folded in); rate(joint) (dq/dt);
+// scale_of(op) (d angle/dq or d length/dq: -1 for an axis written negative, a mimic multiplier);
+// and finish(v), applied to every value the algorithm keeps (the ring's normal form: one reduction
+// per entry instead of one per product; code values need none).
 #pragma once
 
 #include <array>
@@ -14,6 +15,9 @@
 #include "symbolic/chain.hpp"
 
 namespace kinegen {
+
+// A joint's op with scale 1 (every DH joint): no product with the scale is built.
+inline bool is_unit_scale(const ElementaryTransform& e) { return e.scale.is_equal(1); }
 
 template <class V>
 struct PoseOf {
@@ -68,19 +72,23 @@ std::vector<PoseOf<typename Alg::Value>> chain_poses(Alg& alg, const Chain& chai
 
 // The geometric Jacobian in the frame of `rel`, about the origin of pose `point`, as 6 columns per
 // joint (rows vx vy vz wx wy wz): revolute [z x (r - o); z], prismatic [z; 0], z the joint's axis
-// and o the origin of the pose its op starts from.
+// and o the origin of the pose its op starts from. A joint that moves several ops (a mimic joint)
+// gets the sum of their columns, each times its op's scale.
 template <class Alg>
 std::vector<std::array<typename Alg::Value, 6>> jacobian_columns(
     Alg& alg, const Chain& chain, const std::vector<PoseOf<typename Alg::Value>>& rel, int point) {
   using V = typename Alg::Value;
-  std::vector<std::array<V, 6>> cols;
+  std::vector<std::array<V, 6>> cols(chain.joint_op.size());
+  std::vector<bool> started(chain.joint_op.size(), false);
   const auto& r = rel[point].p;
-  for (size_t j = 0; j < chain.joint_op.size(); ++j) {
-    const PoseOf<V>& A = rel[chain.joint_op[j]];
-    const int axis = chain.joint_axis(static_cast<int>(j));
+  for (size_t m = 0; m < chain.ops.size(); ++m) {
+    const ElementaryTransform& e = chain.ops[m];
+    if (e.joint < 0) continue;
+    const PoseOf<V>& A = rel[m];
+    const int axis = e.axis();
     const V z[3] = {A.R[0][axis], A.R[1][axis], A.R[2][axis]};
     std::array<V, 6> col;
-    if (chain.prismatic(static_cast<int>(j))) {
+    if (!e.is_rotation()) {
       for (int k = 0; k < 3; ++k) col[k] = z[k], col[3 + k] = alg.zero();
     } else {
       V d[3];
@@ -90,7 +98,14 @@ std::vector<std::array<typename Alg::Value, 6>> jacobian_columns(
       col[2] = alg.finish(alg.sub(alg.mul(z[0], d[1]), alg.mul(z[1], d[0])));
       for (int k = 0; k < 3; ++k) col[3 + k] = z[k];
     }
-    cols.push_back(col);
+    if (!is_unit_scale(e))
+      for (auto& x : col) x = alg.finish(alg.mul(alg.scale_of(e), x));
+    auto& out = cols[e.joint];
+    if (!started[e.joint])
+      out = col;
+    else
+      for (int k = 0; k < 6; ++k) out[k] = alg.finish(alg.add(out[k], col[k]));
+    started[e.joint] = true;
   }
   return cols;
 }
@@ -112,7 +127,8 @@ PropagatedVelocities<typename Alg::Value> propagate_chain_velocities(Alg& alg, c
   size_t link = 0;
   for (size_t m = 0; m < chain.ops.size(); ++m) {
     const ElementaryTransform& e = chain.ops[m];
-    const V rate = e.joint >= 0 ? alg.rate(e.joint) : alg.zero();
+    V rate = e.joint >= 0 ? alg.rate(e.joint) : alg.zero();
+    if (e.joint >= 0 && !is_unit_scale(e)) rate = alg.mul(alg.scale_of(e), rate);
     const int k = e.axis(), i = (k + 1) % 3, j = (k + 2) % 3;
     if (e.is_rotation()) {
       // omega' = R^T (omega + qd e_k), v' = R^T v: a revolute joint turns about its axis.

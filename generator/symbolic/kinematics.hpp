@@ -25,6 +25,7 @@ struct RingAlgebra {
   ex cos_of(const ElementaryTransform& e) const { return e.c; }
   ex sin_of(const ElementaryTransform& e) const { return e.s; }
   ex length_of(const ElementaryTransform& e) const { return e.length; }
+  ex scale_of(const ElementaryTransform& e) const { return e.scale; }
   ex rate(int joint) const { return ring.joints()[joint].qd; }
 };
 

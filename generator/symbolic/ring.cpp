@@ -203,6 +203,11 @@ std::pair<ex, ex> Ring::cos_sin(const AngleValue& a) {
     const int i = constant_pair("param " + a.param, arg, arg, value, a.param, false);
     return {trig_[i].c, a.sign < 0 ? ex(-trig_[i].s) : ex(trig_[i].s)};
   }
+  if (a.kind == AngleValue::Kind::Constant) {
+    const std::string arg = "(" + a.text + ")";
+    const int i = constant_pair("constant " + a.text, arg, arg, a.radians, "", false);
+    return {trig_[i].c, a.sign < 0 ? ex(-trig_[i].s) : ex(trig_[i].s)};
+  }
   // Radians: k times its group's base angle u, by the angle-addition formulas in (cos u, sin u).
   const numeric r = abs(a.number);
   for (auto& g : radian_groups_) {
