@@ -126,3 +126,15 @@ endif()
 # Singular samples and sets against the joint limits (issue 19 item 3).
 kinegen_test(joint_limits_test joint_limits_test.cpp)
 target_link_libraries(joint_limits_test PRIVATE nlohmann_json::nlohmann_json)
+
+# URDF input (issue 13): the real URDFs of ../shared/urdf (read there, never copied) and random
+# URDFs against KDL chains built from urdfdom's reading (a test-only dependency).
+set(KINEGEN_SHARED_URDF_DIR ${PROJECT_SOURCE_DIR}/../shared/urdf CACHE PATH
+    "the real URDF files the URDF tests read")
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+kinegen_test(urdf_import_test urdf_import_test.cpp)
+target_include_directories(urdf_import_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(urdf_import_test PRIVATE PkgConfig::URDFDOM ${orocos_kdl_LIBRARIES}
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(urdf_import_test PRIVATE
+  KINEGEN_SHARED_URDF_DIR="${KINEGEN_SHARED_URDF_DIR}")

@@ -72,23 +72,23 @@ void push_motion(const std::string& file, const UrdfJointXml& j, int joint, cons
     throw UrdfError(file, j.axis.line,
                     "joint '" + j.name + "' is " + j.type +
                         " with a zero axis; an actuated joint needs a direction (e.g. '0 0 1')");
-  ChainOp motion;
-  motion.joint = joint;
-  if (prismatic) {
-    motion.length.number = offset;
-  } else if (!offset.is_zero()) {
-    motion.angle =
-        snapped_angle(offset, exact_text(offset), "joint '" + j.name + "' <mimic> offset",
-                      {j.mimic_joint.line, 0}, log);
-  }
   int nonzero = 0, along = 0;
   for (int k = 0; k < 3; ++k)
     if (!a[k].is_zero()) ++nonzero, along = k;
-  if (nonzero == 1) {
-    // +-x, +-y, +-z: the motion itself, reversed for a negative axis.
-    const int sign = value_of(a[along]) > 0 ? 1 : -1;
+  // A negative axis reverses the whole joint value, scale * q + offset.
+  const int sign = nonzero == 1 && value_of(a[along]) < 0 ? -1 : 1;
+  ChainOp motion;
+  motion.joint = joint;
+  motion.scale = scale * sign;
+  if (prismatic) {
+    motion.length.number = offset * sign;
+  } else if (!offset.is_zero()) {
+    motion.angle =
+        snapped_angle(offset * sign, exact_text(offset * sign),
+                      "joint '" + j.name + "' <mimic> offset", {j.mimic_joint.line, 0}, log);
+  }
+  if (nonzero == 1) {  // +-x, +-y, +-z: the motion itself
     motion.kind = static_cast<Kind>((prismatic ? 3 : 0) + along);
-    motion.scale = scale * sign;
     ops.push_back(motion);
     return;
   }
@@ -99,7 +99,6 @@ void push_motion(const std::string& file, const UrdfJointXml& j, int joint, cons
   push_angle(ops, Kind::Rz, phi, 1);
   push_angle(ops, Kind::Ry, theta, 1);
   motion.kind = prismatic ? Kind::Tz : Kind::Rz;
-  motion.scale = scale;
   ops.push_back(motion);
   push_angle(ops, Kind::Ry, theta, -1);
   push_angle(ops, Kind::Rz, phi, -1);

@@ -1,0 +1,301 @@
+// URDF input (issue 13): FK and J of the imported model against a KDL chain built from urdfdom's
+// reading of the same file (support/urdf_kdl.hpp), for the real robots of ../shared/urdf and
+// for seeded random URDFs; snapping decisions; the chain the importer chose.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "analysis/analysis.hpp"
+#include "support/urdf_kdl.hpp"
+#include "symbolic/canonical.hpp"
+#include "symbolic/chain.hpp"
+#include "symbolic/kinematics.hpp"
+#include "symbolic/numeric_eval.hpp"
+#include "urdf/urdf_error.hpp"
+#include "urdf/urdf_model.hpp"
+
+namespace kinegen {
+namespace {
+
+// FK (3x4) and J (6 x dof) of the model, compiled once, evaluated at any q.
+struct ModelKinematics {
+  ArmModel model;
+  Ring ring;
+  Chain chain;
+  NumericEvaluator eval;
+  std::vector<NumericEvaluator::Compiled> T, J;
+
+  explicit ModelKinematics(ArmModel m)
+      : model(std::move(m)), ring(model), chain(lower_to_chain(model, ring)), eval(ring) {
+    const auto rel = poses_relative_to(ring, chain, 0);
+    const Transform& tool = rel[chain.tool_pose()];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) T.push_back(eval.compile(tool.R[r][c]));
+      T.push_back(eval.compile(tool.p[r]));
+    }
+    const SymMatrix jac = base_jacobian(ring, chain);
+    for (int r = 0; r < 6; ++r)
+      for (int j = 0; j < model.dof(); ++j) J.push_back(eval.compile(jac[r][j]));
+  }
+};
+
+// Max |kinegen - KDL| over FK and J at `trials` random configurations.
+double max_difference(const ModelKinematics& k, const test::KdlArm& kdl, unsigned seed,
+                      int trials = 20) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1), slide(-0.5, 0.5);
+  double worst = 0;
+  const int n = k.model.dof();
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> q(n);
+    for (int j = 0; j < n; ++j)
+      q[j] = k.model.joints[j].type == JointType::Prismatic ? slide(rng) : angle(rng);
+    const auto slots = k.eval.slots(q);
+    const KDL::Frame f = kdl.forward(q);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c)
+        worst =
+            std::max(worst, std::abs(NumericEvaluator::eval(k.T[4 * r + c], slots) - f.M(r, c)));
+      worst = std::max(worst, std::abs(NumericEvaluator::eval(k.T[4 * r + 3], slots) - f.p(r)));
+    }
+    const auto J = kdl.jacobian(q);
+    for (int r = 0; r < 6; ++r)
+      for (int j = 0; j < n; ++j)
+        worst = std::max(worst, std::abs(NumericEvaluator::eval(k.J[r * n + j], slots) - J[r][j]));
+  }
+  return worst;
+}
+
+std::string sci(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
+}
+
+std::string shared(const std::string& file) {
+  return std::string(KINEGEN_SHARED_URDF_DIR) + "/" + file;
+}
+
+struct ChainCase {
+  std::string file, base, tip;
+  int dof;
+};
+
+std::vector<ChainCase> shared_chains() {
+  std::ifstream in(shared("chains.json"));
+  const auto j = nlohmann::json::parse(in);
+  std::vector<ChainCase> out;
+  for (const auto& c : j["chains"]) out.push_back({c["file"], c["base"], c["tip"], c["dof"]});
+  return out;
+}
+
+class UrdfSharedChain : public ::testing::TestWithParam<ChainCase> {};
+
+// Default settings: the snapped model equals the literal file to the file's own precision.
+TEST_P(UrdfSharedChain, SnappedMatchesKdlToTheFilesPrecision) {
+  const ChainCase& c = GetParam();
+  const test::KdlArm kdl(shared(c.file), c.base, c.tip);
+  const ModelKinematics snapped(urdf::urdf_arm_model(shared(c.file), {c.base, c.tip, "", 1e-9}));
+  ASSERT_EQ(snapped.model.dof(), c.dof);
+  ASSERT_EQ(kdl.dof, c.dof);
+  const double d = max_difference(snapped, kdl, 17);
+  EXPECT_LT(d, 1e-9);
+  RecordProperty("max_difference", sci(d));
+}
+
+std::string chain_name(const ::testing::TestParamInfo<ChainCase>& i) {
+  std::string s =
+      i.param.file.substr(0, i.param.file.find('.')) + "_" + i.param.tip + "_from_" + i.param.base;
+  for (char& ch : s)
+    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Chains, UrdfSharedChain, ::testing::ValuesIn(shared_chains()), chain_name);
+
+// --snap 0: every value as written, exactly; the model equals urdfdom + KDL to round-off, on the
+// chains whose literal values keep the symbolic FK small. Panda, iiwa and Kinova
+// write each twist as a 16-digit decimal: unsnapped, every one is a constant (cos, sin) pair and
+// their FK alone takes 15 s to minutes (the snapped chains are checked above).
+std::vector<ChainCase> literal_chains() {
+  std::vector<ChainCase> out;
+  for (const auto& c : shared_chains())
+    if (c.file == "ur5.urdf" || c.file == "pr2.urdf" || c.file == "abb_irb2400.urdf" ||
+        c.file == "rrrp.urdf")
+      out.push_back(c);
+  return out;
+}
+class UrdfLiteralChain : public UrdfSharedChain {};
+TEST_P(UrdfLiteralChain, LiteralMatchesKdlToRoundOff) {
+  const ChainCase& c = GetParam();
+  const test::KdlArm kdl(shared(c.file), c.base, c.tip);
+  const ModelKinematics literal(urdf::urdf_arm_model(shared(c.file), {c.base, c.tip, "", 0}));
+  EXPECT_TRUE(literal.model.imported->snapped.empty());
+  const double d = max_difference(literal, kdl, 18);
+  EXPECT_LT(d, 1e-12);
+  RecordProperty("max_difference", sci(d));
+}
+INSTANTIATE_TEST_SUITE_P(Chains, UrdfLiteralChain, ::testing::ValuesIn(literal_chains()),
+                         chain_name);
+
+TEST(UrdfSharedChains, TheChainIsReported) {
+  const ArmModel ur5 = urdf::urdf_arm_model(shared("ur5.urdf"), {"base", "tool0", "", 1e-9});
+  ASSERT_TRUE(ur5.imported);
+  const ImportedChain& c = *ur5.imported;
+  EXPECT_EQ(c.base, "base");
+  EXPECT_EQ(c.tip, "tool0");
+  EXPECT_EQ(c.climbed, std::vector<std::string>{"base_link-base_fixed_joint"});
+  EXPECT_EQ(c.folded_fixed, std::vector<std::string>{"wrist_3_link-tool0_fixed_joint"});
+  EXPECT_EQ(ur5.name, "ur5");
+  EXPECT_EQ(ur5.joints[0].name, "shoulder_pan_joint");
+  EXPECT_EQ(ur5.joints[0].limits->first, -6.28318530718);
+  // The yaw of -pi in base_link-base_fixed_joint is written -3.14159265359 (1e-12 off).
+  bool yaw_pi = false;
+  for (const auto& s : c.snapped) yaw_pi |= s.exact == "pi" && s.written == "-3.14159265359";
+  EXPECT_TRUE(yaw_pi);
+  const ArmModel pr2 =
+      urdf::urdf_arm_model(shared("pr2.urdf"), {"base_link", "r_gripper_tool_frame", "", 1e-9});
+  EXPECT_EQ(pr2.joints[0].type, JointType::Prismatic);
+  EXPECT_GT(pr2.imported->ignored_joints.size(), 50u);
+  EXPECT_FALSE(pr2.imported->folded_fixed.empty());
+}
+
+// A seeded random URDF: 3 to 8 actuated joints (revolute, continuous, prismatic), fixed joints
+// between them, mimic joints, a side branch; origins with special angles written to 17 digits
+// (they snap), odd ones with 4 to 17 digits, random and negative axes. Few odd constants per arm:
+// each is a (cos, sin) pair of its own in the symbolic FK.
+struct RandomUrdf {
+  std::string text, tip;
+  int dof = 0;
+  bool has_mimic = false, has_odd_axis = false;
+};
+
+RandomUrdf random_urdf(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  auto chance = [&](double p) { return uniform(0, 1) < p; };
+  auto digits = [&] { return 4 + static_cast<int>(rng() % 14); };  // 4..17
+  auto num = [&](double x, int d) {
+    std::ostringstream os;
+    os << std::setprecision(d) << x;
+    return os.str();
+  };
+  // Angles other than right ones (odd, or multiples of 15 degrees) and axes off x, y, z make the
+  // expanded FK dense (an axis off x, y, z is two constant (cos, sin) pairs, each in FK twice):
+  // one per arm, and odd axes only on arms of up to 5 joints, keep each arm within a second.
+  const int n = 3 + static_cast<int>(seed % 6);
+  int odd_left = 1;
+  auto angle = [&] {
+    if (chance(0.5)) return std::string("0");
+    if (odd_left > 0 && chance(0.15)) {
+      --odd_left;
+      return chance(0.5)
+                 ? num(uniform(-3.1, 3.1), digits())
+                 : num(static_cast<double>(static_cast<int>(rng() % 24) - 11) * M_PI / 12, 17);
+    }
+    return num(static_cast<double>(static_cast<int>(rng() % 4) - 1) * M_PI / 2, 17);
+  };
+  auto length = [&] { return chance(0.3) ? std::string("0") : num(uniform(-0.4, 0.4), digits()); };
+  RandomUrdf out;
+  std::ostringstream u;
+  u << "<?xml version=\"1.0\"?>\n<robot name=\"random_" << seed << "\">\n";
+  u << "  <link name=\"base\"/>\n";
+  std::string parent = "base";
+  int link = 0;
+  std::vector<std::pair<std::string, bool>> coordinates;  // name, prismatic
+  auto joint = [&](const std::string& type, const std::string& extra) {
+    const std::string child = "l" + std::to_string(++link);
+    const std::string name = "j" + std::to_string(link) + (type == "fixed" ? "_fixed" : "");
+    u << "  <link name=\"" << child << "\"/>\n  <joint name=\"" << name << "\" type=\"" << type
+      << "\">\n    <parent link=\"" << parent << "\"/>\n    <child link=\"" << child << "\"/>\n"
+      << "    <origin xyz=\"" << length() << " " << length() << " " << length() << "\" rpy=\""
+      << angle() << " " << angle() << " " << angle() << "\"/>\n"
+      << extra << "  </joint>\n";
+    parent = child;
+    return name;
+  };
+  auto axis = [&] {
+    const int kind = static_cast<int>(rng() % 10);
+    if (kind < 7 || odd_left == 0 || (kind == 9 && n > 5)) {  // +-x, +-y, +-z
+      int v[3] = {0, 0, 0};
+      v[rng() % 3] = chance(0.5) ? 1 : -1;
+      return std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]);
+    }
+    --odd_left;
+    if (kind < 8)  // a diagonal, written to 17 digits (snaps to sqrt(2)/2)
+      return num(M_SQRT1_2, 17) + " 0 " + num(chance(0.5) ? M_SQRT1_2 : -M_SQRT1_2, 17);
+    out.has_odd_axis = true;
+    const int d = digits();
+    return num(uniform(-1, 1), d) + " " + num(uniform(-1, 1), d) + " " + num(uniform(-1, 1), d);
+  };
+  for (int i = 0; i < n; ++i) {
+    if (chance(0.3)) joint("fixed", "");
+    const bool prismatic = chance(0.25);
+    const std::string type = prismatic ? "prismatic" : chance(0.3) ? "continuous" : "revolute";
+    const std::string limit = type == "continuous"
+                                  ? ""
+                                  : "    <limit lower=\"-2.5\" upper=\"2.5\" effort=\"1\" "
+                                    "velocity=\"1\"/>\n";
+    coordinates.push_back({joint(type, "    <axis xyz=\"" + axis() + "\"/>\n" + limit), prismatic});
+    ++out.dof;
+    if (chance(0.2)) {  // a mimic joint of an earlier coordinate, of its kind
+      const auto& [master, slide] = coordinates[rng() % coordinates.size()];
+      const std::string mult = slide ? (chance(0.5) ? "0.5" : "-2") : (chance(0.5) ? "1" : "-1");
+      const std::string offset = slide ? "0.125" : num(M_PI / 2, 17);
+      joint(slide ? "prismatic" : "revolute",
+            "    <axis xyz=\"" + axis() +
+                "\"/>\n    <limit lower=\"-9\" upper=\"9\" effort=\"1\" "
+                "velocity=\"1\"/>\n    <mimic joint=\"" +
+                master + "\" multiplier=\"" + mult + "\" offset=\"" + offset + "\"/>\n");
+      out.has_mimic = true;
+    }
+  }
+  joint("fixed", "");  // the tool flange
+  out.tip = parent;
+  u << "  <link name=\"side\"/>\n  <joint name=\"side_joint\" type=\"fixed\">\n    <parent "
+       "link=\"base\"/>\n    <child link=\"side\"/>\n  </joint>\n</robot>\n";
+  out.text = u.str();
+  return out;
+}
+
+TEST(UrdfRandomArms, MatchKdl) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("kinegen_urdf_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  int mimic = 0, odd_axis = 0, prismatic = 0;
+  double worst = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    const RandomUrdf r = random_urdf(seed);
+    const std::string path = (dir / ("random_" + std::to_string(seed) + ".urdf")).string();
+    std::ofstream(path) << r.text;
+    SCOPED_TRACE(path + "\n" + r.text);
+    const ModelKinematics k(urdf::urdf_arm_model(path, {"base", r.tip, "", 1e-9}));
+    const test::KdlArm kdl(path, "base", r.tip);
+    ASSERT_EQ(k.model.dof(), r.dof);
+    const double d = max_difference(k, kdl, seed, 10);
+    EXPECT_LT(d, 1e-12);
+    worst = std::max(worst, d);
+    mimic += r.has_mimic;
+    odd_axis += r.has_odd_axis;
+    for (const auto& j : k.model.joints) prismatic += j.type == JointType::Prismatic;
+  }
+  // The generator really produced what the test is about.
+  EXPECT_GE(mimic, 5);
+  EXPECT_GE(odd_axis, 5);
+  EXPECT_GE(prismatic, 10);
+  RecordProperty("max_difference", sci(worst));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace kinegen
