@@ -107,6 +107,49 @@ void factorization(JsonWriter& w, const Analysis& a, int sign,
   w.end_object();
 }
 
+void snaps(JsonWriter& w, const std::vector<SnappedValue>& v, bool near) {
+  w.begin_array();
+  for (const auto& s : v) {
+    w.begin_object();
+    w.key("element").value(s.element);
+    w.key("line").value(s.pos.line);
+    w.key("written").value(s.written);
+    w.key("exact").value(s.exact);
+    w.key("difference").number(fmt_double(s.difference));
+    if (near) w.key("snap").value(s.snap_option);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+// Where a URDF arm came from: the chain in the tree, the names, every value snapped.
+void imported_chain(JsonWriter& w, const ImportedChain& c) {
+  w.key("chain").begin_object();
+  w.key("base").value(c.base);
+  w.key("tip").value(c.tip);
+  w.key("robot_name_written").value(c.robot_name_written);
+  w.key("climbed_fixed_joints");
+  strings(w, c.climbed);
+  w.key("folded_fixed_joints");
+  strings(w, c.folded_fixed);
+  w.key("mimic_joints");
+  strings(w, c.mimic);
+  w.key("ignored_joints");
+  strings(w, c.ignored_joints);
+  w.key("ignored_links");
+  strings(w, c.ignored_links);
+  w.key("names").begin_array();
+  for (const auto& [from, to] : c.names)
+    w.begin_object().key("urdf").value(from).key("identifier").value(to).end_object();
+  w.end_array();
+  w.key("snap_tolerance").number(fmt_double(c.snap_tolerance));
+  w.end_object();
+  w.key("snapped");
+  snaps(w, c.snapped, false);
+  w.key("snap_near_misses");
+  snaps(w, c.near_misses, true);
+}
+
 }  // namespace
 
 std::string render_json(const Analysis& a, const ReportOptions& opt) {
@@ -117,9 +160,11 @@ std::string render_json(const Analysis& a, const ReportOptions& opt) {
   w.key("kinegen_version").value(kKinegenVersion);
   w.key("robot").value(a.model.name);
   w.key("spec").value(a.model.file);
+  // A URDF arm is described by no DH convention: "urdf" says so.
   w.key("convention")
-      .value((!a.model.dh || a.model.dh->convention == Convention::Standard) ? "standard"
-                                                                             : "modified");
+      .value(a.model.imported                                                  ? "urdf"
+             : (!a.model.dh || a.model.dh->convention == Convention::Standard) ? "standard"
+                                                                               : "modified");
   w.key("dof").value(n);
   w.key("joints").begin_array();
   for (const auto& j : a.model.joints) {
@@ -311,6 +356,7 @@ std::string render_json(const Analysis& a, const ReportOptions& opt) {
     w.end_array();
   }
   w.end_array();
+  if (a.model.imported) imported_chain(w, *a.model.imported);
   w.end_object();
   return w.str();
 }

@@ -1,5 +1,6 @@
 // Text and Markdown reports: the same content, two layouts.
 #include <algorithm>
+#include <cstdio>
 
 #include "report/report.hpp"
 #include "report/solution_text.hpp"
@@ -43,6 +44,38 @@ std::string factor_text(const Ring& ring, const SingularCondition& c, const std:
   return c.factor.power == 1 ? name : name + "^" + std::to_string(c.factor.power);
 }
 
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? "none" : s;
+}
+
+// A URDF arm's chain in a few lines: what was folded, renamed, snapped, left out.
+void imported_chain(TextPage& o, const ImportedChain& c, bool md) {
+  const std::string b = md ? "- " : "";
+  if (!c.climbed.empty()) o.line(b + "climbed (fixed, upward): " + joined(c.climbed));
+  o.line(b + "fixed joints folded: " + joined(c.folded_fixed));
+  if (!c.mimic.empty()) o.line(b + "mimic joints: " + joined(c.mimic));
+  std::vector<std::string> names;
+  for (const auto& [from, to] : c.names) names.push_back(from + " -> " + to);
+  if (!names.empty()) o.line(b + "renamed: " + joined(names));
+  o.line(b + "off the chain: " + std::to_string(c.ignored_joints.size()) + " joints, " +
+         std::to_string(c.ignored_links.size()) + " links (--format json lists them)");
+  char tol[32];
+  std::snprintf(tol, sizeof tol, "%g", c.snap_tolerance);
+  o.line(b + "snapped (--snap " + tol + "): " + std::to_string(c.snapped.size()) + " value" +
+         (c.snapped.size() == 1 ? "" : "s"));
+  for (const auto& s : c.snapped) {
+    char d[32];
+    std::snprintf(d, sizeof d, "%.2g", s.difference);
+    o.line("    line " + std::to_string(s.pos.line) + ": " + s.element + " " + s.written + " -> " +
+           s.exact + " (" + d + ")");
+  }
+  for (const auto& s : c.near_misses)
+    o.line(b + "not snapped: line " + std::to_string(s.pos.line) + ": " + s.element + " " +
+           s.written + " is near " + s.exact + "; --snap " + s.snap_option + " would snap it");
+}
+
 }  // namespace
 
 std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
@@ -54,9 +87,12 @@ std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
   o.line("");
   o.line(std::string(md ? "- " : "") + "spec: " + a.model.file);
   o.line(std::string(md ? "- " : "") + "convention: " +
-         ((!a.model.dh || a.model.dh->convention == Convention::Standard) ? "standard DH"
-                                                                          : "modified DH (Craig)") +
+         (a.model.imported ? "URDF chain " + a.model.imported->base + " -> " + a.model.imported->tip
+          : (!a.model.dh || a.model.dh->convention == Convention::Standard)
+              ? std::string("standard DH")
+              : std::string("modified DH (Craig)")) +
          ", " + std::to_string(n) + " joints (" + joint_types(a) + ")");
+  if (a.model.imported) imported_chain(o, *a.model.imported, md);
   o.line(std::string(md ? "- " : "") + "task rows: " + task_row_list(a, " ") + " (" +
          std::to_string(a.model.task_rows.size()) + " x " + std::to_string(n) +
          (a.square ? ", square)" : ", not square)"));
