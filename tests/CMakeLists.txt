@@ -138,3 +138,6 @@ target_link_libraries(urdf_import_test PRIVATE PkgConfig::URDFDOM ${orocos_kdl_L
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(urdf_import_test PRIVATE
   KINEGEN_SHARED_URDF_DIR="${KINEGEN_SHARED_URDF_DIR}")
+kinegen_test(urdf_cli_test urdf_cli_test.cpp)
+target_link_libraries(urdf_cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(urdf_cli_test kinegen)

@@ -205,10 +205,6 @@ ArmModel urdf_arm_model(const std::string& path, const UrdfOptions& opt) {
     }
     m.joints.push_back(mj);
   }
-  if (m.joints.empty())
-    throw UrdfError(x.file, x.line,
-                    "the chain from '" + ch.base + "' to '" + ch.tip +
-                        "' has no revolute, continuous or prismatic joint");
   for (int j : ch.up) {
     low.inverse(low.origin(x.joints[j]));
     info.climbed.push_back(x.joints[j].name);
@@ -258,6 +254,10 @@ ArmModel urdf_arm_model(const std::string& path, const UrdfOptions& opt) {
     push_motion(x.file, jt, joint, scale, offset, low.log, m.ops);
     if (!jt.mimic_joint.value) m.link_end.push_back(static_cast<int>(m.ops.size()));
   }
+  if (m.joints.empty())
+    throw UrdfError(x.file, x.line,
+                    "the chain from '" + ch.base + "' to '" + ch.tip +
+                        "' has no revolute, continuous or prismatic joint");
   // Frames are the child links of the coordinate joints: a mimic joint after the last one moves
   // the tool only.
   m.task_rows = {0, 1, 2, 3, 4, 5};
