@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -166,6 +167,54 @@ TEST(UrdfSharedChains, TheChainIsReported) {
   EXPECT_EQ(pr2.joints[0].type, JointType::Prismatic);
   EXPECT_GT(pr2.imported->ignored_joints.size(), 50u);
   EXPECT_FALSE(pr2.imported->folded_fixed.empty());
+}
+
+double product(const Ring& ring, const RingFactorization& f, const std::vector<double>& q) {
+  double x = f.sign;
+  for (const auto& g : f.factors) x *= std::pow(ring.evaluate(g.expr, q), g.power);
+  return x;
+}
+
+Eigen::MatrixXd kdl_matrix(const test::KdlArm& kdl, const std::vector<double>& q) {
+  const auto J = kdl.jacobian(q);
+  Eigen::MatrixXd m(6, kdl.dof);
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < kdl.dof; ++c) m(r, c) = J[r][c];
+  return m;
+}
+
+// The full analysis of the URDF arms with 6 and 7 joints: the factored det J (6 joints) and each
+// locked-joint determinant (7 joints) equal the determinants of KDL's J (without that column).
+TEST_P(UrdfSharedChain, FactoredDeterminantsMatchKdl) {
+  const ChainCase& c = GetParam();
+  if (c.dof != 6 && c.dof != 7)
+    GTEST_SKIP() << "neither 6 nor 7 joints: no det J, no locked-joint determinants";
+  const test::KdlArm kdl(shared(c.file), c.base, c.tip);
+  const Analysis a =
+      analyze(urdf::urdf_arm_model(shared(c.file), {c.base, c.tip, "", 1e-9}), {true});
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(-3.1, 3.1), slide(0.0, 0.3);
+  for (int t = 0; t < 5; ++t) {
+    std::vector<double> q(c.dof);
+    for (int j = 0; j < c.dof; ++j)
+      q[j] = a.model.joints[j].type == JointType::Prismatic ? slide(rng) : angle(rng);
+    const Eigen::MatrixXd J = kdl_matrix(kdl, q);
+    if (c.dof == 6) {
+      ASSERT_TRUE(a.square);
+      const double d = J.determinant();
+      EXPECT_NEAR(product(*a.ring, a.factorization, q), d, 1e-9 * std::max(1.0, std::abs(d)));
+      continue;
+    }
+    ASSERT_TRUE(a.rank_drop);
+    ASSERT_EQ(a.rank_drop->locked.size(), 7u);
+    for (const auto& lj : a.rank_drop->locked) {
+      Eigen::MatrixXd m(6, 6);
+      for (int k = 0, col = 0; k < 7; ++k)
+        if (k != lj.joint) m.col(col++) = J.col(k);
+      const double d = m.determinant();
+      EXPECT_NEAR(product(*a.ring, lj.det, q), d, 1e-9 * std::max(1.0, std::abs(d))) << lj.joint;
+    }
+  }
 }
 
 // A seeded random URDF: 3 to 8 actuated joints (revolute, continuous, prismatic), fixed joints
