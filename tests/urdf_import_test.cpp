@@ -90,6 +90,10 @@ struct ChainCase {
   int dof;
 };
 
+void PrintTo(const ChainCase& c, std::ostream* os) {
+  *os << c.file << " " << c.base << " -> " << c.tip;
+}
+
 std::vector<ChainCase> shared_chains() {
   std::ifstream in(shared("chains.json"));
   const auto j = nlohmann::json::parse(in);
@@ -185,10 +189,9 @@ Eigen::MatrixXd kdl_matrix(const test::KdlArm& kdl, const std::vector<double>& q
 
 // The full analysis of the URDF arms with 6 and 7 joints: the factored det J (6 joints) and each
 // locked-joint determinant (7 joints) equal the determinants of KDL's J (without that column).
-TEST_P(UrdfSharedChain, FactoredDeterminantsMatchKdl) {
+class UrdfSquareOrSevenChain : public UrdfSharedChain {};
+TEST_P(UrdfSquareOrSevenChain, FactoredDeterminantsMatchKdl) {
   const ChainCase& c = GetParam();
-  if (c.dof != 6 && c.dof != 7)
-    GTEST_SKIP() << "neither 6 nor 7 joints: no det J, no locked-joint determinants";
   const test::KdlArm kdl(shared(c.file), c.base, c.tip);
   const Analysis a =
       analyze(urdf::urdf_arm_model(shared(c.file), {c.base, c.tip, "", 1e-9}), {true});
@@ -216,6 +219,15 @@ TEST_P(UrdfSharedChain, FactoredDeterminantsMatchKdl) {
     }
   }
 }
+
+std::vector<ChainCase> chains_of_6_or_7() {
+  std::vector<ChainCase> out;
+  for (const auto& c : shared_chains())
+    if (c.dof == 6 || c.dof == 7) out.push_back(c);
+  return out;
+}
+INSTANTIATE_TEST_SUITE_P(Chains, UrdfSquareOrSevenChain, ::testing::ValuesIn(chains_of_6_or_7()),
+                         chain_name);
 
 // A seeded random URDF: 3 to 8 actuated joints (revolute, continuous, prismatic), fixed joints
 // between them, mimic joints, a side branch; origins with special angles written to 17 digits
