@@ -24,6 +24,8 @@ const char* kUsage =
     "  kinegen generate SPEC -o DIR [--quiet] [--max-seconds S] [--max-terms N]\n"
     "  kinegen plot SPEC --x Q --y Q [--fix q1=0,q2=-90deg] [--measure M] [--style S] -o FILE.svg\n"
     "  kinegen analyze|generate|plot --help    the options of one command\n"
+    "  SPEC may be a URDF file (*.urdf) for analyze and plot: [--base LINK] [--tip LINK]\n"
+    "                  [--name NAME] [--snap TOL]\n"
     "  kinegen --version\n"
     "exit status: 0 success, 1 internal error or output not writable, 2 bad input or usage,\n"
     "  3 analysis stopped at --max-seconds or --max-terms (the message says what to simplify)\n"
