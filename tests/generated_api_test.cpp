@@ -40,8 +40,8 @@ std::vector<fs::path> generated_headers() {
 // argument names of the functions declared there.
 std::set<std::string> declared_names(const std::string& text) {
   static const std::regex decl(
-      R"(^(?:inline constexpr (?:const )?[\w:]+\*? |void |S |struct |using [\w:]+::)(\w+))");
-  static const std::regex args(R"(^(?:void|S|inline constexpr const char\*) \w+\(([^)]*)\))");
+      R"(^(?:inline constexpr (?:const )?[\w:]+\*? |void |S |int |struct |using [\w:]+::)(\w+))");
+  static const std::regex args(R"(^(?:void|S|int|inline constexpr const char\*) \w+\(([^)]*)\))");
   std::set<std::string> names;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
@@ -73,7 +73,10 @@ TEST(GeneratedApi, EachFunctionIsEmittedWhereItApplies) {
     const bool square =
         text.find("inline constexpr int num_singular_factors = ") != std::string::npos;
     for (const api::Function& f : api::functions()) {
-      const bool expected = f.when == api::When::Always || square;
+      const bool ik = text.find("inline constexpr int max_ik_solutions = ") != std::string::npos;
+      const bool expected = f.when == api::When::Always ||
+                            (f.when == api::When::SquareTask && square) ||
+                            (f.when == api::When::ClosedFormIk && ik);
       EXPECT_EQ(text.find("\n" + std::string(f.signature) + " {\n") != std::string::npos, expected)
           << h.filename() << ": " << f.signature;
     }

@@ -11,6 +11,7 @@
 #include "cli/plot_output.hpp"
 #include "codegen/emit_robot.hpp"
 #include "report/report.hpp"
+#include "urdf/urdf_error.hpp"
 
 namespace kinegen::cli {
 
@@ -41,7 +42,7 @@ int analyze(const std::vector<std::string>& args) {
     f = ReportFormat::Json;
   else
     throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
-  ArmModel spec = read_model(p.spec);
+  ArmModel spec = read_model(p.spec, p.import);
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   std::string out = render_report(a, f, {p.frames, p.velocities});
   if (!p.plots_dir.empty()) write_analysis_plots(a, p.plots_dir);
@@ -57,7 +58,13 @@ int generate(const std::vector<std::string>& args) {
   if (!parsed) return 0;  // --help
   const GenerateArgs& p = *parsed;
   if (p.output.empty()) throw UsageError("generate needs -o DIR");
-  ArmModel spec = read_model(p.spec);
+  ArmModel spec = read_model(p.spec, p.import);
+  // The generated *_spec.hpp gives the runtime's independent reference a DH table; a URDF arm
+  // has none yet (an op-table reference is the missing piece), so nothing is written for it.
+  if (!spec.dh)
+    throw urdf::UrdfError(p.spec, 0,
+                          "generate does not take URDF files yet (the generated *_spec.hpp holds "
+                          "a DH table for the runtime's reference); analyze and plot do");
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   auto files = emit_robot_files(a);
   // Everything is rendered before anything is written; each file is renamed into place whole.
