@@ -70,7 +70,8 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     if (f.when == api::When::SquareTask && !a.square) continue;
     const std::string text = emitted_function(a, f);  // "" where the arm has no such function
     h += text;
-    if (!text.empty() && !f.include.empty()) includes += "#include " + std::string(f.include) + "\n";
+    if (!text.empty() && !f.include.empty())
+      includes += "#include " + std::string(f.include) + "\n";
   }
   h += "}  // namespace kinegen::robots::" + name + "\n";
   return banner + "#pragma once\n\n" + includes + "\n" + h;

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "api/generated_api.hpp"
 #include "urdf/urdf_error.hpp"
 #include "urdf/urdf_tree.hpp"
 #include "urdf/urdf_values.hpp"
@@ -43,18 +44,15 @@ std::string identifier(const std::string& name, const std::string& prefix) {
   }
   while (!s.empty() && s.back() == '_') s.pop_back();
   if (s.empty() || (s[0] >= '0' && s[0] <= '9')) s = prefix + s;
+  // The generated API's names come from its table; the formulas' words and C++ keywords here.
   static const std::set<std::string> reserved = {
-      "q",       "p",      "T",      "J",       "f",        "S",        "kg_zero",  "dof",
-      "pi",      "deg",    "sin",    "cos",     "tan",      "atan2",    "sqrt",     "exp",
-      "log",     "abs",    "inf",    "nan",     "rad",      "Params",   "rows",     "table",
-      "spec",    "std",    "limits", "frames",  "forward",  "jacobian", "kinegen",  "robots",
-      "runtime", "int",    "float",  "double",  "auto",     "class",    "struct",   "new",
-      "delete",  "return", "const",  "default", "template", "this",     "and",      "or",
-      "not",     "xor",    "bool",   "char",    "long",     "short",    "for",      "while",
-      "if",      "else",   "do",     "case",    "switch",   "break",    "continue", "goto",
-      "static",  "union",  "enum",   "void",    "unsigned", "signed",   "register", "volatile"};
-  for (const char* p : {"c", "s", "t", "q", "kc", "ks", "ca", "sa"})
-    if (prefix_number(s, p)) return s + "_j";
+      "pi",     "deg",  "sin",    "cos",      "tan",    "atan2",    "sqrt",     "exp",  "log",
+      "abs",    "inf",  "nan",    "rad",      "int",    "float",    "double",   "auto", "class",
+      "struct", "new",  "delete", "return",   "const",  "default",  "template", "this", "and",
+      "or",     "not",  "xor",    "bool",     "char",   "long",     "short",    "for",  "while",
+      "if",     "else", "do",     "case",     "switch", "break",    "continue", "goto", "static",
+      "union",  "enum", "void",   "unsigned", "signed", "register", "volatile"};
+  if (prefix_number(s, "q") || !api::clash_reason(s).empty()) return s + "_j";
   if (reserved.count(s) || s.rfind("M_", 0) == 0) return s + "_j";
   return s;
 }

@@ -28,6 +28,7 @@ add_executable(spec_fuzzer
   fuzz_spec.cpp
   ${spec_sources}
   ${KINEGEN_ROOT}/generator/model/arm_model.cpp
+  ${KINEGEN_ROOT}/generator/api/generated_api.cpp
   ${KINEGEN_ROOT}/generator/symbolic/ring.cpp
   ${KINEGEN_ROOT}/generator/symbolic/canonical.cpp
   ${KINEGEN_ROOT}/generator/symbolic/numeric_eval.cpp

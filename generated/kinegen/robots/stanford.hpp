@@ -4,11 +4,8 @@
 #pragma once
 
 #include <cmath>
-<<<<<<< HEAD
 #include <span>
-=======
 #include <kinegen/runtime/ik_closed_form.hpp>
->>>>>>> ik
 
 namespace kinegen::robots::stanford {
 
