@@ -175,13 +175,19 @@ target_link_libraries(joint_limits_test PRIVATE nlohmann_json::nlohmann_json)
 # URDFs against KDL chains built from urdfdom's reading (a test-only dependency).
 set(KINEGEN_SHARED_URDF_DIR ${PROJECT_SOURCE_DIR}/../shared/urdf CACHE PATH
     "the real URDF files the URDF tests read")
+# Where the shared folder sits beside the checkout (the team's machines and CI), as for the
+# contract checker above.
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-kinegen_test(urdf_import_test urdf_import_test.cpp)
-target_include_directories(urdf_import_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(urdf_import_test PRIVATE PkgConfig::URDFDOM ${orocos_kdl_LIBRARIES}
-                      nlohmann_json::nlohmann_json)
-target_compile_definitions(urdf_import_test PRIVATE
-  KINEGEN_SHARED_URDF_DIR="${KINEGEN_SHARED_URDF_DIR}")
+if(EXISTS ${KINEGEN_SHARED_URDF_DIR}/chains.json)
+  kinegen_test(urdf_import_test urdf_import_test.cpp)
+  target_include_directories(urdf_import_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(urdf_import_test PRIVATE PkgConfig::URDFDOM ${orocos_kdl_LIBRARIES}
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(urdf_import_test PRIVATE
+    KINEGEN_SHARED_URDF_DIR="${KINEGEN_SHARED_URDF_DIR}")
+else()
+  message(STATUS "kinegen: no ${KINEGEN_SHARED_URDF_DIR}/chains.json, so no urdf_import_test")
+endif()
 kinegen_test(urdf_cli_test urdf_cli_test.cpp)
 target_link_libraries(urdf_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(urdf_cli_test kinegen)
