@@ -16,8 +16,18 @@ target_compile_definitions(kinegen_test_spec_table PRIVATE KINEGEN_ROBOTS_DIR="$
 # generated_<robot>_test from generated_robot_test.cpp.in, for the headers of ROBOT under
 # INCLUDE_DIR made from SPEC; SQUARE says whether the task is square (det_jacobian exists).
 # HEADERS, if given, are the build-time outputs the test waits for.
+# Under the sanitizers (the second stage of scripts/run-tests), one robot of each kind: prismatic,
+# redundant, fewer task rows, closed-form IK, base and tool, angle parameters, singular
+# everywhere. Each generated test costs about a minute to build there, and the Release stage
+# runs every robot's.
+set(KINEGEN_SANITIZED_ROBOTS puma560 ur5 stanford iiwa7 scara seed_rrrrrp base_tool angle_params
+    random_angles_5 random_angles_8)
+
 function(kinegen_generated_robot_test ROBOT)
   cmake_parse_arguments(KG "" "SQUARE;SPEC;INCLUDE_DIR" "HEADERS;LINK" ${ARGN})
+  if(KINEGEN_SANITIZE AND NOT ROBOT IN_LIST KINEGEN_SANITIZED_ROBOTS)
+    return()
+  endif()
   set(KG_SPEC_FILE ${KG_SPEC})
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/generated_robot_test.cpp.in
                  ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp @ONLY)
