@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,18 @@ class Lowering {
 // The code name of an angle sum's cosine or sine (c23, s234: 'c' or 's', then joint numbers), or
 // "" where joint numbers would not be read back unambiguously (arms of 10 joints or more).
 std::string angle_sum_name(char cs, const std::vector<int>& joints, int dof);
+
+// The angle sums (joint lists) that evaluating the sums `used` selects takes, each with every
+// shorter sum it is built from: c234 needs c23 and s23 (c234 = c23 * c4 - s23 * s4).
+template <class Used>
+std::set<std::vector<int>> angle_sums_needed(const Ring& ring, Used&& used) {
+  std::set<std::vector<int>> sums;
+  for (const auto& t : ring.trig_pairs())
+    if (!t.sum_of.empty() && used(t))
+      for (size_t n = 2; n <= t.sum_of.size(); ++n)
+        sums.insert(std::vector<int>(t.sum_of.begin(), t.sum_of.begin() + static_cast<long>(n)));
+  return sums;
+}
 
 // Code values as an algebra for the chain algorithm: every product and sum one folded temporary.
 struct CodeAlgebra {

@@ -78,14 +78,10 @@ std::string render_function(const Analysis& a, const std::string& signature, Cod
   // Angle sums the outputs use, with every shorter sum they are built from: c234 from c23 and the
   // joint's own c4, s4 (four products and two sums a pair, no further sin or cos).
   const int dof = static_cast<int>(ring.joints().size());
-  std::set<std::vector<int>> sums;
-  for (const auto& t : ring.trig_pairs()) {
-    if (t.sum_of.empty() || angle_sum_name('c', t.sum_of, dof).empty()) continue;
-    if (!uses(angle_sum_name('c', t.sum_of, dof)) && !uses(angle_sum_name('s', t.sum_of, dof)))
-      continue;
-    for (size_t n = 2; n <= t.sum_of.size(); ++n)
-      sums.insert(std::vector<int>(t.sum_of.begin(), t.sum_of.begin() + static_cast<long>(n)));
-  }
+  const auto sums = angle_sums_needed(ring, [&](const TrigPair& t) {
+    return !angle_sum_name('c', t.sum_of, dof).empty() &&
+           (uses(angle_sum_name('c', t.sum_of, dof)) || uses(angle_sum_name('s', t.sum_of, dof)));
+  });
   std::set<int> summed;
   for (const auto& js : sums) summed.insert(js.begin(), js.end());
   for (size_t i = 0; i < ring.joints().size(); ++i) {
