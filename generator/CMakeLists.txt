@@ -81,6 +81,9 @@ target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
 target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB fmt::fmt tinyxml2::tinyxml2)
 find_package(Threads REQUIRED)
 target_link_libraries(kinegen_core PUBLIC Threads::Threads)
+# An INTERFACE source, compiled into each program that links kinegen_core: the programs run
+# without address-space randomisation, so that GiNaC's term order is the same on every run.
+target_sources(kinegen_core INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/util/stable_layout.cpp>)
 if(KINEGEN_SANITIZE)
   # An INTERFACE source: compiled into each program that links kinegen_core (a definition inside
   # the static library would never be pulled in, nothing refers to it).

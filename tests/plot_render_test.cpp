@@ -2,6 +2,7 @@
 // is not blank, whose heat-map pixels have the colours of the colour map. Skipped (with the reason)
 // where Chromium is not installed; scripts/install-deps installs it.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -64,8 +65,12 @@ TEST(PlotRender, HeadlessChromiumRendersTheSvg) {
   // The picture's size, from the SVG itself.
   const auto wpos = r.svg.find("width=\""), hpos = r.svg.find("height=\"");
   const int W = std::stoi(r.svg.substr(wpos + 7)), H = std::stoi(r.svg.substr(hpos + 8));
+  // Chromium is a large outside program that can hang in a sandbox (a lookup that never
+  // answers, a missing /dev/shm): bounded, so that it cannot stall the suite. A browser that
+  // did not finish says nothing about the SVG: the check is skipped then, with the reason.
+  constexpr int kChromiumSeconds = 120;
   const std::string cmd =
-      "'" + chromium +
+      "timeout -k 5 " + std::to_string(kChromiumSeconds) + " '" + chromium +
       "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
       "--disable-background-networking --disable-component-update --disable-sync "
       "--hide-scrollbars --user-data-dir='" +
@@ -73,6 +78,10 @@ TEST(PlotRender, HeadlessChromiumRendersTheSvg) {
       "' --window-size=" + std::to_string(W) + "," + std::to_string(H) + " 'file://" +
       svg.string() + "' >'" + (tmp.path / "log").string() + "' 2>&1";
   const int status = std::system(cmd.c_str());
+  if (WIFEXITED(status) && (WEXITSTATUS(status) == 124 || WEXITSTATUS(status) == 137))
+    GTEST_SKIP() << "Chromium did not finish within " << kChromiumSeconds
+                 << " s here: rendering check not run\n"
+                 << read_file(tmp.path / "log");
   ASSERT_TRUE(fs::exists(png)) << "chromium exit " << status << ":\n"
                                << read_file(tmp.path / "log");
   const std::string bytes = read_file(png);
