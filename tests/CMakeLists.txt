@@ -11,6 +11,9 @@ find_package(orocos_kdl REQUIRED)
 # kinegen_use_test_pch(target [CORE | PEDANTIC]) opts a test in. GCC 12 reports a -Wstringop-overflow false
 # positive in std::char_traits (GCC bug 105651, and -Warray-bounds the same) once these headers
 # come first; tests only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(KINEGEN_TEST_PCH_WARNINGS -Wno-stringop-overflow -Wno-array-bounds)
+endif()
 set(KINEGEN_TEST_PCH_HEADERS <gtest/gtest.h> <Eigen/Dense> <kdl/chain.hpp>
     <kdl/chainfksolverpos_recursive.hpp> <kdl/chainjnttojacsolver.hpp>)
 # A third set for the generated-code tests, which build with -Wpedantic: that flag changes the
@@ -20,7 +23,7 @@ foreach(kind runtime core pedantic)
   add_library(${pch} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/pch_anchor.cpp)
   target_link_libraries(${pch} PRIVATE kinegen::runtime GTest::gtest)
   target_include_directories(${pch} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_compile_options(${pch} PRIVATE ${KINEGEN_WARNINGS} -Wno-stringop-overflow -Wno-array-bounds)
+  target_compile_options(${pch} PRIVATE ${KINEGEN_WARNINGS} ${KINEGEN_TEST_PCH_WARNINGS})
   set(headers ${KINEGEN_TEST_PCH_HEADERS})
   if(NOT kind STREQUAL "runtime")
     target_link_libraries(${pch} PRIVATE kinegen_core)
@@ -39,7 +42,7 @@ function(kinegen_use_test_pch target)
     set(kind pedantic)
   endif()
   target_precompile_headers(${target} REUSE_FROM kinegen_test_pch_${kind})
-  target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+  target_compile_options(${target} PRIVATE ${KINEGEN_TEST_PCH_WARNINGS})
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/runtime_tests.cmake)
@@ -164,6 +167,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)
 # Exactness on unusual arms (issue 18): checked against a quad-precision DH reference.
 kinegen_test(exact_angles_test exact_angles_test.cpp)
 target_link_libraries(exact_angles_test PRIVATE quadmath)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # libquadmath's header lives in GCC's own include directory, which clang does not search.
+  find_path(KINEGEN_QUADMATH_INCLUDE quadmath.h PATHS /usr/lib/gcc/x86_64-linux-gnu/*/include
+            REQUIRED)
+  target_include_directories(exact_angles_test SYSTEM PRIVATE ${KINEGEN_QUADMATH_INCLUDE})
+endif()
 if(KINEGEN_SANITIZE)
   target_compile_definitions(exact_angles_test PRIVATE KINEGEN_SANITIZED=1)
 endif()

@@ -215,7 +215,8 @@ std::optional<double> value_within_limits(const JointBox& box, JointType type, i
                                           double v) {
   if (!has_limits(box, joint)) return v;
   constexpr double tol = 1e-12;
-  const auto [lo, hi] = *box[joint];
+  // Not a structured binding: clang 14 (the sanitizer build) cannot capture one in a lambda.
+  const double lo = box[joint]->first, hi = box[joint]->second;
   auto inside = [&](double x) { return x >= lo - tol && x <= hi + tol; };
   if (inside(v)) return std::clamp(v, lo, hi);
   if (type == JointType::Prismatic) return std::nullopt;

@@ -54,7 +54,10 @@ ViewPoly ViewEvaluator::compile(const ex& polynomial) {
   for (const auto& t : canonical_terms(ring_, polynomial)) {
     double c = t.coeff.to_double();
     Mono mx{0, 0}, my{0, 0};
-    for (const auto& [sym, k] : t.symbols) {
+    for (const auto& entry : t.symbols) {
+      // Not a structured binding: clang 14 (the sanitizer build) cannot capture one in a lambda.
+      const auto& sym = entry.first;
+      const auto k = entry.second;
       auto own = [&](const JointVariable& v, Mono& m) {
         if (v.type == JointType::Revolute) {
           if (sym.is_equal(v.c)) return m[0] += k, true;
