@@ -2,6 +2,7 @@ add_library(kinegen_core STATIC
   spec/spec_parser.cpp
   spec/dh_model.cpp
   model/arm_model.cpp
+  model/model_numeric.cpp
   spec/yaml_guard.cpp
   spec/value_grammar.cpp
   spec/names.cpp
@@ -15,6 +16,9 @@ add_library(kinegen_core STATIC
   urdf/urdf_tree.cpp
   urdf/urdf_motion.cpp
   urdf/urdf_model.cpp
+  urdf/dh_numbers.cpp
+  urdf/dh_extraction.cpp
+  urdf/dh_spec_writer.cpp
   symbolic/ring.cpp
   symbolic/chain.cpp
   symbolic/kinematics.cpp
@@ -64,6 +68,7 @@ add_library(kinegen_core STATIC
   cli/command_line.cpp
   cli/commands.cpp
   cli/plot_command.cpp
+  cli/convert_command.cpp
   plot/analysis_plots.cpp
   plot/png.cpp
   plot/colormap.cpp

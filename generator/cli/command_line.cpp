@@ -190,4 +190,32 @@ std::optional<PlotArgs> parse_plot_args(const std::vector<std::string>& args) {
   return p;
 }
 
+std::optional<ConvertArgs> parse_convert_args(const std::vector<std::string>& args) {
+  ConvertArgs p;
+  Common c;
+  CLI::App app(
+      "Writes the arm of a URDF file as a DH robot spec (robots/*.yaml) with base and tool "
+      "frames,\nand checks it: FK and J of the spec against the URDF's at random "
+      "configurations.",
+      "kinegen convert");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.allow_extras();
+  app.footer(
+      "exit status: 0 success, 1 internal error or output not writable, 2 bad input or usage");
+  app.get_formatter()->column_width(30);
+  app.add_option("URDF", c.spec, "the URDF file (*.urdf), e.g. ur5.urdf")->type_name("");
+  add_import(app, p.import);
+  app.add_option("-o,--output", p.output, "the spec to write (default: stdout)")
+      ->type_name("FILE.yaml");
+  app.add_option("--convention", p.convention, "standard (default) or modified (Craig)")
+      ->type_name("C");
+  app.add_flag("-q,--quiet", p.quiet, "no residual line on stderr");
+  if (!run(app, c, args, " for convert")) return std::nullopt;
+  Limits unused;
+  p.spec = finish(c, unused, "convert: no URDF file given");
+  if (p.convention != "standard" && p.convention != "modified")
+    throw UsageError("--convention must be standard or modified; found '" + p.convention + "'");
+  return p;
+}
+
 }  // namespace kinegen::cli

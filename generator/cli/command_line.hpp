@@ -33,9 +33,16 @@ struct PlotArgs {
   Limits limits;
 };
 
+struct ConvertArgs {
+  ImportArgs import;
+  std::string spec, output, convention = "standard";
+  bool quiet = false;
+};
+
 // nullopt: --help was asked for and printed on stdout (status 0). Throws UsageError.
 std::optional<AnalyzeArgs> parse_analyze_args(const std::vector<std::string>& args);
 std::optional<GenerateArgs> parse_generate_args(const std::vector<std::string>& args);
 std::optional<PlotArgs> parse_plot_args(const std::vector<std::string>& args);
+std::optional<ConvertArgs> parse_convert_args(const std::vector<std::string>& args);
 
 }  // namespace kinegen::cli

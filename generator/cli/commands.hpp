@@ -12,6 +12,7 @@ struct UsageError : std::runtime_error {
 
 int analyze(const std::vector<std::string>& args);
 int generate(const std::vector<std::string>& args);
-int plot(const std::vector<std::string>& args);  // plot_command.cpp
+int plot(const std::vector<std::string>& args);     // plot_command.cpp
+int convert(const std::vector<std::string>& args);  // convert_command.cpp
 
 }  // namespace kinegen::cli

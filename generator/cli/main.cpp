@@ -1,5 +1,5 @@
-// kinegen: verbs analyze and generate. Exit codes: 0 success, 2 bad input or usage, 1 internal or
-// output error, 3 analysis stopped at --max-seconds / --max-terms.
+// kinegen: verbs analyze, generate, plot and convert. Exit codes: 0 success, 2 bad input or usage,
+// 1 internal or output error, 3 analysis stopped at --max-seconds / --max-terms.
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -23,9 +23,10 @@ const char* kUsage =
     "                  [-o FILE] [--plots DIR] [--timings] [--max-seconds S] [--max-terms N]\n"
     "  kinegen generate SPEC -o DIR [--quiet] [--max-seconds S] [--max-terms N]\n"
     "  kinegen plot SPEC --x Q --y Q [--fix q1=0,q2=-90deg] [--measure M] [--style S] -o FILE.svg\n"
-    "  kinegen analyze|generate|plot --help    the options of one command\n"
+    "  kinegen convert URDF [-o FILE.yaml] [--convention standard|modified] [--quiet]\n"
+    "  kinegen analyze|generate|plot|convert --help    the options of one command\n"
     "  SPEC may be a URDF file (*.urdf) for analyze and plot: [--base LINK] [--tip LINK]\n"
-    "                  [--name NAME] [--snap TOL]\n"
+    "                  [--name NAME] [--snap TOL] (convert takes these too)\n"
     "  kinegen --version\n"
     "exit status: 0 success, 1 internal error or output not writable, 2 bad input or usage,\n"
     "  3 analysis stopped at --max-seconds or --max-terms (the message says what to simplify)\n"
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (verb == "analyze") return kinegen::cli::analyze(rest);
     if (verb == "generate") return kinegen::cli::generate(rest);
     if (verb == "plot") return kinegen::cli::plot(rest);
+    if (verb == "convert") return kinegen::cli::convert(rest);
     std::fprintf(stderr, "kinegen: unknown command '%s'\n%s", verb.c_str(), kUsage);
     return 2;
   } catch (const kinegen::cli::UsageError& e) {
