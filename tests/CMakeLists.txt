@@ -186,8 +186,16 @@ if(EXISTS ${KINEGEN_SHARED_URDF_DIR}/chains.json)
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(urdf_import_test PRIVATE
     KINEGEN_SHARED_URDF_DIR="${KINEGEN_SHARED_URDF_DIR}")
+  # kinegen convert: URDF -> DH spec -> the runtime's DH reference, against the URDF model and KDL.
+  kinegen_test(urdf_convert_test urdf_convert_test.cpp)
+  target_include_directories(urdf_convert_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(urdf_convert_test PRIVATE PkgConfig::URDFDOM ${orocos_kdl_LIBRARIES}
+                        nlohmann_json::nlohmann_json kinegen_test_spec_table)
+  target_compile_definitions(urdf_convert_test PRIVATE
+    KINEGEN_SHARED_URDF_DIR="${KINEGEN_SHARED_URDF_DIR}")
+  add_dependencies(urdf_convert_test kinegen)
 else()
-  message(STATUS "kinegen: no ${KINEGEN_SHARED_URDF_DIR}/chains.json, so no urdf_import_test")
+  message(STATUS "kinegen: no ${KINEGEN_SHARED_URDF_DIR}/chains.json, so no urdf_import_test and no urdf_convert_test")
 endif()
 kinegen_test(urdf_cli_test urdf_cli_test.cpp)
 target_link_libraries(urdf_cli_test PRIVATE nlohmann_json::nlohmann_json)

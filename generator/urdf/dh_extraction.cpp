@@ -182,9 +182,12 @@ DhExtraction extract_dh(const ArmModel& m, Convention convention) {
       if (a[i].is_zero()) {
         a[i] = 0;
         g[i] = f[i];
+        const bool flip = dot(x[i], prev_x).v < 0;
+        if (flip) x[i] = -1 * x[i];
         out.choices.push_back("axes " + pair_text(m.joints, i) + " intersect: the sign of x" +
-                              std::to_string(i + 1) + " is free (chose z" + std::to_string(i) +
-                              " x z" + std::to_string(i + 1) + ")");
+                              std::to_string(i + 1) + " is free (chose " + (flip ? "-" : "+") +
+                              "axis " + std::to_string(i + 1) + " x axis " + std::to_string(i + 2) +
+                              ", theta" + std::to_string(i + 1) + " within +-90deg)");
       } else if (a[i].v < 0) {
         x[i] = -1 * x[i];
         a[i] = -a[i];

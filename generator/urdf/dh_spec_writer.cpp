@@ -43,12 +43,33 @@ std::string rounded_text(long double x) {
   return b;
 }
 
-std::string limit_text(double x) {
+// A joint limit as the URDF gives it. A revolute limit beyond a turn (which the spec reader would
+// take for degrees without their unit) within 1e-9 of a multiple of pi/12 (6.28318530718) is
+// written as that multiple (2*pi), and noted.
+std::string limit_text(double x, bool revolute, std::vector<std::string>& notes,
+                       const std::string& where) {
   std::string s = shortest_double(x);
+  if (revolute && std::fabs(x) > 2 * M_PI) {
+    const long k = std::lround(x / (M_PI / 12));
+    if (std::fabs(x - static_cast<double>(k) * M_PI / 12) < 1e-9) {
+      const numeric m = numeric(k) / 12;
+      const numeric p = m.numer(), q = m.denom();
+      std::ostringstream os;
+      if (p == -1)
+        os << "-";
+      else if (p != 1)
+        os << p << "*";
+      os << "pi";
+      if (q != 1) os << "/" << q;
+      notes.push_back(where + ": " + s + " written " + os.str());
+      return os.str();
+    }
+  }
   int digits = 0;
   for (char c : s.substr(0, s.find_first_of("eE")))
     if (c >= '0' && c <= '9') ++digits;
   if (digits <= kDigits) return s;
+  notes.push_back(where + ": " + s + " rounded");
   return rounded_text(x);
 }
 
@@ -66,6 +87,28 @@ std::string frame_text(const ExtractedFrame& f, const std::string& key,
     if (rounded) notes.push_back(key + " " + kAngles[k] + ": numeric");
   }
   return key + ": {xyz: [" + xyz + "], rpy: [" + rpy + "]}\n";
+}
+
+// Appends `text` as comment lines of at most 100 columns ("# ", indented by `indent` more, and
+// continuation lines by two more).
+void comment(std::string& out, const std::string& text, int indent = 0) {
+  const std::string first = "# " + std::string(indent, ' ');
+  const std::string next = first + "  ";
+  std::string line = first;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = text.find(' ', i);
+    if (j == std::string::npos) j = text.size();
+    const std::string word = text.substr(i, j - i);
+    const bool fresh = line == first || line == next;
+    if (!fresh && line.size() + 1 + word.size() > 100) {
+      out += line + "\n";
+      line = next;
+    }
+    line += (line == first || line == next ? "" : " ") + word;
+    i = j + 1;
+  }
+  out += line + "\n";
 }
 
 }  // namespace
@@ -88,19 +131,21 @@ std::string dh_spec_text(const ArmModel& m, const DhExtraction& dh, const std::s
   const bool standard = dh.convention == Convention::Standard;
   std::string body =
       "name: " + m.name + "\nconvention: " + (standard ? "standard" : "modified") + "\njoints:\n";
-  std::vector<std::string> notes;
+  std::vector<std::string> notes, limit_notes;
   for (size_t i = 0; i < dh.rows.size(); ++i) {
     const ExtractedRow& r = dh.rows[i];
     const std::string j = "joint " + std::to_string(i + 1) + " (" + r.name + ")";
+    const bool revolute = r.type == JointType::Revolute;
     std::string why_a, why_d;
     bool alpha_rounded = false, theta_rounded = false;
-    body += "  - {name: " + r.name +
-            ", type: " + (r.type == JointType::Prismatic ? "prismatic" : "revolute") +
+    body += "  - {name: " + r.name + ", type: " + (revolute ? "revolute" : "prismatic") +
             ", a: " + length_text(r.a, &why_a) + ", alpha: " + angle_text(r.alpha, &alpha_rounded) +
             ", d: " + length_text(r.d, &why_d) + ", theta: " + angle_text(r.theta, &theta_rounded);
-    if (r.limits)
-      body +=
-          ", limits: [" + limit_text(r.limits->first) + ", " + limit_text(r.limits->second) + "]";
+    if (r.limits) {
+      const std::string lo = limit_text(r.limits->first, revolute, limit_notes, j + " lower");
+      const std::string hi = limit_text(r.limits->second, revolute, limit_notes, j + " upper");
+      body += ", limits: [" + lo + ", " + hi + "]";
+    }
     body += "}\n";
     if (!why_a.empty()) notes.push_back(j + " a: " + why_a);
     if (!why_d.empty()) notes.push_back(j + " d: " + why_d);
@@ -112,34 +157,39 @@ std::string dh_spec_text(const ArmModel& m, const DhExtraction& dh, const std::s
 
   std::string head;
   const auto& c = m.imported;
-  head += "# " + m.name + ": converted from " + source + " by kinegen convert";
-  if (c) head += " (chain '" + c->base + "' to '" + c->tip + "')";
-  head += ".\n# " +
-          std::string(standard ? "Standard DH: T_i = Rz(theta) Tz(d) Tx(a) Rx(alpha)"
-                               : "Modified DH: T_i = Rx(alpha) Tx(a) Rz(theta) Tz(d)") +
-          "; base: the URDF base link to\n# frame 0; tool: frame " +
-          std::to_string(dh.rows.size()) + " to the tip link. Joint variables are the URDF's.\n";
+  const std::string n = std::to_string(dh.rows.size());
+  comment(head, m.name + ": converted from " + source + " by kinegen convert" +
+                    (c ? " (chain '" + c->base + "' to '" + c->tip + "')" : "") + ". " +
+                    (standard ? "Standard DH: T_i = Rz(theta) Tz(d) Tx(a) Rx(alpha)"
+                              : "Modified DH: T_i = Rx(alpha) Tx(a) Rz(theta) Tz(d)") +
+                    "; base: the URDF's base link to frame 0; tool: frame " + n +
+                    " to the tip link. The joint variables are the URDF's.");
   if (c && !c->names.empty()) {
-    head += "# Joint names made identifiers:";
-    for (const auto& [written, id] : c->names) head += " " + written + " -> " + id + ";";
-    head += "\n";
+    std::string names = "Joint names made identifiers:";
+    for (const auto& [written, id] : c->names) names += " " + written + " -> " + id + ";";
+    comment(head, names);
   }
   if (c && !c->snapped.empty()) {
-    head += "# Read exactly (snapped within " + shortest_double(c->snap_tolerance) + "):\n";
+    comment(head, "Read exactly (snapped within " + shortest_double(c->snap_tolerance) + "):");
     for (const auto& s : c->snapped)
-      head += "#   " + s.element + " = " + s.written + " -> " + s.exact + "\n";
+      comment(head, s.element + " = " + s.written + " -> " + s.exact, 2);
   }
-  head += "# Free choices:\n";
-  for (const auto& ch : dh.choices) head += "#   " + ch + "\n";
+  comment(head, "Free choices:");
+  for (const auto& ch : dh.choices) comment(head, ch, 2);
   if (notes.empty()) {
-    head += "# Every value is exact.\n";
+    comment(head, "Every value is exact.");
   } else {
-    head += "# Not exact, rounded to " + std::to_string(kDigits) +
-            " significant digits (the spec's limit); numeric: computed in\n# long double from "
-            "values that are not exact (angles that are not multiples of 15deg):\n";
-    for (const auto& n : notes) head += "#   " + n + "\n";
+    comment(head, "Not exact, rounded to " + std::to_string(kDigits) +
+                      " significant digits (the spec's limit; 'numeric': computed in long double "
+                      "from values that are not exact, such as angles that are not multiples of "
+                      "15deg):");
+    for (const auto& note : notes) comment(head, note, 2);
   }
-  for (const auto& e : extra) head += "# " + e + "\n";
+  if (!limit_notes.empty()) {
+    comment(head, "Limits:");
+    for (const auto& note : limit_notes) comment(head, note, 2);
+  }
+  for (const auto& e : extra) comment(head, e);
   return head + body;
 }
 
