@@ -14,6 +14,7 @@
 #include <kinegen/runtime/reference.hpp>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 #include "analysis/analysis.hpp"
 #include "spec/dh_model.hpp"
@@ -216,16 +217,20 @@ std::pair<int, std::vector<std::string>> factor_list(const Analysis& a) {
 // exact, the factors are the same polynomials (the same canonical text); where some are rounded,
 // each factor of the URDF's is a constant multiple of one of the spec's (checked at random
 // configurations), with the same power.
-void expect_same_factors(const ArmModel& urdf_model, const Converted& dh, bool exact) {
+// Returns false where det J is identically zero (then both say so, with the same generic rank).
+bool expect_same_factors(const ArmModel& urdf_model, const Converted& dh, bool exact) {
   const Analysis a = analyze(urdf_model, {true});
   const Analysis b = analyze(dh_arm_model(parse_robot_spec_file(dh.path)), {true});
-  ASSERT_TRUE(a.square);
-  ASSERT_TRUE(b.square);
-  ASSERT_FALSE(a.factorization.factors.empty());
+  EXPECT_TRUE(a.square);
+  EXPECT_TRUE(b.square);
+  EXPECT_EQ(a.identically_singular, b.identically_singular) << dh.text;
+  EXPECT_EQ(a.generic_rank, b.generic_rank) << dh.text;
+  if (a.identically_singular) return false;
+  EXPECT_FALSE(a.factorization.factors.empty());
   EXPECT_TRUE(b.factorization.verified);
   if (exact) {
     EXPECT_EQ(factor_list(a), factor_list(b)) << dh.text;
-    return;
+    return true;
   }
   // Non-constant factors: values at a few configurations, as a direction (scale removed).
   auto profile = [&](const Analysis& x, const RingFactor& f) {
@@ -244,7 +249,7 @@ void expect_same_factors(const ArmModel& urdf_model, const Converted& dh, bool e
     return out;
   };
   const auto fa = varying(a), fb = varying(b);
-  ASSERT_EQ(fa.size(), fb.size()) << dh.text;
+  EXPECT_EQ(fa.size(), fb.size()) << dh.text;
   std::vector<bool> used(fb.size(), false);
   for (const RingFactor* f : fa) {
     const auto pa = profile(a, *f);
@@ -259,6 +264,7 @@ void expect_same_factors(const ArmModel& urdf_model, const Converted& dh, bool e
     EXPECT_TRUE(found) << print_factor(*a.ring, f->expr, f->power, Notation::Plain) << "\n"
                        << dh.text;
   }
+  return true;
 }
 
 std::vector<ChainCase> square_chains() {
@@ -271,7 +277,7 @@ class ConvertSquareChain : public ConvertSharedChain {};
 TEST_P(ConvertSquareChain, FactoredDeterminantIsTheUrdfs) {
   const ChainCase& c = GetParam();
   const ArmModel m = urdf::urdf_arm_model(shared(c.file), {c.base, c.tip, "", 1e-9});
-  expect_same_factors(m, convert(m, c.convention, chain_name({c, 0}) + "_det"), true);
+  EXPECT_TRUE(expect_same_factors(m, convert(m, c.convention, chain_name({c, 0}) + "_det"), true));
 }
 INSTANTIATE_TEST_SUITE_P(Chains, ConvertSquareChain, ::testing::ValuesIn(square_chains()),
                          chain_name);
@@ -342,7 +348,7 @@ TEST(ConvertRandomArms, SquareOnesKeepTheirFactors) {
     if (!dh.dh.exact) continue;
     SCOPED_TRACE(path + "\n" + r.text);
     const bool all_exact = dh.text.find("# Every value is exact.") != std::string::npos;
-    expect_same_factors(m, dh, all_exact);
+    if (!expect_same_factors(m, dh, all_exact)) continue;  // det J = 0: both say so
     ++checked;
     exact += all_exact;
   }
@@ -365,6 +371,13 @@ TEST(ConvertChecks, MimicJointsAreRefused) {
     } catch (const urdf::UrdfError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(path + ":", 0), 0u) << e.what();
       EXPECT_NE(std::string(e.what()).find("mimic joint"), std::string::npos) << e.what();
+      // The line named is the <mimic> element's.
+      const std::string what = e.what();
+      const int line = std::stoi(what.substr(path.size() + 1));
+      std::istringstream text(r.text);
+      std::string l;
+      for (int i = 0; i < line; ++i) std::getline(text, l);
+      EXPECT_NE(l.find("<mimic"), std::string::npos) << what << "\n" << l;
       ++refused;
     }
   }

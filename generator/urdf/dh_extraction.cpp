@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "urdf/urdf_error.hpp"
+#include "urdf/urdf_xml.hpp"
 
 namespace kinegen::urdf {
 
@@ -126,6 +127,32 @@ std::string pair_text(const std::vector<ModelJoint>& js, int i) {
          js[i + 1].name + ")";
 }
 
+// A joint that moves more than one op has a mimic joint: the first such mimic joint of `master`,
+// named at its <mimic> element's line.
+[[noreturn]] void refuse_mimic(const ArmModel& m, const ModelJoint& master) {
+  std::string mimic;
+  int line = master.pos.line;
+  if (m.imported) {
+    std::string written = master.name;  // the master as the URDF writes it
+    for (const auto& [w, id] : m.imported->names)
+      if (id == master.name) written = w;
+    for (const auto& text : m.imported->mimic) {  // "name = multiplier * master + offset"
+      const auto eq = text.find(" = "), times = text.find(" * "), plus = text.rfind(" + ");
+      if (eq == std::string::npos || times == std::string::npos || plus == std::string::npos)
+        continue;
+      if (text.substr(times + 3, plus - times - 3) != written) continue;
+      mimic = text.substr(0, eq);
+      for (const auto& j : read_urdf_xml(m.file).joints)
+        if (j.name == mimic) line = j.mimic_joint.line ? j.mimic_joint.line : j.line;
+      break;
+    }
+  }
+  throw UrdfError(m.file, line,
+                  "joint '" + (mimic.empty() ? "?" : mimic) + "' mimics joint '" + master.name +
+                      "': a DH table has one row, one axis, per joint variable, so a chain "
+                      "with mimic joints has no DH description (analyze and plot take it)");
+}
+
 }  // namespace
 
 DhExtraction extract_dh(const ArmModel& m, Convention convention) {
@@ -145,12 +172,7 @@ DhExtraction extract_dh(const ArmModel& m, Convention convention) {
     pose = compose(pose, op_pose(op));
   }
   for (int j = 0; j < n; ++j)
-    if (ops_of[j] != 1)
-      throw UrdfError(m.file, m.joints[j].pos.line,
-                      "joint '" + m.joints[j].name +
-                          "' has a mimic joint: a DH table has one row, one axis, per joint "
-                          "variable, so an arm with mimic joints on its chain has no DH "
-                          "description (analyze and plot take it)");
+    if (ops_of[j] != 1) refuse_mimic(m, m.joints[j]);
   const Pose tip = pose;
 
   // Per pair of consecutive axes i, i+1: the common normal from f[i] on axis i to g[i] on axis

@@ -14,8 +14,9 @@ namespace {
 
 constexpr int kDigits = 15;  // the spec's limit (a double's exact decimals)
 
-// The exact decimal of a rational, where it terminates within the spec's limits.
-std::optional<std::string> exact_decimal(const numeric& r) {
+// The exact decimal of a rational, where it terminates within the spec's limits (or, for messages,
+// at all: checked = false).
+std::optional<std::string> exact_decimal(const numeric& r, bool checked = true) {
   if (r.is_zero()) return "0";
   numeric scaled = abs(r);
   int k = 0;
@@ -27,8 +28,8 @@ std::optional<std::string> exact_decimal(const numeric& r) {
   std::string sig = digits;
   sig.erase(0, sig.find_first_not_of('0'));
   while (!sig.empty() && sig.back() == '0') sig.pop_back();
-  if (static_cast<int>(sig.size()) > kDigits) return std::nullopt;
-  if (abs(r) < numeric(1, 1000000000000LL) || abs(r) > 1000000) return std::nullopt;
+  if (checked && static_cast<int>(sig.size()) > kDigits) return std::nullopt;
+  if (checked && (abs(r) < numeric(1, 1000000000000LL) || abs(r) > 1000000)) return std::nullopt;
   if (static_cast<int>(digits.size()) <= k)
     digits = std::string(k + 1 - digits.size(), '0') + digits;
   std::string out = digits;
@@ -116,7 +117,11 @@ void comment(std::string& out, const std::string& text, int indent = 0) {
 std::string length_text(const Num& v, std::string* rounded) {
   if (v.exact && v.is_rational())
     if (auto s = exact_decimal(v.q[0])) return *s;
-  if (rounded) *rounded = v.exact ? "exactly " + v.exact_text() : "numeric";
+  if (rounded) {
+    *rounded = v.exact ? "exactly " + v.exact_text() : "numeric";
+    if (v.exact && v.is_rational())
+      if (auto s = exact_decimal(v.q[0], false)) *rounded = "exactly " + *s;
+  }
   return rounded_text(v.v);
 }
 
