@@ -384,6 +384,43 @@ TEST(ConvertChecks, MimicJointsAreRefused) {
   EXPECT_EQ(refused, 3);
 }
 
+// Coincident axes (a revolute and a prismatic joint on one line), antiparallel ones (a negative
+// axis), a 45-degree axis and a 30-degree yaw: the free choices are stated, the values exact in
+// Q(sqrt(2), sqrt(3)) (written 135deg, -30deg; lengths with sqrt(3) rounded and noted), and FK and
+// J are the URDF's.
+TEST(ConvertChecks, CoincidentAndParallelAxesAndTheirChoices) {
+  auto joint = [](const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child, const std::string& origin, const std::string& axis) {
+    return "  <joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent +
+           "\"/><child link=\"" + child + "\"/>\n    <origin " + origin + "/><axis xyz=\"" + axis +
+           "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+  };
+  const std::string text =
+      "<?xml version=\"1.0\"?>\n<robot name=\"edge\">\n  <link name=\"base\"/><link "
+      "name=\"l1\"/><link name=\"l2\"/><link name=\"l3\"/><link name=\"l4\"/><link "
+      "name=\"l5\"/>\n" +
+      joint("j1", "revolute", "base", "l1", "xyz=\"0 0 0.1\"", "0 0 1") +
+      joint("j2", "prismatic", "l1", "l2", "xyz=\"0 0 0.2\"", "0 0 1") +
+      joint("j3", "revolute", "l2", "l3", "xyz=\"0.3 0 0\"", "0 0 -1") +
+      joint("j4", "revolute", "l3", "l4", "xyz=\"0 0.25 0\" rpy=\"0 0 0.5235987755982988\"",
+            "0 1 1") +
+      joint("j5", "revolute", "l4", "l5", "xyz=\"0.1 0 0\"", "1 0 1") + "</robot>\n";
+  const std::string path = (work_dir() / "edge.urdf").string();
+  std::ofstream(path) << text;
+  const ArmModel m = urdf::urdf_arm_model(path, {"", "", "", 1e-9});
+  const ModelKinematics k(m);
+  const test::KdlArm kdl(path, "base", "l5");
+  for (Convention conv : {Convention::Standard, Convention::Modified}) {
+    const Converted dh = convert(m, conv, conv == Convention::Standard ? "edge_s" : "edge_m");
+    EXPECT_LT(max_difference(k, dh.table.table(), 8), 1e-12) << dh.text;
+    EXPECT_LT(max_difference(kdl, m, dh.table.table(), 8), 1e-12) << dh.text;
+    for (const char* s : {"axes 1 and 2 (j1, j2) coincide: x1 is free (chose x0), and so is d1",
+                          "axes 2 and 3 (j2, j3) are parallel: d2 is free (chose 0)",
+                          "alpha: 135deg", "theta: -30deg", "exactly -3/10+1/8*sqrt(3)"})
+      EXPECT_NE(dh.text.find(s), std::string::npos) << s << "\n" << dh.text;
+  }
+}
+
 // Values as the spec's grammar writes them.
 TEST(ConvertChecks, ValuesAreWrittenExactlyWhereTheGrammarCan) {
   std::string why;

@@ -13,6 +13,7 @@ using GiNaC::numeric;
 namespace {
 
 constexpr int kDigits = 15;  // the spec's limit (a double's exact decimals)
+constexpr const char* kAngleNote = "radians (not a multiple of 15deg)";
 
 // The exact decimal of a rational, where it terminates within the spec's limits (or, for messages,
 // at all: checked = false).
@@ -85,7 +86,7 @@ std::string frame_text(const ExtractedFrame& f, const std::string& key,
     if (!why.empty()) notes.push_back(key + " " + kAxes[k] + ": " + why);
     bool rounded = false;
     rpy += (k ? ", " : "") + angle_text(f.rpy[k], &rounded);
-    if (rounded) notes.push_back(key + " " + kAngles[k] + ": numeric");
+    if (rounded) notes.push_back(key + " " + kAngles[k] + ": " + kAngleNote);
   }
   return key + ": {xyz: [" + xyz + "], rpy: [" + rpy + "]}\n";
 }
@@ -154,8 +155,8 @@ std::string dh_spec_text(const ArmModel& m, const DhExtraction& dh, const std::s
     body += "}\n";
     if (!why_a.empty()) notes.push_back(j + " a: " + why_a);
     if (!why_d.empty()) notes.push_back(j + " d: " + why_d);
-    if (alpha_rounded) notes.push_back(j + " alpha: numeric");
-    if (theta_rounded) notes.push_back(j + " theta: numeric");
+    if (alpha_rounded) notes.push_back(j + " alpha: " + kAngleNote);
+    if (theta_rounded) notes.push_back(j + " theta: " + kAngleNote);
   }
   body += frame_text(dh.base, "base", notes);
   body += frame_text(dh.tool, "tool", notes);
@@ -186,8 +187,8 @@ std::string dh_spec_text(const ArmModel& m, const DhExtraction& dh, const std::s
   } else {
     comment(head, "Not exact, rounded to " + std::to_string(kDigits) +
                       " significant digits (the spec's limit; 'numeric': computed in long double "
-                      "from values that are not exact, such as angles that are not multiples of "
-                      "15deg):");
+                      "where the URDF's geometry is not exact, as with angles that are not "
+                      "multiples of 15deg):");
     for (const auto& note : notes) comment(head, note, 2);
   }
   if (!limit_notes.empty()) {
