@@ -24,7 +24,7 @@ const char* kUsage =
     "  kinegen generate SPEC -o DIR [--quiet] [--max-seconds S] [--max-terms N]\n"
     "  kinegen plot SPEC --x Q --y Q [--fix q1=0,q2=-90deg] [--measure M] [--style S] -o FILE.svg\n"
     "  kinegen convert URDF [-o FILE.yaml] [--convention standard|modified] [--quiet]\n"
-    "  kinegen analyze|generate|plot|convert --help    the options of one command\n"
+    "  kinegen analyze|generate|plot --help    the options of one command (and convert --help)\n"
     "  SPEC may be a URDF file (*.urdf) for analyze and plot: [--base LINK] [--tip LINK]\n"
     "                  [--name NAME] [--snap TOL] (convert takes these too)\n"
     "  kinegen --version\n"
