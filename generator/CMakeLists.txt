@@ -81,10 +81,14 @@ add_library(kinegen_core STATIC
   plot/svg.cpp
   plot/plot.cpp)
 target_include_directories(kinegen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# GiNaC's and Eigen's headers, parsed once for the library's ~80 files instead of in each (both
-# stages of CI compile the library).
-target_precompile_headers(kinegen_core PRIVATE <ginac/ginac.h> <Eigen/Dense> <algorithm> <map>
-                          <set> <string> <vector>)
+# GiNaC's and Eigen's headers, parsed once for the library's ~80 files instead of in each, under
+# clang (CI's sanitizer stage). Not under GCC 12: with these headers first it reports
+# -Wstringop-overflow false positives in std::char_traits (GCC bug 105651), and the library's
+# warnings stay whole.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_precompile_headers(kinegen_core PRIVATE <ginac/ginac.h> <Eigen/Dense> <algorithm> <map>
+                            <set> <string> <vector>)
+endif()
 target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
 target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB fmt::fmt tinyxml2::tinyxml2)
