@@ -20,6 +20,7 @@
 #include "spec/dh_model.hpp"
 #include "spec/spec_parser.hpp"
 #include "support/cli_run.hpp"
+#include "support/model_kinematics.hpp"
 #include "support/random_urdf.hpp"
 #include "support/spec_table.hpp"
 #include "support/urdf_kdl.hpp"
@@ -56,33 +57,7 @@ std::string sci(double x) {
   return b;
 }
 
-// FK (3x4) and J (6 x dof) of a model through the symbolic core, compiled once.
-struct ModelKinematics {
-  ArmModel model;
-  Ring ring;
-  Chain chain;
-  NumericEvaluator eval;
-  std::vector<NumericEvaluator::Compiled> T, J;
-
-  explicit ModelKinematics(ArmModel m)
-      : model(std::move(m)), ring(model), chain(lower_to_chain(model, ring)), eval(ring) {
-    const auto rel = poses_relative_to(ring, chain, 0);
-    const Transform& tool = rel[chain.tool_pose()];
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) T.push_back(eval.compile(tool.R[r][c]));
-      T.push_back(eval.compile(tool.p[r]));
-    }
-    const SymMatrix jac = base_jacobian(ring, chain);
-    for (int r = 0; r < 6; ++r)
-      for (int j = 0; j < model.dof(); ++j) J.push_back(eval.compile(jac[r][j]));
-  }
-  double fk(const std::vector<double>& slots, int r, int c) const {
-    return NumericEvaluator::eval(T[4 * r + c], slots);
-  }
-  double jac(const std::vector<double>& slots, int r, int j) const {
-    return NumericEvaluator::eval(J[r * model.dof() + j], slots);
-  }
-};
+using test::ModelKinematics;
 
 // The DH spec written for `model`, read back from its file by the spec parser.
 struct Converted {

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "analysis/analysis.hpp"
+#include "support/model_kinematics.hpp"
 #include "support/random_urdf.hpp"
 #include "support/urdf_kdl.hpp"
 #include "symbolic/canonical.hpp"
@@ -27,27 +28,7 @@
 namespace kinegen {
 namespace {
 
-// FK (3x4) and J (6 x dof) of the model, compiled once, evaluated at any q.
-struct ModelKinematics {
-  ArmModel model;
-  Ring ring;
-  Chain chain;
-  NumericEvaluator eval;
-  std::vector<NumericEvaluator::Compiled> T, J;
-
-  explicit ModelKinematics(ArmModel m)
-      : model(std::move(m)), ring(model), chain(lower_to_chain(model, ring)), eval(ring) {
-    const auto rel = poses_relative_to(ring, chain, 0);
-    const Transform& tool = rel[chain.tool_pose()];
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) T.push_back(eval.compile(tool.R[r][c]));
-      T.push_back(eval.compile(tool.p[r]));
-    }
-    const SymMatrix jac = base_jacobian(ring, chain);
-    for (int r = 0; r < 6; ++r)
-      for (int j = 0; j < model.dof(); ++j) J.push_back(eval.compile(jac[r][j]));
-  }
-};
+using test::ModelKinematics;
 
 // Max |kinegen - KDL| over FK and J at `trials` random configurations.
 double max_difference(const ModelKinematics& k, const test::KdlArm& kdl, unsigned seed,
