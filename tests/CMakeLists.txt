@@ -2,6 +2,16 @@ find_package(GTest REQUIRED)
 # The tests read kinegen's JSON with a real parser.
 find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
+# kinegen_add_gtests(target): its GoogleTest cases as ctests, one each; or, with
+# KINEGEN_CTEST_PER_BINARY (the sanitizer stage of scripts/run-tests), the binary as one ctest,
+# since a sanitized process takes about 0.3 s to start and there are some 800 cases.
+function(kinegen_add_gtests target)
+  if(KINEGEN_CTEST_PER_BINARY)
+    add_test(NAME ${target} COMMAND ${target})
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
 find_package(orocos_kdl REQUIRED)
 
 # The headers nearly every test includes (GoogleTest, Eigen, KDL; GiNaC for the tests that link
@@ -59,7 +69,7 @@ function(kinegen_test name)
     KINEGEN_EXE="$<TARGET_FILE:kinegen>"
     KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   kinegen_use_test_pch(${name} CORE)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  kinegen_add_gtests(${name})
 endfunction()
 
 kinegen_test(spec_parser_test spec_parser_test.cpp)
@@ -209,3 +219,14 @@ endif()
 kinegen_test(urdf_cli_test urdf_cli_test.cpp)
 target_link_libraries(urdf_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(urdf_cli_test kinegen)
+
+# With one ctest per binary, the longest ones first (ctest starts the highest COST first, and a
+# fresh clone has no timings yet), so that none of them is left running alone at the end.
+if(KINEGEN_CTEST_PER_BINARY)
+  foreach(t exact_angles_test text_report_test urdf_import_test base_tool_test plot_cli_test
+            contract_check_random_arms contract_check)
+    if(TEST ${t})
+      set_tests_properties(${t} PROPERTIES COST 100)
+    endif()
+  endforeach()
+endif()

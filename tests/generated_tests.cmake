@@ -39,7 +39,7 @@ function(kinegen_generated_robot_test ROBOT)
   target_include_directories(${test} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_compile_options(${test} PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
   kinegen_use_test_pch(${test} PEDANTIC)
-  gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60)
+  kinegen_add_gtests(${test})
   # The same code, every scalar type, under clang++ with -Wpedantic -Werror as well.
   if(KINEGEN_CLANGXX)
     add_test(NAME generated_${ROBOT}_compiles_with_clang
@@ -75,7 +75,7 @@ kinegen_generated_robot_test(angle_params SQUARE 1 SPEC ${CMAKE_CURRENT_SOURCE_D
 add_executable(angle_params_test ${CMAKE_CURRENT_SOURCE_DIR}/angle_params_test.cpp)
 target_link_libraries(angle_params_test PRIVATE angle_params_kin GTest::gtest_main)
 target_compile_options(angle_params_test PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
-gtest_discover_tests(angle_params_test DISCOVERY_TIMEOUT 60)
+kinegen_add_gtests(angle_params_test)
 
 # Seeded random arms whose twists and joint offsets are parameters (random_angle_param_arm_spec):
 # spec written, then generated, at build time. The seeds cover standard and modified DH, 3 and 4

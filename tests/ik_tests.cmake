@@ -10,7 +10,7 @@ function(kinegen_ik_test name)
   target_link_libraries(${name} PRIVATE kinegen::runtime GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${KINEGEN_WARNINGS})
   kinegen_use_test_pch(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  kinegen_add_gtests(${name})
 endfunction()
 
 kinegen_ik_test(ik_solver_test)

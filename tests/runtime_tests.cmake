@@ -10,4 +10,4 @@ target_include_directories(runtime_reference_test SYSTEM PRIVATE ${orocos_kdl_IN
 target_link_libraries(runtime_reference_test
   PRIVATE kinegen::runtime GTest::gtest_main ${orocos_kdl_LIBRARIES})
 kinegen_use_test_pch(runtime_reference_test)
-gtest_discover_tests(runtime_reference_test)
+kinegen_add_gtests(runtime_reference_test)

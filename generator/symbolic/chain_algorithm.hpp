@@ -19,6 +19,23 @@ namespace kinegen {
 // A joint's op with scale 1 (every DH joint): no product with the scale is built.
 inline bool is_unit_scale(const ElementaryTransform& e) { return e.scale.is_equal(1); }
 
+// a*b + c*d and a*b - c*d with the right product built first: the emitter's algebra writes a
+// term per product, and C++ leaves the order of a call's arguments to the compiler, so without a
+// fixed order GCC and clang would emit the same function with its terms numbered differently.
+template <class Alg, class V>
+V add_products(Alg& alg, const V& a, const V& b, const V& c, const V& d) {
+  const V right = alg.mul(c, d);
+  const V left = alg.mul(a, b);
+  return alg.add(left, right);
+}
+
+template <class Alg, class V>
+V sub_products(Alg& alg, const V& a, const V& b, const V& c, const V& d) {
+  const V right = alg.mul(c, d);
+  const V left = alg.mul(a, b);
+  return alg.sub(left, right);
+}
+
 template <class V>
 struct PoseOf {
   std::array<std::array<V, 3>, 3> R;
@@ -48,8 +65,8 @@ PoseOf<typename Alg::Value> apply_op(Alg& alg, const PoseOf<typename Alg::Value>
     V c = alg.cos_of(e), s = alg.sin_of(e);
     if (inverse) s = alg.neg(s);
     for (int r = 0; r < 3; ++r) {
-      B.R[r][i] = alg.finish(alg.add(alg.mul(A.R[r][i], c), alg.mul(A.R[r][j], s)));
-      B.R[r][j] = alg.finish(alg.sub(alg.mul(A.R[r][j], c), alg.mul(A.R[r][i], s)));
+      B.R[r][i] = alg.finish(add_products(alg, A.R[r][i], c, A.R[r][j], s));
+      B.R[r][j] = alg.finish(sub_products(alg, A.R[r][j], c, A.R[r][i], s));
     }
   } else {
     // (T_k(a))^-1 = T_k(-a): both cases are A * T.
@@ -93,9 +110,9 @@ std::vector<std::array<typename Alg::Value, 6>> jacobian_columns(
     } else {
       V d[3];
       for (int k = 0; k < 3; ++k) d[k] = alg.finish(alg.sub(r[k], A.p[k]));
-      col[0] = alg.finish(alg.sub(alg.mul(z[1], d[2]), alg.mul(z[2], d[1])));
-      col[1] = alg.finish(alg.sub(alg.mul(z[2], d[0]), alg.mul(z[0], d[2])));
-      col[2] = alg.finish(alg.sub(alg.mul(z[0], d[1]), alg.mul(z[1], d[0])));
+      col[0] = alg.finish(sub_products(alg, z[1], d[2], z[2], d[1]));
+      col[1] = alg.finish(sub_products(alg, z[2], d[0], z[0], d[2]));
+      col[2] = alg.finish(sub_products(alg, z[0], d[1], z[1], d[0]));
       for (int k = 0; k < 3; ++k) col[3 + k] = z[k];
     }
     if (!is_unit_scale(e))
@@ -135,8 +152,8 @@ PropagatedVelocities<typename Alg::Value> propagate_chain_velocities(Alg& alg, c
       V c = alg.cos_of(e), s = alg.sin_of(e);
       w[k] = alg.finish(alg.add(w[k], rate));
       for (std::array<V, 3>* x : {&w, &v}) {
-        V xi = alg.finish(alg.add(alg.mul(c, (*x)[i]), alg.mul(s, (*x)[j])));
-        V xj = alg.finish(alg.sub(alg.mul(c, (*x)[j]), alg.mul(s, (*x)[i])));
+        V xi = alg.finish(add_products(alg, c, (*x)[i], s, (*x)[j]));
+        V xj = alg.finish(sub_products(alg, c, (*x)[j], s, (*x)[i]));
         (*x)[i] = xi, (*x)[j] = xj;
       }
     } else {
