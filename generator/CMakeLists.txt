@@ -2,7 +2,7 @@ add_library(kinegen_core STATIC
   spec/spec_parser.cpp
   spec/dh_model.cpp
   model/arm_model.cpp
-  model/model_numeric.cpp
+  symbolic/numeric_chain.cpp
   spec/yaml_guard.cpp
   spec/value_grammar.cpp
   spec/names.cpp

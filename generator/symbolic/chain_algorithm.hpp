@@ -1,6 +1,9 @@
 // The kinematics of a chain written once, over any algebra: the symbolic core runs it on ring
 // polynomials (kinematics.cpp, velocity.cpp), the emitter on code values (codegen/), so that the
-// generated code computes exactly what the analysis derived.
+// generated code computes exactly what the analysis derived; and on long doubles over the arm
+// model's own ops (numeric_chain.cpp: two models of one arm compared, as kinegen convert does).
+// A chain provides `ops` (each with kind, axis(), is_rotation(), joint, scale) and `joint_op`
+// (per joint, its first op), and for the velocities `link_end`.
 //
 // An algebra provides `Value`, zero(), one(), add, sub, mul, neg; cos_of(op), sin_of(op) and
 // length_of(op) (the op's constants, a joint's variable folded in); rate(joint) (dq/dt);
@@ -18,6 +21,7 @@ namespace kinegen {
 
 // A joint's op with scale 1 (every DH joint): no product with the scale is built.
 inline bool is_unit_scale(const ElementaryTransform& e) { return e.scale.is_equal(1); }
+inline bool is_unit_scale(const ChainOp& op) { return op.scale == 1; }
 
 // a*b + c*d and a*b - c*d with the right product built first: the emitter's algebra writes a
 // term per product, and C++ leaves the order of a call's arguments to the compiler, so without a
@@ -54,9 +58,9 @@ PoseOf<typename Alg::Value> identity_pose(Alg& alg) {
 
 // A * E, or A * E^-1: only the affected columns change. A rotation about axis k turns columns
 // i = k+1 and j = k+2 (mod 3); a translation along k moves p by column k.
-template <class Alg>
-PoseOf<typename Alg::Value> apply_op(Alg& alg, const PoseOf<typename Alg::Value>& A,
-                                     const ElementaryTransform& e, bool inverse = false) {
+template <class Alg, class Op>
+PoseOf<typename Alg::Value> apply_op(Alg& alg, const PoseOf<typename Alg::Value>& A, const Op& e,
+                                     bool inverse = false) {
   using V = typename Alg::Value;
   PoseOf<V> B = A;
   const int k = e.axis();
@@ -78,8 +82,8 @@ PoseOf<typename Alg::Value> apply_op(Alg& alg, const PoseOf<typename Alg::Value>
 }
 
 // Pose m (after m ops, m = 0..ops.size()) expressed in pose `frame`.
-template <class Alg>
-std::vector<PoseOf<typename Alg::Value>> chain_poses(Alg& alg, const Chain& chain, int frame = 0) {
+template <class Alg, class ChainT>
+std::vector<PoseOf<typename Alg::Value>> chain_poses(Alg& alg, const ChainT& chain, int frame = 0) {
   const int M = static_cast<int>(chain.ops.size());
   std::vector<PoseOf<typename Alg::Value>> rel(M + 1, identity_pose(alg));
   for (int m = frame + 1; m <= M; ++m) rel[m] = apply_op(alg, rel[m - 1], chain.ops[m - 1]);
@@ -91,15 +95,15 @@ std::vector<PoseOf<typename Alg::Value>> chain_poses(Alg& alg, const Chain& chai
 // joint (rows vx vy vz wx wy wz): revolute [z x (r - o); z], prismatic [z; 0], z the joint's axis
 // and o the origin of the pose its op starts from. A joint that moves several ops (a mimic joint)
 // gets the sum of their columns, each times its op's scale.
-template <class Alg>
+template <class Alg, class ChainT>
 std::vector<std::array<typename Alg::Value, 6>> jacobian_columns(
-    Alg& alg, const Chain& chain, const std::vector<PoseOf<typename Alg::Value>>& rel, int point) {
+    Alg& alg, const ChainT& chain, const std::vector<PoseOf<typename Alg::Value>>& rel, int point) {
   using V = typename Alg::Value;
   std::vector<std::array<V, 6>> cols(chain.joint_op.size());
   std::vector<bool> started(chain.joint_op.size(), false);
   const auto& r = rel[point].p;
   for (size_t m = 0; m < chain.ops.size(); ++m) {
-    const ElementaryTransform& e = chain.ops[m];
+    const auto& e = chain.ops[m];
     if (e.joint < 0) continue;
     const PoseOf<V>& A = rel[m];
     const int axis = e.axis();

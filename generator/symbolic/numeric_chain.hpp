@@ -1,6 +1,6 @@
-// Numeric forward kinematics and geometric Jacobian of an arm model, straight from its chain of
-// ops in long double: for comparing two models of one arm (kinegen convert's residual), not for
-// the analysis (which is exact).
+// Numeric forward kinematics and geometric Jacobian of an arm model in long double, by the one
+// chain algorithm (chain_algorithm.hpp) over the model's ops: for comparing two models of one arm
+// (kinegen convert's residual), not for the analysis (which is exact).
 #pragma once
 
 #include <array>

@@ -1,14 +1,14 @@
-#include "model/model_numeric.hpp"
+#include "symbolic/numeric_chain.hpp"
 
 #include <cmath>
 #include <random>
+
+#include "symbolic/chain_algorithm.hpp"
 
 namespace kinegen {
 
 namespace {
 
-using M3 = std::array<std::array<long double, 3>, 3>;
-using V3 = std::array<long double, 3>;
 constexpr long double kPi = 3.141592653589793238462643383279502884L;
 
 long double parameter_value(const ArmModel& m, const std::string& name) {
@@ -16,7 +16,7 @@ long double parameter_value(const ArmModel& m, const std::string& name) {
   throw std::logic_error("arm model: undefined parameter " + name);
 }
 
-long double angle_of(const ArmModel& m, const AngleValue& a) {
+long double constant_angle(const ArmModel& m, const AngleValue& a) {
   switch (a.kind) {
     case AngleValue::Kind::PiMultiple:
       return a.number.to_double() * kPi;
@@ -30,65 +30,56 @@ long double angle_of(const ArmModel& m, const AngleValue& a) {
   return 0;
 }
 
-long double length_of(const ArmModel& m, const LengthValue& l) {
+long double constant_length(const ArmModel& m, const LengthValue& l) {
   return l.param.empty() ? static_cast<long double>(l.number.to_double())
                          : l.sign * parameter_value(m, l.param);
 }
 
-V3 column(const M3& R, int k) { return {R[0][k], R[1][k], R[2][k]}; }
+// The chain algorithm's view of a model: its ops, and each joint's first op.
+struct ModelChain {
+  const std::vector<ChainOp>& ops;
+  std::vector<int> joint_op;
+};
+
+// Long doubles at one configuration: an op's angle or length is its constant plus scale * q.
+class LongDoubleAlgebra {
+ public:
+  using Value = long double;
+  LongDoubleAlgebra(const ArmModel& m, const std::vector<double>& q) : m_(m), q_(q) {}
+  Value zero() const { return 0; }
+  Value one() const { return 1; }
+  Value add(Value x, Value y) const { return x + y; }
+  Value sub(Value x, Value y) const { return x - y; }
+  Value mul(Value x, Value y) const { return x * y; }
+  Value neg(Value x) const { return -x; }
+  Value finish(Value x) const { return x; }
+  Value scale_of(const ChainOp& op) const { return op.scale.to_double(); }
+  Value cos_of(const ChainOp& op) const { return std::cos(angle(op)); }
+  Value sin_of(const ChainOp& op) const { return std::sin(angle(op)); }
+  Value length_of(const ChainOp& op) const { return constant_length(m_, op.length) + move(op); }
+
+ private:
+  Value move(const ChainOp& op) const { return op.joint >= 0 ? scale_of(op) * q_[op.joint] : 0; }
+  Value angle(const ChainOp& op) const { return constant_angle(m_, op.angle) + move(op); }
+  const ArmModel& m_;
+  const std::vector<double>& q_;
+};
 
 }  // namespace
 
 NumericKinematics numeric_kinematics(const ArmModel& m, const std::vector<double>& q) {
-  M3 R{};
-  for (int k = 0; k < 3; ++k) R[k][k] = 1;
-  V3 p{0, 0, 0};
-  struct Axis {
-    int joint;
-    bool rotation;
-    V3 z, o;
-  };
-  std::vector<Axis> axes;
-  for (const ChainOp& op : m.ops) {
-    const int k = op.axis();
-    const long double scale = op.scale.to_double();
-    if (op.joint >= 0) {
-      V3 z = column(R, k);
-      for (auto& c : z) c *= scale;
-      axes.push_back({op.joint, op.is_rotation(), z, p});
-    }
-    const long double move = op.joint >= 0 ? scale * q[op.joint] : 0;
-    if (!op.is_rotation()) {
-      const long double l = length_of(m, op.length) + move;
-      for (int r = 0; r < 3; ++r) p[r] += R[r][k] * l;
-      continue;
-    }
-    const long double t = angle_of(m, op.angle) + move, c = std::cos(t), s = std::sin(t);
-    const int i = (k + 1) % 3, j = (k + 2) % 3;
-    for (int r = 0; r < 3; ++r) {
-      const long double ri = R[r][i], rj = R[r][j];
-      R[r][i] = c * ri + s * rj;
-      R[r][j] = -s * ri + c * rj;
-    }
-  }
+  ModelChain chain{m.ops, std::vector<int>(m.dof(), -1)};
+  for (size_t k = m.ops.size(); k-- > 0;)
+    if (m.ops[k].joint >= 0) chain.joint_op[m.ops[k].joint] = static_cast<int>(k);
+  LongDoubleAlgebra alg(m, q);
+  const auto poses = chain_poses(alg, chain);
+  const auto& tool = poses.back();
   NumericKinematics out;
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out.T[r][c] = R[r][c];
-    out.T[r][3] = p[r];
+    for (int c = 0; c < 3; ++c) out.T[r][c] = tool.R[r][c];
+    out.T[r][3] = tool.p[r];
   }
-  out.J.assign(m.dof(), {0, 0, 0, 0, 0, 0});
-  for (const Axis& a : axes) {
-    auto& col = out.J[a.joint];
-    if (!a.rotation) {
-      for (int r = 0; r < 3; ++r) col[r] += a.z[r];
-      continue;
-    }
-    const V3 d{p[0] - a.o[0], p[1] - a.o[1], p[2] - a.o[2]};
-    col[0] += a.z[1] * d[2] - a.z[2] * d[1];
-    col[1] += a.z[2] * d[0] - a.z[0] * d[2];
-    col[2] += a.z[0] * d[1] - a.z[1] * d[0];
-    for (int r = 0; r < 3; ++r) col[3 + r] += a.z[r];
-  }
+  out.J = jacobian_columns(alg, chain, poses, static_cast<int>(m.ops.size()));
   return out;
 }
 
