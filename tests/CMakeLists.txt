@@ -167,7 +167,10 @@ add_test(NAME consumer_project
 include(${CMAKE_CURRENT_SOURCE_DIR}/ik_tests.cmake)
 
 # Bad input and faults (issue 7): the bad-spec catalogue and the analysis limits through the real
-# binary, output faults (unwritable target, killed generator), and the spec fuzzer (label fuzz).
+# binary, output faults (unwritable target, killed generator), and the spec and URDF fuzzers
+# (label fuzz; the URDF one is seeded with the real URDFs of ../shared/urdf too).
+set(KINEGEN_SHARED_URDF_DIR ${PROJECT_SOURCE_DIR}/../shared/urdf CACHE PATH
+    "the real URDF files the URDF tests read")
 kinegen_test(bad_specs_test bad_specs_test.cpp)
 add_dependencies(bad_specs_test kinegen)
 kinegen_test(output_faults_test output_faults_test.cpp)
@@ -193,8 +196,6 @@ target_link_libraries(joint_limits_test PRIVATE nlohmann_json::nlohmann_json)
 
 # URDF input (issue 13): the real URDFs of ../shared/urdf (read there, never copied) and random
 # URDFs against KDL chains built from urdfdom's reading (a test-only dependency).
-set(KINEGEN_SHARED_URDF_DIR ${PROJECT_SOURCE_DIR}/../shared/urdf CACHE PATH
-    "the real URDF files the URDF tests read")
 # Where the shared folder sits beside the checkout (the team's machines and CI), as for the
 # contract checker above.
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)

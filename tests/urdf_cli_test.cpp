@@ -91,6 +91,10 @@ std::vector<Bad> bad_urdfs() {
       {"text_xyz", robot(joint("revolute", "    <origin xyz=\"0 a 0\"/>\n")), "",
        ":8: joint 'j1' <origin> xyz must be 3 decimal numbers (e.g. '0 0.1 -1.5e-3', exponents "
        "up to 400); found '0 a 0'"},
+      // Found by the URDF fuzzer: 1e308 radians overflowed the reduction to a multiple of pi/12.
+      {"huge_rpy", robot(joint("revolute", "    <origin rpy=\"0 1e308 0\"/>\n")), "",
+       ":8: joint 'j1' <origin> rpy: '1e308' is too large; values are accepted up to 1e6 in "
+       "magnitude (metres, radians)"},
       {"entity",
        "<?xml version=\"1.0\"?>\n<!DOCTYPE robot [<!ENTITY x \"1\">]>\n<robot name=\"r\"/>\n", "",
        ":2: DOCTYPE declarations are refused (no entities are expanded); a URDF needs none"},

@@ -154,7 +154,11 @@ void push_motion(const std::string& file, const UrdfJointXml& j, int joint, cons
                  const numeric& offset, SnapLog& log, std::vector<ChainOp>& ops);
 
 ArmModel urdf_arm_model(const std::string& path, const UrdfOptions& opt) {
-  const UrdfXml x = read_urdf_xml(path);
+  return urdf_arm_model_of(read_urdf_xml(path), opt);
+}
+
+ArmModel urdf_arm_model_of(const UrdfXml& x, const UrdfOptions& opt) {
+  const std::string& path = x.file;
   const UrdfChain ch = extract_chain(x, opt.base, opt.tip);
   Lowering low{x, {}, {}};
   low.log.tolerance = opt.snap;

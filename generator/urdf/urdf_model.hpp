@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/arm_model.hpp"
+#include "urdf/urdf_xml.hpp"
 
 namespace kinegen::urdf {
 
@@ -18,5 +19,7 @@ struct UrdfOptions {
 bool is_urdf_path(const std::string& path);  // *.urdf, *.xacro (refused with advice)
 
 ArmModel urdf_arm_model(const std::string& path, const UrdfOptions& options);
+// The same for a URDF already read (read_urdf_xml or parse_urdf_xml).
+ArmModel urdf_arm_model_of(const UrdfXml& xml, const UrdfOptions& options);
 
 }  // namespace kinegen::urdf

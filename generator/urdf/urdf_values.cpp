@@ -158,6 +158,12 @@ std::vector<numeric> read_numbers(const std::string& file, const XmlAttr& a,
                     what + " must be " + std::to_string(count) +
                         " decimal numbers (e.g. '0 0.1 -1.5e-3', exponents up to 400); found '" +
                         *a.value + "'");
+  // As in robot specs: no arm needs more, and angles are reduced by converting to integers.
+  for (size_t k = 0; k < out.size(); ++k)
+    if (abs(out[k]) > numeric(1000000))
+      throw UrdfError(file, a.line,
+                      what + ": '" + toks[k] + "' is too large; values are accepted up to 1e6 " +
+                          "in magnitude (metres, radians)");
   return out;
 }
 

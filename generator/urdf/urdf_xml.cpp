@@ -90,9 +90,17 @@ UrdfXml read_urdf_xml(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   if (!in) throw UrdfError(path, 0, "cannot read the file");
+  return parse_urdf_xml(path, ss.str());
+}
+
+UrdfXml parse_urdf_xml(const std::string& path, std::string text) {
+  if (static_cast<long long>(text.size()) >= kMaxUrdfBytes)
+    throw UrdfError(path, 0,
+                    "the file is " + std::to_string(text.size()) +
+                        " bytes; a URDF is accepted below 50 MB (52428800 bytes)");
   UrdfXml x;
   x.file = path;
-  x.text = ss.str();
+  x.text = std::move(text);
   // No entity expansion of any kind: a DOCTYPE is where entities are declared.
   for (const char* bad : {"<!DOCTYPE", "<!ENTITY"}) {
     const size_t at = x.text.find(bad);

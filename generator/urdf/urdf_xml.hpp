@@ -42,5 +42,7 @@ struct UrdfXml {
 
 // Throws UrdfError for anything the guards or the URDF structure refuse.
 UrdfXml read_urdf_xml(const std::string& path);
+// The same for a file's text already read (`path` names it in messages).
+UrdfXml parse_urdf_xml(const std::string& path, std::string text);
 
 }  // namespace kinegen::urdf

@@ -22,10 +22,10 @@ find_package(fmt REQUIRED)
 
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
-# Every file of the spec parser (it is split by job: YAML guard, value grammar, names, front ends).
+# Every file of the spec parser (it is split by job: YAML guard, value grammar, names, front ends)
+# and the core both targets lower into, compiled once for both.
 file(GLOB spec_sources CONFIGURE_DEPENDS ${KINEGEN_ROOT}/generator/spec/*.cpp)
-add_executable(spec_fuzzer
-  fuzz_spec.cpp
+add_library(fuzz_core OBJECT
   ${spec_sources}
   ${KINEGEN_ROOT}/generator/model/arm_model.cpp
   ${KINEGEN_ROOT}/generator/api/generated_api.cpp
@@ -35,7 +35,17 @@ add_executable(spec_fuzzer
   ${KINEGEN_ROOT}/generator/symbolic/chain.cpp
   ${KINEGEN_ROOT}/generator/symbolic/kinematics.cpp
   ${KINEGEN_ROOT}/generator/symbolic/budget.cpp)
-target_include_directories(spec_fuzzer PRIVATE ${KINEGEN_ROOT}/generator)
-target_compile_options(spec_fuzzer PRIVATE ${sanitizers} -Wall -Wextra)
+target_include_directories(fuzz_core PUBLIC ${KINEGEN_ROOT}/generator)
+target_compile_options(fuzz_core PUBLIC ${sanitizers} -Wall -Wextra)
+target_link_libraries(fuzz_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)
+
+add_executable(spec_fuzzer fuzz_spec.cpp)
 target_link_options(spec_fuzzer PRIVATE ${sanitizers})
-target_link_libraries(spec_fuzzer PRIVATE PkgConfig::GINAC yaml-cpp fmt::fmt)
+target_link_libraries(spec_fuzzer PRIVATE fuzz_core)
+
+# The URDF importer (urdf_*.cpp; kinegen convert's DH extraction is not the importer).
+find_package(tinyxml2 REQUIRED)
+file(GLOB urdf_sources CONFIGURE_DEPENDS ${KINEGEN_ROOT}/generator/urdf/urdf_*.cpp)
+add_executable(urdf_fuzzer fuzz_urdf.cpp ${urdf_sources})
+target_link_options(urdf_fuzzer PRIVATE ${sanitizers})
+target_link_libraries(urdf_fuzzer PRIVATE fuzz_core tinyxml2::tinyxml2)
