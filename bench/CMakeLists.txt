@@ -63,11 +63,22 @@ add_executable(kinegen_generation_bench generation_bench.cpp)
 target_link_libraries(kinegen_generation_bench PRIVATE kinegen_core)
 target_compile_options(kinegen_generation_bench PRIVATE ${KINEGEN_WARNINGS})
 
+# The URDF route (import + analysis of ../shared/urdf/ur5.urdf) against the YAML route
+# (robots/ur5.yaml), side by side.
+add_executable(kinegen_urdf_bench urdf_bench.cpp)
+target_link_libraries(kinegen_urdf_bench PRIVATE kinegen_core benchmark::benchmark)
+target_compile_options(kinegen_urdf_bench PRIVATE ${KINEGEN_WARNINGS})
+target_compile_definitions(kinegen_urdf_bench PRIVATE
+  KINEGEN_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
+  KINEGEN_SHARED_URDF_DIR="${PROJECT_SOURCE_DIR}/../shared/urdf")
+
 # Smoke test: the benchmark binary builds and every benchmark runs once, briefly.
 if(KINEGEN_BUILD_TESTS)
   add_test(NAME bench_smoke
     COMMAND kinegen_kinematics_bench --benchmark_min_time=0.01)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+  add_test(NAME urdf_bench_smoke COMMAND kinegen_urdf_bench --benchmark_min_time=0.01)
+  set_tests_properties(urdf_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 endif()
 
 # Another developer's IK benchmark plugs in here.
