@@ -72,12 +72,22 @@ target_compile_definitions(kinegen_urdf_bench PRIVATE
   KINEGEN_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
   KINEGEN_SHARED_URDF_DIR="${PROJECT_SOURCE_DIR}/../shared/urdf")
 
+# Second order: generated jacobian_dot / jacobian_dot_qd against KDL's ChainJntToJacDotSolver.
+add_executable(kinegen_second_order_bench second_order_bench.cpp)
+target_include_directories(kinegen_second_order_bench PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+target_include_directories(kinegen_second_order_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(kinegen_second_order_bench
+  PRIVATE kinegen::runtime benchmark::benchmark ${orocos_kdl_LIBRARIES})
+target_compile_options(kinegen_second_order_bench PRIVATE ${KINEGEN_WARNINGS})
+
 # Smoke test: the benchmark binary builds and every benchmark runs once, briefly.
 if(KINEGEN_BUILD_TESTS)
   add_test(NAME bench_smoke
     COMMAND kinegen_kinematics_bench --benchmark_min_time=0.01)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
   add_test(NAME urdf_bench_smoke COMMAND kinegen_urdf_bench --benchmark_min_time=0.01)
+  add_test(NAME second_order_bench_smoke COMMAND kinegen_second_order_bench --benchmark_min_time=0.001)
+  set_tests_properties(second_order_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
   set_tests_properties(urdf_bench_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 endif()
 

@@ -54,6 +54,7 @@ add_library(kinegen_core STATIC
   codegen/functions/forward.cpp
   codegen/functions/frames.cpp
   codegen/functions/jacobian.cpp
+  codegen/functions/jacobian_dot.cpp
   codegen/functions/forward_and_jacobian.cpp
   codegen/functions/twist.cpp
   codegen/functions/singular_factor_names.cpp

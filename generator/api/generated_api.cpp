@@ -38,6 +38,22 @@ constexpr std::array kFunctions{
              "velocity\n"
              "// link by link; equals J(q) * qd.\n",
              When::Always, true, "dof, dof, 6"},
+    Function{"jacobian_dot", "void jacobian_dot(const S* q, const S* qd, const Params& p, S* Jdot)",
+             "// Time derivative of jacobian() at joint values q moving at rates qd (dof values,\n"
+             "// rad/s or m/s): Jdot (6 x dof, column-major like J, per second; world frame, tool\n"
+             "// point, as J).\n",
+             When::Always, true, "dof, dof, 6 * dof"},
+    Function{
+        "jacobian_dot_qd",
+        "void jacobian_dot_qd(const S* q, const S* qd, const Params& p, S* Jdot_qd)",
+        "// Jdot * qd (6 values: the tool's acceleration at zero joint accelerations, m/s^2 and\n"
+        "// rad/s^2; world frame, tool point), without forming Jdot: the derivative of the\n"
+        "// propagated twist.\n",
+        When::Always, true, "dof, dof, 6"},
+    Function{"jacobian_hessian", "void jacobian_hessian(const S* q, const Params& p, S* dJdq)",
+             "// dJ/dq_k for every joint k at joint values q: dJdq (6 x dof x dof; the 6 x dof\n"
+             "// column-major matrix dJ/dq_k at dJdq[6 * dof * k]; per radian or metre).\n",
+             When::Always, true, "dof, 6 * dof * dof"},
     Function{"singular_factor_name", "inline constexpr const char* singular_factor_name(int i)", "",
              When::SquareTask, false, ""},
     Function{"singular_factor_class", "inline constexpr const char* singular_factor_class(int i)",

@@ -406,6 +406,311 @@ void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& 
   twist(q.data(), qd.data(), p, v.data());
 }
 
+// Time derivative of jacobian() at joint values q moving at rates qd (dof values,
+// rad/s or m/s): Jdot (6 x dof, column-major like J, per second; world frame, tool
+// point, as J).
+template <class S>
+void jacobian_dot(const S* q, const S* qd, const Params& p, S* Jdot) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (6)
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (56)
+  const S t0 = qd[0] * s1;
+  const S t1 = c1 * qd[0];
+  const S t2 = p.L1 * t0;
+  const S t4 = p.L1 * t1;
+  const S t6 = qd[1] * s2;
+  const S t7 = c2 * qd[1];
+  const S t8 = s1 * t7;
+  const S t9 = s2 * t1;
+  const S t10 = t8 + t9;
+  const S t11 = s1 * s2;
+  const S t12 = c1 * t6;
+  const S t13 = c2 * t0;
+  const S t14 = t12 + t13;
+  const S t15 = c1 * c2;
+  const S t16 = t10 + t14;
+  const S t17 = t15 - t11;
+  const S t18 = c1 * t7;
+  const S t19 = s2 * t0;
+  const S t20 = t18 - t19;
+  const S t21 = c1 * s2;
+  const S t22 = s1 * t6;
+  const S t23 = c2 * t1;
+  const S t24 = t22 - t23;
+  const S t25 = c2 * s1;
+  const S t26 = t24 - t20;
+  const S t27 = t21 + t25;
+  const S t28 = t23 - t22;
+  const S t29 = t20 + t28;
+  const S t30 = p.L2 * t16;
+  const S t32 = t2 + t30;
+  const S t34 = p.L2 * t29;
+  const S t36 = t34 + t4;
+  const S t38 = qd[2] * s3;
+  const S t39 = c3 * qd[2];
+  const S t40 = t27 * t39;
+  const S t41 = s3 * t26;
+  const S t42 = t41 - t40;
+  const S t44 = t17 * t38;
+  const S t45 = c3 * t16;
+  const S t46 = t44 + t45;
+  const S t48 = t42 - t46;
+  const S t50 = t17 * t39;
+  const S t51 = s3 * t16;
+  const S t52 = t50 - t51;
+  const S t54 = t27 * t38;
+  const S t60 = c3 * t29;
+  const S t61 = t60 - t54;
+  const S t62 = t52 + t61;
+  const S t66 = p.L3 * t48;
+  const S t68 = t66 - t32;
+  const S t70 = p.L3 * t62;
+  const S t72 = t36 + t70;
+  const S t74 = t2 + t68;
+  const S t76 = t72 - t4;
+  const S t78 = t32 + t68;
+  const S t80 = t72 - t36;
+  // outputs (18)
+  Jdot[0] = -t72;
+  Jdot[1] = t68;
+  Jdot[2] = kg_zero;
+  Jdot[3] = kg_zero;
+  Jdot[4] = kg_zero;
+  Jdot[5] = kg_zero;
+  Jdot[6] = -t76;
+  Jdot[7] = t74;
+  Jdot[8] = kg_zero;
+  Jdot[9] = kg_zero;
+  Jdot[10] = kg_zero;
+  Jdot[11] = kg_zero;
+  Jdot[12] = -t80;
+  Jdot[13] = t78;
+  Jdot[14] = kg_zero;
+  Jdot[15] = kg_zero;
+  Jdot[16] = kg_zero;
+  Jdot[17] = kg_zero;
+}
+template <class S>
+void jacobian_dot(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6 * dof> Jdot) {
+  jacobian_dot(q.data(), qd.data(), p, Jdot.data());
+}
+
+// Jdot * qd (6 values: the tool's acceleration at zero joint accelerations, m/s^2 and
+// rad/s^2; world frame, tool point), without forming Jdot: the derivative of the
+// propagated twist.
+template <class S>
+void jacobian_dot_qd(const S* q, const S* qd, const Params& p, S* Jdot_qd) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (6)
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (66)
+  const S t0 = qd[0] * s1;
+  const S t1 = c1 * qd[0];
+  const S t2 = p.L1 * t0;
+  const S t4 = p.L1 * t1;
+  const S t6 = qd[1] * s2;
+  const S t7 = c2 * qd[1];
+  const S t8 = s1 * t7;
+  const S t9 = s2 * t1;
+  const S t10 = t8 + t9;
+  const S t11 = s1 * s2;
+  const S t12 = c1 * t6;
+  const S t13 = c2 * t0;
+  const S t14 = t12 + t13;
+  const S t15 = c1 * c2;
+  const S t16 = t10 + t14;
+  const S t17 = t15 - t11;
+  const S t18 = c1 * t7;
+  const S t19 = s2 * t0;
+  const S t20 = t18 - t19;
+  const S t21 = c1 * s2;
+  const S t22 = s1 * t6;
+  const S t23 = c2 * t1;
+  const S t24 = t22 - t23;
+  const S t25 = c2 * s1;
+  const S t26 = t24 - t20;
+  const S t27 = t21 + t25;
+  const S t28 = t23 - t22;
+  const S t29 = t20 + t28;
+  const S t30 = p.L2 * t16;
+  const S t32 = t2 + t30;
+  const S t34 = p.L2 * t29;
+  const S t36 = t34 + t4;
+  const S t38 = qd[2] * s3;
+  const S t39 = c3 * qd[2];
+  const S t40 = t27 * t39;
+  const S t41 = s3 * t26;
+  const S t42 = t41 - t40;
+  const S t44 = t17 * t38;
+  const S t45 = c3 * t16;
+  const S t46 = t44 + t45;
+  const S t48 = t42 - t46;
+  const S t50 = t17 * t39;
+  const S t51 = s3 * t16;
+  const S t52 = t50 - t51;
+  const S t54 = t27 * t38;
+  const S t60 = c3 * t29;
+  const S t61 = t60 - t54;
+  const S t62 = t52 + t61;
+  const S t66 = p.L3 * t48;
+  const S t68 = t66 - t32;
+  const S t70 = p.L3 * t62;
+  const S t72 = t36 + t70;
+  const S t74 = t2 + t68;
+  const S t76 = t72 - t4;
+  const S t78 = t32 + t68;
+  const S t80 = t72 - t36;
+  const S t82 = qd[0] * t72;
+  const S t83 = qd[1] * t76;
+  const S t84 = t82 + t83;
+  const S t85 = qd[2] * t80;
+  const S t86 = t84 + t85;
+  const S t87 = qd[0] * t68;
+  const S t88 = qd[1] * t74;
+  const S t89 = t87 + t88;
+  const S t90 = qd[2] * t78;
+  const S t91 = t89 + t90;
+  // outputs (6)
+  Jdot_qd[0] = -t86;
+  Jdot_qd[1] = t91;
+  Jdot_qd[2] = kg_zero;
+  Jdot_qd[3] = kg_zero;
+  Jdot_qd[4] = kg_zero;
+  Jdot_qd[5] = kg_zero;
+}
+template <class S>
+void jacobian_dot_qd(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> Jdot_qd) {
+  jacobian_dot_qd(q.data(), qd.data(), p, Jdot_qd.data());
+}
+
+// dJ/dq_k for every joint k at joint values q: dJdq (6 x dof x dof; the 6 x dof
+// column-major matrix dJ/dq_k at dJdq[6 * dof * k]; per radian or metre).
+template <class S>
+void jacobian_hessian(const S* q, const Params& p, S* dJdq) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (6)
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (34)
+  const S t0 = p.L1 * s1;
+  const S t1 = c1 * p.L1;
+  const S t2 = c1 * s2;
+  const S t3 = s1 * s2;
+  const S t4 = c2 * s1;
+  const S t5 = c1 * c2;
+  const S t6 = t2 + t4;
+  const S t7 = t5 - t3;
+  const S t8 = t3 - t5;
+  const S t9 = p.L2 * t6;
+  const S t10 = p.L2 * t7;
+  const S t11 = t0 + t9;
+  const S t12 = t1 + t10;
+  const S t13 = s3 * t8;
+  const S t14 = s3 * t6;
+  const S t15 = c3 * t6;
+  const S t16 = c3 * t7;
+  const S t17 = t13 - t15;
+  const S t18 = t16 - t14;
+  const S t19 = s3 * t7;
+  const S t22 = t15 + t19;
+  const S t23 = p.L3 * t17;
+  const S t24 = p.L3 * t18;
+  const S t25 = t23 - t11;
+  const S t26 = t12 + t24;
+  const S t27 = p.L3 * t22;
+  const S t29 = t0 + t25;
+  const S t30 = t26 - t1;
+  const S t32 = t11 + t25;
+  const S t33 = t26 - t12;
+  const S t35 = t23 - t9;
+  const S t36 = t10 + t24;
+  const S t37 = t35 + t9;
+  const S t38 = t36 - t10;
+  // outputs (54)
+  dJdq[0] = -t26;
+  dJdq[1] = t25;
+  dJdq[2] = kg_zero;
+  dJdq[3] = kg_zero;
+  dJdq[4] = kg_zero;
+  dJdq[5] = kg_zero;
+  dJdq[6] = -t30;
+  dJdq[7] = t29;
+  dJdq[8] = kg_zero;
+  dJdq[9] = kg_zero;
+  dJdq[10] = kg_zero;
+  dJdq[11] = kg_zero;
+  dJdq[12] = -t33;
+  dJdq[13] = t32;
+  dJdq[14] = kg_zero;
+  dJdq[15] = kg_zero;
+  dJdq[16] = kg_zero;
+  dJdq[17] = kg_zero;
+  dJdq[18] = -t36;
+  dJdq[19] = t35;
+  dJdq[20] = kg_zero;
+  dJdq[21] = kg_zero;
+  dJdq[22] = kg_zero;
+  dJdq[23] = kg_zero;
+  dJdq[24] = -t36;
+  dJdq[25] = t35;
+  dJdq[26] = kg_zero;
+  dJdq[27] = kg_zero;
+  dJdq[28] = kg_zero;
+  dJdq[29] = kg_zero;
+  dJdq[30] = -t38;
+  dJdq[31] = t37;
+  dJdq[32] = kg_zero;
+  dJdq[33] = kg_zero;
+  dJdq[34] = kg_zero;
+  dJdq[35] = kg_zero;
+  dJdq[36] = -t24;
+  dJdq[37] = -t27;
+  dJdq[38] = kg_zero;
+  dJdq[39] = kg_zero;
+  dJdq[40] = kg_zero;
+  dJdq[41] = kg_zero;
+  dJdq[42] = -t24;
+  dJdq[43] = -t27;
+  dJdq[44] = kg_zero;
+  dJdq[45] = kg_zero;
+  dJdq[46] = kg_zero;
+  dJdq[47] = kg_zero;
+  dJdq[48] = -t24;
+  dJdq[49] = -t27;
+  dJdq[50] = kg_zero;
+  dJdq[51] = kg_zero;
+  dJdq[52] = kg_zero;
+  dJdq[53] = kg_zero;
+}
+template <class S>
+void jacobian_hessian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof * dof> dJdq) {
+  jacobian_hessian(q.data(), p, dJdq.data());
+}
+
 // The factors of det J in the order `kinegen analyze` prints them.
 inline constexpr int num_singular_factors = 3;
 

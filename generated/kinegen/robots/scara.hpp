@@ -407,6 +407,269 @@ void twist(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& 
   twist(q.data(), qd.data(), p, v.data());
 }
 
+// Time derivative of jacobian() at joint values q moving at rates qd (dof values,
+// rad/s or m/s): Jdot (6 x dof, column-major like J, per second; world frame, tool
+// point, as J).
+template <class S>
+void jacobian_dot(const S* q, const S* qd, const Params& p, S* Jdot) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (4)
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (26)
+  const S t0 = qd[0] * s1;
+  const S t1 = c1 * qd[0];
+  const S t2 = p.L1 * t0;
+  const S t4 = p.L1 * t1;
+  const S t6 = qd[1] * s2;
+  const S t7 = c2 * qd[1];
+  const S t8 = s1 * t7;
+  const S t9 = s2 * t1;
+  const S t10 = t8 + t9;
+  const S t12 = c1 * t6;
+  const S t13 = c2 * t0;
+  const S t14 = t12 + t13;
+  const S t16 = t10 + t14;
+  const S t18 = c1 * t7;
+  const S t19 = s2 * t0;
+  const S t20 = t18 - t19;
+  const S t22 = s1 * t6;
+  const S t23 = c2 * t1;
+  const S t28 = t23 - t22;
+  const S t29 = t20 + t28;
+  const S t30 = p.L2 * t16;
+  const S t32 = t2 + t30;
+  const S t34 = p.L2 * t29;
+  const S t36 = t34 + t4;
+  const S t68 = t2 - t32;
+  const S t70 = t36 - t4;
+  // outputs (24)
+  Jdot[0] = -t36;
+  Jdot[1] = -t32;
+  Jdot[2] = kg_zero;
+  Jdot[3] = kg_zero;
+  Jdot[4] = kg_zero;
+  Jdot[5] = kg_zero;
+  Jdot[6] = -t70;
+  Jdot[7] = t68;
+  Jdot[8] = kg_zero;
+  Jdot[9] = kg_zero;
+  Jdot[10] = kg_zero;
+  Jdot[11] = kg_zero;
+  Jdot[12] = kg_zero;
+  Jdot[13] = kg_zero;
+  Jdot[14] = kg_zero;
+  Jdot[15] = kg_zero;
+  Jdot[16] = kg_zero;
+  Jdot[17] = kg_zero;
+  Jdot[18] = kg_zero;
+  Jdot[19] = kg_zero;
+  Jdot[20] = kg_zero;
+  Jdot[21] = kg_zero;
+  Jdot[22] = kg_zero;
+  Jdot[23] = kg_zero;
+}
+template <class S>
+void jacobian_dot(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6 * dof> Jdot) {
+  jacobian_dot(q.data(), qd.data(), p, Jdot.data());
+}
+
+// Jdot * qd (6 values: the tool's acceleration at zero joint accelerations, m/s^2 and
+// rad/s^2; world frame, tool point), without forming Jdot: the derivative of the
+// propagated twist.
+template <class S>
+void jacobian_dot_qd(const S* q, const S* qd, const Params& p, S* Jdot_qd) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (4)
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (32)
+  const S t0 = qd[0] * s1;
+  const S t1 = c1 * qd[0];
+  const S t2 = p.L1 * t0;
+  const S t4 = p.L1 * t1;
+  const S t6 = qd[1] * s2;
+  const S t7 = c2 * qd[1];
+  const S t8 = s1 * t7;
+  const S t9 = s2 * t1;
+  const S t10 = t8 + t9;
+  const S t12 = c1 * t6;
+  const S t13 = c2 * t0;
+  const S t14 = t12 + t13;
+  const S t16 = t10 + t14;
+  const S t18 = c1 * t7;
+  const S t19 = s2 * t0;
+  const S t20 = t18 - t19;
+  const S t22 = s1 * t6;
+  const S t23 = c2 * t1;
+  const S t28 = t23 - t22;
+  const S t29 = t20 + t28;
+  const S t30 = p.L2 * t16;
+  const S t32 = t2 + t30;
+  const S t34 = p.L2 * t29;
+  const S t36 = t34 + t4;
+  const S t68 = t2 - t32;
+  const S t70 = t36 - t4;
+  const S t73 = qd[0] * t36;
+  const S t74 = qd[1] * t70;
+  const S t75 = t73 + t74;
+  const S t76 = qd[0] * t32;
+  const S t77 = qd[1] * t68;
+  const S t78 = t77 - t76;
+  // outputs (6)
+  Jdot_qd[0] = -t75;
+  Jdot_qd[1] = t78;
+  Jdot_qd[2] = kg_zero;
+  Jdot_qd[3] = kg_zero;
+  Jdot_qd[4] = kg_zero;
+  Jdot_qd[5] = kg_zero;
+}
+template <class S>
+void jacobian_dot_qd(std::span<const S, dof> q, std::span<const S, dof> qd, const Params& p, std::span<S, 6> Jdot_qd) {
+  jacobian_dot_qd(q.data(), qd.data(), p, Jdot_qd.data());
+}
+
+// dJ/dq_k for every joint k at joint values q: dJdq (6 x dof x dof; the 6 x dof
+// column-major matrix dJ/dq_k at dJdq[6 * dof * k]; per radian or metre).
+template <class S>
+void jacobian_hessian(const S* q, const Params& p, S* dJdq) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (4)
+  const S c1 = cos(q[0]);
+  const S s1 = sin(q[0]);
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (14)
+  const S t0 = p.L1 * s1;
+  const S t1 = c1 * p.L1;
+  const S t2 = c1 * s2;
+  const S t3 = s1 * s2;
+  const S t4 = c2 * s1;
+  const S t5 = c1 * c2;
+  const S t6 = t2 + t4;
+  const S t7 = t5 - t3;
+  const S t9 = p.L2 * t6;
+  const S t10 = p.L2 * t7;
+  const S t11 = t0 + t9;
+  const S t12 = t1 + t10;
+  const S t24 = t0 - t11;
+  const S t25 = t12 - t1;
+  // outputs (96)
+  dJdq[0] = -t12;
+  dJdq[1] = -t11;
+  dJdq[2] = kg_zero;
+  dJdq[3] = kg_zero;
+  dJdq[4] = kg_zero;
+  dJdq[5] = kg_zero;
+  dJdq[6] = -t25;
+  dJdq[7] = t24;
+  dJdq[8] = kg_zero;
+  dJdq[9] = kg_zero;
+  dJdq[10] = kg_zero;
+  dJdq[11] = kg_zero;
+  dJdq[12] = kg_zero;
+  dJdq[13] = kg_zero;
+  dJdq[14] = kg_zero;
+  dJdq[15] = kg_zero;
+  dJdq[16] = kg_zero;
+  dJdq[17] = kg_zero;
+  dJdq[18] = kg_zero;
+  dJdq[19] = kg_zero;
+  dJdq[20] = kg_zero;
+  dJdq[21] = kg_zero;
+  dJdq[22] = kg_zero;
+  dJdq[23] = kg_zero;
+  dJdq[24] = -t10;
+  dJdq[25] = -t9;
+  dJdq[26] = kg_zero;
+  dJdq[27] = kg_zero;
+  dJdq[28] = kg_zero;
+  dJdq[29] = kg_zero;
+  dJdq[30] = -t10;
+  dJdq[31] = -t9;
+  dJdq[32] = kg_zero;
+  dJdq[33] = kg_zero;
+  dJdq[34] = kg_zero;
+  dJdq[35] = kg_zero;
+  dJdq[36] = kg_zero;
+  dJdq[37] = kg_zero;
+  dJdq[38] = kg_zero;
+  dJdq[39] = kg_zero;
+  dJdq[40] = kg_zero;
+  dJdq[41] = kg_zero;
+  dJdq[42] = kg_zero;
+  dJdq[43] = kg_zero;
+  dJdq[44] = kg_zero;
+  dJdq[45] = kg_zero;
+  dJdq[46] = kg_zero;
+  dJdq[47] = kg_zero;
+  dJdq[48] = kg_zero;
+  dJdq[49] = kg_zero;
+  dJdq[50] = kg_zero;
+  dJdq[51] = kg_zero;
+  dJdq[52] = kg_zero;
+  dJdq[53] = kg_zero;
+  dJdq[54] = kg_zero;
+  dJdq[55] = kg_zero;
+  dJdq[56] = kg_zero;
+  dJdq[57] = kg_zero;
+  dJdq[58] = kg_zero;
+  dJdq[59] = kg_zero;
+  dJdq[60] = kg_zero;
+  dJdq[61] = kg_zero;
+  dJdq[62] = kg_zero;
+  dJdq[63] = kg_zero;
+  dJdq[64] = kg_zero;
+  dJdq[65] = kg_zero;
+  dJdq[66] = kg_zero;
+  dJdq[67] = kg_zero;
+  dJdq[68] = kg_zero;
+  dJdq[69] = kg_zero;
+  dJdq[70] = kg_zero;
+  dJdq[71] = kg_zero;
+  dJdq[72] = kg_zero;
+  dJdq[73] = kg_zero;
+  dJdq[74] = kg_zero;
+  dJdq[75] = kg_zero;
+  dJdq[76] = kg_zero;
+  dJdq[77] = kg_zero;
+  dJdq[78] = kg_zero;
+  dJdq[79] = kg_zero;
+  dJdq[80] = kg_zero;
+  dJdq[81] = kg_zero;
+  dJdq[82] = kg_zero;
+  dJdq[83] = kg_zero;
+  dJdq[84] = kg_zero;
+  dJdq[85] = kg_zero;
+  dJdq[86] = kg_zero;
+  dJdq[87] = kg_zero;
+  dJdq[88] = kg_zero;
+  dJdq[89] = kg_zero;
+  dJdq[90] = kg_zero;
+  dJdq[91] = kg_zero;
+  dJdq[92] = kg_zero;
+  dJdq[93] = kg_zero;
+  dJdq[94] = kg_zero;
+  dJdq[95] = kg_zero;
+}
+template <class S>
+void jacobian_hessian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof * dof> dJdq) {
+  jacobian_hessian(q.data(), p, dJdq.data());
+}
+
 // The factors of det J in the order `kinegen analyze` prints them.
 inline constexpr int num_singular_factors = 3;
 
