@@ -80,23 +80,62 @@ inline S eps() {
   return std::numeric_limits<S>::epsilon();
 }
 
+// An angle with its cosine and sine, carried together so that the rotations the solver builds
+// and the check of every candidate need no sin/cos of their own.
+template <class S>
+struct Angle {
+  S t, c, s;
+};
+template <class S>
+inline Angle<S> zero_angle() {
+  return {S(0), S(1), S(0)};
+}
+template <class S>
+inline Angle<S> angle_of(S t) {
+  using std::cos;
+  using std::sin;
+  return {t, cos(t), sin(t)};
+}
+// atan2(y, x) with its cosine and sine from x, y and their norm r > 0.
+template <class S>
+inline Angle<S> angle_xy(S x, S y, S r) {
+  using std::atan2;
+  return {atan2(y, x), x / r, y / r};
+}
+template <class S>
+inline Angle<S> operator+(const Angle<S>& a, const Angle<S>& b) {
+  return {a.t + b.t, a.c * b.c - a.s * b.s, a.s * b.c + a.c * b.s};
+}
+template <class S>
+inline Angle<S> operator-(const Angle<S>& a) {
+  return {-a.t, a.c, -a.s};
+}
+template <class S>
+inline Angle<S> operator-(const Angle<S>& a, const Angle<S>& b) {
+  return a + (-b);
+}
+template <class S>
+inline Turn<S> turn(const V3<S>& h, const Angle<S>& a) {
+  return Turn<S>(h, a.c, a.s);
+}
+
 // The angle that turns u into v about h (subproblem 1). Where u or v lies on the axis every
 // angle does (a continuum): the rule is 0.
 template <class S>
-inline S sp1(const V3<S>& h, const V3<S>& u, const V3<S>& v) {
-  using std::atan2;
+inline Angle<S> sp1(const V3<S>& h, const V3<S>& u, const V3<S>& v) {
   using std::sqrt;
   const V3<S> a = perp(h, u), b = perp(h, v);
   const S x = dot(a, b), y = dot(h, cross(a, b));
-  const S scale = sqrt(dot(u, u) * dot(v, v));
-  if (!(sqrt(x * x + y * y) > S(64) * eps<S>() * scale)) return S(0);
-  return atan2(y, x);
+  const S r2 = x * x + y * y, tiny = S(64) * eps<S>();
+  if (!(r2 > tiny * tiny * dot(u, u) * dot(v, v))) return zero_angle<S>();
+  return angle_xy(x, y, sqrt(r2));
 }
 
 // The solutions t of A cos t + B sin t + E = 0: two, one tangent (returned twice, merged later),
-// or none. A = B = E = 0 (every t): the rule is t = 0.
+// or none. A = B = E = 0 (every t): the rule is t = 0. With phi = atan2(B, A) and
+// d = acos(-E / r), t = phi +- d, whose cos and sin follow from A / r, B / r, cos d and sin d.
 template <class S>
-inline int trig(S A, S B, S E, S* t) {
+inline int trig(S A, S B, S E, Angle<S>* t) {
   using std::acos;
   using std::atan2;
   using std::fabs;
@@ -104,7 +143,7 @@ inline int trig(S A, S B, S E, S* t) {
   const S r = sqrt(A * A + B * B), scale = r + fabs(E);
   if (!(r > S(64) * eps<S>() * scale)) {
     if (fabs(E) <= sqrt(eps<S>()) * scale || !(scale > S(0))) {
-      t[0] = S(0);
+      t[0] = zero_angle<S>();
       return 1;
     }
     return 0;
@@ -119,9 +158,9 @@ inline int trig(S A, S B, S E, S* t) {
     if (k < S(-1) - slack) return 0;
     k = S(-1);
   }
-  const S phi = atan2(B, A), d = acos(k);
-  t[0] = phi + d;
-  t[1] = phi - d;
+  const S phi = atan2(B, A), d = acos(k), cp = A / r, sp = B / r, sd = sqrt(S(1) - k * k);
+  t[0] = {phi + d, cp * k - sp * sd, sp * k + cp * sd};
+  t[1] = {phi - d, cp * k + sp * sd, sp * k - cp * sd};
   return 2;
 }
 
@@ -181,7 +220,7 @@ inline S slope(const Trig2<S>& F, S t) {
 // circle is projected onto it and polished by Newton on F itself. A candidate that is not a root
 // is removed by the caller's check of the full pose, so no threshold here decides correctness.
 template <class S>
-inline int trig2_roots(const Trig2<S>& F, S* t) {
+inline int trig2_roots(const Trig2<S>& F, Angle<S>* t) {
   using std::abs;
   using std::arg;
   using std::fabs;
@@ -189,7 +228,7 @@ inline int trig2_roots(const Trig2<S>& F, S* t) {
   S scale = S(0);
   for (S v : F.f) scale = fabs(v) > scale ? fabs(v) : scale;
   if (!(scale > S(0))) {
-    t[0] = S(0);
+    t[0] = zero_angle<S>();
     return 1;
   }
   const C c4(F.f[3] / S(2), -F.f[4] / S(2));
@@ -222,7 +261,7 @@ inline int trig2_roots(const Trig2<S>& F, S* t) {
       if (!(fabs(step) < S(0.1))) break;
       x -= step;
     }
-    t[n++] = x;
+    t[n++] = angle_of(x);
   }
   return n;
 }
@@ -258,16 +297,31 @@ inline V3<S> position(const Pose<S>& P) {
 }
 
 // The arm's geometry at q = 0 and the target: the base-frame motion G = T * M^-1 that the joints'
-// screw motions must compose to.
+// screw motions must compose to (its rotation GR and translation Gp computed once).
 template <class S>
 struct Problem {
   V3<S> h[6], o[6];
   Pose<S> T, M;
-  V3<S> G(const V3<S>& x) const {  // G applied to a point
-    return apply(T, apply_t(M, x - position(M))) + position(T);
+  S GR[3][3], Gp[3];
+  int prismatic = -1;  // the joint whose value is a length (a translation along h)
+  void init_motion() {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        GR[r][c] = T.R[r][0] * M.R[c][0] + T.R[r][1] * M.R[c][1] + T.R[r][2] * M.R[c][2];
+    for (int r = 0; r < 3; ++r)
+      Gp[r] = T.p[r] - GR[r][0] * M.p[0] - GR[r][1] * M.p[1] - GR[r][2] * M.p[2];
   }
-  V3<S> Gr(const V3<S>& v) const { return apply(T, apply_t(M, v)); }    // its rotation
-  V3<S> Gr_t(const V3<S>& v) const { return apply(M, apply_t(T, v)); }  // transposed
+  V3<S> Gr(const V3<S>& v) const {  // G's rotation
+    return {GR[0][0] * v.x + GR[0][1] * v.y + GR[0][2] * v.z,
+            GR[1][0] * v.x + GR[1][1] * v.y + GR[1][2] * v.z,
+            GR[2][0] * v.x + GR[2][1] * v.y + GR[2][2] * v.z};
+  }
+  V3<S> Gr_t(const V3<S>& v) const {  // transposed
+    return {GR[0][0] * v.x + GR[1][0] * v.y + GR[2][0] * v.z,
+            GR[0][1] * v.x + GR[1][1] * v.y + GR[2][1] * v.z,
+            GR[0][2] * v.x + GR[1][2] * v.y + GR[2][2] * v.z};
+  }
+  V3<S> G(const V3<S>& x) const { return Gr(x) + V3<S>{Gp[0], Gp[1], Gp[2]}; }  // on a point
 };
 
 // The point where the lines (o1, h1) and (o2, h2) meet (the generator proved that they do).
@@ -365,35 +419,112 @@ inline S wrap(S a) {
   return a > pi ? a - two_pi : (a < -pi ? a + two_pi : a);
 }
 
-// Collects candidate solutions: each wrapped to [-pi, pi], polished once, kept only if its
-// forward kinematics reproduces the target pose, and only once.
+// The pose of a candidate from the product of exponentials on the zero-configuration screws,
+// T(x) = E1 ... E6 M with E = [R(h, x), (I - R) o] (a translation h x for the prismatic joint),
+// evaluated from the cosines and sines the solver already has: the same largest-entry measure as
+// pose_residual(), without a sin or cos.
+// Candidates that share their first three joints (the two wrist solutions of one arm solution)
+// share the product of the first three factors: `prefix` keeps the last one.
+template <class S>
+struct PoePrefix {
+  S key[3] = {S(0), S(0), S(0)};
+  bool valid = false;
+  S R[3][3], p[3];
+};
+template <class S>
+inline S poe_residual(const Problem<S>& P, const Angle<S>* a, PoePrefix<S>& prefix) {
+  using std::fabs;
+  S R[3][3] = {{S(1), S(0), S(0)}, {S(0), S(1), S(0)}, {S(0), S(0), S(1)}}, p[3] = {};
+  int j0 = 0;
+  if (prefix.valid && prefix.key[0] == a[0].t && prefix.key[1] == a[1].t &&
+      prefix.key[2] == a[2].t) {
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) R[r][k] = prefix.R[r][k];
+      p[r] = prefix.p[r];
+    }
+    j0 = 3;
+  }
+  for (int j = j0; j < 6; ++j) {
+    if (j == 3 && j0 == 0) {
+      for (int r = 0; r < 3; ++r) {
+        for (int k = 0; k < 3; ++k) prefix.R[r][k] = R[r][k];
+        prefix.p[r] = p[r];
+        prefix.key[r] = a[r].t;
+      }
+      prefix.valid = true;
+    }
+    const V3<S>& h = P.h[j];
+    if (j == P.prismatic) {
+      for (int r = 0; r < 3; ++r) p[r] += a[j].t * (R[r][0] * h.x + R[r][1] * h.y + R[r][2] * h.z);
+      continue;
+    }
+    const S c = a[j].c, s = a[j].s, v = S(1) - c;
+    const S E[3][3] = {{c + v * h.x * h.x, v * h.x * h.y - s * h.z, v * h.x * h.z + s * h.y},
+                       {v * h.y * h.x + s * h.z, c + v * h.y * h.y, v * h.y * h.z - s * h.x},
+                       {v * h.z * h.x - s * h.y, v * h.z * h.y + s * h.x, c + v * h.z * h.z}};
+    const V3<S>& o = P.o[j];
+    const S d[3] = {o.x - (E[0][0] * o.x + E[0][1] * o.y + E[0][2] * o.z),
+                    o.y - (E[1][0] * o.x + E[1][1] * o.y + E[1][2] * o.z),
+                    o.z - (E[2][0] * o.x + E[2][1] * o.y + E[2][2] * o.z)};
+    S N[3][3];
+    for (int r = 0; r < 3; ++r) {
+      p[r] += R[r][0] * d[0] + R[r][1] * d[1] + R[r][2] * d[2];
+      for (int k = 0; k < 3; ++k)
+        N[r][k] = R[r][0] * E[0][k] + R[r][1] * E[1][k] + R[r][2] * E[2][k];
+    }
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) R[r][k] = N[r][k];
+  }
+  S err = S(0), size = S(1);
+  for (int r = 0; r < 3; ++r) size += fabs(P.T.p[r]);
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) {
+      const S e =
+          fabs(R[r][0] * P.M.R[0][k] + R[r][1] * P.M.R[1][k] + R[r][2] * P.M.R[2][k] - P.T.R[r][k]);
+      err = e > err ? e : err;
+    }
+    const S e =
+        fabs(R[r][0] * P.M.p[0] + R[r][1] * P.M.p[1] + R[r][2] * P.M.p[2] + p[r] - P.T.p[r]) / size;
+    err = e > err ? e : err;
+  }
+  return err;
+}
+
+// Collects candidate solutions: each checked against the target by poe_residual(), polished once
+// by forward() and jacobian() where that residual is above round-off, kept only if it then
+// reproduces the pose, wrapped to [-pi, pi], and kept only once.
 template <class S, class Fk, class Jac>
 struct Collector {
+  const Problem<S>& P;
   const S* T;
   Fk& fk;
   Jac& jac;
   S* q;
   int n = 0, capacity = 0;
-  int prismatic = -1;  // a joint whose value is a length: neither wrapped nor bounded
-  void add(const S* c) {
+  PoePrefix<S> prefix{};
+  void add(const Angle<S>* c) {
     using std::fabs;
     using std::sqrt;
-    S x[6], F[16];
-    for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? c[k] : wrap(c[k]);
+    const int prismatic = P.prismatic;
+    S x[6];
+    for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? c[k].t : wrap(c[k].t);
     for (int k = 0; k < 6; ++k)
       if (!(fabs(x[k]) <= (k == prismatic ? S(1e6) : S(4)))) return;  // NaN
-    S err = pose_residual(T, fk, x, F);
+    S err = poe_residual(P, c, prefix);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
-    if (err > S(16) * eps<S>()) err = polish(T, fk, jac, x, err);
-    if (!(err <= S(1e5) * eps<S>())) return;
-    for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? x[k] : wrap(x[k]);
+    if (err > S(16) * eps<S>()) {
+      S F[16];
+      err = polish(T, fk, jac, x, pose_residual(T, fk, x, F));
+      if (!(err <= S(1e5) * eps<S>())) return;
+      for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? x[k] : wrap(x[k]);
+    }
+    const S same = S(10) * sqrt(eps<S>());
     for (int i = 0; i < n; ++i) {
-      S d = S(0);
-      for (int k = 0; k < 6; ++k) {
-        const S e = fabs(k == prismatic ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k]));
-        d = e > d ? e : d;
-      }
-      if (d <= S(10) * sqrt(eps<S>())) return;
+      int k = 0;
+      while (k < 6 &&
+             fabs(k == prismatic ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k])) <= same)
+        ++k;
+      if (k == 6) return;
     }
     if (n >= capacity) return;
     for (int k = 0; k < 6; ++k) q[6 * n + k] = x[k];
@@ -406,18 +537,19 @@ struct Collector {
 // joint 4 = 0, and joint 6 takes the whole turn), joint 6 by subproblem 1 on a vector normal to
 // h5.
 template <class S, class Wrist, class Out>
-inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const S* first, Out& out) {
+inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const Angle<S>* first,
+                        Out& out) {
   const V3<S>&h3 = P.h[3], &h4 = P.h[4], &h5 = P.h[5];
   const V3<S> Wh5 = to_wrist(h5);
-  S t5[2];
+  Angle<S> t5[2];
   const int n5 = trig(dot(h3, perp(h4, h5)), dot(h3, cross(h4, h5)),
                       dot(h3, h4) * dot(h4, h5) - dot(h3, Wh5), t5);
   const V3<S> x = normal_to(h5), Wx = to_wrist(x);
   for (int a = 0; a < n5; ++a) {
-    S c[6] = {first[0], first[1], first[2], S(0), t5[a], S(0)};
-    const Turn<S> r4(h4, t5[a]);
+    Angle<S> c[6] = {first[0], first[1], first[2], zero_angle<S>(), t5[a], zero_angle<S>()};
+    const Turn<S> r4 = turn(h4, t5[a]);
     c[3] = sp1(h3, r4(h5), Wh5);
-    c[5] = sp1(h5, x, r4.inverse()(Turn<S>(h3, -c[3])(Wx)));
+    c[5] = sp1(h5, x, r4.inverse()(turn(h3, -c[3])(Wx)));
     out(c);
   }
 }
@@ -429,7 +561,6 @@ inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const S* fir
 template <class S, class Fk, class Jac>
 inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
                            Collector<S, Fk, Jac>& col) {
-  using std::atan2;
   using std::sqrt;
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
@@ -448,19 +579,18 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
   }
   E[0] = hw * dot(g[0], h[1]) + Lin<S>{-dot(h[0], pw - o[1]), S(0), S(0)};
   E[1] = hw * dot(g[1], h[1]) + ww + Lin<S>{dot(d, d) - dot(pw - o[0], pw - o[0]), S(0), S(0)};
-  auto finish = [&](S q2, S q1) {
-    const S cq2 = std::cos(q2), sq2 = std::sin(q2);
-    const V3<S> w = w0 + wc * cq2 + ws * sq2;
-    const Turn<S> t1(h[1], q1);
+  auto finish = [&](const Angle<S>& q2, const Angle<S>& q1) {
+    const V3<S> w = w0 + wc * q2.c + ws * q2.s;
+    const Turn<S> t1 = turn(h[1], q1);
     const V3<S> y = o[1] + t1(w);
-    const S q0 = sp1(h[0], y - o[0], pw - o[0]);
-    const S first[3] = {q0, q1, q2};
-    const Turn<S> u0(h[0], -q0), u1 = t1.inverse(), u2(h[2], cq2, -sq2);
+    const Angle<S> q0 = sp1(h[0], y - o[0], pw - o[0]);
+    const Angle<S> first[3] = {q0, q1, q2};
+    const Turn<S> u0 = turn(h[0], -q0), u1 = t1.inverse(), u2 = turn(h[2], -q2);
     auto to_wrist = [&](const V3<S>& v) { return u2(u1(u0(P.Gr(v)))); };
-    auto out = [&](const S* x) { col.add(x); };
+    auto out = [&](const Angle<S>* x) { col.add(x); };
     solve_wrist(P, to_wrist, first, out);
   };
-  S t3[4];
+  Angle<S> t3[4];
   if (rank == 1) {
     Lin<S> e3 = E[0];
     int row = 1;
@@ -471,8 +601,8 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
     }
     const int n3 = trig(e3.kc, e3.ks, e3.k0, t3);
     for (int a = 0; a < n3; ++a) {
-      const S cq = std::cos(t3[a]), sq = std::sin(t3[a]);
-      S t2[2];
+      const S cq = t3[a].c, sq = t3[a].s;
+      Angle<S> t2[2];
       const int n2 = trig(at(A[row], cq, sq), at(B[row], cq, sq), at(E[row], cq, sq), t2);
       for (int b = 0; b < n2; ++b) finish(t3[a], t2[b]);
     }
@@ -492,10 +622,11 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
   for (int k = 0; k < 5; ++k) F.f[k] = F1.f[k] + F2.f[k] - F3.f[k] + F4.f[k];
   const int n3 = trig2_roots(F, t3);
   for (int a = 0; a < n3; ++a) {
-    const S cq = std::cos(t3[a]), sq = std::sin(t3[a]);
+    const S cq = t3[a].c, sq = t3[a].s;
     const V3<S> w = w0 + wc * cq + ws * sq;
     const S px = dot(w, e1), py = dot(w, e2), x = at(vx, cq, sq), y = at(vy, cq, sq);
-    finish(t3[a], atan2(px * y - py * x, px * x + py * y));
+    const S X = px * x + py * y, Y = px * y - py * x, r = sqrt(X * X + Y * Y);
+    finish(t3[a], r > S(0) ? angle_xy(X, Y, r) : zero_angle<S>());
   }
   return col.n;
 }
@@ -508,45 +639,49 @@ template <class S, class Fk, class Jac>
 inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> hh = h[1];
-  const S s2 = dot(h[2], hh) < S(0) ? S(-1) : S(1), s3 = dot(h[3], hh) < S(0) ? S(-1) : S(1);
+  const bool flip2 = dot(h[2], hh) < S(0), flip3 = dot(h[3], hh) < S(0);
   const V3<S> c = meeting_point(o[4], h[4], o[5], h[5]);
   const V3<S> pt = P.G(c) - o[0];
+  const V3<S> Gh5 = P.Gr(h[5]);
+  const V3<S> n = normal_to(hh);
+  const V3<S> a12 = o[2] - o[1], a23 = o[3] - o[2];
+  const S k23 = S(2) * dot(a12, h[2]) * dot(h[2], a23) + dot(a12, a12) + dot(a23, a23);
+  const S A23 = S(2) * dot(a12, perp(h[2], a23)), B23 = S(2) * dot(a12, cross(h[2], a23));
   // hh . R(h0, -q0) pt = hh . (c - o0)
-  S t0[2];
+  Angle<S> t0[2];
   const int n0 = trig(dot(pt, perp(h[0], hh)), dot(pt, cross(h[0], hh)),
                       dot(pt, h[0]) * dot(h[0], hh) - dot(hh, c - o[0]), t0);
   for (int a = 0; a < n0; ++a) {
-    const S q0 = t0[a];
+    const Angle<S> q0 = t0[a];
+    const Turn<S> u0 = turn(h[0], -q0);
     // hh . R(h4, q4) h5 = hh . R(h0, -q0) G h5
-    const V3<S> target = rot(h[0], -q0, P.Gr(h[5]));
-    S t4[2];
+    const V3<S> target = u0(Gh5);
+    Angle<S> t4[2];
     const int n4 = trig(dot(hh, perp(h[4], h[5])), dot(hh, cross(h[4], h[5])),
                         dot(hh, h[4]) * dot(h[4], h[5]) - dot(hh, target), t4);
+    const V3<S> g0hh = P.Gr_t(u0.inverse()(hh));
     for (int b = 0; b < n4; ++b) {
-      const S q4 = t4[b];
+      const Angle<S> q4 = t4[b];
+      const Turn<S> u4 = turn(h[4], -q4);
       // R(h5, q5) (G^T R(h0, q0) hh) = R(h4, -q4) hh
-      const S q5 = sp1(h[5], P.Gr_t(rot(h[0], q0, hh)), rot(h[4], -q4, hh));
+      const Angle<S> q5 = sp1(h[5], g0hh, u4(hh));
       // Y = E0^-1 G E5^-1 E4^-1: the motion of joints 2-4.
-      const Turn<S> u0(h[0], -q0), u4(h[4], -q4), u5(h[5], -q5);
+      const Turn<S> u5 = turn(h[5], -q5);
       auto Y = [&](const V3<S>& x) {
         const V3<S> x1 = o[4] + u4(x - o[4]);
         const V3<S> x2 = o[5] + u5(x1 - o[5]);
         return o[0] + u0(P.G(x2) - o[0]);
       };
       auto Yr = [&](const V3<S>& v) { return u0(P.Gr(u5(u4(v)))); };
-      const V3<S> n = normal_to(hh);
-      const S total = sp1(hh, n, Yr(n));
+      const Angle<S> total = sp1(hh, n, Yr(n));
       const V3<S> target3 = Y(o[3]) - o[1];
-      const V3<S> a12 = o[2] - o[1], a23 = o[3] - o[2];
-      S t2[2];
-      const int n2 = trig(S(2) * dot(a12, perp(h[2], a23)), S(2) * dot(a12, cross(h[2], a23)),
-                          S(2) * dot(a12, h[2]) * dot(h[2], a23) + dot(a12, a12) + dot(a23, a23) -
-                              dot(target3, target3),
-                          t2);
+      Angle<S> t2[2];
+      const int n2 = trig(A23, B23, k23 - dot(target3, target3), t2);
       for (int e = 0; e < n2; ++e) {
-        const V3<S> r = a12 + rot(h[2], t2[e], a23);
-        const S q1 = sp1(h[1], r, target3);
-        const S x[6] = {q0, q1, t2[e], s3 * (total - q1 - s2 * t2[e]), q4, q5};
+        const V3<S> r = a12 + turn(h[2], t2[e])(a23);
+        const Angle<S> q1 = sp1(h[1], r, target3);
+        const Angle<S> rest = total - q1 - (flip2 ? -t2[e] : t2[e]);
+        const Angle<S> x[6] = {q0, q1, t2[e], flip3 ? -rest : rest, q4, q5};
         col.add(x);
       }
     }
@@ -575,17 +710,17 @@ inline int solve_spherical_prismatic(const Problem<S>& P, Collector<S, Fk, Jac>&
   const S ds[2] = {-b + sqrt(disc), -b - sqrt(disc)};
   for (S d : ds) {
     const V3<S> v = u + h[2] * d;
-    S t1[2];
+    Angle<S> t1[2];
     const int n1 = trig(dot(h[0], perp(h[1], v)), dot(h[0], cross(h[1], v)),
                         dot(h[0], h[1]) * dot(h[1], v) - dot(h[0], r), t1);
     for (int a = 0; a < n1; ++a) {
-      const S q1 = t1[a];
-      const Turn<S> u1(h[1], q1);
-      const S q0 = sp1(h[0], u1(v), r);
-      const S first[3] = {q0, q1, d};
-      const Turn<S> b0(h[0], -q0), b1(h[1], -q1);
+      const Angle<S> q1 = t1[a];
+      const Turn<S> u1 = turn(h[1], q1);
+      const Angle<S> q0 = sp1(h[0], u1(v), r);
+      const Angle<S> first[3] = {q0, q1, {d, S(1), S(0)}};
+      const Turn<S> b0 = turn(h[0], -q0), b1 = u1.inverse();
       auto to_wrist = [&](const V3<S>& x) { return b1(b0(P.Gr(x))); };
-      auto out = [&](const S* x) { col.add(x); };
+      auto out = [&](const Angle<S>* x) { col.add(x); };
       solve_wrist(P, to_wrist, first, out);
     }
   }
@@ -610,6 +745,7 @@ ik_detail::Problem<S> ik_problem(const double (*h)[3], const double (*o)[3], con
   for (int k = 0; k < 16; ++k) Ms[k] = S(M[k]);
   P.T = ik_detail::pose_of(T);
   P.M = ik_detail::pose_of<S>(Ms);
+  P.init_motion();
   return P;
 }
 
@@ -618,7 +754,7 @@ template <class S, class Fk, class Jac>
 int inverse_spherical_wrist(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
                             Fk fk, Jac jac, int rank, bool first_row_zero, int capacity, S* q) {
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity};
+  ik_detail::Collector<S, Fk, Jac> col{P, T, fk, jac, q, 0, capacity};
   return ik_detail::solve_spherical(P, rank, first_row_zero, col);
 }
 
@@ -626,8 +762,9 @@ int inverse_spherical_wrist(const double (*h)[3], const double (*o)[3], const do
 template <class S, class Fk, class Jac>
 int inverse_spherical_wrist_prismatic(const double (*h)[3], const double (*o)[3], const double* M,
                                       const S* T, Fk fk, Jac jac, int capacity, S* q) {
-  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity, 2};
+  ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
+  P.prismatic = 2;
+  ik_detail::Collector<S, Fk, Jac> col{P, T, fk, jac, q, 0, capacity};
   return ik_detail::solve_spherical_prismatic(P, col);
 }
 
@@ -636,7 +773,7 @@ template <class S, class Fk, class Jac>
 int inverse_parallel_axes(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
                           Fk fk, Jac jac, int capacity, S* q) {
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity};
+  ik_detail::Collector<S, Fk, Jac> col{P, T, fk, jac, q, 0, capacity};
   return ik_detail::solve_parallel(P, col);
 }
 
