@@ -893,12 +893,115 @@ inline constexpr int max_ik_solutions = 8;
 // turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).
 template <class S>
 int inverse(const S* T, const Params& p, S* q) {
+  auto fk_trig = [&p](const S* x, const S* qc, const S* qs, S* F) {
+    (void)x;
+    (void)qc;
+    (void)qs;
+    // sines and cosines (10)
+    const S c1 = qc[0];
+    const S s1 = qs[0];
+    const S c2 = qc[1];
+    const S s2 = qs[1];
+    const S c4 = qc[3];
+    const S s4 = qs[3];
+    const S c5 = qc[4];
+    const S s5 = qs[4];
+    const S c6 = qc[5];
+    const S s6 = qs[5];
+    // constants (1)
+    const S kg_zero = x[0] * 0.0 + 0.0;
+    // intermediate terms (67)
+    const S t0 = c1 * c2;
+    const S t1 = c1 * s2;
+    const S t2 = c2 * s1;
+    const S t3 = s1 * s2;
+    const S t4 = p.d2 * s1;
+    const S t5 = c1 * p.d2;
+    const S t6 = x[2] * t1;
+    const S t7 = t6 - t4;
+    const S t8 = x[2] * t3;
+    const S t9 = t5 + t8;
+    const S t10 = c2 * x[2];
+    const S t11 = s1 * s4;
+    const S t12 = c4 * t0;
+    const S t13 = t12 - t11;
+    const S t14 = s4 * t0;
+    const S t15 = c4 * s1;
+    const S t16 = t14 + t15;
+    const S t17 = c1 * s4;
+    const S t18 = c4 * t2;
+    const S t19 = t17 + t18;
+    const S t20 = s4 * t2;
+    const S t21 = c1 * c4;
+    const S t22 = t21 - t20;
+    const S t23 = c4 * s2;
+    const S t24 = s2 * s4;
+    const S t25 = s5 * t1;
+    const S t26 = c5 * t13;
+    const S t27 = t26 - t25;
+    const S t28 = s5 * t13;
+    const S t29 = c5 * t1;
+    const S t30 = t28 + t29;
+    const S t31 = s5 * t3;
+    const S t32 = c5 * t19;
+    const S t33 = t32 - t31;
+    const S t34 = s5 * t19;
+    const S t35 = c5 * t3;
+    const S t36 = t34 + t35;
+    const S t37 = c2 * s5;
+    const S t38 = c5 * t23;
+    const S t39 = t37 + t38;
+    const S t40 = s5 * t23;
+    const S t41 = c2 * c5;
+    const S t42 = t40 - t41;
+    const S t43 = s6 * t16;
+    const S t44 = c6 * t27;
+    const S t45 = t44 - t43;
+    const S t46 = s6 * t27;
+    const S t47 = c6 * t16;
+    const S t48 = t46 + t47;
+    const S t49 = s6 * t22;
+    const S t50 = c6 * t33;
+    const S t51 = t49 + t50;
+    const S t52 = s6 * t33;
+    const S t53 = c6 * t22;
+    const S t54 = t53 - t52;
+    const S t55 = s6 * t24;
+    const S t56 = c6 * t39;
+    const S t57 = t55 - t56;
+    const S t58 = s6 * t39;
+    const S t59 = c6 * t24;
+    const S t60 = t58 + t59;
+    const S t61 = p.d6 * t30;
+    const S t62 = t61 + t7;
+    const S t63 = p.d6 * t36;
+    const S t64 = t63 + t9;
+    const S t65 = p.d6 * t42;
+    const S t66 = t10 - t65;
+    // outputs (16)
+    F[0] = t45;
+    F[1] = t51;
+    F[2] = t57;
+    F[3] = kg_zero;
+    F[4] = -t48;
+    F[5] = t54;
+    F[6] = t60;
+    F[7] = kg_zero;
+    F[8] = t30;
+    F[9] = t36;
+    F[10] = -t42;
+    F[11] = kg_zero;
+    F[12] = t62;
+    F[13] = t64;
+    F[14] = t66;
+    F[15] = kg_zero + 1.0;
+  };
   const double h[6][3] = {{0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, {0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
   const double o[6][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, p.d2, 0.0}, {0.0, p.d2, 0.0}, {0.0, p.d2, 0.0}, {0.0, p.d2, 0.0}};
   const double M[16] = {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, p.d2, p.d6, 1.0};
   auto fk = [&p](const S* x, S* F) { forward(x, p, F); };
   auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };
-  return kinegen::runtime::inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, max_ik_solutions, q);
+  return kinegen::runtime::inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q);
 }
 
 }  // namespace kinegen::robots::stanford

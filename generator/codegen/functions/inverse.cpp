@@ -1,7 +1,10 @@
+#include <cctype>
 #include <cmath>
 
 #include "codegen/code_builder.hpp"
 #include "codegen/functions/functions.hpp"
+#include "codegen/lowering.hpp"
+#include "codegen/render_function.hpp"
 #include "ik/ik_method.hpp"
 #include "symbolic/canonical.hpp"
 
@@ -75,6 +78,40 @@ std::string comment_lines(const std::string& text) {
   return out;
 }
 
+// forward()'s body as a lambda that takes the joints' cosines and sines (qc, qs) instead of
+// computing them from the joint values x: the solver has them for every candidate it checks, so the
+// check costs forward()'s products without its sin and cos. x still gives prismatic lengths.
+std::string forward_from_trig(const Analysis& a) {
+  CodeBuilder fb;
+  Lowering low(*a.ring, fb);
+  const auto P = poses(fb, low, a.chain);
+  const std::string fn = render_function(a, "F", fb, pose_outputs(fb, P.back(), "F", 0));
+  std::string body = fn.substr(fn.find("{\n") + 2);
+  body = body.substr(0, body.rfind("}"));
+  for (int j = 0; j < 6; ++j) {
+    const std::string q = "(q[" + std::to_string(j) + "])";
+    for (const auto& [f, arr] : {std::pair{"cos", "qc"}, std::pair{"sin", "qs"}}) {
+      const std::string from = f + q, to = std::string(arr) + "[" + std::to_string(j) + "]";
+      for (size_t at = body.find(from); at != std::string::npos; at = body.find(from, at))
+        body.replace(at, from.size(), to);
+    }
+  }
+  // q is inverse()'s output: the lambda's joint values are x.
+  for (size_t at = body.find("q["); at != std::string::npos; at = body.find("q[", at + 1))
+    if (at == 0 || !(std::isalnum(static_cast<unsigned char>(body[at - 1])) || body[at - 1] == '_'))
+      body[at] = 'x';
+  std::string out = "  auto fk_trig = [&p](const S* x, const S* qc, const S* qs, S* F) {\n";
+  out += "    (void)x;\n    (void)qc;\n    (void)qs;\n";
+  size_t start = 0;
+  while (start < body.size()) {
+    const size_t end = body.find('\n', start);
+    const std::string line = body.substr(start, end - start);
+    if (line.find("using std::") == std::string::npos) out += "  " + line + "\n";
+    start = end == std::string::npos ? body.size() : end + 1;
+  }
+  return out + "  };\n";
+}
+
 }  // namespace
 
 // inverse() where derive_ik() finds a closed form; nothing otherwise, so those headers keep their
@@ -106,13 +143,14 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
-      m.prismatic_third
-          ? std::string(
-                "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, max_ik_solutions, q)")
+      m.prismatic_third ? std::string(
+                              "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, fk_trig, "
+                              "max_ik_solutions, q)")
       : m.family == IkMethod::Family::SphericalWrist
-          ? "inverse_spherical_wrist(h, o, M, T, fk, jac, " + std::to_string(m.position_rank) +
-                ", " + (m.first_row_zero ? "true" : "false") + ", max_ik_solutions, q)"
-          : std::string("inverse_parallel_axes(h, o, M, T, fk, jac, max_ik_solutions, q)");
+          ? "inverse_spherical_wrist(h, o, M, T, fk, jac, fk_trig, " +
+                std::to_string(m.position_rank) + ", " + (m.first_row_zero ? "true" : "false") +
+                ", max_ik_solutions, q)"
+          : std::string("inverse_parallel_axes(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)");
   std::string s;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
   s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";
@@ -129,7 +167,7 @@ std::string inverse(const Analysis& a, const api::Function& f) {
       "// and the second takes the whole turn; where a point to be turned lies on the axis\n"
       "// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).\n";
   s += "template <class S>\n" + std::string(f.signature) + " {\n";
-  s += temps + h + o + M;
+  s += forward_from_trig(a) + temps + h + o + M;
   s += "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
        "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
        "  return kinegen::runtime::" +

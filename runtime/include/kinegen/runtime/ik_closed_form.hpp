@@ -303,7 +303,6 @@ struct Problem {
   V3<S> h[6], o[6];
   Pose<S> T, M;
   S GR[3][3], Gp[3];
-  int prismatic = -1;  // the joint whose value is a length (a translation along h)
   void init_motion() {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
@@ -345,10 +344,9 @@ inline V3<S> normal_to(const V3<S>& h) {
 }
 
 // The largest entry of forward(x) - T over the rotation and the position (relative to 1 + |p|).
-template <class S, class Fk>
-inline S pose_residual(const S* T, Fk& fk, const S* x, S* F) {
+template <class S>
+inline S residual(const S* T, const S* F) {
   using std::fabs;
-  fk(x, F);
   S err = S(0), size = S(1);
   for (int k = 0; k < 3; ++k) size += fabs(T[12 + k]);
   for (int k = 0; k < 15; ++k) {
@@ -357,6 +355,11 @@ inline S pose_residual(const S* T, Fk& fk, const S* x, S* F) {
     err = e > err ? e : err;
   }
   return err;
+}
+template <class S, class Fk>
+inline S pose_residual(const S* T, Fk& fk, const S* x, S* F) {
+  fk(x, F);
+  return residual(T, F);
 }
 
 // One Gauss-Newton step on the pose for round-off (J dx = pose error, partial pivoting); kept only
@@ -419,101 +422,34 @@ inline S wrap(S a) {
   return a > pi ? a - two_pi : (a < -pi ? a + two_pi : a);
 }
 
-// The pose of a candidate from the product of exponentials on the zero-configuration screws,
-// T(x) = E1 ... E6 M with E = [R(h, x), (I - R) o] (a translation h x for the prismatic joint),
-// evaluated from the cosines and sines the solver already has: the same largest-entry measure as
-// pose_residual(), without a sin or cos.
-// Candidates that share their first three joints (the two wrist solutions of one arm solution)
-// share the product of the first three factors: `prefix` keeps the last one.
-template <class S>
-struct PoePrefix {
-  S key[3] = {S(0), S(0), S(0)};
-  bool valid = false;
-  S R[3][3], p[3];
-};
-template <class S>
-inline S poe_residual(const Problem<S>& P, const Angle<S>* a, PoePrefix<S>& prefix) {
-  using std::fabs;
-  S R[3][3] = {{S(1), S(0), S(0)}, {S(0), S(1), S(0)}, {S(0), S(0), S(1)}}, p[3] = {};
-  int j0 = 0;
-  if (prefix.valid && prefix.key[0] == a[0].t && prefix.key[1] == a[1].t &&
-      prefix.key[2] == a[2].t) {
-    for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < 3; ++k) R[r][k] = prefix.R[r][k];
-      p[r] = prefix.p[r];
-    }
-    j0 = 3;
-  }
-  for (int j = j0; j < 6; ++j) {
-    if (j == 3 && j0 == 0) {
-      for (int r = 0; r < 3; ++r) {
-        for (int k = 0; k < 3; ++k) prefix.R[r][k] = R[r][k];
-        prefix.p[r] = p[r];
-        prefix.key[r] = a[r].t;
-      }
-      prefix.valid = true;
-    }
-    const V3<S>& h = P.h[j];
-    if (j == P.prismatic) {
-      for (int r = 0; r < 3; ++r) p[r] += a[j].t * (R[r][0] * h.x + R[r][1] * h.y + R[r][2] * h.z);
-      continue;
-    }
-    const S c = a[j].c, s = a[j].s, v = S(1) - c;
-    const S E[3][3] = {{c + v * h.x * h.x, v * h.x * h.y - s * h.z, v * h.x * h.z + s * h.y},
-                       {v * h.y * h.x + s * h.z, c + v * h.y * h.y, v * h.y * h.z - s * h.x},
-                       {v * h.z * h.x - s * h.y, v * h.z * h.y + s * h.x, c + v * h.z * h.z}};
-    const V3<S>& o = P.o[j];
-    const S d[3] = {o.x - (E[0][0] * o.x + E[0][1] * o.y + E[0][2] * o.z),
-                    o.y - (E[1][0] * o.x + E[1][1] * o.y + E[1][2] * o.z),
-                    o.z - (E[2][0] * o.x + E[2][1] * o.y + E[2][2] * o.z)};
-    S N[3][3];
-    for (int r = 0; r < 3; ++r) {
-      p[r] += R[r][0] * d[0] + R[r][1] * d[1] + R[r][2] * d[2];
-      for (int k = 0; k < 3; ++k)
-        N[r][k] = R[r][0] * E[0][k] + R[r][1] * E[1][k] + R[r][2] * E[2][k];
-    }
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) R[r][k] = N[r][k];
-  }
-  S err = S(0), size = S(1);
-  for (int r = 0; r < 3; ++r) size += fabs(P.T.p[r]);
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) {
-      const S e =
-          fabs(R[r][0] * P.M.R[0][k] + R[r][1] * P.M.R[1][k] + R[r][2] * P.M.R[2][k] - P.T.R[r][k]);
-      err = e > err ? e : err;
-    }
-    const S e =
-        fabs(R[r][0] * P.M.p[0] + R[r][1] * P.M.p[1] + R[r][2] * P.M.p[2] + p[r] - P.T.p[r]) / size;
-    err = e > err ? e : err;
-  }
-  return err;
-}
-
-// Collects candidate solutions: each checked against the target by poe_residual(), polished once
-// by forward() and jacobian() where that residual is above round-off, kept only if it then
-// reproduces the pose, wrapped to [-pi, pi], and kept only once.
-template <class S, class Fk, class Jac>
+// Collects candidate solutions: each checked against the target by the arm's forward() fed with
+// the cosines and sines the solver computed (fk_trig: forward()'s products without its sin and
+// cos), polished once by forward() and jacobian() where that residual is above round-off, kept
+// only if it then reproduces the pose, wrapped to [-pi, pi], and kept only once.
+template <class S, class Fk, class Jac, class FkTrig>
 struct Collector {
-  const Problem<S>& P;
   const S* T;
   Fk& fk;
   Jac& jac;
+  FkTrig& fk_trig;
   S* q;
   int n = 0, capacity = 0;
-  PoePrefix<S> prefix{};
+  int prismatic = -1;  // a joint whose value is a length: neither wrapped nor bounded
   void add(const Angle<S>* c) {
     using std::fabs;
     using std::sqrt;
-    const int prismatic = P.prismatic;
-    S x[6];
-    for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? c[k].t : wrap(c[k].t);
+    S x[6], qc[6], qs[6], F[16];
+    for (int k = 0; k < 6; ++k) {
+      x[k] = k == prismatic ? c[k].t : wrap(c[k].t);
+      qc[k] = c[k].c;
+      qs[k] = c[k].s;
+    }
     for (int k = 0; k < 6; ++k)
       if (!(fabs(x[k]) <= (k == prismatic ? S(1e6) : S(4)))) return;  // NaN
-    S err = poe_residual(P, c, prefix);
+    fk_trig(x, qc, qs, F);
+    S err = residual(T, F);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
     if (err > S(16) * eps<S>()) {
-      S F[16];
       err = polish(T, fk, jac, x, pose_residual(T, fk, x, F));
       if (!(err <= S(1e5) * eps<S>())) return;
       for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? x[k] : wrap(x[k]);
@@ -558,9 +494,8 @@ inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const Angle<
 // 1-3 alone, to G c. Joint 1 keeps the height along and the distance from its axis, two
 // equations in joints 2 and 3, each A cos q2 + B sin q2 + E = 0 with A, B, E linear in
 // (1, cos q3, sin q3).
-template <class S, class Fk, class Jac>
-inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
-                           Collector<S, Fk, Jac>& col) {
+template <class S, class Col>
+inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero, Col& col) {
   using std::sqrt;
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
@@ -635,8 +570,8 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
 // Joint 1 from the height of c (where axes 5 and 6 meet), joint 5 from h . R5 h6 (subproblem 4),
 // joint 6 by subproblem 1 (rule at the wrist singularity: 0), then joints 2 and 3 as a planar 2R
 // reaching the point o4 (subproblem 3, then 1), and joint 4 from the total turn about h.
-template <class S, class Fk, class Jac>
-inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
+template <class S, class Col>
+inline int solve_parallel(const Problem<S>& P, Col& col) {
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> hh = h[1];
   const bool flip2 = dot(h[2], hh) < S(0), flip3 = dot(h[3], hh) < S(0);
@@ -692,8 +627,8 @@ inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
 // Spherical wrist at joints 4-6, joint 3 prismatic along h2 and the axes of joints 1 and 2
 // meeting at m: joints 1 and 2 keep the distance from m, so |c - m + d h2| = |G c - m| is a
 // quadratic in d; joint 2 from the height along h0 (subproblem 4), joint 1 by subproblem 1.
-template <class S, class Fk, class Jac>
-inline int solve_spherical_prismatic(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
+template <class S, class Col>
+inline int solve_spherical_prismatic(const Problem<S>& P, Col& col) {
   using std::sqrt;
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
@@ -749,31 +684,35 @@ ik_detail::Problem<S> ik_problem(const double (*h)[3], const double (*o)[3], con
   return P;
 }
 
+// fk(x, F) and jac(x, J) are the arm's forward() and jacobian(); fk_trig(x, cos x, sin x, F) is
+// forward() taking the joints' cosines and sines (the generated inverse() defines all three).
+
 // Spherical wrist at joints 4-6; rank and first_row_zero as the generator decided them.
-template <class S, class Fk, class Jac>
+template <class S, class Fk, class Jac, class FkTrig>
 int inverse_spherical_wrist(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
-                            Fk fk, Jac jac, int rank, bool first_row_zero, int capacity, S* q) {
+                            Fk fk, Jac jac, FkTrig fk_trig, int rank, bool first_row_zero,
+                            int capacity, S* q) {
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  ik_detail::Collector<S, Fk, Jac> col{P, T, fk, jac, q, 0, capacity};
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
   return ik_detail::solve_spherical(P, rank, first_row_zero, col);
 }
 
 // Spherical wrist at joints 4-6 with joint 3 prismatic and axes 1 and 2 meeting.
-template <class S, class Fk, class Jac>
+template <class S, class Fk, class Jac, class FkTrig>
 int inverse_spherical_wrist_prismatic(const double (*h)[3], const double (*o)[3], const double* M,
-                                      const S* T, Fk fk, Jac jac, int capacity, S* q) {
-  ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  P.prismatic = 2;
-  ik_detail::Collector<S, Fk, Jac> col{P, T, fk, jac, q, 0, capacity};
+                                      const S* T, Fk fk, Jac jac, FkTrig fk_trig, int capacity,
+                                      S* q) {
+  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity, 2};
   return ik_detail::solve_spherical_prismatic(P, col);
 }
 
 // Joints 2-4 parallel, axes 5 and 6 meeting.
-template <class S, class Fk, class Jac>
+template <class S, class Fk, class Jac, class FkTrig>
 int inverse_parallel_axes(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
-                          Fk fk, Jac jac, int capacity, S* q) {
+                          Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  ik_detail::Collector<S, Fk, Jac> col{P, T, fk, jac, q, 0, capacity};
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
   return ik_detail::solve_parallel(P, col);
 }
 
