@@ -142,15 +142,20 @@ void expect_clean(const char* what, const Tally& t) {
   EXPECT_EQ(t.over_bound, 0) << what;
 }
 
-// Missing solutions: every distinct converged DLS solution (from `starts` random starts, joint
-// angles wrapped) must be among inverse()'s, to 1e-6.
+// Missing solutions against an independent count: per pose the distinct converged solutions of
+// the numeric DLS solver from `starts` random starts (joint angles wrapped, merged at 1e-6); each
+// must be among inverse()'s. Counts the DLS solutions and inverse()'s on those poses.
+struct MissingTally {
+  int poses = 0, dls_distinct = 0, returned = 0, missed = 0;
+  int poses_all_found = 0;  // poses where DLS found every solution inverse() returned
+};
+
 template <class A>
-int missing(int poses, int starts, std::mt19937_64& rng, int* dls_total = nullptr) {
+void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
   rt::IkOptions o;
   o.max_restarts = 0;
   const rt::IkSolver<A> dls(A{}, o);
   std::uniform_real_distribution<double> U(-kPi, kPi);
-  int missed = 0;
   for (int i = 0; i < poses; ++i) {
     double q[6], T[16], J[36];
     for (double& x : q) x = U(rng);
@@ -158,18 +163,39 @@ int missing(int poses, int starts, std::mt19937_64& rng, int* dls_total = nullpt
     A::forward(q, T);
     A::jacobian(q, J);
     if (sigma_min(J) < 1e-4) continue;
-    std::vector<double> sols(6 * A::max_solutions);
+    ++m.poses;
+    std::vector<double> sols(6 * A::max_solutions), found;
     const int n = A::inverse(T, sols.data());
+    m.returned += n;
     for (int s = 0; s < starts; ++s) {
       double start[6];
       for (double& x : start) x = U(rng);
+      if (A::prismatic >= 0) start[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
       const rt::IkResult r = dls.solve(T, start);
       if (r.status != rt::IkStatus::converged) continue;
-      if (dls_total) ++*dls_total;
-      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::prismatic)) ++missed;
+      const int distinct = static_cast<int>(found.size() / 6);
+      if (contains(found.data(), distinct, r.q.data(), 1e-6, A::prismatic)) continue;
+      found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
+      ++m.dls_distinct;
+      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::prismatic)) ++m.missed;
     }
+    if (static_cast<int>(found.size() / 6) >= n) ++m.poses_all_found;
   }
-  return missed;
+}
+
+// DLS starts per pose for the missing-solution count: the 500 of issue 14 where the tests are
+// built without sanitizers (the Release stage of CI), fewer under them, where every DLS
+// iteration costs ten times as much.
+#ifndef KINEGEN_IK_MISSING_STARTS
+#define KINEGEN_IK_MISSING_STARTS 30
+#endif
+constexpr int kMissingStarts = KINEGEN_IK_MISSING_STARTS;
+
+void report_missing(const char* what, const MissingTally& m, int starts) {
+  std::printf(
+      "%s: missing-solution count on %d poses, %d DLS starts each: %d distinct converged DLS "
+      "solutions, inverse() returned %d, DLS found all of them on %d poses; missing %d\n",
+      what, m.poses, starts, m.dls_distinct, m.returned, m.poses_all_found, m.missed);
 }
 
 // A random arm of the family: every length drawn from +-[0.03, 0.5] m, every twist parameter
@@ -188,17 +214,19 @@ template <class A, class Visit>
 void run_family(const char* name, int arms, int samples, Visit visit) {
   std::mt19937_64 rng(15);
   Tally t;
-  int missed = 0, dls = 0;
+  MissingTally m;
+  const int starts = kMissingStarts / 5;
   for (int a = 0; a < arms; ++a) {
     A::params = {};
     visit(A::params, Randomize{rng});
     ikfast<A>(samples, rng, t);
-    missed += missing<A>(2, 20, rng, &dls);
+    missing<A>(4, starts, rng, m);
   }
   A::params = {};
   expect_clean(name, t);
-  EXPECT_EQ(missed, 0) << name;
-  std::printf("%s: %d converged DLS solutions, %d not among inverse()'s\n", name, dls, missed);
+  report_missing(name, m, starts);
+  EXPECT_EQ(m.missed, 0) << name;
+  EXPECT_GT(m.dls_distinct, arms) << name;
 }
 
 template <class A>
@@ -207,9 +235,16 @@ void run_robot(const char* name, int samples) {
   Tally t;
   ikfast<A>(samples, rng, t);
   expect_clean(name, t);
-  int dls = 0;
-  EXPECT_EQ(missing<A>(200, 30, rng, &dls), 0) << name;
-  std::printf("%s: %d converged DLS solutions, all among inverse()'s\n", name, dls);
+  MissingTally m;
+  missing<A>(200, kMissingStarts, rng, m);
+  report_missing(name, m, kMissingStarts);
+  EXPECT_EQ(m.missed, 0) << name;
+  EXPECT_GE(m.poses, 190) << name;
+  // The count is independent only if DLS finds most solutions: with 500 starts on a regular
+  // pose it finds all of them on nearly every pose.
+  if (kMissingStarts >= 500) {
+    EXPECT_GE(m.poses_all_found, m.poses * 9 / 10) << name;
+  }
 }
 
 TEST(IkClosedForm, Puma560) { run_robot<Puma>("puma560", 10000); }

@@ -32,6 +32,11 @@ foreach(arm ik_pieper ik_parallel)
 endforeach()
 kinegen_ik_test(ik_closed_form_test)
 target_link_libraries(ik_closed_form_test PRIVATE ik_pieper_kin ik_parallel_kin)
+# The missing-solution count with issue 14's 500 DLS starts per pose only without sanitizers
+# (about 3 s per robot in Release; ten times that under ASan).
+if(NOT KINEGEN_SANITIZE)
+  target_compile_definitions(ik_closed_form_test PRIVATE KINEGEN_IK_MISSING_STARTS=500)
+endif()
 # The same test (inverse<double> and inverse<float>) under clang++ with -Wpedantic -Werror.
 if(KINEGEN_CLANGXX)
   add_test(NAME ik_closed_form_compiles_with_clang
