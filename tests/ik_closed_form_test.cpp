@@ -12,10 +12,14 @@
 #include <kinegen/robots/ik_parallel_spec.hpp>
 #include <kinegen/robots/ik_pieper.hpp>
 #include <kinegen/robots/ik_pieper_spec.hpp>
+#include <kinegen/robots/planar3r.hpp>
+#include <kinegen/robots/planar3r_spec.hpp>
 #include <kinegen/robots/puma560.hpp>
 #include <kinegen/robots/puma560_spec.hpp>
 #include <kinegen/robots/rx90.hpp>
 #include <kinegen/robots/rx90_spec.hpp>
+#include <kinegen/robots/scara.hpp>
+#include <kinegen/robots/scara_spec.hpp>
 #include <kinegen/robots/stanford.hpp>
 #include <kinegen/robots/stanford_spec.hpp>
 #include <kinegen/robots/ur5.hpp>
@@ -446,6 +450,199 @@ TEST(IkClosedForm, NearestSolutionWithinLimits) {
   rt::JointLimits narrow(6, {-kPi, kPi});
   narrow[0] = {1.0, 1.1};  // no solution has joint 1 there
   EXPECT_EQ(rt::nearest_solution(sols, n, 6, q, narrow).index, -1);
+}
+
+}  // namespace
+
+namespace {
+
+// Planar arms (issue 14, arms with fewer joints on their task rows): SCARA on vx vy vz wz and the
+// planar 3R on vx vy wz. inverse() reads the position and one column's angle about z; the
+// remaining entries of T are fixed by the arm. Tested as above on the robots' own lengths and on
+// random ones (each length +-[0.03, 0.5] m), with the task Jacobian's sigma_min for the
+// near-singular set and DLS on the task rows for the missing count.
+#define KINEGEN_IK_PLANAR(TYPE, NS, PRISMATIC)                                  \
+  struct TYPE {                                                                 \
+    using Robot = kinegen::robots::NS::spec::Robot;                             \
+    using Params = kinegen::robots::NS::Params;                                 \
+    static constexpr int dof = kinegen::robots::NS::dof;                        \
+    static constexpr int prismatic = PRISMATIC;                                 \
+    static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions; \
+    template <class S>                                                          \
+    static int inverse(const S* t, const Params& p, S* q) {                     \
+      return kinegen::robots::NS::inverse(t, p, q);                             \
+    }                                                                           \
+    template <class S>                                                          \
+    static void forward(const S* q, const Params& p, S* t) {                    \
+      kinegen::robots::NS::forward(q, p, t);                                    \
+    }                                                                           \
+    template <class V>                                                          \
+    static void visit(Params& p, V v) {                                         \
+      kinegen::robots::NS::visit_params(p, v);                                  \
+    }                                                                           \
+  };
+KINEGEN_IK_PLANAR(PlanarScara, scara, 2)
+KINEGEN_IK_PLANAR(Planar3R, planar3r, -1)
+#undef KINEGEN_IK_PLANAR
+
+template <class A>
+double task_sigma_min(const typename A::Robot& r, const double* q) {
+  double J[6 * A::dof];
+  r.jacobian(q, J);
+  const std::vector<int> rows = A::Robot::task_rows();
+  Eigen::MatrixXd m(A::dof, A::dof);
+  for (int i = 0; i < A::dof; ++i)
+    for (int j = 0; j < A::dof; ++j) m(i, j) = J[6 * j + rows[static_cast<size_t>(i)]];
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+  return sv(A::dof - 1);
+}
+
+template <class A>
+bool planar_contains(const double* sols, int n, const double* q, double tol) {
+  for (int k = 0; k < n; ++k) {
+    double d = 0;
+    for (int j = 0; j < A::dof; ++j) {
+      const double e = sols[A::dof * k + j] - q[j];
+      d = std::max(d, j == A::prismatic ? std::fabs(e) : wrapped(e));
+    }
+    if (d <= tol) return true;
+  }
+  return false;
+}
+
+template <class A>
+void random_q(std::mt19937_64& rng, double* q) {
+  std::uniform_real_distribution<double> U(-kPi, kPi), stroke(0.0, 0.2);
+  for (int j = 0; j < A::dof; ++j) q[j] = j == A::prismatic ? stroke(rng) : U(rng);
+}
+
+// The entries of T inverse() reads: the position (z only with the prismatic joint) and x, y of
+// column 0 (both arms' tool x axis lies in the plane at q = 0).
+bool read_entry(int k, bool prismatic) {
+  return k == 0 || k == 1 || k == 12 || k == 13 || (prismatic && k == 14);
+}
+
+template <class A>
+void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng, Tally& t) {
+  for (int i = 0; i < samples; ++i) {
+    double q[A::dof], T[16], F[16], sols[A::dof * A::max_solutions], other[A::dof * 2];
+    random_q<A>(rng, q);
+    r.forward(q, T);
+    const int n = A::inverse(T, r.p, sols);
+    ++t.samples;
+    if (n > A::max_solutions) ++t.over_bound;
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < A::dof; ++j)
+        if (!std::isfinite(sols[A::dof * k + j])) ++t.nan;
+      r.forward(sols + A::dof * k, F);
+      const double e = pose_error(F, T);
+      t.worst_pose = std::max(t.worst_pose, e);
+      if (!(e <= 1e-10)) ++t.wrong;
+    }
+    // The entries not read change nothing.
+    double U[16];
+    for (int k = 0; k < 16; ++k) U[k] = read_entry(k, A::prismatic >= 0) ? T[k] : T[k] + 0.37;
+    const int m = A::inverse(U, r.p, other);
+    if (m != n || !std::equal(sols, sols + A::dof * n, other)) ++t.wrong;
+    const bool ok = planar_contains<A>(sols, n, q, 1e-9);
+    if (task_sigma_min<A>(r, q) < 1e-6) {
+      ++t.near_singular;
+      if (!ok) ++t.near_singular_missed;
+    } else if (ok) {
+      ++t.found;
+    }
+  }
+}
+
+template <class A>
+void planar_missing(const typename A::Robot& r, int poses, int starts, std::mt19937_64& rng,
+                    MissingTally& m) {
+  rt::IkOptions o;
+  o.max_restarts = 0;
+  const rt::IkSolver<typename A::Robot> dls(r, o);
+  for (int i = 0; i < poses; ++i) {
+    double q[A::dof], T[16], sols[A::dof * A::max_solutions];
+    random_q<A>(rng, q);
+    r.forward(q, T);
+    if (task_sigma_min<A>(r, q) < 1e-4) continue;
+    ++m.poses;
+    const int n = A::inverse(T, r.p, sols);
+    m.returned += n;
+    std::vector<double> found;
+    for (int s = 0; s < starts; ++s) {
+      double start[A::dof];
+      random_q<A>(rng, start);
+      const rt::IkResult res = dls.solve(T, start);
+      if (res.status != rt::IkStatus::converged) continue;
+      const int distinct = static_cast<int>(found.size() / A::dof);
+      if (planar_contains<A>(found.data(), distinct, res.q.data(), 1e-6)) continue;
+      found.insert(found.end(), res.q.begin(), res.q.begin() + A::dof);
+      ++m.dls_distinct;
+      if (!planar_contains<A>(sols, n, res.q.data(), 1e-6)) ++m.missed;
+    }
+    if (static_cast<int>(found.size()) / A::dof >= n) ++m.poses_all_found;
+  }
+}
+
+template <class A>
+void run_planar(const char* name) {
+  std::mt19937_64 rng(24);
+  typename A::Robot r;
+  Tally t;
+  planar_ikfast<A>(r, 10000, rng, t);
+  expect_clean(name, t);
+  MissingTally m;
+  planar_missing<A>(r, 200, kMissingStarts, rng, m);
+  report_missing(name, m, kMissingStarts);
+  EXPECT_EQ(m.missed, 0) << name;
+  EXPECT_GE(m.poses, 190) << name;
+  if (kMissingStarts >= 500) {
+    EXPECT_GE(m.poses_all_found, m.poses * 9 / 10) << name;
+  }
+  Tally rt_;
+  MissingTally rm;
+  for (int a = 0; a < 30; ++a) {
+    A::visit(r.p, Randomize{rng});
+    planar_ikfast<A>(r, 300, rng, rt_);
+    planar_missing<A>(r, 4, kMissingStarts / 5, rng, rm);
+  }
+  const std::string random = std::string("30 random ") + name + " arms";
+  expect_clean(random.c_str(), rt_);
+  report_missing(random.c_str(), rm, kMissingStarts / 5);
+  EXPECT_EQ(rm.missed, 0) << random;
+}
+
+TEST(IkClosedForm, PlanarScara) { run_planar<PlanarScara>("scara"); }
+TEST(IkClosedForm, Planar3R) { run_planar<Planar3R>("planar3r"); }
+
+// Out of reach: no solution; the stretched elbow: one; float: right to float accuracy.
+TEST(IkClosedForm, PlanarEdges) {
+  const Planar3R::Robot r;
+  double q[3] = {0.3, 0.0, -0.4}, T[16], sols[6];
+  r.forward(q, T);
+  EXPECT_EQ(Planar3R::inverse(T, r.p, sols), 1);
+  EXPECT_TRUE(planar_contains<Planar3R>(sols, 1, q, 1e-6));
+  T[12] += 2.0;
+  EXPECT_EQ(Planar3R::inverse(T, r.p, sols), 0);
+  const PlanarScara::Robot s;
+  std::mt19937_64 rng(5);
+  int total = 0;
+  for (int i = 0; i < 200; ++i) {
+    double qd[4], Td[16], F[16];
+    float Tf[16], sf[8];
+    random_q<PlanarScara>(rng, qd);
+    s.forward(qd, Td);
+    for (int k = 0; k < 16; ++k) Tf[k] = static_cast<float>(Td[k]);
+    const int n = PlanarScara::inverse(Tf, s.p, sf);
+    total += n;
+    for (int k = 0; k < n; ++k) {
+      double x[4];
+      for (int j = 0; j < 4; ++j) x[j] = sf[4 * k + j];
+      s.forward(x, F);
+      EXPECT_LE(pose_error(F, Td), 1e-4);
+    }
+  }
+  EXPECT_GT(total, 300);
 }
 
 }  // namespace

@@ -39,8 +39,8 @@ TEST(IkFamily, RobotsDirectory) {
                {"ur5", F::ParallelAxes, 0},
                {"stanford", F::SphericalWrist, 1},
                {"iiwa7", F::None, 0},
-               {"scara", F::None, 0},
-               {"planar3r", F::None, 0},
+               {"scara", F::Planar, 0},
+               {"planar3r", F::Planar, 0},
                {"seed_rrrrrr", F::None, 0}};
   for (const auto& c : cases) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -49,7 +49,8 @@ TEST(IkFamily, RobotsDirectory) {
     EXPECT_EQ(m.family, c.family) << c.robot << ": " << m.reason;
     EXPECT_EQ(m.position_rank, c.rank) << c.robot;
     EXPECT_EQ(m.family == F::None, !m.reason.empty()) << c.robot;
-    EXPECT_EQ(m.max_solutions, m.family == F::None ? 0 : 8) << c.robot;
+    EXPECT_EQ(m.max_solutions, m.family == F::None ? 0 : (m.family == F::Planar ? 2 : 8))
+        << c.robot;
     EXPECT_LT(s, 1.0) << c.robot << ": the IK derivation took " << s << " s";
   }
 }
@@ -96,6 +97,44 @@ TEST(IkFamily, JustOffTheFamily) {
   EXPECT_EQ(param.family, IkMethod::Family::None);
 }
 
+const char* kPlanar = R"(name: pl
+convention: standard
+parameters: {L1: 0.4, L2: 0.3}
+joints:
+  - {type: revolute, a: L1, alpha: 0, d: 0}
+  - {type: revolute, a: L2, alpha: ALPHA, d: 0}
+  - {type: JOINT3, a: A3, alpha: 0, d: 0}
+task_rows: ROWS
+)";
+
+std::string planar(const std::string& alpha, const std::string& joint3, const std::string& a3,
+                   const std::string& rows) {
+  return with(with(with(with(kPlanar, "ALPHA", alpha), "JOINT3", joint3), "A3", a3), "ROWS", rows);
+}
+
+TEST(IkFamily, PlanarArms) {
+  using F = IkMethod::Family;
+  const IkMethod on = family_of_text(planar("0", "revolute", "0.2", "[vx, vy, wz]"));
+  EXPECT_EQ(on.family, F::Planar) << on.reason;
+  EXPECT_EQ(on.plane_axis, 2);
+  EXPECT_EQ(on.prismatic_joint, -1);
+  EXPECT_EQ(on.max_solutions, 2);
+  // The task rows must be the ones the planar motion controls, in any order.
+  EXPECT_EQ(family_of_text(planar("0", "revolute", "0.2", "[wz, vy, vx]")).family, F::Planar);
+  EXPECT_EQ(family_of_text(planar("0", "revolute", "0.2", "[vx, vz, wz]")).family, F::None);
+  // A twist of 1 degree: the axes are no longer parallel.
+  const IkMethod tilted = family_of_text(planar("1deg", "revolute", "0.2", "[vx, vy, wz]"));
+  EXPECT_EQ(tilted.family, F::None);
+  EXPECT_NE(tilted.reason.find("planar arm"), std::string::npos) << tilted.reason;
+  // Two revolute joints and a prismatic one: too few angles for the plane and its rotation.
+  EXPECT_EQ(family_of_text(planar("0", "prismatic", "0", "[vx, vy, vz]")).family, F::None);
+  // A third axis on the second: the planar 2R degenerates.
+  const IkMethod coincide =
+      family_of_text(with(planar("0", "revolute", "0.2", "[vx, vy, wz]"), "a: L2", "a: 0"));
+  EXPECT_EQ(coincide.family, F::None);
+  EXPECT_NE(coincide.reason.find("coincide"), std::string::npos) << coincide.reason;
+}
+
 // What `kinegen analyze` states: the JSON key inverse_kinematics and the text section.
 TEST(IkFamily, AnalyzeReportsIt) {
   using test::CliResult;
@@ -109,7 +148,12 @@ TEST(IkFamily, AnalyzeReportsIt) {
   EXPECT_FALSE(ik.contains("reason"));
   const CliResult planar = run_kinegen("analyze robots/planar3r.yaml --format json --quiet");
   ASSERT_EQ(planar.status, 0) << planar.err;
-  const auto none = nlohmann::json::parse(planar.out).at("inverse_kinematics");
+  const auto pl = nlohmann::json::parse(planar.out).at("inverse_kinematics");
+  EXPECT_EQ(pl.at("family"), "planar");
+  EXPECT_EQ(pl.at("max_solutions"), 2);
+  const CliResult iiwa = run_kinegen("analyze robots/iiwa7.yaml --format json --quiet");
+  ASSERT_EQ(iiwa.status, 0) << iiwa.err;
+  const auto none = nlohmann::json::parse(iiwa.out).at("inverse_kinematics");
   EXPECT_EQ(none.at("method"), "none");
   EXPECT_EQ(none.at("max_solutions"), 0);
   EXPECT_NE(none.at("reason").get<std::string>().find("six joints"), std::string::npos);

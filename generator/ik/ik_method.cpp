@@ -1,5 +1,7 @@
 #include "ik/ik_method.hpp"
 
+#include <algorithm>
+
 namespace kinegen {
 
 using namespace GiNaC;
@@ -72,8 +74,81 @@ IkGeometry zero_configuration(const Ring& ring, const Chain& chain) {
 
 }  // namespace
 
+namespace {
+
+// Three revolute axes parallel to one base axis k and at most one prismatic joint along it, on
+// the task rows that motion controls: v_i, v_j (i, j != k), w_k, and v_k with the prismatic joint.
+IkMethod derive_planar(const Ring& ring, const Chain& chain, const ArmModel& model) {
+  IkMethod m;
+  const int n = model.dof();
+  const std::string counts = " (this arm has " + std::to_string(n) + " joints and " +
+                             std::to_string(model.task_rows.size()) + " task rows)";
+  m.reason =
+      "closed forms are derived for six joints on all six task rows, or for a planar arm: three "
+      "revolute axes parallel to a base axis, at most one prismatic joint along it, on the task "
+      "rows of that motion" +
+      counts;
+  if (static_cast<int>(model.task_rows.size()) != n || n < 3 || n > 4) return m;
+  int revolute = 0;
+  for (int j = 0; j < n; ++j) {
+    if (!chain.prismatic(j)) {
+      ++revolute;
+    } else {
+      m.prismatic_joint = j;
+    }
+  }
+  if (revolute != 3) return m;
+  m.geometry = zero_configuration(ring, chain);
+  const auto& h = m.geometry.axis;
+  const auto& o = m.geometry.point;
+  const Geo g(ring);
+  int k = -1;
+  for (int c = 0; c < 3; ++c) {
+    Vec e{ex(0), ex(0), ex(0)};
+    e[c] = 1;
+    if (g.parallel(h[0], e)) k = c;
+  }
+  if (k < 0) return m;
+  for (int j = 1; j < n; ++j)
+    if (!g.parallel(h[j], h[0])) return m;
+  std::vector<int> rows{(k + 1) % 3, (k + 2) % 3, 3 + k};
+  if (m.prismatic_joint >= 0) rows.push_back(k);
+  std::vector<int> task = model.task_rows;
+  std::sort(task.begin(), task.end());
+  std::sort(rows.begin(), rows.end());
+  if (task != rows) return m;
+  std::vector<int> rev;
+  for (int j = 0; j < n; ++j)
+    if (j != m.prismatic_joint) rev.push_back(j);
+  if (g.parallel(g.sub(o[rev[1]], o[rev[0]]), h[0]) ||
+      g.parallel(g.sub(o[rev[2]], o[rev[1]]), h[0])) {
+    m.reason = "a planar arm, but two of its revolute axes coincide";
+    return m;
+  }
+  for (int c = 0; c < 3 && m.angle_column < 0; ++c) {
+    const Vec col{m.geometry.home.R[0][c], m.geometry.home.R[1][c], m.geometry.home.R[2][c]};
+    if (!g.parallel(col, h[0])) m.angle_column = c;
+  }
+  m.reason.clear();
+  m.family = IkMethod::Family::Planar;
+  m.plane_axis = k;
+  m.max_solutions = 2;
+  const char* axis = k == 0 ? "x" : (k == 1 ? "y" : "z");
+  m.method = std::string("planar arm (three revolute axes parallel to ") + axis +
+             (m.prismatic_joint >= 0 ? ", a prismatic joint along it" : "") +
+             "): the angle about " + axis +
+             " fixes the sum of the joint angles, the point where "
+             "the last revolute axis meets the plane a planar 2R (subproblem 3, then 1)" +
+             (m.prismatic_joint >= 0 ? "; the prismatic joint from the height" : "");
+  return m;
+}
+
+}  // namespace
+
 const char* to_string(IkMethod::Family f) {
   switch (f) {
+    case IkMethod::Family::Planar:
+      return "planar";
     case IkMethod::Family::SphericalWrist:
       return "spherical wrist";
     case IkMethod::Family::ParallelAxes:
@@ -85,13 +160,8 @@ const char* to_string(IkMethod::Family f) {
 }
 
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
+  if (model.dof() != 6 || model.task_rows.size() != 6) return derive_planar(ring, chain, model);
   IkMethod m;
-  if (model.dof() != 6 || model.task_rows.size() != 6) {
-    m.reason = "closed forms are derived for six joints on all six task rows (this arm has " +
-               std::to_string(model.dof()) + " joints and " +
-               std::to_string(model.task_rows.size()) + " task rows)";
-    return m;
-  }
   const bool third_prismatic = chain.prismatic(2);
   for (int j = 0; j < 6; ++j)
     if (chain.prismatic(j) && j != 2) {

@@ -18,7 +18,7 @@ struct IkGeometry {
 };
 
 struct IkMethod {
-  enum class Family { None, SphericalWrist, ParallelAxes } family = Family::None;
+  enum class Family { None, SphericalWrist, ParallelAxes, Planar } family = Family::None;
   std::string method;  // one line, for the reports
   std::string reason;  // Family::None: why there is no closed form here
   int max_solutions = 0;
@@ -30,14 +30,20 @@ struct IkMethod {
   // Spherical wrist with joint 3 prismatic and the axes of joints 1 and 2 meeting (the Stanford
   // arm): the distance from their meeting point fixes joint 3 (a quadratic), the height joint 2.
   bool prismatic_third = false;
+  // Planar: the three revolute axes parallel to base axis `plane_axis`, at most one prismatic
+  // joint (`prismatic_joint`, -1 for none) along it; the task rows are the two in-plane
+  // velocities and the rotation about that axis (and the velocity along it with the prismatic
+  // joint). The angle is read from T's column `angle_column` (a tool axis normal to plane_axis).
+  int plane_axis = -1, prismatic_joint = -1, angle_column = -1;
   IkGeometry geometry;
 };
 
 const char* to_string(IkMethod::Family f);
 
 // For six revolute joints on all six task rows: a spherical wrist at the end (joints 4-6 meet in
-// one point) or joints 2-4 parallel (the UR family) with axes 5 and 6 meeting; Family::None with
-// the reason otherwise.
+// one point) or joints 2-4 parallel (the UR family) with axes 5 and 6 meeting. For fewer joints
+// on as many task rows: a planar arm (Family::Planar above). Family::None with the reason
+// otherwise.
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model);
 
 }  // namespace kinegen

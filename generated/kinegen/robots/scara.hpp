@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <span>
+#include <kinegen/runtime/ik_closed_form.hpp>
 
 namespace kinegen::robots::scara {
 
@@ -456,6 +457,81 @@ S det_jacobian(const S* q, const Params& p) {
 template <class S>
 S det_jacobian(std::span<const S, dof> q, const Params& p) {
   return det_jacobian(q.data(), p);
+}
+
+
+// An upper bound of the number of solutions inverse() returns.
+inline constexpr int max_ik_solutions = 2;
+
+// Every joint solution q of forward(q, p) = T on the task rows, in closed form.
+// Method: planar arm (three revolute axes parallel to z, a prismatic joint along it): the angle
+// about z fixes the sum of the joint angles, the point where the last revolute axis meets the plane
+// a planar 2R (subproblem 3, then 1); the prismatic joint from the height.
+// The arm moves in planes normal to z: inverse() reads the position T[12], T[13], T[14] and the
+// angle about z of the tool's column 0 (T[0], T[1]); the other entries of T are fixed by the arm
+// and not read. q: room for max_ik_solutions * dof values; solution i is written at q + i * dof,
+// each angle in [-pi, pi]. Returns the number of solutions: 0 where T is out of reach (never NaN).
+// Each solution is checked against forward() on the entries read and returned once (with the elbow
+// stretched out the two branches give one solution). Where the point the first two joints must
+// reach lies on the first axis, the first joint is 0. Scalar S only (double, float).
+template <class S>
+int inverse(const S* T, const Params& p, S* q) {
+  auto fk_trig = [&p](const S* x, const S* qc, const S* qs, S* F) {
+    (void)x;
+    (void)qc;
+    (void)qs;
+    // sines and cosines (6)
+    const S c1 = qc[0];
+    const S s1 = qs[0];
+    const S c2 = qc[1];
+    const S s2 = qs[1];
+    const S c4 = qc[3];
+    const S s4 = qs[3];
+    // constants (1)
+    const S kg_zero = x[0] * 0.0 + 0.0;
+    // intermediate terms (19)
+    const S t0 = c1 * p.L1;
+    const S t1 = p.L1 * s1;
+    const S t2 = s1 * s2;
+    const S t3 = c1 * c2;
+    const S t4 = t3 - t2;
+    const S t5 = c1 * s2;
+    const S t6 = c2 * s1;
+    const S t7 = t5 + t6;
+    const S t8 = p.L2 * t4;
+    const S t9 = t0 + t8;
+    const S t10 = p.L2 * t7;
+    const S t11 = t1 + t10;
+    const S t12 = s4 * t7;
+    const S t13 = c4 * t4;
+    const S t14 = t12 + t13;
+    const S t15 = s4 * t4;
+    const S t16 = c4 * t7;
+    const S t17 = t16 - t15;
+    const S t18 = p.d4 + x[2];
+    // outputs (16)
+    F[0] = t14;
+    F[1] = t17;
+    F[2] = kg_zero;
+    F[3] = kg_zero;
+    F[4] = t17;
+    F[5] = -t14;
+    F[6] = kg_zero;
+    F[7] = kg_zero;
+    F[8] = kg_zero;
+    F[9] = kg_zero;
+    F[10] = kg_zero + -1.0;
+    F[11] = kg_zero;
+    F[12] = t9;
+    F[13] = t11;
+    F[14] = -t18;
+    F[15] = kg_zero + 1.0;
+  };
+  const double t0 = p.L1 + p.L2;
+  const double h[4][3] = {{0.0, 0.0, 1.0}, {0.0, 0.0, 1.0}, {0.0, 0.0, -1.0}, {0.0, 0.0, -1.0}};
+  const double o[4][3] = {{0.0, 0.0, 0.0}, {p.L1, 0.0, 0.0}, {t0, 0.0, 0.0}, {t0, 0.0, 0.0}};
+  const double M[16] = {1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, t0, 0.0, -p.d4, 1.0};
+  return kinegen::runtime::inverse_planar(h, o, M, T, fk_trig, dof, 2, 0, max_ik_solutions, q);
 }
 
 }  // namespace kinegen::robots::scara

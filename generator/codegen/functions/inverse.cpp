@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -88,7 +89,7 @@ std::string forward_from_trig(const Analysis& a) {
   const std::string fn = render_function(a, "F", fb, pose_outputs(fb, P.back(), "F", 0));
   std::string body = fn.substr(fn.find("{\n") + 2);
   body = body.substr(0, body.rfind("}"));
-  for (int j = 0; j < 6; ++j) {
+  for (int j = 0; j < static_cast<int>(a.chain.joint_op.size()); ++j) {
     const std::string q = "(q[" + std::to_string(j) + "])";
     for (const auto& [f, arr] : {std::pair{"cos", "qc"}, std::pair{"sin", "qs"}}) {
       const std::string from = f + q, to = std::string(arr) + "[" + std::to_string(j) + "]";
@@ -125,8 +126,10 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   auto vec3 = [&](const std::array<ex, 3>& v) {
     return "{" + low.text(v[0]) + ", " + low.text(v[1]) + ", " + low.text(v[2]) + "}";
   };
-  std::string h = "  const double h[6][3] = {", o = "  const double o[6][3] = {";
-  for (int j = 0; j < 6; ++j) {
+  const int dof = static_cast<int>(m.geometry.axis.size());
+  const std::string n = std::to_string(dof);
+  std::string h = "  const double h[" + n + "][3] = {", o = "  const double o[" + n + "][3] = {";
+  for (int j = 0; j < dof; ++j) {
     h += (j ? ", " : "") + vec3(m.geometry.axis[j]);
     o += (j ? ", " : "") + vec3(m.geometry.point[j]);
   }
@@ -150,10 +153,37 @@ std::string inverse(const Analysis& a, const api::Function& f) {
           ? "inverse_spherical_wrist(h, o, M, T, fk, jac, fk_trig, " +
                 std::to_string(m.position_rank) + ", " + (m.first_row_zero ? "true" : "false") +
                 ", max_ik_solutions, q)"
+      : m.family == IkMethod::Family::Planar
+          ? "inverse_planar(h, o, M, T, fk_trig, dof, " + std::to_string(m.prismatic_joint) + ", " +
+                std::to_string(m.angle_column) + ", max_ik_solutions, q)"
           : std::string("inverse_parallel_axes(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)");
   std::string s;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
   s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";
+  if (m.family == IkMethod::Family::Planar) {
+    const int k = m.plane_axis, i = (k + 1) % 3, j = (k + 2) % 3, c = m.angle_column;
+    const std::string axis(1, static_cast<char>('x' + k));
+    auto entry = [](int e) { return "T[" + std::to_string(e) + "]"; };
+    std::string pos = entry(12 + std::min(i, j)) + ", " + entry(12 + std::max(i, j));
+    if (m.prismatic_joint >= 0) pos = entry(12) + ", " + entry(13) + ", " + entry(14);
+    s += "// Every joint solution q of forward(q, p) = T on the task rows, in closed form.\n" +
+         comment_lines("Method: " + m.method + ".") +
+         comment_lines(
+             "The arm moves in planes normal to " + axis + ": inverse() reads the position " + pos +
+             " and the angle about " + axis + " of the tool's column " + std::to_string(c) + " (" +
+             entry(4 * c + std::min(i, j)) + ", " + entry(4 * c + std::max(i, j)) +
+             "); the other entries of T are fixed by the arm and not read. q: room for "
+             "max_ik_solutions * dof values; solution i is written at q + i * dof, each angle in "
+             "[-pi, pi]. Returns the number of solutions: 0 where T is out of reach (never NaN). "
+             "Each solution is checked against forward() on the entries read and returned once "
+             "(with the elbow stretched out the two branches give one solution). Where the "
+             "point the first two joints must reach lies on the first axis, the first joint is "
+             "0. Scalar S only (double, float).");
+    s += "template <class S>\n" + std::string(f.signature) + " {\n";
+    s += forward_from_trig(a) + temps + h + o + M;
+    s += "  return kinegen::runtime::" + solve + ";\n}\n\n";
+    return s;
+  }
   s +=
       "// Every joint solution q of forward(q, p) = T, in closed form.\n" +
       comment_lines("Method: " + m.method + ".") +

@@ -662,6 +662,87 @@ inline int solve_spherical_prismatic(const Problem<S>& P, Col& col) {
   return col.n;
 }
 
+// A planar arm: revolute joints r0 < r1 < r2 about axes parallel to h (each h or -h), at most one
+// prismatic joint along h. T controls the position and the angle phi about h of T's column
+// `column` against the home pose's (the other entries of T are fixed by the arm and not read).
+// The joints compose to Rot(h, phi), so the point o_r0 + R1 (o_r1 - o_r0) + R1 R2 (o_r2 - o_r1)
+// is known in the plane: a planar 2R (subproblem 3, then 1); the sum gives the third angle and
+// the height along h the prismatic joint.
+template <class S, class FkTrig>
+inline int solve_planar(const double (*hd)[3], const double (*od)[3], const double* Md, const S* T,
+                        FkTrig& fk_trig, int dof, int prismatic, int column, int capacity, S* q) {
+  using std::fabs;
+  using std::sqrt;
+  V3<S> h[4], o[4];
+  for (int j = 0; j < dof; ++j) {
+    h[j] = v3<S>(hd[j]);
+    o[j] = v3<S>(od[j]);
+  }
+  int r[3], k = 0;
+  for (int j = 0; j < dof; ++j)
+    if (j != prismatic) r[k++] = j;
+  const V3<S> hh = h[r[0]];
+  const V3<S> pM{S(Md[12]), S(Md[13]), S(Md[14])}, pT{T[12], T[13], T[14]};
+  const V3<S> mc{S(Md[4 * column]), S(Md[4 * column + 1]), S(Md[4 * column + 2])};
+  const V3<S> tc{T[4 * column], T[4 * column + 1], T[4 * column + 2]};
+  const Angle<S> phi = sp1(hh, perp(hh, mc), perp(hh, tc));
+  const V3<S> w = perp(hh, pT - o[r[0]] - turn(hh, phi)(pM - o[r[2]]));
+  const V3<S> a12 = perp(hh, o[r[1]] - o[r[0]]), a23 = perp(hh, o[r[2]] - o[r[1]]);
+  const V3<S>& h1 = h[r[1]];
+  Angle<S> t2[2];
+  const int n2 = trig(S(2) * dot(a12, a23), S(2) * dot(a12, cross(h1, a23)),
+                      dot(a12, a12) + dot(a23, a23) - dot(w, w), t2);
+  const bool f0 = dot(h[r[0]], hh) < S(0), f1 = dot(h1, hh) < S(0), f2 = dot(h[r[2]], hh) < S(0);
+  const S d =
+      prismatic >= 0 ? (dot(h[prismatic], hh) < S(0) ? S(-1) : S(1)) * dot(pT - pM, hh) : S(0);
+  int n = 0;
+  for (int e = 0; e < n2; ++e) {
+    const Angle<S> q1 = sp1(h[r[0]], a12 + turn(h1, t2[e])(a23), w);
+    const Angle<S> rest = phi - (f0 ? -q1 : q1) - (f1 ? -t2[e] : t2[e]);
+    Angle<S> c[4];
+    c[r[0]] = q1;
+    c[r[1]] = t2[e];
+    c[r[2]] = f2 ? -rest : rest;
+    if (prismatic >= 0) c[prismatic] = {d, S(1), S(0)};
+    S x[4], qc[4], qs[4], F[16];
+    bool finite = true;
+    for (int j = 0; j < dof; ++j) {
+      x[j] = j == prismatic ? c[j].t : wrap(c[j].t);
+      qc[j] = c[j].c;
+      qs[j] = c[j].s;
+      finite = finite && fabs(x[j]) <= (j == prismatic ? S(1e6) : S(4));
+    }
+    if (!finite) continue;
+    // The controlled entries only: the position, and the angle between the in-plane parts of
+    // the column (their sine, relative to their lengths; the cosine must be positive).
+    fk_trig(x, qc, qs, F);
+    S err = S(0), size = S(1);
+    for (int i = 0; i < 3; ++i) size += fabs(T[12 + i]);
+    const V3<S> fp{F[12], F[13], F[14]};
+    const V3<S> dp = prismatic >= 0 ? fp - pT : perp(hh, fp - pT);
+    err = (fabs(dp.x) + fabs(dp.y) + fabs(dp.z)) / size;
+    const V3<S> fa = perp(hh, V3<S>{F[4 * column], F[4 * column + 1], F[4 * column + 2]});
+    const V3<S> ta = perp(hh, tc);
+    const S norms = sqrt(dot(fa, fa) * dot(ta, ta));
+    const S sine = fabs(dot(hh, cross(fa, ta))) / norms;
+    err = sine > err ? sine : err;
+    if (!(err <= S(1e5) * eps<S>()) || !(dot(fa, ta) > S(0))) continue;
+    const S same = S(10) * sqrt(eps<S>());
+    bool duplicate = false;
+    for (int i = 0; i < n && !duplicate; ++i) {
+      int j = 0;
+      while (j < dof &&
+             fabs(j == prismatic ? q[dof * i + j] - x[j] : wrap(q[dof * i + j] - x[j])) <= same)
+        ++j;
+      duplicate = j == dof;
+    }
+    if (duplicate || n >= capacity) continue;
+    for (int j = 0; j < dof; ++j) q[dof * n + j] = x[j];
+    ++n;
+  }
+  return n;
+}
+
 }  // namespace kinegen::runtime::ik_detail
 
 namespace kinegen::runtime {
@@ -714,6 +795,14 @@ int inverse_parallel_axes(const double (*h)[3], const double (*o)[3], const doub
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
   ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
   return ik_detail::solve_parallel(P, col);
+}
+
+// A planar arm of `dof` (3 or 4) joints: fk_trig as above; prismatic the length joint (-1 for
+// none); column the column of T whose angle about the axes is read.
+template <class S, class FkTrig>
+int inverse_planar(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
+                   FkTrig fk_trig, int dof, int prismatic, int column, int capacity, S* q) {
+  return ik_detail::solve_planar(h, o, M, T, fk_trig, dof, prismatic, column, capacity, q);
 }
 
 }  // namespace kinegen::runtime
