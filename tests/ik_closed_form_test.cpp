@@ -9,9 +9,13 @@
 #include <cmath>
 #include <cstdio>
 #include <kinegen/robots/ik_parallel.hpp>
+#include <kinegen/robots/ik_parallel_35.hpp>
+#include <kinegen/robots/ik_parallel_35_spec.hpp>
 #include <kinegen/robots/ik_parallel_spec.hpp>
 #include <kinegen/robots/ik_pieper.hpp>
 #include <kinegen/robots/ik_pieper_spec.hpp>
+#include <kinegen/robots/ik_wrist_first.hpp>
+#include <kinegen/robots/ik_wrist_first_spec.hpp>
 #include <kinegen/robots/planar3r.hpp>
 #include <kinegen/robots/planar3r_spec.hpp>
 #include <kinegen/robots/puma560.hpp>
@@ -64,6 +68,8 @@ KINEGEN_IK_ARM(Ur5, ur5, -1)
 KINEGEN_IK_ARM(Rx90, rx90, -1)
 KINEGEN_IK_ARM(Pieper, ik_pieper, -1)
 KINEGEN_IK_ARM(Parallel, ik_parallel, -1)
+KINEGEN_IK_ARM(WristFirst, ik_wrist_first, -1)
+KINEGEN_IK_ARM(Parallel35, ik_parallel_35, -1)
 KINEGEN_IK_ARM(Stanford, stanford, 2)
 #undef KINEGEN_IK_ARM
 
@@ -264,6 +270,18 @@ TEST(IkClosedForm, RandomSphericalWristArms) {
 TEST(IkClosedForm, RandomParallelAxesArms) {
   run_family<Parallel>("random joints-2-4-parallel arms", 30, 300, [](auto& p, Randomize r) {
     kinegen::robots::ik_parallel::visit_params(p, r);
+  });
+}
+
+// The families on the chain read backwards: a spherical wrist at joints 1-3, joints 3-5 parallel.
+TEST(IkClosedForm, RandomWristFirstArms) {
+  run_family<WristFirst>("random wrist-at-joints-1-3 arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_wrist_first::visit_params(p, r);
+  });
+}
+TEST(IkClosedForm, RandomParallel35Arms) {
+  run_family<Parallel35>("random joints-3-5-parallel arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_parallel_35::visit_params(p, r);
   });
 }
 

@@ -62,6 +62,15 @@ TEST(IkFamily, TestArms) {
   EXPECT_EQ(p.position_rank, 2);  // axes 1 and 2 skew: the quartic case
   EXPECT_EQ(family_of_file(dir + "ik_parallel.yaml").family, IkMethod::Family::ParallelAxes);
   EXPECT_TRUE(family_of_file(std::string(KINEGEN_ROBOTS_DIR) + "/stanford.yaml").prismatic_third);
+  EXPECT_FALSE(p.reversed);
+  // The families on the reversed chain.
+  const IkMethod w = family_of_file(dir + "ik_wrist_first.yaml");
+  EXPECT_EQ(w.family, IkMethod::Family::SphericalWrist) << w.reason;
+  EXPECT_TRUE(w.reversed);
+  EXPECT_EQ(w.position_rank, 2);  // axes 6 and 5 skew
+  const IkMethod r = family_of_file(dir + "ik_parallel_35.yaml");
+  EXPECT_EQ(r.family, IkMethod::Family::ParallelAxes) << r.reason;
+  EXPECT_TRUE(r.reversed);
 }
 
 const char* kWrist = R"(name: w

@@ -159,6 +159,83 @@ const char* to_string(IkMethod::Family f) {
   return "none";
 }
 
+namespace {
+
+// The six-revolute families on a geometry (axes h, points o at q = 0): a spherical wrist at
+// joints 4-6 or joints 2-4 parallel with axes 5 and 6 meeting; Family::None with the reason.
+IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::vector<Vec>& o) {
+  IkMethod m;
+  // Two consecutive axes that coincide at q = 0 coincide everywhere (the second turns about the
+  // first): not a wrist but a lost degree of freedom, so axes 5 and 6 must not be parallel.
+  const bool wrist_end = g.meet(o[3], h[3], o[4], h[4]) && !g.parallel(h[4], h[5]) &&
+                         g.through_meeting_point(o[3], h[3], o[4], h[4], o[5], h[5]);
+  if (wrist_end) {
+    const Vec d = g.sub(o[1], o[0]);
+    const Vec g1p = g.sub(h[0], g.scale(h[1], g.dot(h[1], h[0])));
+    const Vec g2p = g.sub(d, g.scale(h[1], g.dot(h[1], d)));
+    if (!g.zero(g.dot(h[1], g.cross(h[0], d)))) {
+      m.position_rank = 2;
+    } else if (!g.zero(g1p) || !g.zero(g2p)) {
+      m.position_rank = 1;
+      m.first_row_zero = g.zero(g1p);
+    } else {
+      m.reason = "spherical wrist at joints 4-6, but the axes of joints 1 and 2 coincide";
+      return m;
+    }
+    m.family = IkMethod::Family::SphericalWrist;
+    m.max_solutions = 8;
+    m.method =
+        std::string("spherical wrist at joints 4-6 (wrist centre decoupling); position: ") +
+        (m.position_rank == 2
+             ? "a degree-2 trigonometric polynomial in joint 3 (quartic), then joints 2 and 1"
+             : (m.first_row_zero ? "joints 1 and 2 parallel: joint 3 from the height, "
+                                   "joint 2 from the distance"
+                                 : "joints 1 and 2 meet: joint 3 from the distance, "
+                                   "joint 2 from the height")) +
+        "; orientation: two wrist solutions";
+    return m;
+  }
+  for (int j = 0; j + 2 < 6; ++j) {
+    if (!g.parallel(h[j], h[j + 1]) || !g.parallel(h[j + 1], h[j + 2])) continue;
+    const std::string which = "joints " + std::to_string(j + 1) + "-" + std::to_string(j + 3);
+    if (j != 1) {
+      m.reason = "three parallel axes at " + which +
+                 "; closed forms are derived for parallel joints 2-4 with axes 5 and 6 meeting, or "
+                 "joints 3-5 with axes 1 and 2 meeting";
+      return m;
+    }
+    if (g.parallel(h[0], h[1])) {
+      m.reason = "the axes of joints 1-4 are all parallel";
+      return m;
+    }
+    if (!g.meet(o[4], h[4], o[5], h[5])) {
+      m.reason = "joints 2-4 are parallel, but the axes of joints 5 and 6 do not meet";
+      return m;
+    }
+    if (g.parallel(h[4], h[1])) {
+      m.reason = "joints 2-4 are parallel and joint 5 is parallel to them";
+      return m;
+    }
+    if (g.parallel(g.sub(o[2], o[1]), h[1]) || g.parallel(g.sub(o[3], o[2]), h[1])) {
+      m.reason = "joints 2-4 are parallel, but two of their axes coincide";
+      return m;
+    }
+    m.family = IkMethod::Family::ParallelAxes;
+    m.max_solutions = 8;
+    m.method =
+        "joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting point, "
+        "joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 and joint 4 "
+        "from the sum";
+    return m;
+  }
+  m.reason =
+      "no spherical wrist at joints 4-6 (their axes do not meet in one point) and no three "
+      "consecutive parallel axes; the general 6R solution is issue 15";
+  return m;
+}
+
+}  // namespace
+
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
   if (model.dof() != 6 || model.task_rows.size() != 6) return derive_planar(ring, chain, model);
   IkMethod m;
@@ -194,68 +271,29 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
         "height, joint 1; orientation: two wrist solutions";
     return m;
   }
-  if (wrist_end) {
-    const Vec d = g.sub(o[1], o[0]);
-    const Vec g1p = g.sub(h[0], g.scale(h[1], g.dot(h[1], h[0])));
-    const Vec g2p = g.sub(d, g.scale(h[1], g.dot(h[1], d)));
-    if (!g.zero(g.dot(h[1], g.cross(h[0], d)))) {
-      m.position_rank = 2;
-    } else if (!g.zero(g1p) || !g.zero(g2p)) {
-      m.position_rank = 1;
-      m.first_row_zero = g.zero(g1p);
-    } else {
-      m.reason = "spherical wrist at joints 4-6, but the axes of joints 1 and 2 coincide";
-      return m;
+  IkMethod fwd = classify_revolute(g, h, o);
+  if (fwd.family == IkMethod::Family::None) {
+    // T^-1 = M^-1 E6(-q6) ... E1(-q1): the chain read backwards is an arm of the same kind, so a
+    // wrist at joints 1-3 or parallel joints 3-5 are the families above on the reversed chain.
+    const std::vector<Vec> hr(h.rbegin(), h.rend()), orv(o.rbegin(), o.rend());
+    IkMethod rev = classify_revolute(g, hr, orv);
+    if (rev.family == IkMethod::Family::SphericalWrist) {
+      rev.reversed = true;
+      rev.method =
+          "spherical wrist at joints 1-3, solved on the reversed chain (T^-1 for joints 6 to 1, "
+          "its wrist at the end): " +
+          rev.method.substr(rev.method.find("position:")) +
+          " (joints numbered along the reversed chain)";
+    } else if (rev.family == IkMethod::Family::ParallelAxes) {
+      rev.reversed = true;
+      rev.method =
+          "joints 3-5 parallel, axes 1 and 2 meeting, solved on the reversed chain (T^-1 for "
+          "joints 6 to 1, the UR method on it)";
     }
-    m.family = IkMethod::Family::SphericalWrist;
-    m.max_solutions = 8;
-    m.method =
-        std::string("spherical wrist at joints 4-6 (wrist centre decoupling); position: ") +
-        (m.position_rank == 2
-             ? "a degree-2 trigonometric polynomial in joint 3 (quartic), then joints 2 and 1"
-             : (m.first_row_zero ? "joints 1 and 2 parallel: joint 3 from the height, "
-                                   "joint 2 from the distance"
-                                 : "joints 1 and 2 meet: joint 3 from the distance, "
-                                   "joint 2 from the height")) +
-        "; orientation: two wrist solutions";
-    return m;
+    if (rev.family != IkMethod::Family::None) fwd = rev;
   }
-  for (int j = 0; j + 2 < 6; ++j) {
-    if (!g.parallel(h[j], h[j + 1]) || !g.parallel(h[j + 1], h[j + 2])) continue;
-    const std::string which = "joints " + std::to_string(j + 1) + "-" + std::to_string(j + 3);
-    if (j != 1) {
-      m.reason = "three parallel axes at " + which +
-                 "; the closed form is derived for parallel joints 2-4 only";
-      return m;
-    }
-    if (g.parallel(h[0], h[1])) {
-      m.reason = "the axes of joints 1-4 are all parallel";
-      return m;
-    }
-    if (!g.meet(o[4], h[4], o[5], h[5])) {
-      m.reason = "joints 2-4 are parallel, but the axes of joints 5 and 6 do not meet";
-      return m;
-    }
-    if (g.parallel(h[4], h[1])) {
-      m.reason = "joints 2-4 are parallel and joint 5 is parallel to them";
-      return m;
-    }
-    if (g.parallel(g.sub(o[2], o[1]), h[1]) || g.parallel(g.sub(o[3], o[2]), h[1])) {
-      m.reason = "joints 2-4 are parallel, but two of their axes coincide";
-      return m;
-    }
-    m.family = IkMethod::Family::ParallelAxes;
-    m.max_solutions = 8;
-    m.method =
-        "joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting point, "
-        "joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 and joint 4 "
-        "from the sum";
-    return m;
-  }
-  m.reason =
-      "no spherical wrist at joints 4-6 (their axes do not meet in one point) and no three "
-      "consecutive parallel axes; the general 6R solution is issue 15";
-  return m;
+  fwd.geometry = std::move(m.geometry);
+  return fwd;
 }
 
 }  // namespace kinegen

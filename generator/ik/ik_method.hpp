@@ -30,6 +30,10 @@ struct IkMethod {
   // Spherical wrist with joint 3 prismatic and the axes of joints 1 and 2 meeting (the Stanford
   // arm): the distance from their meeting point fixes joint 3 (a quadratic), the height joint 2.
   bool prismatic_third = false;
+  // The family was found on the chain read backwards (joints 6 to 1, target T^-1): a spherical
+  // wrist at joints 1-3, or joints 3-5 parallel with axes 1 and 2 meeting. position_rank and
+  // first_row_zero then describe the reversed chain.
+  bool reversed = false;
   // Planar: the three revolute axes parallel to base axis `plane_axis`, at most one prismatic
   // joint (`prismatic_joint`, -1 for none) along it; the task rows are the two in-plane
   // velocities and the rotation about that axis (and the velocity along it with the prismatic

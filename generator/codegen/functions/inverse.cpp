@@ -150,13 +150,15 @@ std::string inverse(const Analysis& a, const api::Function& f) {
                               "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, fk_trig, "
                               "max_ik_solutions, q)")
       : m.family == IkMethod::Family::SphericalWrist
-          ? "inverse_spherical_wrist(h, o, M, T, fk, jac, fk_trig, " +
-                std::to_string(m.position_rank) + ", " + (m.first_row_zero ? "true" : "false") +
-                ", max_ik_solutions, q)"
+          ? std::string(m.reversed ? "inverse_spherical_wrist_at_start"
+                                   : "inverse_spherical_wrist") +
+                "(h, o, M, T, fk, jac, fk_trig, " + std::to_string(m.position_rank) + ", " +
+                (m.first_row_zero ? "true" : "false") + ", max_ik_solutions, q)"
       : m.family == IkMethod::Family::Planar
           ? "inverse_planar(h, o, M, T, fk_trig, dof, " + std::to_string(m.prismatic_joint) + ", " +
                 std::to_string(m.angle_column) + ", max_ik_solutions, q)"
-          : std::string("inverse_parallel_axes(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)");
+          : std::string(m.reversed ? "inverse_parallel_axes_3_5" : "inverse_parallel_axes") +
+                "(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)";
   std::string s;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
   s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";

@@ -662,6 +662,41 @@ inline int solve_spherical_prismatic(const Problem<S>& P, Col& col) {
   return col.n;
 }
 
+// The chain read backwards: T^-1 = M^-1 E6(-q6) ... E1(-q1) = E'6(-q6) ... E'1(-q1) M^-1 with
+// E'j the screw of joint j moved by M^-1 (axis R_M^T h, point R_M^T (o - p_M)). So joint k of
+// the reversed arm is joint 5 - k with the angle negated, its home pose M^-1, its target T^-1.
+template <class S>
+inline Problem<S> reversed(const Problem<S>& P) {
+  Problem<S> R;
+  const V3<S> pM = position(P.M), pT = position(P.T);
+  for (int k = 0; k < 6; ++k) {
+    R.h[k] = apply_t(P.M, P.h[5 - k]);
+    R.o[k] = apply_t(P.M, P.o[5 - k] - pM);
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      R.M.R[r][c] = P.M.R[c][r];
+      R.T.R[r][c] = P.T.R[c][r];
+    }
+  const V3<S> mp = apply_t(P.M, pM) * S(-1), tp = apply_t(P.T, pT) * S(-1);
+  R.M.p[0] = mp.x, R.M.p[1] = mp.y, R.M.p[2] = mp.z;
+  R.T.p[0] = tp.x, R.T.p[1] = tp.y, R.T.p[2] = tp.z;
+  R.init_motion();
+  return R;
+}
+// Hands the reversed arm's candidates to the arm's collector as the arm's joint angles.
+template <class Col>
+struct ReversedCollector {
+  Col& col;
+  int n = 0;
+  template <class S>
+  void add(const Angle<S>* c) {
+    const Angle<S> x[6] = {-c[5], -c[4], -c[3], -c[2], -c[1], -c[0]};
+    col.add(x);
+    n = col.n;
+  }
+};
+
 // A planar arm: revolute joints r0 < r1 < r2 about axes parallel to h (each h or -h), at most one
 // prismatic joint along h. T controls the position and the angle phi about h of T's column
 // `column` against the home pose's (the other entries of T are fixed by the arm and not read).
@@ -795,6 +830,31 @@ int inverse_parallel_axes(const double (*h)[3], const double (*o)[3], const doub
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
   ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
   return ik_detail::solve_parallel(P, col);
+}
+
+// A spherical wrist at joints 1-3: the solver of the wrist at the end on the reversed chain.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_spherical_wrist_at_start(const double (*h)[3], const double (*o)[3], const double* M,
+                                     const S* T, Fk fk, Jac jac, FkTrig fk_trig, int rank,
+                                     bool first_row_zero, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_detail::reversed(ik_problem<S>(h, o, M, T));
+  using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
+  Col col{T, fk, jac, fk_trig, q, 0, capacity};
+  ik_detail::ReversedCollector<Col> rev{col};
+  ik_detail::solve_spherical(P, rank, first_row_zero, rev);
+  return col.n;
+}
+
+// Joints 3-5 parallel, axes 1 and 2 meeting: the solver of joints 2-4 on the reversed chain.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_parallel_axes_3_5(const double (*h)[3], const double (*o)[3], const double* M,
+                              const S* T, Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_detail::reversed(ik_problem<S>(h, o, M, T));
+  using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
+  Col col{T, fk, jac, fk_trig, q, 0, capacity};
+  ik_detail::ReversedCollector<Col> rev{col};
+  ik_detail::solve_parallel(P, rev);
+  return col.n;
 }
 
 // A planar arm of `dof` (3 or 4) joints: fk_trig as above; prismatic the length joint (-1 for
