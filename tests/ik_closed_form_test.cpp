@@ -341,6 +341,26 @@ TEST(IkClosedForm, Ur5WristSingularity) {
   EXPECT_GE(singular, 1);
 }
 
+// The wrist at joints 1-3 (solved on the reversed chain): at q2 = 0 the axes of joints 1 and 3
+// line up; the documented rule is joint 3 = 0, joint 1 takes the whole turn.
+TEST(IkClosedForm, WristFirstSingularity) {
+  WristFirst::params = {};
+  const double q[6] = {0.3, 0.0, 0.5, 0.4, -0.6, 0.2};
+  double T[16];
+  WristFirst::forward(q, T);
+  std::vector<double> sols;
+  const int n = check_solutions<WristFirst>(T, sols);
+  int singular = 0;
+  for (int k = 0; k < n; ++k)
+    if (wrapped(sols[6 * k + 1]) < 1e-9) {
+      ++singular;
+      EXPECT_EQ(sols[6 * k + 2], 0.0);
+    }
+  EXPECT_GE(singular, 1);
+  const double rep[6] = {q[0] + q[2], 0.0, 0.0, q[3], q[4], q[5]};
+  EXPECT_TRUE(contains(sols.data(), n, rep, 1e-9));
+}
+
 // The elbow stretched out: the two elbow branches meet and are returned once; q is among them.
 TEST(IkClosedForm, Ur5StretchedElbow) {
   const double q[6] = {0.3, -0.9, 0.0, 0.4, 0.8, 0.6};

@@ -1037,10 +1037,10 @@ inline constexpr int max_ik_solutions = 8;
 // * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
 // number of solutions: 0 where T is out of reach (never NaN). Each solution is checked
 // against forward() and returned once (two branches that meet give one solution).
-// Singular poses with a continuum of solutions give representatives: where two joint
-// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0
-// and the second takes the whole turn; where a point to be turned lies on the axis
-// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).
+// Singular poses with a continuum of solutions give representatives: where the axes of joints 4 and
+// 6 line up (the wrist singularity) joint 4 is 0 and joint 6 takes the whole turn; where a point to
+// be turned lies on the axis turning it (a shoulder singularity) that joint is 0. Scalar S only
+// (double, float).
 template <class S>
 int inverse(const S* T, const Params& p, S* q) {
   auto fk_trig = [&p](const S* x, const S* qc, const S* qs, S* F) {

@@ -186,6 +186,19 @@ std::string inverse(const Analysis& a, const api::Function& f) {
     s += "  return kinegen::runtime::" + solve + ";\n}\n\n";
     return s;
   }
+  // The rule at the wrist singularity, as the solvers apply it (sp1's rule 0 on the joint they
+  // solve last of the two aligned ones; the other takes the whole turn).
+  const bool wrist = m.family == IkMethod::Family::SphericalWrist;
+  const std::string aligned =
+      wrist
+          ? (m.reversed ? "where the axes of joints 1 and 3 line up (the wrist singularity) joint "
+                          "3 is 0 and joint 1 takes the whole turn"
+                        : "where the axes of joints 4 and 6 line up (the wrist singularity) joint "
+                          "4 is 0 and joint 6 takes the whole turn")
+          : (m.reversed ? "where the axis of joint 1 lines up with the parallel axes 3-5 (the "
+                          "wrist singularity) joint 1 is 0 and joint 3 takes the whole turn"
+                        : "where the axis of joint 6 lines up with the parallel axes 2-4 (the "
+                          "wrist singularity) joint 6 is 0 and joint 4 takes the whole turn");
   s +=
       "// Every joint solution q of forward(q, p) = T, in closed form.\n" +
       comment_lines("Method: " + m.method + ".") +
@@ -193,11 +206,12 @@ std::string inverse(const Analysis& a, const api::Function& f) {
       "// * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns "
       "the\n"
       "// number of solutions: 0 where T is out of reach (never NaN). Each solution is checked\n"
-      "// against forward() and returned once (two branches that meet give one solution).\n"
-      "// Singular poses with a continuum of solutions give representatives: where two joint\n"
-      "// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0\n"
-      "// and the second takes the whole turn; where a point to be turned lies on the axis\n"
-      "// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).\n";
+      "// against forward() and returned once (two branches that meet give one "
+      "solution).\n" +
+      comment_lines(
+          "Singular poses with a continuum of solutions give representatives: " + aligned +
+          "; where a point to be turned lies on the axis turning it (a shoulder singularity) "
+          "that joint is 0. Scalar S only (double, float).");
   s += "template <class S>\n" + std::string(f.signature) + " {\n";
   s += forward_from_trig(a) + temps + h + o + M;
   s += "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
