@@ -9,13 +9,21 @@
 #include <cmath>
 #include <cstdio>
 #include <kinegen/robots/ik_parallel.hpp>
+#include <kinegen/robots/ik_parallel_35.hpp>
+#include <kinegen/robots/ik_parallel_35_spec.hpp>
 #include <kinegen/robots/ik_parallel_spec.hpp>
 #include <kinegen/robots/ik_pieper.hpp>
 #include <kinegen/robots/ik_pieper_spec.hpp>
+#include <kinegen/robots/ik_wrist_first.hpp>
+#include <kinegen/robots/ik_wrist_first_spec.hpp>
+#include <kinegen/robots/planar3r.hpp>
+#include <kinegen/robots/planar3r_spec.hpp>
 #include <kinegen/robots/puma560.hpp>
 #include <kinegen/robots/puma560_spec.hpp>
 #include <kinegen/robots/rx90.hpp>
 #include <kinegen/robots/rx90_spec.hpp>
+#include <kinegen/robots/scara.hpp>
+#include <kinegen/robots/scara_spec.hpp>
 #include <kinegen/robots/stanford.hpp>
 #include <kinegen/robots/stanford_spec.hpp>
 #include <kinegen/robots/ur5.hpp>
@@ -60,6 +68,8 @@ KINEGEN_IK_ARM(Ur5, ur5, -1)
 KINEGEN_IK_ARM(Rx90, rx90, -1)
 KINEGEN_IK_ARM(Pieper, ik_pieper, -1)
 KINEGEN_IK_ARM(Parallel, ik_parallel, -1)
+KINEGEN_IK_ARM(WristFirst, ik_wrist_first, -1)
+KINEGEN_IK_ARM(Parallel35, ik_parallel_35, -1)
 KINEGEN_IK_ARM(Stanford, stanford, 2)
 #undef KINEGEN_IK_ARM
 
@@ -142,15 +152,20 @@ void expect_clean(const char* what, const Tally& t) {
   EXPECT_EQ(t.over_bound, 0) << what;
 }
 
-// Missing solutions: every distinct converged DLS solution (from `starts` random starts, joint
-// angles wrapped) must be among inverse()'s, to 1e-6.
+// Missing solutions against an independent count: per pose the distinct converged solutions of
+// the numeric DLS solver from `starts` random starts (joint angles wrapped, merged at 1e-6); each
+// must be among inverse()'s. Counts the DLS solutions and inverse()'s on those poses.
+struct MissingTally {
+  int poses = 0, dls_distinct = 0, returned = 0, missed = 0;
+  int poses_all_found = 0;  // poses where DLS found every solution inverse() returned
+};
+
 template <class A>
-int missing(int poses, int starts, std::mt19937_64& rng, int* dls_total = nullptr) {
+void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
   rt::IkOptions o;
   o.max_restarts = 0;
   const rt::IkSolver<A> dls(A{}, o);
   std::uniform_real_distribution<double> U(-kPi, kPi);
-  int missed = 0;
   for (int i = 0; i < poses; ++i) {
     double q[6], T[16], J[36];
     for (double& x : q) x = U(rng);
@@ -158,18 +173,39 @@ int missing(int poses, int starts, std::mt19937_64& rng, int* dls_total = nullpt
     A::forward(q, T);
     A::jacobian(q, J);
     if (sigma_min(J) < 1e-4) continue;
-    std::vector<double> sols(6 * A::max_solutions);
+    ++m.poses;
+    std::vector<double> sols(6 * A::max_solutions), found;
     const int n = A::inverse(T, sols.data());
+    m.returned += n;
     for (int s = 0; s < starts; ++s) {
       double start[6];
       for (double& x : start) x = U(rng);
+      if (A::prismatic >= 0) start[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
       const rt::IkResult r = dls.solve(T, start);
       if (r.status != rt::IkStatus::converged) continue;
-      if (dls_total) ++*dls_total;
-      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::prismatic)) ++missed;
+      const int distinct = static_cast<int>(found.size() / 6);
+      if (contains(found.data(), distinct, r.q.data(), 1e-6, A::prismatic)) continue;
+      found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
+      ++m.dls_distinct;
+      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::prismatic)) ++m.missed;
     }
+    if (static_cast<int>(found.size() / 6) >= n) ++m.poses_all_found;
   }
-  return missed;
+}
+
+// DLS starts per pose for the missing-solution count: the 500 of issue 14 where the tests are
+// built without sanitizers (the Release stage of CI), fewer under them, where every DLS
+// iteration costs ten times as much.
+#ifndef KINEGEN_IK_MISSING_STARTS
+#define KINEGEN_IK_MISSING_STARTS 30
+#endif
+constexpr int kMissingStarts = KINEGEN_IK_MISSING_STARTS;
+
+void report_missing(const char* what, const MissingTally& m, int starts) {
+  std::printf(
+      "%s: missing-solution count on %d poses, %d DLS starts each: %d distinct converged DLS "
+      "solutions, inverse() returned %d, DLS found all of them on %d poses; missing %d\n",
+      what, m.poses, starts, m.dls_distinct, m.returned, m.poses_all_found, m.missed);
 }
 
 // A random arm of the family: every length drawn from +-[0.03, 0.5] m, every twist parameter
@@ -188,17 +224,19 @@ template <class A, class Visit>
 void run_family(const char* name, int arms, int samples, Visit visit) {
   std::mt19937_64 rng(15);
   Tally t;
-  int missed = 0, dls = 0;
+  MissingTally m;
+  const int starts = kMissingStarts / 5;
   for (int a = 0; a < arms; ++a) {
     A::params = {};
     visit(A::params, Randomize{rng});
     ikfast<A>(samples, rng, t);
-    missed += missing<A>(2, 20, rng, &dls);
+    missing<A>(4, starts, rng, m);
   }
   A::params = {};
   expect_clean(name, t);
-  EXPECT_EQ(missed, 0) << name;
-  std::printf("%s: %d converged DLS solutions, %d not among inverse()'s\n", name, dls, missed);
+  report_missing(name, m, starts);
+  EXPECT_EQ(m.missed, 0) << name;
+  EXPECT_GT(m.dls_distinct, arms) << name;
 }
 
 template <class A>
@@ -207,9 +245,16 @@ void run_robot(const char* name, int samples) {
   Tally t;
   ikfast<A>(samples, rng, t);
   expect_clean(name, t);
-  int dls = 0;
-  EXPECT_EQ(missing<A>(200, 30, rng, &dls), 0) << name;
-  std::printf("%s: %d converged DLS solutions, all among inverse()'s\n", name, dls);
+  MissingTally m;
+  missing<A>(200, kMissingStarts, rng, m);
+  report_missing(name, m, kMissingStarts);
+  EXPECT_EQ(m.missed, 0) << name;
+  EXPECT_GE(m.poses, 190) << name;
+  // The count is independent only if DLS finds most solutions: with 500 starts on a regular
+  // pose it finds all of them on nearly every pose.
+  if (kMissingStarts >= 500) {
+    EXPECT_GE(m.poses_all_found, m.poses * 9 / 10) << name;
+  }
 }
 
 TEST(IkClosedForm, Puma560) { run_robot<Puma>("puma560", 10000); }
@@ -225,6 +270,18 @@ TEST(IkClosedForm, RandomSphericalWristArms) {
 TEST(IkClosedForm, RandomParallelAxesArms) {
   run_family<Parallel>("random joints-2-4-parallel arms", 30, 300, [](auto& p, Randomize r) {
     kinegen::robots::ik_parallel::visit_params(p, r);
+  });
+}
+
+// The families on the chain read backwards: a spherical wrist at joints 1-3, joints 3-5 parallel.
+TEST(IkClosedForm, RandomWristFirstArms) {
+  run_family<WristFirst>("random wrist-at-joints-1-3 arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_wrist_first::visit_params(p, r);
+  });
+}
+TEST(IkClosedForm, RandomParallel35Arms) {
+  run_family<Parallel35>("random joints-3-5-parallel arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_parallel_35::visit_params(p, r);
   });
 }
 
@@ -282,6 +339,26 @@ TEST(IkClosedForm, Ur5WristSingularity) {
       EXPECT_EQ(sols[6 * k + 5], 0.0);
     }
   EXPECT_GE(singular, 1);
+}
+
+// The wrist at joints 1-3 (solved on the reversed chain): at q2 = 0 the axes of joints 1 and 3
+// line up; the documented rule is joint 3 = 0, joint 1 takes the whole turn.
+TEST(IkClosedForm, WristFirstSingularity) {
+  WristFirst::params = {};
+  const double q[6] = {0.3, 0.0, 0.5, 0.4, -0.6, 0.2};
+  double T[16];
+  WristFirst::forward(q, T);
+  std::vector<double> sols;
+  const int n = check_solutions<WristFirst>(T, sols);
+  int singular = 0;
+  for (int k = 0; k < n; ++k)
+    if (wrapped(sols[6 * k + 1]) < 1e-9) {
+      ++singular;
+      EXPECT_EQ(sols[6 * k + 2], 0.0);
+    }
+  EXPECT_GE(singular, 1);
+  const double rep[6] = {q[0] + q[2], 0.0, 0.0, q[3], q[4], q[5]};
+  EXPECT_TRUE(contains(sols.data(), n, rep, 1e-9));
 }
 
 // The elbow stretched out: the two elbow branches meet and are returned once; q is among them.
@@ -411,6 +488,199 @@ TEST(IkClosedForm, NearestSolutionWithinLimits) {
   rt::JointLimits narrow(6, {-kPi, kPi});
   narrow[0] = {1.0, 1.1};  // no solution has joint 1 there
   EXPECT_EQ(rt::nearest_solution(sols, n, 6, q, narrow).index, -1);
+}
+
+}  // namespace
+
+namespace {
+
+// Planar arms (issue 14, arms with fewer joints on their task rows): SCARA on vx vy vz wz and the
+// planar 3R on vx vy wz. inverse() reads the position and one column's angle about z; the
+// remaining entries of T are fixed by the arm. Tested as above on the robots' own lengths and on
+// random ones (each length +-[0.03, 0.5] m), with the task Jacobian's sigma_min for the
+// near-singular set and DLS on the task rows for the missing count.
+#define KINEGEN_IK_PLANAR(TYPE, NS, PRISMATIC)                                  \
+  struct TYPE {                                                                 \
+    using Robot = kinegen::robots::NS::spec::Robot;                             \
+    using Params = kinegen::robots::NS::Params;                                 \
+    static constexpr int dof = kinegen::robots::NS::dof;                        \
+    static constexpr int prismatic = PRISMATIC;                                 \
+    static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions; \
+    template <class S>                                                          \
+    static int inverse(const S* t, const Params& p, S* q) {                     \
+      return kinegen::robots::NS::inverse(t, p, q);                             \
+    }                                                                           \
+    template <class S>                                                          \
+    static void forward(const S* q, const Params& p, S* t) {                    \
+      kinegen::robots::NS::forward(q, p, t);                                    \
+    }                                                                           \
+    template <class V>                                                          \
+    static void visit(Params& p, V v) {                                         \
+      kinegen::robots::NS::visit_params(p, v);                                  \
+    }                                                                           \
+  };
+KINEGEN_IK_PLANAR(PlanarScara, scara, 2)
+KINEGEN_IK_PLANAR(Planar3R, planar3r, -1)
+#undef KINEGEN_IK_PLANAR
+
+template <class A>
+double task_sigma_min(const typename A::Robot& r, const double* q) {
+  double J[6 * A::dof];
+  r.jacobian(q, J);
+  const std::vector<int> rows = A::Robot::task_rows();
+  Eigen::MatrixXd m(A::dof, A::dof);
+  for (int i = 0; i < A::dof; ++i)
+    for (int j = 0; j < A::dof; ++j) m(i, j) = J[6 * j + rows[static_cast<size_t>(i)]];
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+  return sv(A::dof - 1);
+}
+
+template <class A>
+bool planar_contains(const double* sols, int n, const double* q, double tol) {
+  for (int k = 0; k < n; ++k) {
+    double d = 0;
+    for (int j = 0; j < A::dof; ++j) {
+      const double e = sols[A::dof * k + j] - q[j];
+      d = std::max(d, j == A::prismatic ? std::fabs(e) : wrapped(e));
+    }
+    if (d <= tol) return true;
+  }
+  return false;
+}
+
+template <class A>
+void random_q(std::mt19937_64& rng, double* q) {
+  std::uniform_real_distribution<double> U(-kPi, kPi), stroke(0.0, 0.2);
+  for (int j = 0; j < A::dof; ++j) q[j] = j == A::prismatic ? stroke(rng) : U(rng);
+}
+
+// The entries of T inverse() reads: the position (z only with the prismatic joint) and x, y of
+// column 0 (both arms' tool x axis lies in the plane at q = 0).
+bool read_entry(int k, bool prismatic) {
+  return k == 0 || k == 1 || k == 12 || k == 13 || (prismatic && k == 14);
+}
+
+template <class A>
+void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng, Tally& t) {
+  for (int i = 0; i < samples; ++i) {
+    double q[A::dof], T[16], F[16], sols[A::dof * A::max_solutions], other[A::dof * 2];
+    random_q<A>(rng, q);
+    r.forward(q, T);
+    const int n = A::inverse(T, r.p, sols);
+    ++t.samples;
+    if (n > A::max_solutions) ++t.over_bound;
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < A::dof; ++j)
+        if (!std::isfinite(sols[A::dof * k + j])) ++t.nan;
+      r.forward(sols + A::dof * k, F);
+      const double e = pose_error(F, T);
+      t.worst_pose = std::max(t.worst_pose, e);
+      if (!(e <= 1e-10)) ++t.wrong;
+    }
+    // The entries not read change nothing.
+    double U[16];
+    for (int k = 0; k < 16; ++k) U[k] = read_entry(k, A::prismatic >= 0) ? T[k] : T[k] + 0.37;
+    const int m = A::inverse(U, r.p, other);
+    if (m != n || !std::equal(sols, sols + A::dof * n, other)) ++t.wrong;
+    const bool ok = planar_contains<A>(sols, n, q, 1e-9);
+    if (task_sigma_min<A>(r, q) < 1e-6) {
+      ++t.near_singular;
+      if (!ok) ++t.near_singular_missed;
+    } else if (ok) {
+      ++t.found;
+    }
+  }
+}
+
+template <class A>
+void planar_missing(const typename A::Robot& r, int poses, int starts, std::mt19937_64& rng,
+                    MissingTally& m) {
+  rt::IkOptions o;
+  o.max_restarts = 0;
+  const rt::IkSolver<typename A::Robot> dls(r, o);
+  for (int i = 0; i < poses; ++i) {
+    double q[A::dof], T[16], sols[A::dof * A::max_solutions];
+    random_q<A>(rng, q);
+    r.forward(q, T);
+    if (task_sigma_min<A>(r, q) < 1e-4) continue;
+    ++m.poses;
+    const int n = A::inverse(T, r.p, sols);
+    m.returned += n;
+    std::vector<double> found;
+    for (int s = 0; s < starts; ++s) {
+      double start[A::dof];
+      random_q<A>(rng, start);
+      const rt::IkResult res = dls.solve(T, start);
+      if (res.status != rt::IkStatus::converged) continue;
+      const int distinct = static_cast<int>(found.size() / A::dof);
+      if (planar_contains<A>(found.data(), distinct, res.q.data(), 1e-6)) continue;
+      found.insert(found.end(), res.q.begin(), res.q.begin() + A::dof);
+      ++m.dls_distinct;
+      if (!planar_contains<A>(sols, n, res.q.data(), 1e-6)) ++m.missed;
+    }
+    if (static_cast<int>(found.size()) / A::dof >= n) ++m.poses_all_found;
+  }
+}
+
+template <class A>
+void run_planar(const char* name) {
+  std::mt19937_64 rng(24);
+  typename A::Robot r;
+  Tally t;
+  planar_ikfast<A>(r, 10000, rng, t);
+  expect_clean(name, t);
+  MissingTally m;
+  planar_missing<A>(r, 200, kMissingStarts, rng, m);
+  report_missing(name, m, kMissingStarts);
+  EXPECT_EQ(m.missed, 0) << name;
+  EXPECT_GE(m.poses, 190) << name;
+  if (kMissingStarts >= 500) {
+    EXPECT_GE(m.poses_all_found, m.poses * 9 / 10) << name;
+  }
+  Tally rt_;
+  MissingTally rm;
+  for (int a = 0; a < 30; ++a) {
+    A::visit(r.p, Randomize{rng});
+    planar_ikfast<A>(r, 300, rng, rt_);
+    planar_missing<A>(r, 4, kMissingStarts / 5, rng, rm);
+  }
+  const std::string random = std::string("30 random ") + name + " arms";
+  expect_clean(random.c_str(), rt_);
+  report_missing(random.c_str(), rm, kMissingStarts / 5);
+  EXPECT_EQ(rm.missed, 0) << random;
+}
+
+TEST(IkClosedForm, PlanarScara) { run_planar<PlanarScara>("scara"); }
+TEST(IkClosedForm, Planar3R) { run_planar<Planar3R>("planar3r"); }
+
+// Out of reach: no solution; the stretched elbow: one; float: right to float accuracy.
+TEST(IkClosedForm, PlanarEdges) {
+  const Planar3R::Robot r;
+  double q[3] = {0.3, 0.0, -0.4}, T[16], sols[6];
+  r.forward(q, T);
+  EXPECT_EQ(Planar3R::inverse(T, r.p, sols), 1);
+  EXPECT_TRUE(planar_contains<Planar3R>(sols, 1, q, 1e-6));
+  T[12] += 2.0;
+  EXPECT_EQ(Planar3R::inverse(T, r.p, sols), 0);
+  const PlanarScara::Robot s;
+  std::mt19937_64 rng(5);
+  int total = 0;
+  for (int i = 0; i < 200; ++i) {
+    double qd[4], Td[16], F[16];
+    float Tf[16], sf[8];
+    random_q<PlanarScara>(rng, qd);
+    s.forward(qd, Td);
+    for (int k = 0; k < 16; ++k) Tf[k] = static_cast<float>(Td[k]);
+    const int n = PlanarScara::inverse(Tf, s.p, sf);
+    total += n;
+    for (int k = 0; k < n; ++k) {
+      double x[4];
+      for (int j = 0; j < 4; ++j) x[j] = sf[4 * k + j];
+      s.forward(x, F);
+      EXPECT_LE(pose_error(F, Td), 1e-4);
+    }
+  }
+  EXPECT_GT(total, 300);
 }
 
 }  // namespace

@@ -2121,19 +2121,148 @@ inline constexpr int max_ik_solutions = 8;
 // * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
 // number of solutions: 0 where T is out of reach (never NaN). Each solution is checked
 // against forward() and returned once (two branches that meet give one solution).
-// Singular poses with a continuum of solutions give representatives: where two joint
-// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0
-// and the second takes the whole turn; where a point to be turned lies on the axis
-// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).
+// Singular poses with a continuum of solutions give representatives: where the axes of joints 4 and
+// 6 line up (the wrist singularity) joint 4 is 0 and joint 6 takes the whole turn; where a point to
+// be turned lies on the axis turning it (a shoulder singularity) that joint is 0. Scalar S only
+// (double, float).
 template <class S>
 int inverse(const S* T, const Params& p, S* q) {
+  auto fk_trig = [&p](const S* x, const S* qc, const S* qs, S* F) {
+    (void)x;
+    (void)qc;
+    (void)qs;
+    // sines and cosines (12)
+    const S c1 = qc[0];
+    const S s1 = qs[0];
+    const S c2 = qc[1];
+    const S s2 = qs[1];
+    const S c3 = qc[2];
+    const S s3 = qs[2];
+    const S c4 = qc[3];
+    const S s4 = qs[3];
+    const S c5 = qc[4];
+    const S s5 = qs[4];
+    const S c6 = qc[5];
+    const S s6 = qs[5];
+    // constants (1)
+    const S kg_zero = x[0] * 0.0 + 0.0;
+    // intermediate terms (91)
+    const S t0 = c1 * c2;
+    const S t1 = c1 * s2;
+    const S t2 = c2 * s1;
+    const S t3 = s1 * s2;
+    const S t4 = p.a2 * t0;
+    const S t5 = p.a2 * t2;
+    const S t6 = p.a2 * s2;
+    const S t7 = s3 * t1;
+    const S t8 = c3 * t0;
+    const S t9 = t8 - t7;
+    const S t10 = s3 * t0;
+    const S t11 = c3 * t1;
+    const S t12 = t10 + t11;
+    const S t13 = s3 * t3;
+    const S t14 = c3 * t2;
+    const S t15 = t14 - t13;
+    const S t16 = s3 * t2;
+    const S t17 = c3 * t3;
+    const S t18 = t16 + t17;
+    const S t19 = c2 * s3;
+    const S t20 = c3 * s2;
+    const S t21 = t19 + t20;
+    const S t22 = s2 * s3;
+    const S t23 = c2 * c3;
+    const S t24 = t23 - t22;
+    const S t25 = p.d3 * s1;
+    const S t26 = t25 + t4;
+    const S t27 = c1 * p.d3;
+    const S t28 = t5 - t27;
+    const S t29 = p.a3 * t9;
+    const S t30 = t26 + t29;
+    const S t31 = p.a3 * t15;
+    const S t32 = t28 + t31;
+    const S t33 = p.a3 * t21;
+    const S t34 = t33 + t6;
+    const S t35 = s1 * s4;
+    const S t36 = c4 * t9;
+    const S t37 = t36 - t35;
+    const S t38 = s4 * t9;
+    const S t39 = c4 * s1;
+    const S t40 = t38 + t39;
+    const S t41 = c1 * s4;
+    const S t42 = c4 * t15;
+    const S t43 = t41 + t42;
+    const S t44 = s4 * t15;
+    const S t45 = c1 * c4;
+    const S t46 = t45 - t44;
+    const S t47 = c4 * t21;
+    const S t48 = s4 * t21;
+    const S t49 = p.d4 * t12;
+    const S t50 = t30 - t49;
+    const S t51 = p.d4 * t18;
+    const S t52 = t32 - t51;
+    const S t53 = p.d4 * t24;
+    const S t54 = t34 + t53;
+    const S t55 = s5 * t12;
+    const S t56 = c5 * t37;
+    const S t57 = t56 - t55;
+    const S t58 = s5 * t37;
+    const S t59 = c5 * t12;
+    const S t60 = t58 + t59;
+    const S t61 = s5 * t18;
+    const S t62 = c5 * t43;
+    const S t63 = t62 - t61;
+    const S t64 = s5 * t43;
+    const S t65 = c5 * t18;
+    const S t66 = t64 + t65;
+    const S t67 = s5 * t24;
+    const S t68 = c5 * t47;
+    const S t69 = t67 + t68;
+    const S t70 = s5 * t47;
+    const S t71 = c5 * t24;
+    const S t72 = t71 - t70;
+    const S t73 = s6 * t40;
+    const S t74 = c6 * t57;
+    const S t75 = t74 - t73;
+    const S t76 = s6 * t57;
+    const S t77 = c6 * t40;
+    const S t78 = t76 + t77;
+    const S t79 = s6 * t46;
+    const S t80 = c6 * t63;
+    const S t81 = t79 + t80;
+    const S t82 = s6 * t63;
+    const S t83 = c6 * t46;
+    const S t84 = t83 - t82;
+    const S t85 = s6 * t48;
+    const S t86 = c6 * t69;
+    const S t87 = t86 - t85;
+    const S t88 = s6 * t69;
+    const S t89 = c6 * t48;
+    const S t90 = t88 + t89;
+    // outputs (16)
+    F[0] = t75;
+    F[1] = t81;
+    F[2] = t87;
+    F[3] = kg_zero;
+    F[4] = -t78;
+    F[5] = t84;
+    F[6] = -t90;
+    F[7] = kg_zero;
+    F[8] = -t60;
+    F[9] = -t66;
+    F[10] = t72;
+    F[11] = kg_zero;
+    F[12] = t50;
+    F[13] = t52;
+    F[14] = t54;
+    F[15] = kg_zero + 1.0;
+  };
   const double t0 = p.a2 + p.a3;
   const double h[6][3] = {{0.0, 0.0, 1.0}, {0.0, -1.0, 0.0}, {0.0, -1.0, 0.0}, {0.0, 0.0, 1.0}, {0.0, -1.0, 0.0}, {0.0, 0.0, 1.0}};
   const double o[6][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {p.a2, 0.0, 0.0}, {t0, -p.d3, 0.0}, {t0, -p.d3, p.d4}, {t0, -p.d3, p.d4}};
   const double M[16] = {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, t0, -p.d3, p.d4, 1.0};
   auto fk = [&p](const S* x, S* F) { forward(x, p, F); };
   auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };
-  return kinegen::runtime::inverse_spherical_wrist(h, o, M, T, fk, jac, 1, false, max_ik_solutions, q);
+  return kinegen::runtime::inverse_spherical_wrist(h, o, M, T, fk, jac, fk_trig, 1, false, max_ik_solutions, q);
 }
 
 }  // namespace kinegen::robots::puma560

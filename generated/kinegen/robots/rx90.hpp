@@ -1966,18 +1966,137 @@ inline constexpr int max_ik_solutions = 8;
 // * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
 // number of solutions: 0 where T is out of reach (never NaN). Each solution is checked
 // against forward() and returned once (two branches that meet give one solution).
-// Singular poses with a continuum of solutions give representatives: where two joint
-// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0
-// and the second takes the whole turn; where a point to be turned lies on the axis
-// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).
+// Singular poses with a continuum of solutions give representatives: where the axes of joints 4 and
+// 6 line up (the wrist singularity) joint 4 is 0 and joint 6 takes the whole turn; where a point to
+// be turned lies on the axis turning it (a shoulder singularity) that joint is 0. Scalar S only
+// (double, float).
 template <class S>
 int inverse(const S* T, const Params& p, S* q) {
+  auto fk_trig = [&p](const S* x, const S* qc, const S* qs, S* F) {
+    (void)x;
+    (void)qc;
+    (void)qs;
+    // sines and cosines (12)
+    const S c1 = qc[0];
+    const S s1 = qs[0];
+    const S c2 = qc[1];
+    const S s2 = qs[1];
+    const S c3 = qc[2];
+    const S s3 = qs[2];
+    const S c4 = qc[3];
+    const S s4 = qs[3];
+    const S c5 = qc[4];
+    const S s5 = qs[4];
+    const S c6 = qc[5];
+    const S s6 = qs[5];
+    // constants (1)
+    const S kg_zero = x[0] * 0.0 + 0.0;
+    // intermediate terms (81)
+    const S t0 = c1 * c2;
+    const S t1 = c1 * s2;
+    const S t2 = c2 * s1;
+    const S t3 = s1 * s2;
+    const S t4 = p.D3 * t0;
+    const S t5 = p.D3 * t2;
+    const S t6 = p.D3 * s2;
+    const S t7 = s3 * t1;
+    const S t8 = c3 * t0;
+    const S t9 = t8 - t7;
+    const S t10 = s3 * t0;
+    const S t11 = c3 * t1;
+    const S t12 = t10 + t11;
+    const S t13 = s3 * t3;
+    const S t14 = c3 * t2;
+    const S t15 = t14 - t13;
+    const S t16 = s3 * t2;
+    const S t17 = c3 * t3;
+    const S t18 = t16 + t17;
+    const S t19 = c2 * s3;
+    const S t20 = c3 * s2;
+    const S t21 = t19 + t20;
+    const S t22 = s2 * s3;
+    const S t23 = c2 * c3;
+    const S t24 = t22 - t23;
+    const S t25 = s1 * s4;
+    const S t26 = c4 * t9;
+    const S t27 = t26 - t25;
+    const S t28 = s4 * t9;
+    const S t29 = c4 * s1;
+    const S t30 = t28 + t29;
+    const S t31 = c1 * s4;
+    const S t32 = c4 * t15;
+    const S t33 = t31 + t32;
+    const S t34 = s4 * t15;
+    const S t35 = c1 * c4;
+    const S t36 = t35 - t34;
+    const S t37 = c4 * t21;
+    const S t38 = s4 * t21;
+    const S t39 = p.RL4 * t12;
+    const S t40 = t39 + t4;
+    const S t41 = p.RL4 * t18;
+    const S t42 = t41 + t5;
+    const S t43 = p.RL4 * t24;
+    const S t44 = t43 + t6;
+    const S t45 = s5 * t12;
+    const S t46 = c5 * t27;
+    const S t47 = t46 - t45;
+    const S t48 = s5 * t27;
+    const S t49 = c5 * t12;
+    const S t50 = t48 + t49;
+    const S t51 = s5 * t18;
+    const S t52 = c5 * t33;
+    const S t53 = t52 - t51;
+    const S t54 = s5 * t33;
+    const S t55 = c5 * t18;
+    const S t56 = t54 + t55;
+    const S t57 = s5 * t24;
+    const S t58 = c5 * t37;
+    const S t59 = t57 - t58;
+    const S t60 = s5 * t37;
+    const S t61 = c5 * t24;
+    const S t62 = t60 + t61;
+    const S t63 = s6 * t30;
+    const S t64 = c6 * t47;
+    const S t65 = t64 - t63;
+    const S t66 = s6 * t47;
+    const S t67 = c6 * t30;
+    const S t68 = t66 + t67;
+    const S t69 = s6 * t36;
+    const S t70 = c6 * t53;
+    const S t71 = t69 + t70;
+    const S t72 = s6 * t53;
+    const S t73 = c6 * t36;
+    const S t74 = t73 - t72;
+    const S t75 = s6 * t38;
+    const S t76 = c6 * t59;
+    const S t77 = t75 + t76;
+    const S t78 = s6 * t59;
+    const S t79 = c6 * t38;
+    const S t80 = t79 - t78;
+    // outputs (16)
+    F[0] = t65;
+    F[1] = t71;
+    F[2] = t77;
+    F[3] = kg_zero;
+    F[4] = -t68;
+    F[5] = t74;
+    F[6] = t80;
+    F[7] = kg_zero;
+    F[8] = t50;
+    F[9] = t56;
+    F[10] = -t62;
+    F[11] = kg_zero;
+    F[12] = t40;
+    F[13] = t42;
+    F[14] = -t44;
+    F[15] = kg_zero + 1.0;
+  };
   const double h[6][3] = {{0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
   const double o[6][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {p.D3, 0.0, 0.0}, {p.D3, 0.0, 0.0}, {p.D3, 0.0, p.RL4}, {p.D3, 0.0, p.RL4}};
   const double M[16] = {1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, p.D3, 0.0, p.RL4, 1.0};
   auto fk = [&p](const S* x, S* F) { forward(x, p, F); };
   auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };
-  return kinegen::runtime::inverse_spherical_wrist(h, o, M, T, fk, jac, 1, false, max_ik_solutions, q);
+  return kinegen::runtime::inverse_spherical_wrist(h, o, M, T, fk, jac, fk_trig, 1, false, max_ik_solutions, q);
 }
 
 }  // namespace kinegen::robots::rx90

@@ -2562,12 +2562,148 @@ inline constexpr int max_ik_solutions = 8;
 // * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns the
 // number of solutions: 0 where T is out of reach (never NaN). Each solution is checked
 // against forward() and returned once (two branches that meet give one solution).
-// Singular poses with a continuum of solutions give representatives: where two joint
-// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0
-// and the second takes the whole turn; where a point to be turned lies on the axis
-// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).
+// Singular poses with a continuum of solutions give representatives: where the axis of joint 6
+// lines up with the parallel axes 2-4 (the wrist singularity) joint 6 is 0 and joint 4 takes the
+// whole turn; where a point to be turned lies on the axis turning it (a shoulder singularity) that
+// joint is 0. Scalar S only (double, float).
 template <class S>
 int inverse(const S* T, const Params& p, S* q) {
+  auto fk_trig = [&p](const S* x, const S* qc, const S* qs, S* F) {
+    (void)x;
+    (void)qc;
+    (void)qs;
+    // sines and cosines (12)
+    const S c1 = qc[0];
+    const S s1 = qs[0];
+    const S c2 = qc[1];
+    const S s2 = qs[1];
+    const S c3 = qc[2];
+    const S s3 = qs[2];
+    const S c4 = qc[3];
+    const S s4 = qs[3];
+    const S c5 = qc[4];
+    const S s5 = qs[4];
+    const S c6 = qc[5];
+    const S s6 = qs[5];
+    // constants (1)
+    const S kg_zero = x[0] * 0.0 + 0.0;
+    // intermediate terms (98)
+    const S t0 = c1 * c2;
+    const S t1 = c1 * s2;
+    const S t2 = c2 * s1;
+    const S t3 = s1 * s2;
+    const S t4 = p.a2 * t0;
+    const S t5 = p.a2 * t2;
+    const S t6 = p.a2 * s2;
+    const S t7 = p.d1 + t6;
+    const S t8 = s3 * t1;
+    const S t9 = c3 * t0;
+    const S t10 = t9 - t8;
+    const S t11 = s3 * t0;
+    const S t12 = c3 * t1;
+    const S t13 = t11 + t12;
+    const S t14 = s3 * t3;
+    const S t15 = c3 * t2;
+    const S t16 = t15 - t14;
+    const S t17 = s3 * t2;
+    const S t18 = c3 * t3;
+    const S t19 = t17 + t18;
+    const S t20 = c2 * s3;
+    const S t21 = c3 * s2;
+    const S t22 = t20 + t21;
+    const S t23 = s2 * s3;
+    const S t24 = c2 * c3;
+    const S t25 = t24 - t23;
+    const S t26 = p.a3 * t10;
+    const S t27 = t26 + t4;
+    const S t28 = p.a3 * t16;
+    const S t29 = t28 + t5;
+    const S t30 = p.a3 * t22;
+    const S t31 = t30 + t7;
+    const S t32 = s4 * t13;
+    const S t33 = c4 * t10;
+    const S t34 = t33 - t32;
+    const S t35 = s4 * t10;
+    const S t36 = c4 * t13;
+    const S t37 = t35 + t36;
+    const S t38 = s4 * t19;
+    const S t39 = c4 * t16;
+    const S t40 = t39 - t38;
+    const S t41 = s4 * t16;
+    const S t42 = c4 * t19;
+    const S t43 = t41 + t42;
+    const S t44 = s4 * t25;
+    const S t45 = c4 * t22;
+    const S t46 = t44 + t45;
+    const S t47 = s4 * t22;
+    const S t48 = c4 * t25;
+    const S t49 = t48 - t47;
+    const S t50 = p.d4 * s1;
+    const S t51 = t27 + t50;
+    const S t52 = c1 * p.d4;
+    const S t53 = t29 - t52;
+    const S t54 = s1 * s5;
+    const S t55 = c5 * t34;
+    const S t56 = t54 + t55;
+    const S t57 = s5 * t34;
+    const S t58 = c5 * s1;
+    const S t59 = t58 - t57;
+    const S t60 = c1 * s5;
+    const S t61 = c5 * t40;
+    const S t62 = t61 - t60;
+    const S t63 = s5 * t40;
+    const S t64 = c1 * c5;
+    const S t65 = t63 + t64;
+    const S t66 = c5 * t46;
+    const S t67 = s5 * t46;
+    const S t68 = p.d5 * t37;
+    const S t69 = t51 + t68;
+    const S t70 = p.d5 * t43;
+    const S t71 = t53 + t70;
+    const S t72 = p.d5 * t49;
+    const S t73 = t31 - t72;
+    const S t74 = s6 * t37;
+    const S t75 = c6 * t56;
+    const S t76 = t75 - t74;
+    const S t77 = s6 * t56;
+    const S t78 = c6 * t37;
+    const S t79 = t77 + t78;
+    const S t80 = s6 * t43;
+    const S t81 = c6 * t62;
+    const S t82 = t81 - t80;
+    const S t83 = s6 * t62;
+    const S t84 = c6 * t43;
+    const S t85 = t83 + t84;
+    const S t86 = s6 * t49;
+    const S t87 = c6 * t66;
+    const S t88 = t86 + t87;
+    const S t89 = s6 * t66;
+    const S t90 = c6 * t49;
+    const S t91 = t90 - t89;
+    const S t92 = p.d6 * t59;
+    const S t93 = t69 + t92;
+    const S t94 = p.d6 * t65;
+    const S t95 = t71 - t94;
+    const S t96 = p.d6 * t67;
+    const S t97 = t73 - t96;
+    // outputs (16)
+    F[0] = t76;
+    F[1] = t82;
+    F[2] = t88;
+    F[3] = kg_zero;
+    F[4] = -t79;
+    F[5] = -t85;
+    F[6] = t91;
+    F[7] = kg_zero;
+    F[8] = t59;
+    F[9] = -t65;
+    F[10] = -t67;
+    F[11] = kg_zero;
+    F[12] = t93;
+    F[13] = t95;
+    F[14] = t97;
+    F[15] = kg_zero + 1.0;
+  };
   const double t0 = p.a2 + p.a3;
   const double t1 = p.d1 - p.d5;
   const double t2 = p.d4 + p.d6;
@@ -2576,7 +2712,7 @@ int inverse(const S* T, const Params& p, S* q) {
   const double M[16] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, t0, -t2, t1, 1.0};
   auto fk = [&p](const S* x, S* F) { forward(x, p, F); };
   auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };
-  return kinegen::runtime::inverse_parallel_axes(h, o, M, T, fk, jac, max_ik_solutions, q);
+  return kinegen::runtime::inverse_parallel_axes(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q);
 }
 
 }  // namespace kinegen::robots::ur5

@@ -1,7 +1,11 @@
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "codegen/code_builder.hpp"
 #include "codegen/functions/functions.hpp"
+#include "codegen/lowering.hpp"
+#include "codegen/render_function.hpp"
 #include "ik/ik_method.hpp"
 #include "symbolic/canonical.hpp"
 
@@ -75,6 +79,40 @@ std::string comment_lines(const std::string& text) {
   return out;
 }
 
+// forward()'s body as a lambda that takes the joints' cosines and sines (qc, qs) instead of
+// computing them from the joint values x: the solver has them for every candidate it checks, so the
+// check costs forward()'s products without its sin and cos. x still gives prismatic lengths.
+std::string forward_from_trig(const Analysis& a) {
+  CodeBuilder fb;
+  Lowering low(*a.ring, fb);
+  const auto P = poses(fb, low, a.chain);
+  const std::string fn = render_function(a, "F", fb, pose_outputs(fb, P.back(), "F", 0));
+  std::string body = fn.substr(fn.find("{\n") + 2);
+  body = body.substr(0, body.rfind("}"));
+  for (int j = 0; j < static_cast<int>(a.chain.joint_op.size()); ++j) {
+    const std::string q = "(q[" + std::to_string(j) + "])";
+    for (const auto& [f, arr] : {std::pair{"cos", "qc"}, std::pair{"sin", "qs"}}) {
+      const std::string from = f + q, to = std::string(arr) + "[" + std::to_string(j) + "]";
+      for (size_t at = body.find(from); at != std::string::npos; at = body.find(from, at))
+        body.replace(at, from.size(), to);
+    }
+  }
+  // q is inverse()'s output: the lambda's joint values are x.
+  for (size_t at = body.find("q["); at != std::string::npos; at = body.find("q[", at + 1))
+    if (at == 0 || !(std::isalnum(static_cast<unsigned char>(body[at - 1])) || body[at - 1] == '_'))
+      body[at] = 'x';
+  std::string out = "  auto fk_trig = [&p](const S* x, const S* qc, const S* qs, S* F) {\n";
+  out += "    (void)x;\n    (void)qc;\n    (void)qs;\n";
+  size_t start = 0;
+  while (start < body.size()) {
+    const size_t end = body.find('\n', start);
+    const std::string line = body.substr(start, end - start);
+    if (line.find("using std::") == std::string::npos) out += "  " + line + "\n";
+    start = end == std::string::npos ? body.size() : end + 1;
+  }
+  return out + "  };\n";
+}
+
 }  // namespace
 
 // inverse() where derive_ik() finds a closed form; nothing otherwise, so those headers keep their
@@ -88,8 +126,10 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   auto vec3 = [&](const std::array<ex, 3>& v) {
     return "{" + low.text(v[0]) + ", " + low.text(v[1]) + ", " + low.text(v[2]) + "}";
   };
-  std::string h = "  const double h[6][3] = {", o = "  const double o[6][3] = {";
-  for (int j = 0; j < 6; ++j) {
+  const int dof = static_cast<int>(m.geometry.axis.size());
+  const std::string n = std::to_string(dof);
+  std::string h = "  const double h[" + n + "][3] = {", o = "  const double o[" + n + "][3] = {";
+  for (int j = 0; j < dof; ++j) {
     h += (j ? ", " : "") + vec3(m.geometry.axis[j]);
     o += (j ? ", " : "") + vec3(m.geometry.point[j]);
   }
@@ -106,16 +146,59 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
-      m.prismatic_third
-          ? std::string(
-                "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, max_ik_solutions, q)")
+      m.prismatic_third ? std::string(
+                              "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, fk_trig, "
+                              "max_ik_solutions, q)")
       : m.family == IkMethod::Family::SphericalWrist
-          ? "inverse_spherical_wrist(h, o, M, T, fk, jac, " + std::to_string(m.position_rank) +
-                ", " + (m.first_row_zero ? "true" : "false") + ", max_ik_solutions, q)"
-          : std::string("inverse_parallel_axes(h, o, M, T, fk, jac, max_ik_solutions, q)");
+          ? std::string(m.reversed ? "inverse_spherical_wrist_at_start"
+                                   : "inverse_spherical_wrist") +
+                "(h, o, M, T, fk, jac, fk_trig, " + std::to_string(m.position_rank) + ", " +
+                (m.first_row_zero ? "true" : "false") + ", max_ik_solutions, q)"
+      : m.family == IkMethod::Family::Planar
+          ? "inverse_planar(h, o, M, T, fk_trig, dof, " + std::to_string(m.prismatic_joint) + ", " +
+                std::to_string(m.angle_column) + ", max_ik_solutions, q)"
+          : std::string(m.reversed ? "inverse_parallel_axes_3_5" : "inverse_parallel_axes") +
+                "(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)";
   std::string s;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
   s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";
+  if (m.family == IkMethod::Family::Planar) {
+    const int k = m.plane_axis, i = (k + 1) % 3, j = (k + 2) % 3, c = m.angle_column;
+    const std::string axis(1, static_cast<char>('x' + k));
+    auto entry = [](int e) { return "T[" + std::to_string(e) + "]"; };
+    std::string pos = entry(12 + std::min(i, j)) + ", " + entry(12 + std::max(i, j));
+    if (m.prismatic_joint >= 0) pos = entry(12) + ", " + entry(13) + ", " + entry(14);
+    s += "// Every joint solution q of forward(q, p) = T on the task rows, in closed form.\n" +
+         comment_lines("Method: " + m.method + ".") +
+         comment_lines(
+             "The arm moves in planes normal to " + axis + ": inverse() reads the position " + pos +
+             " and the angle about " + axis + " of the tool's column " + std::to_string(c) + " (" +
+             entry(4 * c + std::min(i, j)) + ", " + entry(4 * c + std::max(i, j)) +
+             "); the other entries of T are fixed by the arm and not read. q: room for "
+             "max_ik_solutions * dof values; solution i is written at q + i * dof, each angle in "
+             "[-pi, pi]. Returns the number of solutions: 0 where T is out of reach (never NaN). "
+             "Each solution is checked against forward() on the entries read and returned once "
+             "(with the elbow stretched out the two branches give one solution). Where the "
+             "point the first two joints must reach lies on the first axis, the first joint is "
+             "0. Scalar S only (double, float).");
+    s += "template <class S>\n" + std::string(f.signature) + " {\n";
+    s += forward_from_trig(a) + temps + h + o + M;
+    s += "  return kinegen::runtime::" + solve + ";\n}\n\n";
+    return s;
+  }
+  // The rule at the wrist singularity, as the solvers apply it (sp1's rule 0 on the joint they
+  // solve last of the two aligned ones; the other takes the whole turn).
+  const bool wrist = m.family == IkMethod::Family::SphericalWrist;
+  const std::string aligned =
+      wrist
+          ? (m.reversed ? "where the axes of joints 1 and 3 line up (the wrist singularity) joint "
+                          "3 is 0 and joint 1 takes the whole turn"
+                        : "where the axes of joints 4 and 6 line up (the wrist singularity) joint "
+                          "4 is 0 and joint 6 takes the whole turn")
+          : (m.reversed ? "where the axis of joint 1 lines up with the parallel axes 3-5 (the "
+                          "wrist singularity) joint 1 is 0 and joint 3 takes the whole turn"
+                        : "where the axis of joint 6 lines up with the parallel axes 2-4 (the "
+                          "wrist singularity) joint 6 is 0 and joint 4 takes the whole turn");
   s +=
       "// Every joint solution q of forward(q, p) = T, in closed form.\n" +
       comment_lines("Method: " + m.method + ".") +
@@ -123,13 +206,14 @@ std::string inverse(const Analysis& a, const api::Function& f) {
       "// * dof values; solution i is written at q + i * dof, each angle in [-pi, pi]. Returns "
       "the\n"
       "// number of solutions: 0 where T is out of reach (never NaN). Each solution is checked\n"
-      "// against forward() and returned once (two branches that meet give one solution).\n"
-      "// Singular poses with a continuum of solutions give representatives: where two joint\n"
-      "// axes line up (the wrist singularity, q5 = 0 on most arms) the first of the two is 0\n"
-      "// and the second takes the whole turn; where a point to be turned lies on the axis\n"
-      "// turning it (a shoulder singularity) that joint is 0. Scalar S only (double, float).\n";
+      "// against forward() and returned once (two branches that meet give one "
+      "solution).\n" +
+      comment_lines(
+          "Singular poses with a continuum of solutions give representatives: " + aligned +
+          "; where a point to be turned lies on the axis turning it (a shoulder singularity) "
+          "that joint is 0. Scalar S only (double, float).");
   s += "template <class S>\n" + std::string(f.signature) + " {\n";
-  s += temps + h + o + M;
+  s += forward_from_trig(a) + temps + h + o + M;
   s += "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
        "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
        "  return kinegen::runtime::" +

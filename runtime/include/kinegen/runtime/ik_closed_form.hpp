@@ -80,23 +80,62 @@ inline S eps() {
   return std::numeric_limits<S>::epsilon();
 }
 
+// An angle with its cosine and sine, carried together so that the rotations the solver builds
+// and the check of every candidate need no sin/cos of their own.
+template <class S>
+struct Angle {
+  S t, c, s;
+};
+template <class S>
+inline Angle<S> zero_angle() {
+  return {S(0), S(1), S(0)};
+}
+template <class S>
+inline Angle<S> angle_of(S t) {
+  using std::cos;
+  using std::sin;
+  return {t, cos(t), sin(t)};
+}
+// atan2(y, x) with its cosine and sine from x, y and their norm r > 0.
+template <class S>
+inline Angle<S> angle_xy(S x, S y, S r) {
+  using std::atan2;
+  return {atan2(y, x), x / r, y / r};
+}
+template <class S>
+inline Angle<S> operator+(const Angle<S>& a, const Angle<S>& b) {
+  return {a.t + b.t, a.c * b.c - a.s * b.s, a.s * b.c + a.c * b.s};
+}
+template <class S>
+inline Angle<S> operator-(const Angle<S>& a) {
+  return {-a.t, a.c, -a.s};
+}
+template <class S>
+inline Angle<S> operator-(const Angle<S>& a, const Angle<S>& b) {
+  return a + (-b);
+}
+template <class S>
+inline Turn<S> turn(const V3<S>& h, const Angle<S>& a) {
+  return Turn<S>(h, a.c, a.s);
+}
+
 // The angle that turns u into v about h (subproblem 1). Where u or v lies on the axis every
 // angle does (a continuum): the rule is 0.
 template <class S>
-inline S sp1(const V3<S>& h, const V3<S>& u, const V3<S>& v) {
-  using std::atan2;
+inline Angle<S> sp1(const V3<S>& h, const V3<S>& u, const V3<S>& v) {
   using std::sqrt;
   const V3<S> a = perp(h, u), b = perp(h, v);
   const S x = dot(a, b), y = dot(h, cross(a, b));
-  const S scale = sqrt(dot(u, u) * dot(v, v));
-  if (!(sqrt(x * x + y * y) > S(64) * eps<S>() * scale)) return S(0);
-  return atan2(y, x);
+  const S r2 = x * x + y * y, tiny = S(64) * eps<S>();
+  if (!(r2 > tiny * tiny * dot(u, u) * dot(v, v))) return zero_angle<S>();
+  return angle_xy(x, y, sqrt(r2));
 }
 
 // The solutions t of A cos t + B sin t + E = 0: two, one tangent (returned twice, merged later),
-// or none. A = B = E = 0 (every t): the rule is t = 0.
+// or none. A = B = E = 0 (every t): the rule is t = 0. With phi = atan2(B, A) and
+// d = acos(-E / r), t = phi +- d, whose cos and sin follow from A / r, B / r, cos d and sin d.
 template <class S>
-inline int trig(S A, S B, S E, S* t) {
+inline int trig(S A, S B, S E, Angle<S>* t) {
   using std::acos;
   using std::atan2;
   using std::fabs;
@@ -104,7 +143,7 @@ inline int trig(S A, S B, S E, S* t) {
   const S r = sqrt(A * A + B * B), scale = r + fabs(E);
   if (!(r > S(64) * eps<S>() * scale)) {
     if (fabs(E) <= sqrt(eps<S>()) * scale || !(scale > S(0))) {
-      t[0] = S(0);
+      t[0] = zero_angle<S>();
       return 1;
     }
     return 0;
@@ -119,9 +158,9 @@ inline int trig(S A, S B, S E, S* t) {
     if (k < S(-1) - slack) return 0;
     k = S(-1);
   }
-  const S phi = atan2(B, A), d = acos(k);
-  t[0] = phi + d;
-  t[1] = phi - d;
+  const S phi = atan2(B, A), d = acos(k), cp = A / r, sp = B / r, sd = sqrt(S(1) - k * k);
+  t[0] = {phi + d, cp * k - sp * sd, sp * k + cp * sd};
+  t[1] = {phi - d, cp * k + sp * sd, sp * k - cp * sd};
   return 2;
 }
 
@@ -181,7 +220,7 @@ inline S slope(const Trig2<S>& F, S t) {
 // circle is projected onto it and polished by Newton on F itself. A candidate that is not a root
 // is removed by the caller's check of the full pose, so no threshold here decides correctness.
 template <class S>
-inline int trig2_roots(const Trig2<S>& F, S* t) {
+inline int trig2_roots(const Trig2<S>& F, Angle<S>* t) {
   using std::abs;
   using std::arg;
   using std::fabs;
@@ -189,7 +228,7 @@ inline int trig2_roots(const Trig2<S>& F, S* t) {
   S scale = S(0);
   for (S v : F.f) scale = fabs(v) > scale ? fabs(v) : scale;
   if (!(scale > S(0))) {
-    t[0] = S(0);
+    t[0] = zero_angle<S>();
     return 1;
   }
   const C c4(F.f[3] / S(2), -F.f[4] / S(2));
@@ -222,7 +261,7 @@ inline int trig2_roots(const Trig2<S>& F, S* t) {
       if (!(fabs(step) < S(0.1))) break;
       x -= step;
     }
-    t[n++] = x;
+    t[n++] = angle_of(x);
   }
   return n;
 }
@@ -258,16 +297,30 @@ inline V3<S> position(const Pose<S>& P) {
 }
 
 // The arm's geometry at q = 0 and the target: the base-frame motion G = T * M^-1 that the joints'
-// screw motions must compose to.
+// screw motions must compose to (its rotation GR and translation Gp computed once).
 template <class S>
 struct Problem {
   V3<S> h[6], o[6];
   Pose<S> T, M;
-  V3<S> G(const V3<S>& x) const {  // G applied to a point
-    return apply(T, apply_t(M, x - position(M))) + position(T);
+  S GR[3][3], Gp[3];
+  void init_motion() {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        GR[r][c] = T.R[r][0] * M.R[c][0] + T.R[r][1] * M.R[c][1] + T.R[r][2] * M.R[c][2];
+    for (int r = 0; r < 3; ++r)
+      Gp[r] = T.p[r] - GR[r][0] * M.p[0] - GR[r][1] * M.p[1] - GR[r][2] * M.p[2];
   }
-  V3<S> Gr(const V3<S>& v) const { return apply(T, apply_t(M, v)); }    // its rotation
-  V3<S> Gr_t(const V3<S>& v) const { return apply(M, apply_t(T, v)); }  // transposed
+  V3<S> Gr(const V3<S>& v) const {  // G's rotation
+    return {GR[0][0] * v.x + GR[0][1] * v.y + GR[0][2] * v.z,
+            GR[1][0] * v.x + GR[1][1] * v.y + GR[1][2] * v.z,
+            GR[2][0] * v.x + GR[2][1] * v.y + GR[2][2] * v.z};
+  }
+  V3<S> Gr_t(const V3<S>& v) const {  // transposed
+    return {GR[0][0] * v.x + GR[1][0] * v.y + GR[2][0] * v.z,
+            GR[0][1] * v.x + GR[1][1] * v.y + GR[2][1] * v.z,
+            GR[0][2] * v.x + GR[1][2] * v.y + GR[2][2] * v.z};
+  }
+  V3<S> G(const V3<S>& x) const { return Gr(x) + V3<S>{Gp[0], Gp[1], Gp[2]}; }  // on a point
 };
 
 // The point where the lines (o1, h1) and (o2, h2) meet (the generator proved that they do).
@@ -291,10 +344,9 @@ inline V3<S> normal_to(const V3<S>& h) {
 }
 
 // The largest entry of forward(x) - T over the rotation and the position (relative to 1 + |p|).
-template <class S, class Fk>
-inline S pose_residual(const S* T, Fk& fk, const S* x, S* F) {
+template <class S>
+inline S residual(const S* T, const S* F) {
   using std::fabs;
-  fk(x, F);
   S err = S(0), size = S(1);
   for (int k = 0; k < 3; ++k) size += fabs(T[12 + k]);
   for (int k = 0; k < 15; ++k) {
@@ -303,6 +355,11 @@ inline S pose_residual(const S* T, Fk& fk, const S* x, S* F) {
     err = e > err ? e : err;
   }
   return err;
+}
+template <class S, class Fk>
+inline S pose_residual(const S* T, Fk& fk, const S* x, S* F) {
+  fk(x, F);
+  return residual(T, F);
 }
 
 // One Gauss-Newton step on the pose for round-off (J dx = pose error, partial pivoting); kept only
@@ -365,35 +422,45 @@ inline S wrap(S a) {
   return a > pi ? a - two_pi : (a < -pi ? a + two_pi : a);
 }
 
-// Collects candidate solutions: each wrapped to [-pi, pi], polished once, kept only if its
-// forward kinematics reproduces the target pose, and only once.
-template <class S, class Fk, class Jac>
+// Collects candidate solutions: each checked against the target by the arm's forward() fed with
+// the cosines and sines the solver computed (fk_trig: forward()'s products without its sin and
+// cos), polished once by forward() and jacobian() where that residual is above round-off, kept
+// only if it then reproduces the pose, wrapped to [-pi, pi], and kept only once.
+template <class S, class Fk, class Jac, class FkTrig>
 struct Collector {
   const S* T;
   Fk& fk;
   Jac& jac;
+  FkTrig& fk_trig;
   S* q;
   int n = 0, capacity = 0;
   int prismatic = -1;  // a joint whose value is a length: neither wrapped nor bounded
-  void add(const S* c) {
+  void add(const Angle<S>* c) {
     using std::fabs;
     using std::sqrt;
-    S x[6], F[16];
-    for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? c[k] : wrap(c[k]);
+    S x[6], qc[6], qs[6], F[16];
+    for (int k = 0; k < 6; ++k) {
+      x[k] = k == prismatic ? c[k].t : wrap(c[k].t);
+      qc[k] = c[k].c;
+      qs[k] = c[k].s;
+    }
     for (int k = 0; k < 6; ++k)
       if (!(fabs(x[k]) <= (k == prismatic ? S(1e6) : S(4)))) return;  // NaN
-    S err = pose_residual(T, fk, x, F);
+    fk_trig(x, qc, qs, F);
+    S err = residual(T, F);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
-    if (err > S(16) * eps<S>()) err = polish(T, fk, jac, x, err);
-    if (!(err <= S(1e5) * eps<S>())) return;
-    for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? x[k] : wrap(x[k]);
+    if (err > S(16) * eps<S>()) {
+      err = polish(T, fk, jac, x, pose_residual(T, fk, x, F));
+      if (!(err <= S(1e5) * eps<S>())) return;
+      for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? x[k] : wrap(x[k]);
+    }
+    const S same = S(10) * sqrt(eps<S>());
     for (int i = 0; i < n; ++i) {
-      S d = S(0);
-      for (int k = 0; k < 6; ++k) {
-        const S e = fabs(k == prismatic ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k]));
-        d = e > d ? e : d;
-      }
-      if (d <= S(10) * sqrt(eps<S>())) return;
+      int k = 0;
+      while (k < 6 &&
+             fabs(k == prismatic ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k])) <= same)
+        ++k;
+      if (k == 6) return;
     }
     if (n >= capacity) return;
     for (int k = 0; k < 6; ++k) q[6 * n + k] = x[k];
@@ -406,18 +473,19 @@ struct Collector {
 // joint 4 = 0, and joint 6 takes the whole turn), joint 6 by subproblem 1 on a vector normal to
 // h5.
 template <class S, class Wrist, class Out>
-inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const S* first, Out& out) {
+inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const Angle<S>* first,
+                        Out& out) {
   const V3<S>&h3 = P.h[3], &h4 = P.h[4], &h5 = P.h[5];
   const V3<S> Wh5 = to_wrist(h5);
-  S t5[2];
+  Angle<S> t5[2];
   const int n5 = trig(dot(h3, perp(h4, h5)), dot(h3, cross(h4, h5)),
                       dot(h3, h4) * dot(h4, h5) - dot(h3, Wh5), t5);
   const V3<S> x = normal_to(h5), Wx = to_wrist(x);
   for (int a = 0; a < n5; ++a) {
-    S c[6] = {first[0], first[1], first[2], S(0), t5[a], S(0)};
-    const Turn<S> r4(h4, t5[a]);
+    Angle<S> c[6] = {first[0], first[1], first[2], zero_angle<S>(), t5[a], zero_angle<S>()};
+    const Turn<S> r4 = turn(h4, t5[a]);
     c[3] = sp1(h3, r4(h5), Wh5);
-    c[5] = sp1(h5, x, r4.inverse()(Turn<S>(h3, -c[3])(Wx)));
+    c[5] = sp1(h5, x, r4.inverse()(turn(h3, -c[3])(Wx)));
     out(c);
   }
 }
@@ -426,10 +494,8 @@ inline void solve_wrist(const Problem<S>& P, const Wrist& to_wrist, const S* fir
 // 1-3 alone, to G c. Joint 1 keeps the height along and the distance from its axis, two
 // equations in joints 2 and 3, each A cos q2 + B sin q2 + E = 0 with A, B, E linear in
 // (1, cos q3, sin q3).
-template <class S, class Fk, class Jac>
-inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
-                           Collector<S, Fk, Jac>& col) {
-  using std::atan2;
+template <class S, class Col>
+inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero, Col& col) {
   using std::sqrt;
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
@@ -448,19 +514,18 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
   }
   E[0] = hw * dot(g[0], h[1]) + Lin<S>{-dot(h[0], pw - o[1]), S(0), S(0)};
   E[1] = hw * dot(g[1], h[1]) + ww + Lin<S>{dot(d, d) - dot(pw - o[0], pw - o[0]), S(0), S(0)};
-  auto finish = [&](S q2, S q1) {
-    const S cq2 = std::cos(q2), sq2 = std::sin(q2);
-    const V3<S> w = w0 + wc * cq2 + ws * sq2;
-    const Turn<S> t1(h[1], q1);
+  auto finish = [&](const Angle<S>& q2, const Angle<S>& q1) {
+    const V3<S> w = w0 + wc * q2.c + ws * q2.s;
+    const Turn<S> t1 = turn(h[1], q1);
     const V3<S> y = o[1] + t1(w);
-    const S q0 = sp1(h[0], y - o[0], pw - o[0]);
-    const S first[3] = {q0, q1, q2};
-    const Turn<S> u0(h[0], -q0), u1 = t1.inverse(), u2(h[2], cq2, -sq2);
+    const Angle<S> q0 = sp1(h[0], y - o[0], pw - o[0]);
+    const Angle<S> first[3] = {q0, q1, q2};
+    const Turn<S> u0 = turn(h[0], -q0), u1 = t1.inverse(), u2 = turn(h[2], -q2);
     auto to_wrist = [&](const V3<S>& v) { return u2(u1(u0(P.Gr(v)))); };
-    auto out = [&](const S* x) { col.add(x); };
+    auto out = [&](const Angle<S>* x) { col.add(x); };
     solve_wrist(P, to_wrist, first, out);
   };
-  S t3[4];
+  Angle<S> t3[4];
   if (rank == 1) {
     Lin<S> e3 = E[0];
     int row = 1;
@@ -471,8 +536,8 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
     }
     const int n3 = trig(e3.kc, e3.ks, e3.k0, t3);
     for (int a = 0; a < n3; ++a) {
-      const S cq = std::cos(t3[a]), sq = std::sin(t3[a]);
-      S t2[2];
+      const S cq = t3[a].c, sq = t3[a].s;
+      Angle<S> t2[2];
       const int n2 = trig(at(A[row], cq, sq), at(B[row], cq, sq), at(E[row], cq, sq), t2);
       for (int b = 0; b < n2; ++b) finish(t3[a], t2[b]);
     }
@@ -492,10 +557,11 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
   for (int k = 0; k < 5; ++k) F.f[k] = F1.f[k] + F2.f[k] - F3.f[k] + F4.f[k];
   const int n3 = trig2_roots(F, t3);
   for (int a = 0; a < n3; ++a) {
-    const S cq = std::cos(t3[a]), sq = std::sin(t3[a]);
+    const S cq = t3[a].c, sq = t3[a].s;
     const V3<S> w = w0 + wc * cq + ws * sq;
     const S px = dot(w, e1), py = dot(w, e2), x = at(vx, cq, sq), y = at(vy, cq, sq);
-    finish(t3[a], atan2(px * y - py * x, px * x + py * y));
+    const S X = px * x + py * y, Y = px * y - py * x, r = sqrt(X * X + Y * Y);
+    finish(t3[a], r > S(0) ? angle_xy(X, Y, r) : zero_angle<S>());
   }
   return col.n;
 }
@@ -504,49 +570,53 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero,
 // Joint 1 from the height of c (where axes 5 and 6 meet), joint 5 from h . R5 h6 (subproblem 4),
 // joint 6 by subproblem 1 (rule at the wrist singularity: 0), then joints 2 and 3 as a planar 2R
 // reaching the point o4 (subproblem 3, then 1), and joint 4 from the total turn about h.
-template <class S, class Fk, class Jac>
-inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
+template <class S, class Col>
+inline int solve_parallel(const Problem<S>& P, Col& col) {
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> hh = h[1];
-  const S s2 = dot(h[2], hh) < S(0) ? S(-1) : S(1), s3 = dot(h[3], hh) < S(0) ? S(-1) : S(1);
+  const bool flip2 = dot(h[2], hh) < S(0), flip3 = dot(h[3], hh) < S(0);
   const V3<S> c = meeting_point(o[4], h[4], o[5], h[5]);
   const V3<S> pt = P.G(c) - o[0];
+  const V3<S> Gh5 = P.Gr(h[5]);
+  const V3<S> n = normal_to(hh);
+  const V3<S> a12 = o[2] - o[1], a23 = o[3] - o[2];
+  const S k23 = S(2) * dot(a12, h[2]) * dot(h[2], a23) + dot(a12, a12) + dot(a23, a23);
+  const S A23 = S(2) * dot(a12, perp(h[2], a23)), B23 = S(2) * dot(a12, cross(h[2], a23));
   // hh . R(h0, -q0) pt = hh . (c - o0)
-  S t0[2];
+  Angle<S> t0[2];
   const int n0 = trig(dot(pt, perp(h[0], hh)), dot(pt, cross(h[0], hh)),
                       dot(pt, h[0]) * dot(h[0], hh) - dot(hh, c - o[0]), t0);
   for (int a = 0; a < n0; ++a) {
-    const S q0 = t0[a];
+    const Angle<S> q0 = t0[a];
+    const Turn<S> u0 = turn(h[0], -q0);
     // hh . R(h4, q4) h5 = hh . R(h0, -q0) G h5
-    const V3<S> target = rot(h[0], -q0, P.Gr(h[5]));
-    S t4[2];
+    const V3<S> target = u0(Gh5);
+    Angle<S> t4[2];
     const int n4 = trig(dot(hh, perp(h[4], h[5])), dot(hh, cross(h[4], h[5])),
                         dot(hh, h[4]) * dot(h[4], h[5]) - dot(hh, target), t4);
+    const V3<S> g0hh = P.Gr_t(u0.inverse()(hh));
     for (int b = 0; b < n4; ++b) {
-      const S q4 = t4[b];
+      const Angle<S> q4 = t4[b];
+      const Turn<S> u4 = turn(h[4], -q4);
       // R(h5, q5) (G^T R(h0, q0) hh) = R(h4, -q4) hh
-      const S q5 = sp1(h[5], P.Gr_t(rot(h[0], q0, hh)), rot(h[4], -q4, hh));
+      const Angle<S> q5 = sp1(h[5], g0hh, u4(hh));
       // Y = E0^-1 G E5^-1 E4^-1: the motion of joints 2-4.
-      const Turn<S> u0(h[0], -q0), u4(h[4], -q4), u5(h[5], -q5);
+      const Turn<S> u5 = turn(h[5], -q5);
       auto Y = [&](const V3<S>& x) {
         const V3<S> x1 = o[4] + u4(x - o[4]);
         const V3<S> x2 = o[5] + u5(x1 - o[5]);
         return o[0] + u0(P.G(x2) - o[0]);
       };
       auto Yr = [&](const V3<S>& v) { return u0(P.Gr(u5(u4(v)))); };
-      const V3<S> n = normal_to(hh);
-      const S total = sp1(hh, n, Yr(n));
+      const Angle<S> total = sp1(hh, n, Yr(n));
       const V3<S> target3 = Y(o[3]) - o[1];
-      const V3<S> a12 = o[2] - o[1], a23 = o[3] - o[2];
-      S t2[2];
-      const int n2 = trig(S(2) * dot(a12, perp(h[2], a23)), S(2) * dot(a12, cross(h[2], a23)),
-                          S(2) * dot(a12, h[2]) * dot(h[2], a23) + dot(a12, a12) + dot(a23, a23) -
-                              dot(target3, target3),
-                          t2);
+      Angle<S> t2[2];
+      const int n2 = trig(A23, B23, k23 - dot(target3, target3), t2);
       for (int e = 0; e < n2; ++e) {
-        const V3<S> r = a12 + rot(h[2], t2[e], a23);
-        const S q1 = sp1(h[1], r, target3);
-        const S x[6] = {q0, q1, t2[e], s3 * (total - q1 - s2 * t2[e]), q4, q5};
+        const V3<S> r = a12 + turn(h[2], t2[e])(a23);
+        const Angle<S> q1 = sp1(h[1], r, target3);
+        const Angle<S> rest = total - q1 - (flip2 ? -t2[e] : t2[e]);
+        const Angle<S> x[6] = {q0, q1, t2[e], flip3 ? -rest : rest, q4, q5};
         col.add(x);
       }
     }
@@ -557,8 +627,8 @@ inline int solve_parallel(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
 // Spherical wrist at joints 4-6, joint 3 prismatic along h2 and the axes of joints 1 and 2
 // meeting at m: joints 1 and 2 keep the distance from m, so |c - m + d h2| = |G c - m| is a
 // quadratic in d; joint 2 from the height along h0 (subproblem 4), joint 1 by subproblem 1.
-template <class S, class Fk, class Jac>
-inline int solve_spherical_prismatic(const Problem<S>& P, Collector<S, Fk, Jac>& col) {
+template <class S, class Col>
+inline int solve_spherical_prismatic(const Problem<S>& P, Col& col) {
   using std::sqrt;
   const V3<S>*h = P.h, *o = P.o;
   const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
@@ -575,21 +645,137 @@ inline int solve_spherical_prismatic(const Problem<S>& P, Collector<S, Fk, Jac>&
   const S ds[2] = {-b + sqrt(disc), -b - sqrt(disc)};
   for (S d : ds) {
     const V3<S> v = u + h[2] * d;
-    S t1[2];
+    Angle<S> t1[2];
     const int n1 = trig(dot(h[0], perp(h[1], v)), dot(h[0], cross(h[1], v)),
                         dot(h[0], h[1]) * dot(h[1], v) - dot(h[0], r), t1);
     for (int a = 0; a < n1; ++a) {
-      const S q1 = t1[a];
-      const Turn<S> u1(h[1], q1);
-      const S q0 = sp1(h[0], u1(v), r);
-      const S first[3] = {q0, q1, d};
-      const Turn<S> b0(h[0], -q0), b1(h[1], -q1);
+      const Angle<S> q1 = t1[a];
+      const Turn<S> u1 = turn(h[1], q1);
+      const Angle<S> q0 = sp1(h[0], u1(v), r);
+      const Angle<S> first[3] = {q0, q1, {d, S(1), S(0)}};
+      const Turn<S> b0 = turn(h[0], -q0), b1 = u1.inverse();
       auto to_wrist = [&](const V3<S>& x) { return b1(b0(P.Gr(x))); };
-      auto out = [&](const S* x) { col.add(x); };
+      auto out = [&](const Angle<S>* x) { col.add(x); };
       solve_wrist(P, to_wrist, first, out);
     }
   }
   return col.n;
+}
+
+// The chain read backwards: T^-1 = M^-1 E6(-q6) ... E1(-q1) = E'6(-q6) ... E'1(-q1) M^-1 with
+// E'j the screw of joint j moved by M^-1 (axis R_M^T h, point R_M^T (o - p_M)). So joint k of
+// the reversed arm is joint 5 - k with the angle negated, its home pose M^-1, its target T^-1.
+template <class S>
+inline Problem<S> reversed(const Problem<S>& P) {
+  Problem<S> R;
+  const V3<S> pM = position(P.M), pT = position(P.T);
+  for (int k = 0; k < 6; ++k) {
+    R.h[k] = apply_t(P.M, P.h[5 - k]);
+    R.o[k] = apply_t(P.M, P.o[5 - k] - pM);
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      R.M.R[r][c] = P.M.R[c][r];
+      R.T.R[r][c] = P.T.R[c][r];
+    }
+  const V3<S> mp = apply_t(P.M, pM) * S(-1), tp = apply_t(P.T, pT) * S(-1);
+  R.M.p[0] = mp.x, R.M.p[1] = mp.y, R.M.p[2] = mp.z;
+  R.T.p[0] = tp.x, R.T.p[1] = tp.y, R.T.p[2] = tp.z;
+  R.init_motion();
+  return R;
+}
+// Hands the reversed arm's candidates to the arm's collector as the arm's joint angles.
+template <class Col>
+struct ReversedCollector {
+  Col& col;
+  int n = 0;
+  template <class S>
+  void add(const Angle<S>* c) {
+    const Angle<S> x[6] = {-c[5], -c[4], -c[3], -c[2], -c[1], -c[0]};
+    col.add(x);
+    n = col.n;
+  }
+};
+
+// A planar arm: revolute joints r0 < r1 < r2 about axes parallel to h (each h or -h), at most one
+// prismatic joint along h. T controls the position and the angle phi about h of T's column
+// `column` against the home pose's (the other entries of T are fixed by the arm and not read).
+// The joints compose to Rot(h, phi), so the point o_r0 + R1 (o_r1 - o_r0) + R1 R2 (o_r2 - o_r1)
+// is known in the plane: a planar 2R (subproblem 3, then 1); the sum gives the third angle and
+// the height along h the prismatic joint.
+template <class S, class FkTrig>
+inline int solve_planar(const double (*hd)[3], const double (*od)[3], const double* Md, const S* T,
+                        FkTrig& fk_trig, int dof, int prismatic, int column, int capacity, S* q) {
+  using std::fabs;
+  using std::sqrt;
+  V3<S> h[4], o[4];
+  for (int j = 0; j < dof; ++j) {
+    h[j] = v3<S>(hd[j]);
+    o[j] = v3<S>(od[j]);
+  }
+  int r[3], k = 0;
+  for (int j = 0; j < dof; ++j)
+    if (j != prismatic) r[k++] = j;
+  const V3<S> hh = h[r[0]];
+  const V3<S> pM{S(Md[12]), S(Md[13]), S(Md[14])}, pT{T[12], T[13], T[14]};
+  const V3<S> mc{S(Md[4 * column]), S(Md[4 * column + 1]), S(Md[4 * column + 2])};
+  const V3<S> tc{T[4 * column], T[4 * column + 1], T[4 * column + 2]};
+  const Angle<S> phi = sp1(hh, perp(hh, mc), perp(hh, tc));
+  const V3<S> w = perp(hh, pT - o[r[0]] - turn(hh, phi)(pM - o[r[2]]));
+  const V3<S> a12 = perp(hh, o[r[1]] - o[r[0]]), a23 = perp(hh, o[r[2]] - o[r[1]]);
+  const V3<S>& h1 = h[r[1]];
+  Angle<S> t2[2];
+  const int n2 = trig(S(2) * dot(a12, a23), S(2) * dot(a12, cross(h1, a23)),
+                      dot(a12, a12) + dot(a23, a23) - dot(w, w), t2);
+  const bool f0 = dot(h[r[0]], hh) < S(0), f1 = dot(h1, hh) < S(0), f2 = dot(h[r[2]], hh) < S(0);
+  const S d =
+      prismatic >= 0 ? (dot(h[prismatic], hh) < S(0) ? S(-1) : S(1)) * dot(pT - pM, hh) : S(0);
+  int n = 0;
+  for (int e = 0; e < n2; ++e) {
+    const Angle<S> q1 = sp1(h[r[0]], a12 + turn(h1, t2[e])(a23), w);
+    const Angle<S> rest = phi - (f0 ? -q1 : q1) - (f1 ? -t2[e] : t2[e]);
+    Angle<S> c[4];
+    c[r[0]] = q1;
+    c[r[1]] = t2[e];
+    c[r[2]] = f2 ? -rest : rest;
+    if (prismatic >= 0) c[prismatic] = {d, S(1), S(0)};
+    S x[4], qc[4], qs[4], F[16];
+    bool finite = true;
+    for (int j = 0; j < dof; ++j) {
+      x[j] = j == prismatic ? c[j].t : wrap(c[j].t);
+      qc[j] = c[j].c;
+      qs[j] = c[j].s;
+      finite = finite && fabs(x[j]) <= (j == prismatic ? S(1e6) : S(4));
+    }
+    if (!finite) continue;
+    // The controlled entries only: the position, and the angle between the in-plane parts of
+    // the column (their sine, relative to their lengths; the cosine must be positive).
+    fk_trig(x, qc, qs, F);
+    S err = S(0), size = S(1);
+    for (int i = 0; i < 3; ++i) size += fabs(T[12 + i]);
+    const V3<S> fp{F[12], F[13], F[14]};
+    const V3<S> dp = prismatic >= 0 ? fp - pT : perp(hh, fp - pT);
+    err = (fabs(dp.x) + fabs(dp.y) + fabs(dp.z)) / size;
+    const V3<S> fa = perp(hh, V3<S>{F[4 * column], F[4 * column + 1], F[4 * column + 2]});
+    const V3<S> ta = perp(hh, tc);
+    const S norms = sqrt(dot(fa, fa) * dot(ta, ta));
+    const S sine = fabs(dot(hh, cross(fa, ta))) / norms;
+    err = sine > err ? sine : err;
+    if (!(err <= S(1e5) * eps<S>()) || !(dot(fa, ta) > S(0))) continue;
+    const S same = S(10) * sqrt(eps<S>());
+    bool duplicate = false;
+    for (int i = 0; i < n && !duplicate; ++i) {
+      int j = 0;
+      while (j < dof &&
+             fabs(j == prismatic ? q[dof * i + j] - x[j] : wrap(q[dof * i + j] - x[j])) <= same)
+        ++j;
+      duplicate = j == dof;
+    }
+    if (duplicate || n >= capacity) continue;
+    for (int j = 0; j < dof; ++j) q[dof * n + j] = x[j];
+    ++n;
+  }
+  return n;
 }
 
 }  // namespace kinegen::runtime::ik_detail
@@ -610,34 +796,73 @@ ik_detail::Problem<S> ik_problem(const double (*h)[3], const double (*o)[3], con
   for (int k = 0; k < 16; ++k) Ms[k] = S(M[k]);
   P.T = ik_detail::pose_of(T);
   P.M = ik_detail::pose_of<S>(Ms);
+  P.init_motion();
   return P;
 }
 
+// fk(x, F) and jac(x, J) are the arm's forward() and jacobian(); fk_trig(x, cos x, sin x, F) is
+// forward() taking the joints' cosines and sines (the generated inverse() defines all three).
+
 // Spherical wrist at joints 4-6; rank and first_row_zero as the generator decided them.
-template <class S, class Fk, class Jac>
+template <class S, class Fk, class Jac, class FkTrig>
 int inverse_spherical_wrist(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
-                            Fk fk, Jac jac, int rank, bool first_row_zero, int capacity, S* q) {
+                            Fk fk, Jac jac, FkTrig fk_trig, int rank, bool first_row_zero,
+                            int capacity, S* q) {
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity};
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
   return ik_detail::solve_spherical(P, rank, first_row_zero, col);
 }
 
 // Spherical wrist at joints 4-6 with joint 3 prismatic and axes 1 and 2 meeting.
-template <class S, class Fk, class Jac>
+template <class S, class Fk, class Jac, class FkTrig>
 int inverse_spherical_wrist_prismatic(const double (*h)[3], const double (*o)[3], const double* M,
-                                      const S* T, Fk fk, Jac jac, int capacity, S* q) {
+                                      const S* T, Fk fk, Jac jac, FkTrig fk_trig, int capacity,
+                                      S* q) {
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity, 2};
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity, 2};
   return ik_detail::solve_spherical_prismatic(P, col);
 }
 
 // Joints 2-4 parallel, axes 5 and 6 meeting.
-template <class S, class Fk, class Jac>
+template <class S, class Fk, class Jac, class FkTrig>
 int inverse_parallel_axes(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
-                          Fk fk, Jac jac, int capacity, S* q) {
+                          Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
-  ik_detail::Collector<S, Fk, Jac> col{T, fk, jac, q, 0, capacity};
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
   return ik_detail::solve_parallel(P, col);
+}
+
+// A spherical wrist at joints 1-3: the solver of the wrist at the end on the reversed chain.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_spherical_wrist_at_start(const double (*h)[3], const double (*o)[3], const double* M,
+                                     const S* T, Fk fk, Jac jac, FkTrig fk_trig, int rank,
+                                     bool first_row_zero, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_detail::reversed(ik_problem<S>(h, o, M, T));
+  using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
+  Col col{T, fk, jac, fk_trig, q, 0, capacity};
+  ik_detail::ReversedCollector<Col> rev{col};
+  ik_detail::solve_spherical(P, rank, first_row_zero, rev);
+  return col.n;
+}
+
+// Joints 3-5 parallel, axes 1 and 2 meeting: the solver of joints 2-4 on the reversed chain.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_parallel_axes_3_5(const double (*h)[3], const double (*o)[3], const double* M,
+                              const S* T, Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_detail::reversed(ik_problem<S>(h, o, M, T));
+  using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
+  Col col{T, fk, jac, fk_trig, q, 0, capacity};
+  ik_detail::ReversedCollector<Col> rev{col};
+  ik_detail::solve_parallel(P, rev);
+  return col.n;
+}
+
+// A planar arm of `dof` (3 or 4) joints: fk_trig as above; prismatic the length joint (-1 for
+// none); column the column of T whose angle about the axes is read.
+template <class S, class FkTrig>
+int inverse_planar(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
+                   FkTrig fk_trig, int dof, int prismatic, int column, int capacity, S* q) {
+  return ik_detail::solve_planar(h, o, M, T, fk_trig, dof, prismatic, column, capacity, q);
 }
 
 }  // namespace kinegen::runtime
