@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.hpp"
@@ -121,7 +122,7 @@ TEST(UrdfBadFiles, EachIsRefusedWithItsMessageAndNothingIsWritten) {
   }
 }
 
-TEST(UrdfCli, PlotTakesAUrdfAndGenerateRefusesItWithoutWriting) {
+TEST(UrdfCli, PlotAndGenerateTakeAUrdf) {
   const std::string ur5 = std::string(KINEGEN_SOURCE_DIR) + "/../shared/urdf/ur5.urdf";
   const fs::path svg = work_dir() / "ur5.svg";
   CliResult r = run_kinegen("plot " + shell_quote(ur5) +
@@ -131,14 +132,29 @@ TEST(UrdfCli, PlotTakesAUrdfAndGenerateRefusesItWithoutWriting) {
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(svg));
   const fs::path out = work_dir() / "gen";
-  r = run_kinegen("generate " + shell_quote(ur5) + " --tip tool0 --quiet -o " +
-                  shell_quote(out.string()));
+  fs::remove_all(out);
+  r = run_kinegen("generate " + shell_quote(ur5) + " --base base_link --tip tool0 --name arm " +
+                  "--quiet -o " + shell_quote(out.string()));
+  EXPECT_EQ(r.status, 0) << r.err;
+  const fs::path spec = out / "kinegen/robots/arm_spec.hpp";
+  ASSERT_TRUE(fs::exists(out / "kinegen/robots/arm.hpp"));
+  ASSERT_TRUE(fs::exists(spec));
+  std::ifstream in(spec);
+  std::string banner, again;
+  std::getline(in, banner);
+  std::getline(in, again);
+  // The command that makes the same bytes again names the chain.
+  EXPECT_EQ(again,
+            "// Regenerate with: kinegen generate ur5.urdf --base base_link --tip tool0 --name arm "
+            "-o <dir>");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("kinegen::runtime::ChainTable chain()"), std::string::npos);
+  // A bad chain writes nothing.
+  const fs::path bad = work_dir() / "gen_bad";
+  r = run_kinegen("generate " + shell_quote(ur5) + " --tip no_such_link --quiet -o " +
+                  shell_quote(bad.string()));
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(first_line(r.err), ur5 +
-                                   ": generate does not take URDF files yet (the generated "
-                                   "*_spec.hpp holds a DH table for the runtime's reference); "
-                                   "analyze and plot do");
-  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(bad));
   // A YAML spec takes no URDF options.
   r = run_kinegen("analyze robots/ur5.yaml --tip tool0 --quiet");
   EXPECT_EQ(r.status, 2);

@@ -11,7 +11,6 @@
 #include "cli/plot_output.hpp"
 #include "codegen/emit_robot.hpp"
 #include "report/report.hpp"
-#include "urdf/urdf_error.hpp"
 
 namespace kinegen::cli {
 
@@ -59,12 +58,6 @@ int generate(const std::vector<std::string>& args) {
   const GenerateArgs& p = *parsed;
   if (p.output.empty()) throw UsageError("generate needs -o DIR");
   ArmModel spec = read_model(p.spec, p.import);
-  // The generated *_spec.hpp gives the runtime's independent reference a DH table; a URDF arm
-  // has none yet (an op-table reference is the missing piece), so nothing is written for it.
-  if (!spec.dh)
-    throw urdf::UrdfError(p.spec, 0,
-                          "generate does not take URDF files yet (the generated *_spec.hpp holds "
-                          "a DH table for the runtime's reference); analyze and plot do");
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   auto files = emit_robot_files(a);
   // Everything is rendered before anything is written; each file is renamed into place whole.

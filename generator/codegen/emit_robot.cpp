@@ -90,7 +90,10 @@ std::string runtime_adapter(const Analysis& a) {
   h += "  static constexpr int dof = " + r + "dof;\n";
   h += "  " + r + "Params p{};\n\n";
   h += "  // Joint types, for the solvers' sampling and angle wrapping (never their kinematics).\n";
-  h += "  static kinegen::runtime::DhTable table() { return " + r + "spec::table; }\n";
+  if (a.model.dh)
+    h += "  static kinegen::runtime::DhTable table() { return " + r + "spec::table; }\n";
+  else
+    h += "  static kinegen::runtime::ChainTable chain() { return " + r + "spec::chain; }\n";
   h += "  void forward(const double* q, double* T) const { " + r + "forward(q, p, T); }\n";
   h += "  void jacobian(const double* q, double* J) const { " + r + "jacobian(q, p, J); }\n";
   h += "  // (lo, hi) per joint, +-infinity where the spec gives none.\n";
@@ -121,15 +124,56 @@ std::string runtime_adapter(const Analysis& a) {
   return h + "};\n";
 }
 
-std::string emit_spec_header(const Analysis& a, const std::string& banner) {
-  const std::string& name = a.model.name;
-  std::string h = banner;
-  h += "#pragma once\n\n#include <kinegen/runtime/dh_table.hpp>\n#include <limits>\n#include "
-       "<string_view>\n#include <utility>\n#include <vector>\n\n#include \"" +
-       name + ".hpp\"\n\n";
-  h += "// The numeric DH table at the default parameters, for the runtime's independent "
-       "reference.\n";
-  h += "namespace kinegen::robots::" + name + "::spec {\n\n";
+double angle_value(const ArmModel& m, const AngleValue& v) {
+  switch (v.kind) {
+    case AngleValue::Kind::Param:
+      return v.sign * m.find_parameter(v.param)->value.to_double();
+    case AngleValue::Kind::Constant:
+      return v.sign * v.radians;
+    case AngleValue::Kind::PiMultiple:
+      // Rounded once from the exact value (k * M_PI would round twice).
+      return ex_to<numeric>(evalf(v.number * Pi)).to_double();
+    case AngleValue::Kind::Radians:
+      break;
+  }
+  return v.number.to_double();
+}
+
+double length_value(const ArmModel& m, const LengthValue& v) {
+  return v.param.empty() ? v.number.to_double()
+                         : v.sign * m.find_parameter(v.param)->value.to_double();
+}
+
+// An arm without a DH table (URDF) gives the reference its chain of elementary motions instead,
+// step for step as the model holds them, each constant the double nearest its exact value.
+std::string chain_reference(const Analysis& a) {
+  static const char* const kinds[] = {"Rx", "Ry", "Rz", "Tx", "Ty", "Tz"};
+  const ArmModel& m = a.model;
+  std::string h = "using kinegen::runtime::ChainStepKind;\nusing kinegen::runtime::JointType;\n\n";
+  h += "inline constexpr JointType joint_types[] = {";
+  for (size_t i = 0; i < m.joints.size(); ++i)
+    h += std::string(i ? ", " : "") +
+         (m.joints[i].type == JointType::Revolute ? "JointType::Revolute" : "JointType::Prismatic");
+  h += "};\n";
+  h += "inline constexpr kinegen::runtime::ChainStep steps[] = {\n";
+  h += "    // kind, value (rad or m), joint (-1: constant), scale: value + scale * q[joint]\n";
+  for (const ChainOp& op : m.ops) {
+    const double v = op.is_rotation() ? angle_value(m, op.angle) : length_value(m, op.length);
+    h += std::string("    {ChainStepKind::") + kinds[static_cast<int>(op.kind)] + ", " +
+         CodeBuilder::literal(v) + ", " + std::to_string(op.joint) + ", " +
+         CodeBuilder::literal(op.scale.to_double()) + "},\n";
+  }
+  h += "};\n";
+  h += "inline constexpr int link_end[] = {";
+  for (size_t i = 0; i < m.link_end.size(); ++i)
+    h += (i ? ", " : "") + std::to_string(m.link_end[i]);
+  h += "};  // frame i: the first link_end[i] steps\n";
+  h += "inline constexpr kinegen::runtime::ChainTable chain = "
+       "kinegen::runtime::make_chain(joint_types, steps, link_end);\n";
+  return h;
+}
+
+std::string dh_reference(const Analysis& a) {
   auto len = [&](const LengthValue& v) {
     double x = v.param.empty() ? v.number.to_double()
                                : v.sign * a.model.find_parameter(v.param)->value.to_double();
@@ -141,8 +185,7 @@ std::string emit_spec_header(const Analysis& a, const std::string& banner) {
                    : v.number.to_double() * (v.kind == AngleValue::Kind::PiMultiple ? M_PI : 1.0);
     return CodeBuilder::literal(x);
   };
-  h += "using kinegen::runtime::Convention;\nusing kinegen::runtime::JointType;\n\n";
-  if (!a.model.dh) throw std::logic_error("emit_spec_header: the arm was not described by DH");
+  std::string h = "using kinegen::runtime::Convention;\nusing kinegen::runtime::JointType;\n\n";
   const DhOrigin& dh = *a.model.dh;
   h += "inline constexpr kinegen::runtime::DhRow rows[] = {\n";
   h += "    // type, a, alpha, d, theta\n";
@@ -166,6 +209,28 @@ std::string emit_spec_header(const Analysis& a, const std::string& banner) {
   h += std::string("inline constexpr kinegen::runtime::DhTable table{") +
        (dh.convention == Convention::Standard ? "Convention::Standard" : "Convention::Modified") +
        ", " + std::to_string(a.model.dof()) + ", rows" + frames + "};\n";
+  return h;
+}
+
+std::string emit_spec_header(const Analysis& a, const std::string& banner) {
+  const std::string& name = a.model.name;
+  std::string h = banner;
+  h += std::string("#pragma once\n\n#include <kinegen/runtime/") +
+       (a.model.dh ? "dh_table.hpp" : "chain_table.hpp") +
+       ">\n#include <limits>\n#include "
+       "<string_view>\n#include <utility>\n#include <vector>\n\n#include \"" +
+       name + ".hpp\"\n\n";
+  if (a.model.dh)
+    h += "// The numeric DH table at the default parameters, for the runtime's independent "
+         "reference.\n";
+  else
+    h += "// The arm's chain of elementary motions, numerically, for the runtime's independent "
+         "reference.\n";
+  h += "namespace kinegen::robots::" + name + "::spec {\n\n";
+  if (a.model.dh)
+    h += dh_reference(a);
+  else
+    h += chain_reference(a);
   h += "inline constexpr int task_rows[] = {";
   for (size_t i = 0; i < a.model.task_rows.size(); ++i)
     h += (i ? ", " : "") + std::to_string(a.model.task_rows[i]);
@@ -193,11 +258,17 @@ std::map<std::string, std::string> emit_robot_files(Analysis& a) {
   std::snprintf(hash, sizeof hash, "%016llx",
                 static_cast<unsigned long long>(fnv1a(a.model.source_text)));
   const std::string file = std::filesystem::path(a.model.file).filename().string();
+  // A URDF file holds many chains: the command names the one generated, and how it was read.
+  std::string options;
+  if (const auto& c = a.model.imported) {
+    options = " --base " + c->base + " --tip " + c->tip + " --name " + a.model.name;
+    if (c->snap_tolerance != 1e-9) options += " --snap " + CodeBuilder::literal(c->snap_tolerance);
+  }
   const std::string banner = std::string("// generated by kinegen ") + kKinegenVersion + " from " +
                              file + " (fnv1a-64 " + hash +
                              ") -- generated, do not edit.\n"
                              "// Regenerate with: kinegen generate " +
-                             file + " -o <dir>\n\n";
+                             file + options + " -o <dir>\n\n";
   std::map<std::string, std::string> files;
   files["kinegen/robots/" + a.model.name + ".hpp"] = emit_main_header(a, banner);
   files["kinegen/robots/" + a.model.name + "_spec.hpp"] = emit_spec_header(a, banner);

@@ -95,7 +95,7 @@ class IkSolver {
         monitor_(std::move(robot)),
         dof_(dof_of(monitor_.robot())),
         limits_(joint_limits_of(monitor_.robot())),
-        restart_ranges_(sampling_ranges(monitor_.robot().table(), limits_)) {
+        restart_ranges_(sampling_ranges(reference_table_of(monitor_.robot()), limits_)) {
     if (options_.max_iterations < 1 || options_.max_restarts < 0 || !(options_.max_step > 0.0) ||
         !(options_.position_tolerance >= 0.0) || !(options_.orientation_tolerance >= 0.0) ||
         options_.stall_iterations < 1 || !(options_.damping_relaxation > 0.0) ||
@@ -125,7 +125,7 @@ class IkSolver {
     for (int attempt = 0; attempt <= options_.max_restarts; ++attempt) {
       if (attempt > 0) {
         const std::vector<double> r =
-            random_configuration(monitor_.robot().table(), rng, restart_ranges_);
+            random_configuration(reference_table_of(monitor_.robot()), rng, restart_ranges_);
         for (int i = 0; i < dof_; ++i) q(i) = r[static_cast<std::size_t>(i)];
         ++result.restarts;
       }
@@ -278,10 +278,10 @@ class IkSolver {
   void finish(const Eigen::Matrix4d& target, Attempt best, IkResult& result) const {
     project(best.q);
     // Free revolute joints are reported in [-pi, pi]: the same pose, and comparable across solves.
-    const DhTable table = monitor_.robot().table();
+    const auto table = reference_table_of(monitor_.robot());
     for (int i = 0; i < dof_; ++i) {
       const auto [lo, hi] = limits_[static_cast<std::size_t>(i)];
-      if (table.rows[i].type == JointType::Revolute && std::isinf(lo) && std::isinf(hi)) {
+      if (joint_type(table, i) == JointType::Revolute && std::isinf(lo) && std::isinf(hi)) {
         best.q(i) = std::remainder(best.q(i), 2.0 * std::numbers::pi);
       }
     }

@@ -1,4 +1,5 @@
-// The numeric reference kinematics, computed straight from a DH table. It is deliberately naive
+// The numeric reference kinematics, computed straight from a DH table or a chain of elementary
+// steps (chain_table.hpp). It is deliberately naive
 // (one 4x4 product per elementary motion, no simplification, no caching) because its only job is
 // to be obviously right: generated code is judged against it.
 //
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "kinegen/runtime/chain_table.hpp"
 #include "kinegen/runtime/dh_table.hpp"
 #include "kinegen/runtime/finite_difference.hpp"
 #include "kinegen/runtime/measures.hpp"
@@ -172,6 +174,132 @@ inline Eigen::MatrixXd finite_difference_angular_jacobian(const DhTable& table, 
                                                           double h) {
   return finite_difference_angular_jacobian([&table](const double* x) { return forward(table, x); },
                                             table.dof, q, h);
+}
+
+// --- The chain form: one 4x4 product per step, J from the axis of every step a joint drives. ---
+
+namespace detail {
+
+inline void check_chain(const ChainTable& chain) {
+  if (chain.dof < 0 || chain.num_steps < 0)
+    throw std::invalid_argument("ChainTable: negative size");
+  if (chain.dof > 0 && chain.joint_types == nullptr)
+    throw std::invalid_argument("ChainTable: joint_types is null");
+  if (chain.num_steps > 0 && chain.steps == nullptr)
+    throw std::invalid_argument("ChainTable: steps is null");
+  for (int k = 0; k < chain.num_steps; ++k) {
+    const ChainStep& s = chain.steps[k];
+    if (s.joint < -1 || s.joint >= chain.dof)
+      throw std::invalid_argument("ChainTable: step " + std::to_string(k) + " drives no joint");
+    const bool rotation =
+        s.kind == ChainStepKind::Rx || s.kind == ChainStepKind::Ry || s.kind == ChainStepKind::Rz;
+    if (s.joint >= 0 && rotation != (chain.joint_types[s.joint] == JointType::Revolute))
+      throw std::invalid_argument("ChainTable: step " + std::to_string(k) +
+                                  " moves its joint the other way (revolute: a rotation)");
+  }
+}
+
+inline Eigen::Matrix4d step_transform(const ChainStep& s, const double* q) {
+  const double v = s.value + (s.joint >= 0 ? s.scale * q[s.joint] : 0.0);
+  switch (s.kind) {
+    case ChainStepKind::Rx:
+      return rot_x(v);
+    case ChainStepKind::Ry:
+      return rot_y(v);
+    case ChainStepKind::Rz:
+      return rot_z(v);
+    case ChainStepKind::Tx:
+      return trans_x(v);
+    case ChainStepKind::Ty: {
+      Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+      t(1, 3) = v;
+      return t;
+    }
+    case ChainStepKind::Tz:
+      return trans_z(v);
+  }
+  throw std::invalid_argument("ChainTable: unknown step kind");
+}
+
+// The pose before each step, then the tool pose (num_steps + 1 matrices).
+inline std::vector<Eigen::Matrix4d> step_poses(const ChainTable& chain, const double* q) {
+  check_chain(chain);
+  std::vector<Eigen::Matrix4d> poses{Eigen::Matrix4d::Identity()};
+  poses.reserve(static_cast<std::size_t>(chain.num_steps) + 1);
+  for (int k = 0; k < chain.num_steps; ++k)
+    poses.push_back(poses.back() * step_transform(chain.steps[k], q));
+  return poses;
+}
+
+}  // namespace detail
+
+// Frame i (element i) for i = 1..dof: the link joint i moves, in the world frame.
+inline std::vector<Eigen::Matrix4d> frames(const ChainTable& chain, const double* q) {
+  if (chain.dof > 0 && chain.link_end == nullptr)
+    throw std::invalid_argument("ChainTable: no link_end, so no frames");
+  const std::vector<Eigen::Matrix4d> poses = detail::step_poses(chain, q);
+  std::vector<Eigen::Matrix4d> result;
+  for (int i = 0; i < chain.dof; ++i) {
+    if (chain.link_end[i] < 0 || chain.link_end[i] > chain.num_steps)
+      throw std::invalid_argument("ChainTable: link_end outside the steps");
+    result.push_back(poses[static_cast<std::size_t>(chain.link_end[i])]);
+  }
+  return result;
+}
+
+inline Eigen::Matrix4d forward(const ChainTable& chain, const double* q) {
+  return detail::step_poses(chain, q).back();
+}
+
+// 6 x dof geometric Jacobian in the world frame at the tool point, rows vx vy vz wx wy wz. A step
+// about (along) axis a of its frame through point o, driven by scale * q_j, adds
+// scale * [a x (p_e - o); a] (scale * [a; 0]) to column j: a rotation about a frame's own axis
+// leaves that axis in place, so the frame before the step serves.
+inline Eigen::MatrixXd jacobian(const ChainTable& chain, const double* q) {
+  const std::vector<Eigen::Matrix4d> poses = detail::step_poses(chain, q);
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, chain.dof);
+  const Eigen::Vector3d p_e = poses.back().block<3, 1>(0, 3);
+  for (int k = 0; k < chain.num_steps; ++k) {
+    const ChainStep& s = chain.steps[k];
+    if (s.joint < 0) continue;
+    const Eigen::Matrix4d& t = poses[static_cast<std::size_t>(k)];
+    const int axis = static_cast<int>(s.kind) % 3;
+    const Eigen::Vector3d a = t.block<3, 1>(0, axis);
+    const Eigen::Vector3d o = t.block<3, 1>(0, 3);
+    if (chain.joint_types[s.joint] == JointType::Revolute) {
+      j.block<3, 1>(0, s.joint) += s.scale * a.cross(p_e - o);
+      j.block<3, 1>(3, s.joint) += s.scale * a;
+    } else {
+      j.block<3, 1>(0, s.joint) += s.scale * a;
+    }
+  }
+  return j;
+}
+
+inline Eigen::MatrixXd task_jacobian(const ChainTable& chain, const double* q,
+                                     const std::vector<int>& rows) {
+  const Eigen::MatrixXd full = jacobian(chain, q);
+  Eigen::MatrixXd task(static_cast<Eigen::Index>(rows.size()), chain.dof);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k] < 0 || rows[k] > 5) {
+      throw std::out_of_range("task_jacobian: row index " + std::to_string(rows[k]) +
+                              " is not in 0..5");
+    }
+    task.row(static_cast<Eigen::Index>(k)) = full.row(rows[k]);
+  }
+  return task;
+}
+
+inline Eigen::MatrixXd finite_difference_linear_jacobian(const ChainTable& chain, const double* q,
+                                                         double h) {
+  return finite_difference_linear_jacobian([&chain](const double* x) { return forward(chain, x); },
+                                           chain.dof, q, h);
+}
+
+inline Eigen::MatrixXd finite_difference_angular_jacobian(const ChainTable& chain, const double* q,
+                                                          double h) {
+  return finite_difference_angular_jacobian([&chain](const double* x) { return forward(chain, x); },
+                                            chain.dof, q, h);
 }
 
 }  // namespace kinegen::runtime

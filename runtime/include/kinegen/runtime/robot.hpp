@@ -21,6 +21,8 @@
 //     scale of factor i
 //   };
 //
+// A robot without a DH table gives chain() (a kinegen::runtime::ChainTable, as a URDF arm's
+// generated spec does) in place of table().
 // The kinematics come from forward() and jacobian() only; table() is used for joint types (to
 // sample restarts and wrap revolute angles), never for kinematics, so it may be the spec table at
 // the default parameters even when forward() binds others.
@@ -38,6 +40,7 @@
 #include <utility>
 #include <vector>
 
+#include "kinegen/runtime/chain_table.hpp"
 #include "kinegen/runtime/dh_table.hpp"
 #include "kinegen/runtime/sampling.hpp"
 
@@ -52,9 +55,20 @@ using TaskJacobian =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxDof>;
 using Twist = Eigen::Matrix<double, 6, 1>;  // vx vy vz wx wy wz, base frame, tool origin
 
+// The reference table of a robot: a DH table (table()) or, for arms a DH table does not describe
+// as written (URDF arms), a chain of elementary steps (chain()); either gives the joint types.
 template <class R>
-concept KinematicRobot = requires(const R& r, const double* q, double* out) {
+concept HasDhTable = requires(const R& r) {
   { r.table() } -> std::convertible_to<DhTable>;
+};
+template <class R>
+concept HasChainTable = requires(const R& r) {
+  { r.chain() } -> std::convertible_to<ChainTable>;
+};
+
+template <class R>
+concept KinematicRobot = (HasDhTable<R> || HasChainTable<R>)&&requires(const R& r, const double* q,
+                                                                       double* out) {
   r.forward(q, out);
   r.jacobian(q, out);
 };
@@ -76,9 +90,19 @@ inline JointLimits spec_joint_limits(int dof, const bool* has_limits, const doub
   return out;
 }
 
+// table() where the robot has one, else chain().
+template <KinematicRobot R>
+auto reference_table_of(const R& robot) {
+  if constexpr (HasDhTable<R>) {
+    return DhTable(robot.table());
+  } else {
+    return ChainTable(robot.chain());
+  }
+}
+
 template <KinematicRobot R>
 int dof_of(const R& robot) {
-  const int n = DhTable(robot.table()).dof;
+  const int n = reference_table_of(robot).dof;
   if (n < 1 || n > kMaxDof) throw std::invalid_argument("robot: dof must be in 1..kMaxDof");
   return n;
 }
@@ -131,7 +155,10 @@ constexpr int num_singular_factors_of() {
 
 // Finite sampling ranges for restarts: the limits where they are finite, else the defaults of
 // random_configuration() clipped to whichever bound is finite.
-inline JointLimits sampling_ranges(const DhTable& table, const JointLimits& limits) {
+namespace detail {
+
+template <class Table>
+JointLimits sampling_ranges(const Table& table, const JointLimits& limits) {
   JointLimits ranges;
   for (int i = 0; i < table.dof; ++i) {
     const auto [lo, hi] = limits[static_cast<std::size_t>(i)];
@@ -139,7 +166,7 @@ inline JointLimits sampling_ranges(const DhTable& table, const JointLimits& limi
       ranges.emplace_back(lo, hi);
       continue;
     }
-    const bool revolute = table.rows[i].type == JointType::Revolute;
+    const bool revolute = joint_type(table, i) == JointType::Revolute;
     const double dlo = revolute ? -std::numbers::pi : 0.05;
     const double dhi = revolute ? std::numbers::pi : 0.5;
     double a = std::clamp(dlo, lo, hi), b = std::clamp(dhi, lo, hi);
@@ -153,6 +180,16 @@ inline JointLimits sampling_ranges(const DhTable& table, const JointLimits& limi
     ranges.emplace_back(a, b);
   }
   return ranges;
+}
+
+}  // namespace detail
+
+inline JointLimits sampling_ranges(const DhTable& table, const JointLimits& limits) {
+  return detail::sampling_ranges(table, limits);
+}
+
+inline JointLimits sampling_ranges(const ChainTable& chain, const JointLimits& limits) {
+  return detail::sampling_ranges(chain, limits);
 }
 
 // Rows `rows` of the column-major 6 x dof array j.

@@ -118,7 +118,7 @@ class SingularityMonitor {
           scales_[static_cast<std::size_t>(i)] = std::abs(robot_.singular_factor_scale(i));
         }
       } else {
-        const DhTable table = robot_.table();
+        const auto table = reference_table_of(robot_);
         const JointLimits ranges = sampling_ranges(table, joint_limits_of(robot_));
         std::mt19937_64 rng(seed);
         std::array<double, num_factors> f{};

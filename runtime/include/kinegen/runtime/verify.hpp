@@ -1,4 +1,5 @@
-// Checks a generated robot against the DH reference at random configurations.
+// Checks a generated robot against the reference (a DH table or a chain) at random
+// configurations.
 //
 // A generated header exposes templates taking Params, so the caller binds them in a small traits
 // struct; frames, det/task_rows and limits are optional and detected:
@@ -17,6 +18,9 @@
 //   };
 //   const auto report = kinegen::runtime::verify<Puma560>(1000, 42);
 //
+// A robot without a DH table (a URDF arm) gives `static kinegen::runtime::ChainTable chain()`
+// (r::spec::chain) in place of table().
+//
 // Tests without a traits type fill a RobotFunctions with std::function callables instead.
 //
 // The table must describe the same robot at the same parameter values the traits bind (for
@@ -29,11 +33,13 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
+#include "kinegen/runtime/chain_table.hpp"
 #include "kinegen/runtime/dh_table.hpp"
 #include "kinegen/runtime/eigen.hpp"
 #include "kinegen/runtime/reference.hpp"
@@ -79,6 +85,7 @@ inline std::ostream& operator<<(std::ostream& os, const VerifyReport& r) {
 // values, frames 16 * dof, jacobian 6 * dof. Empty optional members are skipped.
 struct RobotFunctions {
   DhTable table{};
+  std::optional<ChainTable> chain;  // where set, the reference (and table is unused)
   std::function<void(const double* q, double* t)> forward;
   std::function<void(const double* q, double* j)> jacobian;
   std::function<void(const double* q, double* t)> frames;  // optional
@@ -107,15 +114,13 @@ inline double hadamard_bound(const Eigen::MatrixXd& m) {
   return bound;
 }
 
-}  // namespace detail
-
-inline VerifyReport verify(const RobotFunctions& robot, int n_configs, std::uint64_t seed,
-                           double fd_step = kDefaultFdStep) {
+template <class Table>
+VerifyReport verify_against(const Table& table, const RobotFunctions& robot, int n_configs,
+                            std::uint64_t seed, double fd_step) {
   if (!robot.forward || !robot.jacobian) {
     throw std::invalid_argument("verify: forward and jacobian are required");
   }
   if (n_configs < 0) throw std::invalid_argument("verify: negative number of configurations");
-  const DhTable& table = robot.table;
   const int n = table.dof;
   if (robot.det && robot.task_rows.size() != static_cast<std::size_t>(n)) {
     throw std::invalid_argument("verify: det needs a square task (task_rows.size() == dof)");
@@ -162,10 +167,24 @@ inline VerifyReport verify(const RobotFunctions& robot, int n_configs, std::uint
   return report;
 }
 
+}  // namespace detail
+
+inline VerifyReport verify(const RobotFunctions& robot, int n_configs, std::uint64_t seed,
+                           double fd_step = kDefaultFdStep) {
+  if (robot.chain) return detail::verify_against(*robot.chain, robot, n_configs, seed, fd_step);
+  return detail::verify_against(robot.table, robot, n_configs, seed, fd_step);
+}
+
 // What a traits type must provide; see the example at the top of this file.
 template <class R>
-concept RobotTraits = requires(const double* q, double* out) {
-  { R::table() } -> std::convertible_to<DhTable>;
+concept RobotTraits = (
+                          requires {
+                            { R::table() } -> std::convertible_to<DhTable>;
+                          } ||
+                          requires {
+                            { R::chain() } -> std::convertible_to<ChainTable>;
+                          }) &&
+                      requires(const double* q, double* out) {
   R::forward(q, out);
   R::jacobian(q, out);
 };
@@ -173,7 +192,13 @@ concept RobotTraits = requires(const double* q, double* out) {
 template <RobotTraits Robot>
 VerifyReport verify(int n_configs, std::uint64_t seed, double fd_step = kDefaultFdStep) {
   RobotFunctions f;
-  f.table = Robot::table();
+  if constexpr (requires {
+                  { Robot::table() } -> std::convertible_to<DhTable>;
+                }) {
+    f.table = Robot::table();
+  } else {
+    f.chain = Robot::chain();
+  }
   f.forward = [](const double* q, double* t) { Robot::forward(q, t); };
   f.jacobian = [](const double* q, double* j) { Robot::jacobian(q, j); };
   if constexpr (requires(const double* q, double* out) { Robot::frames(q, out); }) {
