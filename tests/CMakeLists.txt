@@ -209,3 +209,5 @@ endif()
 kinegen_test(urdf_cli_test urdf_cli_test.cpp)
 target_link_libraries(urdf_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(urdf_cli_test kinegen)
+# The generated code of URDF arms (kinegen generate, kinegen_generate with BASE/TIP/SNAP).
+include(${CMAKE_CURRENT_SOURCE_DIR}/urdf_generated_tests.cmake)

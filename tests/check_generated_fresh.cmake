@@ -1,17 +1,49 @@
 # Regenerates every robot into WORK_DIR (twice, in separate processes) and compares byte for byte
-# with the committed generated/ and with each other.
+# with the committed generated/ and with each other: the YAML robots, and the URDF chains of
+# robots/urdf/chains.txt, whose DH conversions (robots/urdf/<robot>_dh.yaml) must be fresh too.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(GLOB specs ${SOURCE_DIR}/robots/*.yaml)
 list(SORT specs)
+file(STRINGS ${SOURCE_DIR}/robots/urdf/chains.txt chains REGEX "^[^#]")
 foreach(run a b)
+  file(MAKE_DIRECTORY ${WORK_DIR}/convert_${run})
   foreach(spec ${specs})
     execute_process(COMMAND ${KINEGEN} generate ${spec} -o ${WORK_DIR}/${run} --quiet RESULT_VARIABLE rc)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "kinegen generate ${spec} failed (${rc})")
     endif()
   endforeach()
+  foreach(line ${chains})
+    string(REGEX MATCHALL "[^ \t]+" fields "${line}")
+    list(GET fields 0 file)
+    list(GET fields 1 base)
+    list(GET fields 2 tip)
+    get_filename_component(name ${file} NAME_WE)
+    # From the source directory, as scripts/regenerate runs it: the conversion's header names the
+    # file by the path it was given.
+    execute_process(COMMAND ${KINEGEN} generate robots/urdf/${file} --base ${base} --tip ${tip}
+                            -o ${WORK_DIR}/${run} --quiet
+                    WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "kinegen generate robots/urdf/${file} failed (${rc})")
+    endif()
+    execute_process(COMMAND ${KINEGEN} convert robots/urdf/${file} --base ${base} --tip ${tip}
+                            --name ${name}_dh -o ${WORK_DIR}/convert_${run}/${name}_dh.yaml --quiet
+                    WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "kinegen convert robots/urdf/${file} failed (${rc})")
+    endif()
+    foreach(other ${WORK_DIR}/convert_a/${name}_dh.yaml ${SOURCE_DIR}/robots/urdf/${name}_dh.yaml)
+      execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/convert_${run}/${name}_dh.yaml
+                              ${other} RESULT_VARIABLE same)
+      if(NOT same EQUAL 0)
+        message(FATAL_ERROR "robots/urdf/${name}_dh.yaml differs from what kinegen convert makes "
+                            "now (or between two runs). Refresh with: scripts/regenerate")
+      endif()
+    endforeach()
+  endforeach()
 endforeach()
-file(GLOB_RECURSE fresh RELATIVE ${WORK_DIR}/a ${WORK_DIR}/a/*)
+file(GLOB_RECURSE fresh RELATIVE ${WORK_DIR}/a ${WORK_DIR}/a/*.hpp)
 file(GLOB_RECURSE committed RELATIVE ${SOURCE_DIR}/generated ${SOURCE_DIR}/generated/*.hpp)
 if(NOT "${fresh}" STREQUAL "${committed}")
   message(FATAL_ERROR "generated/ holds other files than the generator makes.\nfresh: ${fresh}\ncommitted: ${committed}\nRefresh with: scripts/regenerate")

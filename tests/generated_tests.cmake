@@ -15,7 +15,9 @@ target_compile_definitions(kinegen_test_spec_table PRIVATE KINEGEN_ROBOTS_DIR="$
 
 # generated_<robot>_test from generated_robot_test.cpp.in, for the headers of ROBOT under
 # INCLUDE_DIR made from SPEC; SQUARE says whether the task is square (det_jacobian exists).
-# HEADERS, if given, are the build-time outputs the test waits for.
+# HEADERS, if given, are the build-time outputs the test waits for. URDF: an arm generated from
+# the URDF file SPEC (chain BASE to TIP), checked against its chain reference and a KDL chain
+# built from urdfdom's reading of the file.
 # Under the sanitizers (the second stage of scripts/run-tests), one robot of each kind: prismatic,
 # redundant, fewer task rows, closed-form IK, base and tool, angle parameters, singular
 # everywhere. Each generated test costs about a minute to build there, and the Release stage
@@ -24,11 +26,18 @@ set(KINEGEN_SANITIZED_ROBOTS puma560 ur5 stanford iiwa7 scara seed_rrrrrp base_t
     random_angles_5 random_angles_8)
 
 function(kinegen_generated_robot_test ROBOT)
-  cmake_parse_arguments(KG "" "SQUARE;SPEC;INCLUDE_DIR" "HEADERS;LINK" ${ARGN})
+  cmake_parse_arguments(KG "URDF" "SQUARE;SPEC;INCLUDE_DIR;BASE;TIP" "HEADERS;LINK" ${ARGN})
   if(KINEGEN_SANITIZE AND NOT ROBOT IN_LIST KINEGEN_SANITIZED_ROBOTS)
     return()
   endif()
   set(KG_SPEC_FILE ${KG_SPEC})
+  if(KG_URDF)
+    set(KG_URDF 1)
+    set(KG_REFERENCE chain)
+  else()
+    set(KG_URDF 0)
+    set(KG_REFERENCE table)
+  endif()
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/generated_robot_test.cpp.in
                  ${CMAKE_CURRENT_BINARY_DIR}/generated_${ROBOT}_test.cpp @ONLY)
   set(test generated_${ROBOT}_test)
@@ -36,6 +45,9 @@ function(kinegen_generated_robot_test ROBOT)
   target_include_directories(${test} PRIVATE ${KG_INCLUDE_DIR})
   target_link_libraries(${test} PRIVATE kinegen::runtime kinegen_test_spec_table GTest::gtest_main
                                         ${orocos_kdl_LIBRARIES} ${KG_LINK})
+  if(KG_URDF)
+    target_link_libraries(${test} PRIVATE PkgConfig::URDFDOM)
+  endif()
   target_include_directories(${test} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_compile_options(${test} PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
   kinegen_use_test_pch(${test} PEDANTIC)
@@ -55,6 +67,11 @@ list(SORT kinegen_generated_headers)
 foreach(spec_header ${kinegen_generated_headers})
   get_filename_component(ROBOT ${spec_header} NAME_WE)
   string(REGEX REPLACE "_spec$" "" ROBOT ${ROBOT})
+  # URDF arms (robots/urdf/): see urdf_generated_tests.cmake.
+  file(STRINGS ${spec_header} chain_reference REGEX "ChainTable chain\\(\\)")
+  if(chain_reference)
+    continue()
+  endif()
   file(STRINGS ${PROJECT_SOURCE_DIR}/generated/kinegen/robots/${ROBOT}.hpp has_det REGEX "num_singular_factors =")
   if(has_det)
     set(square 1)
