@@ -220,6 +220,8 @@ endif()
 kinegen_test(urdf_cli_test urdf_cli_test.cpp)
 target_link_libraries(urdf_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(urdf_cli_test kinegen)
+# The generated code of URDF arms (kinegen generate, kinegen_generate with BASE/TIP/SNAP).
+include(${CMAKE_CURRENT_SOURCE_DIR}/urdf_generated_tests.cmake)
 
 # With one ctest per binary, the longest ones first (ctest starts the highest COST first, and a
 # fresh clone has no timings yet), so that none of them is left running alone at the end.
