@@ -69,6 +69,9 @@ function(kinegen_test name)
     KINEGEN_EXE="$<TARGET_FILE:kinegen>"
     KINEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   kinegen_use_test_pch(${name} CORE)
+  if(KINEGEN_SANITIZE)
+    target_compile_definitions(${name} PRIVATE KINEGEN_SANITIZED=1)
+  endif()
   kinegen_add_gtests(${name})
 endfunction()
 
@@ -185,9 +188,6 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   find_path(KINEGEN_QUADMATH_INCLUDE quadmath.h PATHS /usr/lib/gcc/x86_64-linux-gnu/*/include
             REQUIRED)
   target_include_directories(exact_angles_test SYSTEM PRIVATE ${KINEGEN_QUADMATH_INCLUDE})
-endif()
-if(KINEGEN_SANITIZE)
-  target_compile_definitions(exact_angles_test PRIVATE KINEGEN_SANITIZED=1)
 endif()
 
 # Singular samples and sets against the joint limits (issue 19 item 3).

@@ -23,7 +23,7 @@ target_compile_definitions(kinegen_test_spec_table PRIVATE KINEGEN_ROBOTS_DIR="$
 # everywhere. Each generated test costs about a minute to build there, and the Release stage
 # runs every robot's.
 set(KINEGEN_SANITIZED_ROBOTS puma560 ur5 stanford iiwa7 scara seed_rrrrrp base_tool angle_params
-    random_angles_5 random_angles_8)
+    random_angles_5)
 
 function(kinegen_generated_robot_test ROBOT)
   cmake_parse_arguments(KG "URDF" "SQUARE;SPEC;INCLUDE_DIR;BASE;TIP" "HEADERS;LINK" ${ARGN})
@@ -52,8 +52,9 @@ function(kinegen_generated_robot_test ROBOT)
   target_compile_options(${test} PRIVATE ${KINEGEN_WARNINGS} -Wpedantic)
   kinegen_use_test_pch(${test} PEDANTIC)
   kinegen_add_gtests(${test})
-  # The same code, every scalar type, under clang++ with -Wpedantic -Werror as well.
-  if(KINEGEN_CLANGXX)
+  # The same code, every scalar type, under clang++ with -Wpedantic -Werror as well; for the
+  # robots of the sanitizer stage, that stage's clang++ build of this test is the same check.
+  if(KINEGEN_CLANGXX AND NOT ROBOT IN_LIST KINEGEN_SANITIZED_ROBOTS)
     add_test(NAME generated_${ROBOT}_compiles_with_clang
       COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
               -I${KG_INCLUDE_DIR} -I${PROJECT_SOURCE_DIR}/runtime/include

@@ -73,6 +73,11 @@ TEST(TextLayout, WrappedExpressionKeepsEveryCharacter) {
 
 // One test: the analysis of this arm takes a while, and each test runs in a process of its own.
 TEST(OffsetArmReport, FitsInOneHundredColumnsWithLongFactorsNamedOnce) {
+#ifdef KINEGEN_SANITIZED
+  // The report's layout, which the unsanitized stage checks; the analysis it needs takes about
+  // 110 s under the sanitizers (14 s without), and the ExactAngles arms run that code there.
+  GTEST_SKIP() << "report layout: checked in the unsanitized build";
+#endif
   AnalysisOptions o;
   o.quiet = true;
   const Analysis a = analyze(parse_robot_spec_text(kOffset6R, "offset6r.yaml"), o);
