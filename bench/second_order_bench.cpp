@@ -28,6 +28,18 @@ std::vector<double> random_values(int n, unsigned seed) {
   return v;
 }
 
+// The same configurations and rates as KDL's input type.
+std::vector<KDL::JntArrayVel> kdl_inputs(int n, const std::vector<double>& qs,
+                                         const std::vector<double>& qds) {
+  std::vector<KDL::JntArrayVel> in;
+  for (unsigned c = 0; c < kConfigs; ++c) {
+    KDL::JntArrayVel v(n);
+    for (int j = 0; j < n; ++j) v.q(j) = qs[c * n + j], v.qdot(j) = qds[c * n + j];
+    in.push_back(v);
+  }
+  return in;
+}
+
 // One robot's benchmarks; a macro because a robot is a namespace.
 #define KINEGEN_SECOND_ORDER_BENCHMARKS(NS)                                                        \
   void register_##NS() {                                                                           \
@@ -73,12 +85,7 @@ std::vector<double> random_values(int n, unsigned seed) {
       const KDL::Chain chain = kinegen::runtime::kdl_chain(r::spec::table);                        \
       KDL::ChainJntToJacDotSolver solver(chain);                                                   \
       solver.setRepresentation(KDL::ChainJntToJacDotSolver::HYBRID);                               \
-      std::vector<KDL::JntArrayVel> in;                                                            \
-      for (unsigned c = 0; c < kConfigs; ++c) {                                                    \
-        KDL::JntArrayVel v(n);                                                                     \
-        for (int j = 0; j < n; ++j) v.q(j) = qs[c * n + j], v.qdot(j) = qds[c * n + j];            \
-        in.push_back(v);                                                                           \
-      }                                                                                            \
+      const std::vector<KDL::JntArrayVel> in = kdl_inputs(n, qs, qds);                             \
       KDL::Jacobian Jd(n);                                                                         \
       unsigned k = 0;                                                                              \
       for (auto _ : state) {                                                                       \
@@ -92,12 +99,7 @@ std::vector<double> random_values(int n, unsigned seed) {
           const KDL::Chain chain = kinegen::runtime::kdl_chain(r::spec::table);                    \
           KDL::ChainJntToJacDotSolver solver(chain);                                               \
           solver.setRepresentation(KDL::ChainJntToJacDotSolver::HYBRID);                           \
-          std::vector<KDL::JntArrayVel> in;                                                        \
-          for (unsigned c = 0; c < kConfigs; ++c) {                                                \
-            KDL::JntArrayVel v(n);                                                                 \
-            for (int j = 0; j < n; ++j) v.q(j) = qs[c * n + j], v.qdot(j) = qds[c * n + j];        \
-            in.push_back(v);                                                                       \
-          }                                                                                        \
+          const std::vector<KDL::JntArrayVel> in = kdl_inputs(n, qs, qds);                         \
           KDL::Twist a;                                                                            \
           unsigned k = 0;                                                                          \
           for (auto _ : state) {                                                                   \

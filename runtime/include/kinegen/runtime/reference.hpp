@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -145,37 +146,6 @@ inline Eigen::MatrixXd jacobian(const DhTable& table, const double* q) {
   return j;
 }
 
-// The rows of the geometric Jacobian a task controls (0..5 = vx vy vz wx wy wz), in the given
-// order; for a square task this is the matrix whose determinant det_jacobian() claims.
-inline Eigen::MatrixXd task_jacobian(const DhTable& table, const double* q,
-                                     const std::vector<int>& rows) {
-  const Eigen::MatrixXd full = jacobian(table, q);
-  Eigen::MatrixXd task(static_cast<Eigen::Index>(rows.size()), table.dof);
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (rows[k] < 0 || rows[k] > 5) {
-      throw std::out_of_range("task_jacobian: row index " + std::to_string(rows[k]) +
-                              " is not in 0..5");
-    }
-    task.row(static_cast<Eigen::Index>(k)) = full.row(rows[k]);
-  }
-  return task;
-}
-
-// 3 x dof central differences of the tool position: an independent check of jacobian()'s rows
-// 0..2, sharing nothing with it but forward().
-inline Eigen::MatrixXd finite_difference_linear_jacobian(const DhTable& table, const double* q,
-                                                         double h) {
-  return finite_difference_linear_jacobian([&table](const double* x) { return forward(table, x); },
-                                           table.dof, q, h);
-}
-
-// 3 x dof angular velocities from central differences of the tool rotation: checks rows 3..5.
-inline Eigen::MatrixXd finite_difference_angular_jacobian(const DhTable& table, const double* q,
-                                                          double h) {
-  return finite_difference_angular_jacobian([&table](const double* x) { return forward(table, x); },
-                                            table.dof, q, h);
-}
-
 // --- The chain form: one 4x4 product per step, J from the axis of every step a joint drives. ---
 
 namespace detail {
@@ -276,10 +246,17 @@ inline Eigen::MatrixXd jacobian(const ChainTable& chain, const double* q) {
   return j;
 }
 
-inline Eigen::MatrixXd task_jacobian(const ChainTable& chain, const double* q,
-                                     const std::vector<int>& rows) {
-  const Eigen::MatrixXd full = jacobian(chain, q);
-  Eigen::MatrixXd task(static_cast<Eigen::Index>(rows.size()), chain.dof);
+// --- Either form. ---
+
+template <class Table>
+concept ReferenceTable = std::same_as<Table, DhTable> || std::same_as<Table, ChainTable>;
+
+// The rows of the geometric Jacobian a task controls (0..5 = vx vy vz wx wy wz), in the given
+// order; for a square task this is the matrix whose determinant det_jacobian() claims.
+template <ReferenceTable Table>
+Eigen::MatrixXd task_jacobian(const Table& table, const double* q, const std::vector<int>& rows) {
+  const Eigen::MatrixXd full = jacobian(table, q);
+  Eigen::MatrixXd task(static_cast<Eigen::Index>(rows.size()), table.dof);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k] < 0 || rows[k] > 5) {
       throw std::out_of_range("task_jacobian: row index " + std::to_string(rows[k]) +
@@ -290,16 +267,19 @@ inline Eigen::MatrixXd task_jacobian(const ChainTable& chain, const double* q,
   return task;
 }
 
-inline Eigen::MatrixXd finite_difference_linear_jacobian(const ChainTable& chain, const double* q,
-                                                         double h) {
-  return finite_difference_linear_jacobian([&chain](const double* x) { return forward(chain, x); },
-                                           chain.dof, q, h);
+// 3 x dof central differences of the tool position: an independent check of jacobian()'s rows
+// 0..2, sharing nothing with it but forward().
+template <ReferenceTable Table>
+Eigen::MatrixXd finite_difference_linear_jacobian(const Table& table, const double* q, double h) {
+  return finite_difference_linear_jacobian([&table](const double* x) { return forward(table, x); },
+                                           table.dof, q, h);
 }
 
-inline Eigen::MatrixXd finite_difference_angular_jacobian(const ChainTable& chain, const double* q,
-                                                          double h) {
-  return finite_difference_angular_jacobian([&chain](const double* x) { return forward(chain, x); },
-                                            chain.dof, q, h);
+// 3 x dof angular velocities from central differences of the tool rotation: checks rows 3..5.
+template <ReferenceTable Table>
+Eigen::MatrixXd finite_difference_angular_jacobian(const Table& table, const double* q, double h) {
+  return finite_difference_angular_jacobian([&table](const double* x) { return forward(table, x); },
+                                            table.dof, q, h);
 }
 
 }  // namespace kinegen::runtime
