@@ -30,6 +30,8 @@ add_library(kinegen_core STATIC
   symbolic/numeric_jacobian.cpp
   symbolic/exact_rank.cpp
   symbolic/velocity.cpp
+  symbolic/derivative.cpp
+  symbolic/second_order.cpp
   symbolic/trig_equation.cpp
   symbolic/budget.cpp
   symbolic/budget_advice.cpp
@@ -60,6 +62,7 @@ add_library(kinegen_core STATIC
   codegen/functions/singular_factor_names.cpp
   codegen/functions/singular_factors.cpp
   codegen/functions/det_jacobian.cpp
+  codegen/functions/singular_gradients.cpp
   codegen/functions/factor_form.cpp
   codegen/functions/inverse.cpp
   cli/analysis_run.cpp

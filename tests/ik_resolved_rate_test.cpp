@@ -6,8 +6,14 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <kinegen/runtime/ik.hpp>
+#include <kinegen/runtime/manipulability.hpp>
+#include <kinegen/runtime/measures.hpp>
 #include <kinegen/runtime/resolved_rate.hpp>
+#include <limits>
+#include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "ik_robots.hpp"
@@ -21,10 +27,18 @@ struct Trace {
   bool done = false;
   int cycles = 0;
   double max_deviation = 0.0, min_speed_fraction = 1.0, max_ratio = 0.0;
-  std::vector<double> peak_rate;  // per joint
+  double min_sigma = std::numeric_limits<double>::infinity();  // of the task Jacobian, by SVD
+  std::vector<double> peak_rate;                               // per joint
   bool finite = true, within_limits = true;
   std::vector<double> q;
 };
+
+template <class R>
+rt::TaskJacobian task_jacobian_of(const std::vector<double>& q) {
+  double j[6 * rt::kMaxDof];
+  R{}.jacobian(q.data(), j);
+  return rt::select_rows(j, R::dof, R::task_rows());
+}
 
 template <class R>
 Trace run(std::vector<double> q, const Eigen::Matrix4d& target, const rt::ResolvedRateOptions& o,
@@ -36,6 +50,7 @@ Trace run(std::vector<double> q, const Eigen::Matrix4d& target, const rt::Resolv
   std::vector<double> qd(q.size());
   const rt::JointLimits lim = rt::joint_limits_of(R{});
   for (; t.cycles < max_cycles && !c.done(); ++t.cycles) {
+    t.min_sigma = std::min(t.min_sigma, rt::sigma_min(Eigen::MatrixXd(task_jacobian_of<R>(q))));
     const rt::ResolvedRateStep s = c.step(q.data(), qd.data());
     for (std::size_t i = 0; i < q.size(); ++i) {
       t.peak_rate[i] = std::max(t.peak_rate[i], std::abs(qd[i]));
@@ -121,6 +136,98 @@ TEST(ResolvedRate, NearTheWristSingularityItSlowsAndBoundsJointRates) {
   plain.max_joint_speed = 1e9;
   const Trace p = run<Ur5>(line.start, line.target, plain);
   EXPECT_GT(*std::max_element(p.peak_rate.begin(), p.peak_rate.end()), 20.0);
+}
+
+// sqrt(det(J J^T)) as the product of J's singular values: no determinant, no gradient formula.
+template <class R>
+double manipulability_by_svd(const std::vector<double>& q) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(task_jacobian_of<R>(q)));
+  return svd.singularValues().prod();
+}
+
+// The manipulability gradient (from jacobian() and jacobian_hessian()) against central
+// differences of the SVD's w; on a square arm also against the generated, factored
+// det_jacobian_gradient(): w = |det J|.
+TEST(Manipulability, GradientAgainstDifferencesAndTheFactoredDetGradient) {
+  std::mt19937_64 rng(43);
+  double e_iiwa = 0, e_ur5_fd = 0, e_ur5_det = 0;
+  auto fd = [](auto robot, std::vector<double> q, int j) {
+    using R = decltype(robot);
+    const double h = 1e-6;
+    q[j] += h;
+    const double p = manipulability_by_svd<R>(q);
+    q[j] -= 2 * h;
+    return (p - manipulability_by_svd<R>(q)) / (2 * h);
+  };
+  for (int k = 0; k < 200; ++k) {
+    const std::vector<double> qi = rt::random_configuration(Iiwa7::table(), rng, Iiwa7::limits());
+    double g[7];
+    const double w = rt::manipulability_gradient(Iiwa7{}, qi.data(), g);
+    EXPECT_NEAR(w, manipulability_by_svd<Iiwa7>(qi), 1e-12);
+    for (int j = 0; j < 7; ++j) e_iiwa = std::max(e_iiwa, std::abs(g[j] - fd(Iiwa7{}, qi, j)));
+
+    const std::vector<double> qu = rt::random_configuration(Ur5::table(), rng);
+    double gu[6], gd[6];
+    rt::manipulability_gradient(Ur5{}, qu.data(), gu);
+    namespace u = kinegen::robots::ur5;
+    u::det_jacobian_gradient(qu.data(), u::Params{}, gd);
+    const double sign = u::det_jacobian(qu.data(), u::Params{}) < 0 ? -1 : 1;
+    for (int j = 0; j < 6; ++j) {
+      e_ur5_fd = std::max(e_ur5_fd, std::abs(gu[j] - fd(Ur5{}, qu, j)));
+      e_ur5_det = std::max(e_ur5_det, std::abs(gu[j] - sign * gd[j]) / (1 + std::abs(gd[j])));
+    }
+  }
+  std::printf(
+      "manipulability gradient, worst: iiwa7 vs FD %.2g, ur5 vs FD %.2g, ur5 vs det %.2g "
+      "(relative)\n",
+      e_iiwa, e_ur5_fd, e_ur5_det);
+  EXPECT_LE(e_iiwa, 1e-8);
+  EXPECT_LE(e_ur5_fd, 1e-8);
+  EXPECT_LE(e_ur5_det, 1e-10);  // w through J J^T: its condition squared
+}
+
+// The redundant-arm demo: a line of iiwa7's tool whose plain resolved-rate path passes near the
+// rank-5 set {q2 = 0 and q3 = pi/2} that `kinegen analyze` reports (axes 1 and 3 in line, and
+// axis 4 then in their plane). Same line, same gains, with the null-space term climbing the
+// manipulability: the elbow turns out of the way while the tool stays on the line.
+// (Its other rank drop, q4 = 0 with the arm stretched out, no null-space motion can avoid: the
+// shoulder-to-wrist distance, and with it q4, is fixed by the tool pose.)
+TEST(ResolvedRate, NullSpaceTermKeepsIiwaAwayFromRankLoss) {
+  const std::vector<double> start{1.133, 0.223, 1.717, 0.922, -1.036, 1.100, -1.063};
+  const std::vector<double> end{1.152, -0.223, 1.425, 1.639, -1.024, 0.511, -0.296};
+  constexpr double threshold = 0.02;  // sigma_min of J, in its mixed units (m/rad and 1/rad rows)
+  rt::ResolvedRateOptions o;
+  const Trace plain = run<Iiwa7>(start, fk<Iiwa7>(end), o);
+  rt::ResolvedRateOptions climbing = o;
+  climbing.manipulability_gain = 100.0;
+  const Trace steered = run<Iiwa7>(start, fk<Iiwa7>(end), climbing);
+  std::printf(
+      "iiwa7 line: min sigma %.4g without the null-space term, %.4g with it; line deviation "
+      "%.2g, %.2g m\n",
+      plain.min_sigma, steered.min_sigma, plain.max_deviation, steered.max_deviation);
+  ASSERT_TRUE(plain.done && steered.done);
+  EXPECT_TRUE(plain.finite && steered.finite && steered.within_limits);
+  EXPECT_LT(plain.min_sigma, threshold);
+  EXPECT_GT(steered.min_sigma, threshold);
+  EXPECT_LT(steered.max_deviation, 1e-3);  // the null-space motion does not take the tool off it
+  EXPECT_LT(steered.max_deviation, 2 * plain.max_deviation + 1e-4);
+}
+
+// A robot with forward() and jacobian() only.
+struct Iiwa7WithoutHessian {
+  static rt::DhTable table() { return Iiwa7::table(); }
+  static void forward(const double* q, double* t) { Iiwa7{}.forward(q, t); }
+  static void jacobian(const double* q, double* j) { Iiwa7{}.jacobian(q, j); }
+};
+
+TEST(ResolvedRate, NullSpaceTermNeedsTheHessianAndAPositiveGain) {
+  rt::ResolvedRateOptions o;
+  o.manipulability_gain = -1.0;
+  EXPECT_THROW(rt::ResolvedRateController<Iiwa7>(Iiwa7{}, o), std::invalid_argument);
+  o.manipulability_gain = 1.0;
+  EXPECT_THROW(rt::ResolvedRateController<Iiwa7WithoutHessian>(Iiwa7WithoutHessian{}, o),
+               std::invalid_argument);
+  EXPECT_NO_THROW(rt::ResolvedRateController<Iiwa7>(Iiwa7{}, o));
 }
 
 TEST(ResolvedRate, PerJointSpeedLimitsHold) {

@@ -144,6 +144,126 @@ TEST(SingularityMonitor, UsesTheRobotsOwnScalesWhenItHasThem) {
   for (int i = 0; i < ScaledUr5::num_singular_factors; ++i) EXPECT_EQ(m.scale(i), i + 1.0);
 }
 
+// Central differences of singular_factors(): the independent gradient the tests below use.
+template <class R>
+std::vector<double> differenced_gradient(const std::vector<double>& q, int factor) {
+  const double h = 1e-6;
+  std::vector<double> g(q.size());
+  double fp[R::num_singular_factors], fm[R::num_singular_factors];
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    std::vector<double> a = q, b = q;
+    a[j] += h;
+    b[j] -= h;
+    R{}.singular_factors(a.data(), fp);
+    R{}.singular_factors(b.data(), fm);
+    g[j] = (fp[factor] - fm[factor]) / (2 * h);
+  }
+  return g;
+}
+
+template <class R>
+double factor_value(const std::vector<double>& q, int factor) {
+  double f[R::num_singular_factors];
+  R{}.singular_factors(q.data(), f);
+  return f[factor];
+}
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+// The point of {f = 0} nearest to q (locally), by projecting q onto the tangent plane of the set
+// at the current estimate until it stops moving: at the fixed point f = 0 and q - x is along
+// grad f. Differenced gradients only, nothing of the monitor's.
+template <class R>
+std::vector<double> nearest_on_set(const std::vector<double>& q, int factor) {
+  std::vector<double> x = q;
+  for (int it = 0; it < 100; ++it) {
+    const std::vector<double> g = differenced_gradient<R>(x, factor);
+    std::vector<double> d(q.size());
+    for (std::size_t j = 0; j < q.size(); ++j) d[j] = q[j] - x[j];
+    const double a = (factor_value<R>(x, factor) + dot(g, d)) / dot(g, g);
+    double moved = 0;
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      const double next = q[j] - a * g[j];
+      moved = std::max(moved, std::abs(next - x[j]));
+      x[j] = next;
+    }
+    if (moved < 1e-15) break;
+  }
+  return x;
+}
+
+// The first-order distance |f| / |grad f| against the true joint-space distance to the set: from
+// a point on the set, step h along a random direction; the ratio of reported to true distance
+// tends to 1 as h shrinks (its error is O(h)).
+template <class R>
+void expect_first_order_distance_converges() {
+  const rt::SingularityMonitor<R> monitor;
+  std::mt19937_64 rng(23);
+  const rt::JointLimits ranges = rt::sampling_ranges(R::table(), R::limits());
+  std::normal_distribution<double> normal;
+  int checked = 0;
+  for (int trial = 0; trial < 1000 && checked < 20; ++trial) {
+    const int i = static_cast<int>(rng() % R::num_singular_factors);
+    const std::vector<double> start = rt::random_configuration(R::table(), rng, ranges);
+    if (dot(differenced_gradient<R>(start, i), differenced_gradient<R>(start, i)) == 0) continue;
+    const std::vector<double> on = nearest_on_set<R>(start, i);
+    std::vector<double> n = differenced_gradient<R>(on, i), dir(on.size());
+    if (!(std::abs(factor_value<R>(on, i)) < 1e-12) || dot(n, n) < 1e-6) continue;
+    for (double& x : dir) x = normal(rng);
+    const double nn = std::sqrt(dot(n, n)), dn = std::sqrt(dot(dir, dir));
+    if (std::abs(dot(dir, n)) / (nn * dn) < 0.3) continue;  // nearly along the set
+    double previous = 1;
+    for (double h : {1e-2, 1e-3, 1e-4}) {
+      std::vector<double> q = on;
+      for (std::size_t j = 0; j < q.size(); ++j) q[j] += h * dir[j] / dn;
+      const std::vector<double> foot = nearest_on_set<R>(q, i);
+      std::vector<double> d(q.size());
+      for (std::size_t j = 0; j < q.size(); ++j) d[j] = q[j] - foot[j];
+      const double truth = std::sqrt(dot(d, d));
+      double reported[R::num_singular_factors];
+      monitor.first_order_distances(q.data(), reported);
+      const double error = std::abs(reported[i] / truth - 1);
+      EXPECT_LE(error, 30 * h) << R::name << " factor " << R::singular_factor_name(i) << " h " << h;
+      if (h < 1e-2) {
+        EXPECT_LE(error, previous * 0.3 + 1e-7) << "does not shrink with h";
+      }
+      previous = error;
+    }
+    const rt::SingularityReading reading = monitor.nearest(on.data());
+    EXPECT_LE(reading.first_order_distance, 1e-10);
+    ++checked;
+  }
+  EXPECT_GE(checked, 20) << R::name;
+}
+
+TEST(SingularityMonitor, FirstOrderDistanceTendsToTheTrueJointSpaceDistance) {
+  expect_first_order_distance_converges<Ur5>();
+  expect_first_order_distance_converges<Puma560>();
+  expect_first_order_distance_converges<Stanford>();
+  expect_first_order_distance_converges<Scara>();
+  expect_first_order_distance_converges<Planar3r>();
+}
+
+TEST(SingularityMonitor, NearestFirstOrderFactorIsTheSmallestDistance) {
+  const rt::SingularityMonitor<Ur5> monitor;
+  std::mt19937_64 rng(29);
+  for (int k = 0; k < 200; ++k) {
+    const std::vector<double> q = rt::random_configuration(Ur5::table(), rng);
+    double d[Ur5::num_singular_factors];
+    monitor.first_order_distances(q.data(), d);
+    const rt::SingularityReading r = monitor.nearest(q.data());
+    ASSERT_GE(r.first_order_factor, 0);
+    for (double x : d) EXPECT_LE(r.first_order_distance, x);
+    EXPECT_EQ(r.first_order_distance, d[r.first_order_factor]);
+    // UR5's parameter factors (a2, a3) cannot vanish: infinitely far.
+    EXPECT_TRUE(std::isinf(d[0]) && std::isinf(d[1]));
+  }
+}
+
 TEST(DampedLeastSquares, DampingRampsFromTheThreshold) {
   const rt::DampingOptions o{0.05, 0.1};
   EXPECT_EQ(rt::damping_squared(0.05, o), 0.0);

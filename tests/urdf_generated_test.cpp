@@ -1,13 +1,14 @@
-// The generated code of URDF arms (issue 13): FK, frames and J of every generated header listed in
-// urdf_generated_cases.hpp (robots/urdf, the chains of ../shared/urdf/chains.json, 40 random
-// URDFs with mimic joints) against two implementations that share no code with the generator: a
-// KDL chain built from urdfdom's reading of the same file (support/urdf_kdl.hpp), and the
-// runtime's chain reference (reference.hpp) read from the generated *_spec.hpp.
+// The generated code of URDF arms (issue 13): FK, frames, J and J-dot of every generated header
+// listed in urdf_generated_cases.hpp (robots/urdf, the chains of ../shared/urdf/chains.json, 40
+// random URDFs with mimic joints) against two implementations that share no code with the
+// generator: a KDL chain built from urdfdom's reading of the same file (support/urdf_kdl.hpp), and
+// the runtime's chain reference (reference.hpp) read from the generated *_spec.hpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <kinegen/runtime/ik.hpp>
 #include <kinegen/runtime/reference.hpp>
@@ -35,6 +36,8 @@ struct UrdfCase {
   void (*forward)(const double* q, double* t);
   void (*jacobian)(const double* q, double* j);
   void (*frames)(const double* q, double* f);
+  void (*jacobian_dot)(const double* q, const double* qd, double* jd);
+  void (*jacobian_dot_qd)(const double* q, const double* qd, double* a);
   rt::JointLimits limits;
 };
 
@@ -49,6 +52,12 @@ struct UrdfCase {
         },                                                                                      \
         [](const double* q, double* f) {                                                        \
           kinegen::robots::NS::frames(q, kinegen::robots::NS::Params{}, f);                     \
+        },                                                                                      \
+        [](const double* q, const double* qd, double* jd) {                                     \
+          kinegen::robots::NS::jacobian_dot(q, qd, kinegen::robots::NS::Params{}, jd);          \
+        },                                                                                      \
+        [](const double* q, const double* qd, double* a) {                                      \
+          kinegen::robots::NS::jacobian_dot_qd(q, qd, kinegen::robots::NS::Params{}, a);        \
         },                                                                                      \
         kinegen::robots::NS::spec::Robot::limits() \
   }
@@ -76,6 +85,7 @@ struct Errors {
   double kdl = 0;            // generated FK and J against KDL
   double reference_kdl = 0;  // the chain reference's own FK and J against KDL
   double reference_fd = 0;   // the reference's J against central differences of its FK
+  double kdl_jdot = 0;       // generated J-dot and J-dot * qd against KDL's J-dot solver
 };
 
 Errors errors_of(const UrdfCase& c, int configurations, unsigned seed) {
@@ -112,6 +122,17 @@ Errors errors_of(const UrdfCase& c, int configurations, unsigned seed) {
       for (int col = 0; col < c.dof; ++col) j_kdl(r, col) = jk[r][col];
     keep(e.kdl, std::max(max_abs(t, t_kdl), max_abs(j, j_kdl)));
     keep(e.reference_kdl, std::max(max_abs(t_ref, t_kdl), max_abs(j_ref, j_kdl)));
+    std::vector<double> qd(static_cast<size_t>(c.dof));
+    for (double& x : qd) x = std::uniform_real_distribution<double>(-1, 1)(rng);
+    Eigen::MatrixXd jd(6, c.dof);
+    Eigen::Matrix<double, 6, 1> a;
+    c.jacobian_dot(q.data(), qd.data(), jd.data());
+    c.jacobian_dot_qd(q.data(), qd.data(), a.data());
+    const auto [jd_kdl, a_kdl] = kdl.jacobian_dot(q, qd);
+    for (int r = 0; r < 6; ++r)
+      for (int col = 0; col < c.dof; ++col) keep(e.kdl_jdot, std::abs(jd(r, col) - jd_kdl[r][col]));
+    for (int r = 0; r < 3; ++r)
+      keep(e.kdl_jdot, std::max(std::abs(a(r) - a_kdl.vel(r)), std::abs(a(3 + r) - a_kdl.rot(r))));
     if (k < 10) {
       keep(e.reference_fd, max_abs(j_ref.topRows(3),
                                    rt::finite_difference_linear_jacobian(c.chain, q.data(), 1e-6)));
@@ -140,13 +161,18 @@ void check_group(const std::string& group, int expected, int configurations) {
     EXPECT_LE(e.kdl, c.kdl_tolerance);
     EXPECT_LE(e.reference_kdl, c.kdl_tolerance);
     EXPECT_LE(e.reference_fd, 1e-7);
+    EXPECT_LE(e.kdl_jdot, c.kdl_tolerance);
     worst.reference = std::max(worst.reference, e.reference);
+    worst.kdl_jdot = std::max(worst.kdl_jdot, e.kdl_jdot);
     worst.kdl = std::max(worst.kdl, e.kdl);
     worst.reference_fd = std::max(worst.reference_fd, e.reference_fd);
   }
   ::testing::Test::RecordProperty("max_reference_error", sci(worst.reference));
   ::testing::Test::RecordProperty("max_kdl_error", sci(worst.kdl));
   ::testing::Test::RecordProperty("max_reference_fd_error", sci(worst.reference_fd));
+  ::testing::Test::RecordProperty("max_kdl_jacobian_dot_error", sci(worst.kdl_jdot));
+  std::printf("%s: worst J-dot difference from KDL %s\n", group.c_str(),
+              sci(worst.kdl_jdot).c_str());
 }
 
 TEST(UrdfGenerated, TeamArmsMatchKdlAndTheChainReference) { check_group("robots", 2, 2000); }

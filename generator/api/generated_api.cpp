@@ -58,6 +58,10 @@ constexpr std::array kFunctions{
              When::SquareTask, false, ""},
     Function{"singular_factor_class", "inline constexpr const char* singular_factor_class(int i)",
              "", When::SquareTask, false, ""},
+    Function{"singular_factor_power", "inline constexpr int singular_factor_power(int i)",
+             "// The power of each factor in det J: det_jacobian() is a sign (+1 or -1) times the\n"
+             "// product of singular_factors()[i] ^ singular_factor_power(i).\n",
+             When::SquareTask, false, ""},
     Function{"singular_factors", "void singular_factors(const S* q, const Params& p, S* f)",
              "// Values f (num_singular_factors of them) of the factors of det J at joint values "
              "q,\n"
@@ -68,6 +72,22 @@ constexpr std::array kFunctions{
              "q,\n"
              "// evaluated from its factored form.\n",
              When::SquareTask, true, "dof"},
+    Function{
+        "singular_factor_gradients",
+        "void singular_factor_gradients(const S* q, const Params& p, S* grad_f)",
+        "// Gradient of each factor of singular_factors() with respect to the joint values q:\n"
+        "// grad_f (num_singular_factors x dof; factor i's partial derivatives at grad_f[dof "
+        "* i],\n"
+        "// per radian or metre), from the exact symbolic derivatives. |f_i| / |grad f_i| "
+        "is\n"
+        "// the first-order joint-space distance to singularity i.\n",
+        When::SquareTask, true, "dof, num_singular_factors * dof"},
+    Function{"det_jacobian_gradient",
+             "void det_jacobian_gradient(const S* q, const Params& p, S* grad_det)",
+             "// Gradient of det_jacobian() with respect to q: grad_det (dof values), by the "
+             "product rule\n"
+             "// on the factors (right where a factor vanishes).\n",
+             When::SquareTask, true, "dof, dof"},
     // The documentation names the arm's method, so the emitter writes it.
     Function{"inverse", "int inverse(const S* T, const Params& p, S* q)", "", When::ClosedFormIk,
              true, "", "<kinegen/runtime/ik_closed_form.hpp>"},

@@ -123,6 +123,8 @@ std::optional<AnalyzeArgs> parse_analyze_args(const std::vector<std::string>& ar
   app.add_option("--format", p.format, "text (default), markdown, latex or json")->type_name("F");
   app.add_flag("--frames", p.frames, "also the link frames");
   app.add_flag("--velocities", p.velocities, "also the velocity kinematics");
+  app.add_flag("--second-order", p.second_order,
+               "also J-dot, dJ/dt (text and markdown; its size where too long to print)");
   app.add_flag("-q,--quiet", p.quiet, "no progress on stderr");
   app.add_option("-o,--output", p.output, "write the report to FILE (default: stdout)")
       ->type_name("FILE");

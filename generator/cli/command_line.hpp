@@ -14,7 +14,7 @@ namespace kinegen::cli {
 struct AnalyzeArgs {
   ImportArgs import;
   std::string spec, output, format = "text", plots_dir;
-  bool quiet = false, frames = false, timings = false, velocities = false;
+  bool quiet = false, frames = false, timings = false, velocities = false, second_order = false;
   Limits limits;
 };
 

@@ -43,7 +43,7 @@ int analyze(const std::vector<std::string>& args) {
     throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
   ArmModel spec = read_model(p.spec, p.import);
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
-  std::string out = render_report(a, f, {p.frames, p.velocities});
+  std::string out = render_report(a, f, {p.frames, p.velocities, p.second_order});
   if (!p.plots_dir.empty()) write_analysis_plots(a, p.plots_dir);
   if (p.output.empty())
     std::fwrite(out.data(), 1, out.size(), stdout);

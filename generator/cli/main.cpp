@@ -21,6 +21,7 @@ const char* kUsage =
     "  kinegen analyze SPEC [--format text|markdown|latex|json] [--frames] [--velocities] "
     "[--quiet]\n"
     "                  [-o FILE] [--plots DIR] [--timings] [--max-seconds S] [--max-terms N]\n"
+    "                  [--second-order]\n"
     "  kinegen generate SPEC -o DIR [--quiet] [--max-seconds S] [--max-terms N]\n"
     "  kinegen plot SPEC --x Q --y Q [--fix q1=0,q2=-90deg] [--measure M] [--style S] -o FILE.svg\n"
     "  kinegen convert URDF [-o FILE.yaml] [--convention standard|modified] [--quiet]\n"

@@ -96,6 +96,8 @@ std::string runtime_adapter(const Analysis& a) {
     h += "  static kinegen::runtime::ChainTable chain() { return " + r + "spec::chain; }\n";
   h += "  void forward(const double* q, double* T) const { " + r + "forward(q, p, T); }\n";
   h += "  void jacobian(const double* q, double* J) const { " + r + "jacobian(q, p, J); }\n";
+  h += "  void jacobian_hessian(const double* q, double* dJdq) const { " + r +
+       "jacobian_hessian(q, p, dJdq); }\n";
   h += "  // (lo, hi) per joint, +-infinity where the spec gives none.\n";
   h += "  static std::vector<std::pair<double, double>> limits() {\n";
   const bool all_limited = std::all_of(a.model.joints.begin(), a.model.joints.end(),
@@ -120,6 +122,8 @@ std::string runtime_adapter(const Analysis& a) {
          "singular_factors(q, p, f); }\n";
     h += "  static std::string_view singular_factor_name(int i) { return " + r +
          "singular_factor_name(i); }\n";
+    h += "  void singular_factor_gradients(const double* q, double* grad_f) const { " + r +
+         "singular_factor_gradients(q, p, grad_f); }\n";
   }
   return h + "};\n";
 }

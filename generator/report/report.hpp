@@ -11,8 +11,9 @@ namespace kinegen {
 enum class ReportFormat { Text, Markdown, Latex, Json };
 
 struct ReportOptions {
-  bool all_frames = false;  // every T_0^i, not only T_0^n
-  bool velocities = false;  // omega_i and v_i per link by velocity propagation
+  bool all_frames = false;    // every T_0^i, not only T_0^n
+  bool velocities = false;    // omega_i and v_i per link by velocity propagation
+  bool second_order = false;  // J-dot (text and Markdown)
 };
 
 std::string render_report(const Analysis& a, ReportFormat f, const ReportOptions& o = {});

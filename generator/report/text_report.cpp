@@ -8,6 +8,7 @@
 #include "report/text_layout.hpp"
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
+#include "symbolic/second_order.hpp"
 #include "symbolic/velocity.hpp"
 
 namespace kinegen::report_detail {
@@ -77,6 +78,31 @@ void imported_chain(TextPage& o, const ImportedChain& c, bool md) {
            s.written + " is near " + s.exact + "; --snap " + s.snap_option + " would snap it");
 }
 
+// J-dot entry by entry, or only its size where printing it would bury the rest of the report.
+void second_order_section(const Analysis& a, TextPage& o) {
+  constexpr size_t kMaxPrintedTerms = 1500;
+  o.heading("Second order: J-dot = dJ/dt (base frame, tool origin; qi' = dqi/dt)");
+  const SymMatrix Jd = base_jacobian_dot(*a.ring, a.chain);
+  const size_t terms = term_count(Jd);
+  size_t largest = 0;
+  for (const auto& row : Jd)
+    for (const auto& e : row) largest = std::max(largest, term_count(e));
+  const int n = a.model.dof();
+  o.line("6 x " + std::to_string(n) + ", linear in the rates: " + std::to_string(terms) +
+         " terms in normal form, at most " + std::to_string(largest) +
+         " in one entry (equals the sum over k of dJ/dqk * qk', checked exactly by the tests; "
+         "generated as jacobian_dot(), jacobian_dot_qd() and jacobian_hessian())");
+  if (terms > kMaxPrintedTerms) {
+    o.line("not printed: more than " + std::to_string(kMaxPrintedTerms) + " terms");
+    return;
+  }
+  static const char* rows[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < 6; ++r)
+      o.code(std::string("Jdot[") + rows[r] + "," + std::to_string(c + 1) +
+             "] = " + entry(a, Jd[r][c]));
+}
+
 }  // namespace
 
 std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
@@ -133,6 +159,7 @@ std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
     for (int r = 0; r < 6; ++r)
       o.code(std::string("J[") + rows[r] + "," + std::to_string(c + 1) +
              "] = " + entry(a, a.jacobian[r][c]));
+  if (opt.second_order) second_order_section(a, o);
 
   if (!a.square) {
     o.heading("Determinant");

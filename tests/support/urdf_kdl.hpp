@@ -8,11 +8,14 @@
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/frames.hpp>
+#include <kdl/jntarrayvel.hpp>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kinegen::test {
@@ -105,6 +108,27 @@ struct KdlArm {
       for (int r = 0; r < 6; ++r)
         out[r][drive[i].joint] += drive[i].multiplier * J(r, static_cast<unsigned>(i));
     return out;
+  }
+
+  // J-dot at q moving at qd (KDL's ChainJntToJacDotSolver, hybrid: as jacobian()), 6 x dof, and
+  // J-dot * qd from KDL's own twist form. A mimic coordinate moves at multiplier * qd.
+  std::pair<std::vector<std::vector<double>>, KDL::Twist> jacobian_dot(
+      const std::vector<double>& q, const std::vector<double>& qd) const {
+    KDL::ChainJntToJacDotSolver solver(chain);
+    solver.setRepresentation(KDL::ChainJntToJacDotSolver::HYBRID);
+    KDL::JntArrayVel v(static_cast<unsigned>(drive.size()));
+    v.q = kdl_q(q);
+    for (size_t i = 0; i < drive.size(); ++i)
+      v.qdot(static_cast<unsigned>(i)) = drive[i].multiplier * qd[drive[i].joint];
+    KDL::Jacobian Jd(static_cast<unsigned>(drive.size()));
+    KDL::Twist t;
+    if (solver.JntToJacDot(v, Jd) < 0 || solver.JntToJacDot(v, t) < 0)
+      throw std::runtime_error("KDL's J-dot solver failed");
+    std::vector<std::vector<double>> out(6, std::vector<double>(dof, 0.0));
+    for (size_t i = 0; i < drive.size(); ++i)
+      for (int r = 0; r < 6; ++r)
+        out[r][drive[i].joint] += drive[i].multiplier * Jd(r, static_cast<unsigned>(i));
+    return {out, t};
   }
 };
 

@@ -44,6 +44,7 @@ struct Robot {
   static kinegen::runtime::DhTable table() { return kinegen::robots::iiwa7::spec::table; }
   void forward(const double* q, double* T) const { kinegen::robots::iiwa7::forward(q, p, T); }
   void jacobian(const double* q, double* J) const { kinegen::robots::iiwa7::jacobian(q, p, J); }
+  void jacobian_hessian(const double* q, double* dJdq) const { kinegen::robots::iiwa7::jacobian_hessian(q, p, dJdq); }
   // (lo, hi) per joint, +-infinity where the spec gives none.
   static std::vector<std::pair<double, double>> limits() {
     return {{-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-2.96705972839036, 2.96705972839036}, {-2.0943951023931953, 2.0943951023931953}, {-3.0543261909900767, 3.0543261909900767}};

@@ -61,6 +61,7 @@ struct Robot {
   static kinegen::runtime::ChainTable chain() { return kinegen::robots::panda_arm::spec::chain; }
   void forward(const double* q, double* T) const { kinegen::robots::panda_arm::forward(q, p, T); }
   void jacobian(const double* q, double* J) const { kinegen::robots::panda_arm::jacobian(q, p, J); }
+  void jacobian_hessian(const double* q, double* dJdq) const { kinegen::robots::panda_arm::jacobian_hessian(q, p, dJdq); }
   // (lo, hi) per joint, +-infinity where the spec gives none.
   static std::vector<std::pair<double, double>> limits() {
     return {{-2.8973, 2.8973}, {-1.7628, 1.7628}, {-2.8973, 2.8973}, {-3.0718, -0.0698}, {-2.8973, 2.8973}, {-0.0175, 3.7525}, {-2.8973, 2.8973}};

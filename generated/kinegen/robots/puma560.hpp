@@ -2039,6 +2039,12 @@ inline constexpr const char* singular_factor_class(int i) {
   constexpr const char* names[] = {"parameter", "elbow", "wrist", "shoulder"};
   return i >= 0 && i < 4 ? names[i] : "";
 }
+// The power of each factor in det J: det_jacobian() is a sign (+1 or -1) times the
+// product of singular_factors()[i] ^ singular_factor_power(i).
+inline constexpr int singular_factor_power(int i) {
+  constexpr int powers[] = {1, 1, 1, 1};
+  return i >= 0 && i < 4 ? powers[i] : 0;
+}
 
 // Values f (num_singular_factors of them) of the factors of det J at joint values q,
 // in the order of singular_factor_name (none where det J vanishes identically).
@@ -2108,6 +2114,139 @@ S det_jacobian(const S* q, const Params& p) {
 template <class S>
 S det_jacobian(std::span<const S, dof> q, const Params& p) {
   return det_jacobian(q.data(), p);
+}
+
+// Gradient of each factor of singular_factors() with respect to the joint values q:
+// grad_f (num_singular_factors x dof; factor i's partial derivatives at grad_f[dof * i],
+// per radian or metre), from the exact symbolic derivatives. |f_i| / |grad f_i| is
+// the first-order joint-space distance to singularity i.
+template <class S>
+void singular_factor_gradients(const S* q, const Params& p, S* grad_f) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (5)
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S c5 = cos(q[4]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (18)
+  const S t0 = c3 * p.a3;
+  const S t1 = p.d4 * s3;
+  const S t2 = t0 - t1;
+  const S t3 = c2 * p.d4;
+  const S t4 = c3 * t3;
+  const S t5 = c2 * p.a3;
+  const S t6 = s3 * t5;
+  const S t7 = t4 + t6;
+  const S t8 = p.a2 * s2;
+  const S t9 = t7 + t8;
+  const S t10 = p.a3 * s2;
+  const S t11 = c3 * t10;
+  const S t12 = t11 + t9;
+  const S t13 = p.d4 * s2;
+  const S t14 = s3 * t13;
+  const S t15 = t14 - t12;
+  const S t16 = t11 + t7;
+  const S t17 = t14 - t16;
+  // outputs (24)
+  grad_f[0] = kg_zero;
+  grad_f[1] = kg_zero;
+  grad_f[2] = kg_zero;
+  grad_f[3] = kg_zero;
+  grad_f[4] = kg_zero;
+  grad_f[5] = kg_zero;
+  grad_f[6] = kg_zero;
+  grad_f[7] = kg_zero;
+  grad_f[8] = t2;
+  grad_f[9] = kg_zero;
+  grad_f[10] = kg_zero;
+  grad_f[11] = kg_zero;
+  grad_f[12] = kg_zero;
+  grad_f[13] = kg_zero;
+  grad_f[14] = kg_zero;
+  grad_f[15] = kg_zero;
+  grad_f[16] = c5;
+  grad_f[17] = kg_zero;
+  grad_f[18] = kg_zero;
+  grad_f[19] = t15;
+  grad_f[20] = t17;
+  grad_f[21] = kg_zero;
+  grad_f[22] = kg_zero;
+  grad_f[23] = kg_zero;
+}
+template <class S>
+void singular_factor_gradients(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors * dof> grad_f) {
+  singular_factor_gradients(q.data(), p, grad_f.data());
+}
+
+// Gradient of det_jacobian() with respect to q: grad_det (dof values), by the product rule
+// on the factors (right where a factor vanishes).
+template <class S>
+void det_jacobian_gradient(const S* q, const Params& p, S* grad_det) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (8)
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S c5 = cos(q[4]);
+  const S s5 = sin(q[4]);
+  const S c23 = c2 * c3 - s2 * s3;
+  const S s23 = s2 * c3 + c2 * s3;
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (36)
+  const S t0 = c3 * p.d4;
+  const S t1 = p.a3 * s3;
+  const S t2 = t0 + t1;
+  const S t3 = c2 * p.a2;
+  const S t4 = c23 * p.a3;
+  const S t5 = t3 + t4;
+  const S t6 = p.d4 * s23;
+  const S t7 = t5 - t6;
+  const S t8 = p.a2 * t2;
+  const S t9 = s5 * t8;
+  const S t11 = s5 * t7;
+  const S t14 = p.a2 * t11;
+  const S t15 = c3 * p.a3;
+  const S t16 = p.d4 * s3;
+  const S t17 = t15 - t16;
+  const S t18 = t14 * t17;
+  const S t19 = t7 * t8;
+  const S t20 = c5 * t19;
+  const S t21 = c2 * p.d4;
+  const S t22 = c3 * t21;
+  const S t23 = c2 * p.a3;
+  const S t24 = s3 * t23;
+  const S t25 = t22 + t24;
+  const S t26 = p.a2 * s2;
+  const S t27 = t25 + t26;
+  const S t28 = p.a3 * s2;
+  const S t29 = c3 * t28;
+  const S t30 = t27 + t29;
+  const S t31 = p.d4 * s2;
+  const S t32 = s3 * t31;
+  const S t33 = t32 - t30;
+  const S t34 = t25 + t29;
+  const S t35 = t32 - t34;
+  const S t36 = t33 * t9;
+  const S t37 = t35 * t9;
+  const S t38 = t18 + t37;
+  // outputs (6)
+  grad_det[0] = kg_zero;
+  grad_det[1] = t36;
+  grad_det[2] = t38;
+  grad_det[3] = kg_zero;
+  grad_det[4] = t20;
+  grad_det[5] = kg_zero;
+}
+template <class S>
+void det_jacobian_gradient(std::span<const S, dof> q, const Params& p, std::span<S, dof> grad_det) {
+  det_jacobian_gradient(q.data(), p, grad_det.data());
 }
 
 

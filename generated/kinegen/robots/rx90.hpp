@@ -1888,6 +1888,12 @@ inline constexpr const char* singular_factor_class(int i) {
   constexpr const char* names[] = {"parameter", "parameter", "elbow", "wrist", "shoulder"};
   return i >= 0 && i < 5 ? names[i] : "";
 }
+// The power of each factor in det J: det_jacobian() is a sign (+1 or -1) times the
+// product of singular_factors()[i] ^ singular_factor_power(i).
+inline constexpr int singular_factor_power(int i) {
+  constexpr int powers[] = {1, 1, 1, 1, 1};
+  return i >= 0 && i < 5 ? powers[i] : 0;
+}
 
 // Values f (num_singular_factors of them) of the factors of det J at joint values q,
 // in the order of singular_factor_name (none where det J vanishes identically).
@@ -1953,6 +1959,121 @@ S det_jacobian(const S* q, const Params& p) {
 template <class S>
 S det_jacobian(std::span<const S, dof> q, const Params& p) {
   return det_jacobian(q.data(), p);
+}
+
+// Gradient of each factor of singular_factors() with respect to the joint values q:
+// grad_f (num_singular_factors x dof; factor i's partial derivatives at grad_f[dof * i],
+// per radian or metre), from the exact symbolic derivatives. |f_i| / |grad f_i| is
+// the first-order joint-space distance to singularity i.
+template <class S>
+void singular_factor_gradients(const S* q, const Params& p, S* grad_f) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (5)
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S c5 = cos(q[4]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (8)
+  const S t0 = c2 * p.RL4;
+  const S t1 = c3 * t0;
+  const S t2 = p.D3 * s2;
+  const S t3 = t1 - t2;
+  const S t4 = p.RL4 * s2;
+  const S t5 = s3 * t4;
+  const S t6 = t3 - t5;
+  const S t7 = t1 - t5;
+  // outputs (30)
+  grad_f[0] = kg_zero;
+  grad_f[1] = kg_zero;
+  grad_f[2] = kg_zero;
+  grad_f[3] = kg_zero;
+  grad_f[4] = kg_zero;
+  grad_f[5] = kg_zero;
+  grad_f[6] = kg_zero;
+  grad_f[7] = kg_zero;
+  grad_f[8] = kg_zero;
+  grad_f[9] = kg_zero;
+  grad_f[10] = kg_zero;
+  grad_f[11] = kg_zero;
+  grad_f[12] = kg_zero;
+  grad_f[13] = kg_zero;
+  grad_f[14] = -s3;
+  grad_f[15] = kg_zero;
+  grad_f[16] = kg_zero;
+  grad_f[17] = kg_zero;
+  grad_f[18] = kg_zero;
+  grad_f[19] = kg_zero;
+  grad_f[20] = kg_zero;
+  grad_f[21] = kg_zero;
+  grad_f[22] = c5;
+  grad_f[23] = kg_zero;
+  grad_f[24] = kg_zero;
+  grad_f[25] = t6;
+  grad_f[26] = t7;
+  grad_f[27] = kg_zero;
+  grad_f[28] = kg_zero;
+  grad_f[29] = kg_zero;
+}
+template <class S>
+void singular_factor_gradients(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors * dof> grad_f) {
+  singular_factor_gradients(q.data(), p, grad_f.data());
+}
+
+// Gradient of det_jacobian() with respect to q: grad_det (dof values), by the product rule
+// on the factors (right where a factor vanishes).
+template <class S>
+void det_jacobian_gradient(const S* q, const Params& p, S* grad_det) {
+  using std::cos;
+  using std::sin;
+  // sines and cosines (6)
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S c5 = cos(q[4]);
+  const S s5 = sin(q[4]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (24)
+  const S t0 = c2 * p.D3;
+  const S t1 = c2 * p.RL4;
+  const S t2 = s3 * t1;
+  const S t3 = t0 + t2;
+  const S t4 = p.RL4 * s2;
+  const S t5 = c3 * t4;
+  const S t6 = t3 + t5;
+  const double t7 = p.D3 * p.RL4;
+  const S t8 = c3 * t7;
+  const S t9 = s5 * t8;
+  const S t11 = s5 * t6;
+  const S t16 = t11 * t7;
+  const S t17 = s3 * t16;
+  const S t18 = t6 * t8;
+  const S t19 = c5 * t18;
+  const S t20 = c3 * t1;
+  const S t21 = p.D3 * s2;
+  const S t22 = t20 - t21;
+  const S t23 = s3 * t4;
+  const S t24 = t22 - t23;
+  const S t25 = t20 - t23;
+  const S t26 = t24 * t9;
+  const S t27 = t25 * t9;
+  const S t28 = t27 - t17;
+  // outputs (6)
+  grad_det[0] = kg_zero;
+  grad_det[1] = t26;
+  grad_det[2] = t28;
+  grad_det[3] = kg_zero;
+  grad_det[4] = t19;
+  grad_det[5] = kg_zero;
+}
+template <class S>
+void det_jacobian_gradient(std::span<const S, dof> q, const Params& p, std::span<S, dof> grad_det) {
+  det_jacobian_gradient(q.data(), p, grad_det.data());
 }
 
 

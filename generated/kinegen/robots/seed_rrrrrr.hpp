@@ -1951,6 +1951,12 @@ inline constexpr const char* singular_factor_class(int i) {
   (void)i;
   return "";
 }
+// The power of each factor in det J: det_jacobian() is a sign (+1 or -1) times the
+// product of singular_factors()[i] ^ singular_factor_power(i).
+inline constexpr int singular_factor_power(int i) {
+  (void)i;
+  return 0;
+}
 
 // Values f (num_singular_factors of them) of the factors of det J at joint values q,
 // in the order of singular_factor_name (none where det J vanishes identically).
@@ -1983,6 +1989,46 @@ S det_jacobian(const S* q, const Params& p) {
 template <class S>
 S det_jacobian(std::span<const S, dof> q, const Params& p) {
   return det_jacobian(q.data(), p);
+}
+
+// Gradient of each factor of singular_factors() with respect to the joint values q:
+// grad_f (num_singular_factors x dof; factor i's partial derivatives at grad_f[dof * i],
+// per radian or metre), from the exact symbolic derivatives. |f_i| / |grad f_i| is
+// the first-order joint-space distance to singularity i.
+template <class S>
+void singular_factor_gradients(const S* q, const Params& p, S* grad_f) {
+  using std::cos;
+  using std::sin;
+  (void)p;
+  (void)q;
+  // outputs (1)
+  (void)grad_f;
+}
+template <class S>
+void singular_factor_gradients(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors * dof> grad_f) {
+  singular_factor_gradients(q.data(), p, grad_f.data());
+}
+
+// Gradient of det_jacobian() with respect to q: grad_det (dof values), by the product rule
+// on the factors (right where a factor vanishes).
+template <class S>
+void det_jacobian_gradient(const S* q, const Params& p, S* grad_det) {
+  using std::cos;
+  using std::sin;
+  (void)p;
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // outputs (6)
+  grad_det[0] = kg_zero;
+  grad_det[1] = kg_zero;
+  grad_det[2] = kg_zero;
+  grad_det[3] = kg_zero;
+  grad_det[4] = kg_zero;
+  grad_det[5] = kg_zero;
+}
+template <class S>
+void det_jacobian_gradient(std::span<const S, dof> q, const Params& p, std::span<S, dof> grad_det) {
+  det_jacobian_gradient(q.data(), p, grad_det.data());
 }
 
 }  // namespace kinegen::robots::seed_rrrrrr

@@ -2563,6 +2563,12 @@ inline constexpr const char* singular_factor_class(int i) {
   constexpr const char* names[] = {"constant", "elbow", "wrist", "shoulder"};
   return i >= 0 && i < 4 ? names[i] : "";
 }
+// The power of each factor in det J: det_jacobian() is a sign (+1 or -1) times the
+// product of singular_factors()[i] ^ singular_factor_power(i).
+inline constexpr int singular_factor_power(int i) {
+  constexpr int powers[] = {1, 1, 1, 1};
+  return i >= 0 && i < 4 ? powers[i] : 0;
+}
 
 // Values f (num_singular_factors of them) of the factors of det J at joint values q,
 // in the order of singular_factor_name (none where det J vanishes identically).
@@ -2634,6 +2640,162 @@ S det_jacobian(const S* q, const Params& p) {
 template <class S>
 S det_jacobian(std::span<const S, dof> q, const Params& p) {
   return det_jacobian(q.data(), p);
+}
+
+// Gradient of each factor of singular_factors() with respect to the joint values q:
+// grad_f (num_singular_factors x dof; factor i's partial derivatives at grad_f[dof * i],
+// per radian or metre), from the exact symbolic derivatives. |f_i| / |grad f_i| is
+// the first-order joint-space distance to singularity i.
+template <class S>
+void singular_factor_gradients(const S* q, const Params& p, S* grad_f) {
+  using std::cos;
+  using std::sin;
+  (void)p;
+  // sines and cosines (7)
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S c4 = cos(q[3]);
+  const S s4 = sin(q[3]);
+  const S c5 = cos(q[4]);
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (27)
+  const S t0 = 1893.0 * c2;
+  const S t1 = c3 * t0;
+  const S t2 = c4 * t1;
+  const S t3 = 7845.0 * c2;
+  const S t4 = s3 * t3;
+  const S t5 = t2 + t4;
+  const S t6 = s3 * t0;
+  const S t7 = s4 * t6;
+  const S t8 = t7 - t5;
+  const S t9 = 8500.0 * s2;
+  const S t10 = t8 - t9;
+  const S t11 = 7845.0 * s2;
+  const S t12 = c3 * t11;
+  const S t13 = t10 - t12;
+  const S t14 = 1893.0 * s2;
+  const S t15 = c3 * t14;
+  const S t16 = s4 * t15;
+  const S t17 = t13 + t16;
+  const S t18 = s3 * t14;
+  const S t19 = c4 * t18;
+  const S t20 = t17 + t19;
+  const S t21 = t8 - t12;
+  const S t22 = t16 + t21;
+  const S t23 = t19 + t22;
+  const S t24 = t7 - t2;
+  const S t25 = t16 + t24;
+  const S t26 = t19 + t25;
+  // outputs (24)
+  grad_f[0] = kg_zero;
+  grad_f[1] = kg_zero;
+  grad_f[2] = kg_zero;
+  grad_f[3] = kg_zero;
+  grad_f[4] = kg_zero;
+  grad_f[5] = kg_zero;
+  grad_f[6] = kg_zero;
+  grad_f[7] = kg_zero;
+  grad_f[8] = c3;
+  grad_f[9] = kg_zero;
+  grad_f[10] = kg_zero;
+  grad_f[11] = kg_zero;
+  grad_f[12] = kg_zero;
+  grad_f[13] = kg_zero;
+  grad_f[14] = kg_zero;
+  grad_f[15] = kg_zero;
+  grad_f[16] = c5;
+  grad_f[17] = kg_zero;
+  grad_f[18] = kg_zero;
+  grad_f[19] = t20;
+  grad_f[20] = t23;
+  grad_f[21] = t26;
+  grad_f[22] = kg_zero;
+  grad_f[23] = kg_zero;
+}
+template <class S>
+void singular_factor_gradients(std::span<const S, dof> q, const Params& p, std::span<S, num_singular_factors * dof> grad_f) {
+  singular_factor_gradients(q.data(), p, grad_f.data());
+}
+
+// Gradient of det_jacobian() with respect to q: grad_det (dof values), by the product rule
+// on the factors (right where a factor vanishes).
+template <class S>
+void det_jacobian_gradient(const S* q, const Params& p, S* grad_det) {
+  using std::cos;
+  using std::sin;
+  (void)p;
+  // sines and cosines (11)
+  const S c2 = cos(q[1]);
+  const S s2 = sin(q[1]);
+  const S c3 = cos(q[2]);
+  const S s3 = sin(q[2]);
+  const S c4 = cos(q[3]);
+  const S s4 = sin(q[3]);
+  const S c5 = cos(q[4]);
+  const S s5 = sin(q[4]);
+  const S c23 = c2 * c3 - s2 * s3;
+  const S s23 = s2 * c3 + c2 * s3;
+  const S s234 = s23 * c4 + c23 * s4;
+  // constants (1)
+  const S kg_zero = q[0] * 0.0 + 0.0;
+  // intermediate terms (43)
+  const S t0 = 8500.0 * c2;
+  const S t1 = 7845.0 * c23;
+  const S t2 = t0 + t1;
+  const S t3 = 1893.0 * s234;
+  const S t4 = t2 - t3;
+  const S t5 = 8.3353125e-06 * s3;
+  const S t6 = s5 * t5;
+  const S t8 = s5 * t4;
+  const S t11 = 8.3353125e-06 * t8;
+  const S t12 = c3 * t11;
+  const S t13 = t4 * t5;
+  const S t14 = c5 * t13;
+  const S t15 = 1893.0 * c2;
+  const S t16 = c3 * t15;
+  const S t17 = c4 * t16;
+  const S t18 = 7845.0 * c2;
+  const S t19 = s3 * t18;
+  const S t20 = t17 + t19;
+  const S t21 = s3 * t15;
+  const S t22 = s4 * t21;
+  const S t23 = t22 - t20;
+  const S t24 = 8500.0 * s2;
+  const S t25 = t23 - t24;
+  const S t26 = 7845.0 * s2;
+  const S t27 = c3 * t26;
+  const S t28 = t25 - t27;
+  const S t29 = 1893.0 * s2;
+  const S t30 = c3 * t29;
+  const S t31 = s4 * t30;
+  const S t32 = t28 + t31;
+  const S t33 = s3 * t29;
+  const S t34 = c4 * t33;
+  const S t35 = t32 + t34;
+  const S t36 = t23 - t27;
+  const S t37 = t31 + t36;
+  const S t38 = t34 + t37;
+  const S t39 = t22 - t17;
+  const S t40 = t31 + t39;
+  const S t41 = t34 + t40;
+  const S t42 = t35 * t6;
+  const S t43 = t38 * t6;
+  const S t44 = t12 + t43;
+  const S t45 = t41 * t6;
+  // outputs (6)
+  grad_det[0] = kg_zero;
+  grad_det[1] = -t42;
+  grad_det[2] = -t44;
+  grad_det[3] = -t45;
+  grad_det[4] = -t14;
+  grad_det[5] = kg_zero;
+}
+template <class S>
+void det_jacobian_gradient(std::span<const S, dof> q, const Params& p, std::span<S, dof> grad_det) {
+  det_jacobian_gradient(q.data(), p, grad_det.data());
 }
 
 

@@ -56,6 +56,7 @@ struct Robot {
   static kinegen::runtime::ChainTable chain() { return kinegen::robots::ur5_arm::spec::chain; }
   void forward(const double* q, double* T) const { kinegen::robots::ur5_arm::forward(q, p, T); }
   void jacobian(const double* q, double* J) const { kinegen::robots::ur5_arm::jacobian(q, p, J); }
+  void jacobian_hessian(const double* q, double* dJdq) const { kinegen::robots::ur5_arm::jacobian_hessian(q, p, dJdq); }
   // (lo, hi) per joint, +-infinity where the spec gives none.
   static std::vector<std::pair<double, double>> limits() {
     return {{-6.283185307179586, 6.283185307179586}, {-6.283185307179586, 6.283185307179586}, {-3.141592653589793, 3.141592653589793}, {-6.283185307179586, 6.283185307179586}, {-6.283185307179586, 6.283185307179586}, {-6.283185307179586, 6.283185307179586}};
@@ -64,6 +65,7 @@ struct Robot {
   static constexpr int num_singular_factors = kinegen::robots::ur5_arm::num_singular_factors;
   void singular_factors(const double* q, double* f) const { kinegen::robots::ur5_arm::singular_factors(q, p, f); }
   static std::string_view singular_factor_name(int i) { return kinegen::robots::ur5_arm::singular_factor_name(i); }
+  void singular_factor_gradients(const double* q, double* grad_f) const { kinegen::robots::ur5_arm::singular_factor_gradients(q, p, grad_f); }
 };
 
 }  // namespace kinegen::robots::ur5_arm::spec

@@ -43,6 +43,7 @@ struct Robot {
   static kinegen::runtime::DhTable table() { return kinegen::robots::ur5::spec::table; }
   void forward(const double* q, double* T) const { kinegen::robots::ur5::forward(q, p, T); }
   void jacobian(const double* q, double* J) const { kinegen::robots::ur5::jacobian(q, p, J); }
+  void jacobian_hessian(const double* q, double* dJdq) const { kinegen::robots::ur5::jacobian_hessian(q, p, dJdq); }
   // (lo, hi) per joint, +-infinity where the spec gives none.
   static std::vector<std::pair<double, double>> limits() {
     constexpr double inf = std::numeric_limits<double>::infinity();
@@ -52,6 +53,7 @@ struct Robot {
   static constexpr int num_singular_factors = kinegen::robots::ur5::num_singular_factors;
   void singular_factors(const double* q, double* f) const { kinegen::robots::ur5::singular_factors(q, p, f); }
   static std::string_view singular_factor_name(int i) { return kinegen::robots::ur5::singular_factor_name(i); }
+  void singular_factor_gradients(const double* q, double* grad_f) const { kinegen::robots::ur5::singular_factor_gradients(q, p, grad_f); }
 };
 
 }  // namespace kinegen::robots::ur5::spec

@@ -19,8 +19,11 @@ std::string emitted_function(const Analysis& a, const api::Function& f) {
       {"jacobian_hessian", emitters::jacobian_hessian},
       {"singular_factor_name", emitters::singular_factor_name},
       {"singular_factor_class", emitters::singular_factor_class},
+      {"singular_factor_power", emitters::singular_factor_power},
       {"singular_factors", emitters::singular_factors},
       {"det_jacobian", emitters::det_jacobian},
+      {"singular_factor_gradients", emitters::singular_factor_gradients},
+      {"det_jacobian_gradient", emitters::det_jacobian_gradient},
       {"inverse", emitters::inverse},
   };
   const auto it = table.find(f.name);

@@ -19,8 +19,11 @@ std::string jacobian_dot_qd(const Analysis& a, const api::Function& f);
 std::string jacobian_hessian(const Analysis& a, const api::Function& f);
 std::string singular_factor_name(const Analysis& a, const api::Function& f);
 std::string singular_factor_class(const Analysis& a, const api::Function& f);
+std::string singular_factor_power(const Analysis& a, const api::Function& f);
 std::string singular_factors(const Analysis& a, const api::Function& f);
 std::string det_jacobian(const Analysis& a, const api::Function& f);
+std::string singular_factor_gradients(const Analysis& a, const api::Function& f);
+std::string det_jacobian_gradient(const Analysis& a, const api::Function& f);
 std::string inverse(const Analysis& a, const api::Function& f);
 
 }  // namespace kinegen::emitters

@@ -1,4 +1,4 @@
-// singular_factor_name() and singular_factor_class(): the factors of det J as `kinegen analyze`
+// singular_factor_name(), _class() and _power(): the factors of det J as `kinegen analyze`
 // prints them, as functions (the seed arms have none, and a zero-length array is not C++).
 #include "codegen/code_builder.hpp"
 #include "codegen/functions/functions.hpp"
@@ -12,13 +12,22 @@ int factor_count(const Analysis& a) {
   return a.identically_singular ? 0 : static_cast<int>(a.factorization.factors.size());
 }
 
-std::string string_switch(const api::Function& f, const std::vector<std::string>& v) {
+// A lookup of literals: `type array[] = {...}; return array[i]`, `none` outside.
+std::string literal_switch(const api::Function& f, const std::string& type,
+                           const std::string& array, const std::vector<std::string>& literals,
+                           const std::string& none) {
   std::string out = std::string(f.signature) + " {\n";
-  if (v.empty()) return out + "  (void)i;\n  return \"\";\n}\n";
-  out += "  constexpr const char* names[] = {";
-  for (size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + CodeBuilder::quote(v[k]);
-  return out + "};\n  return i >= 0 && i < " + std::to_string(v.size()) +
-         " ? names[i] : \"\";\n}\n";
+  if (literals.empty()) return out + "  (void)i;\n  return " + none + ";\n}\n";
+  out += "  constexpr " + type + " " + array + "[] = {";
+  for (size_t k = 0; k < literals.size(); ++k) out += (k ? ", " : "") + literals[k];
+  return out + "};\n  return i >= 0 && i < " + std::to_string(literals.size()) + " ? " + array +
+         "[i] : " + none + ";\n}\n";
+}
+
+std::string string_switch(const api::Function& f, const std::vector<std::string>& v) {
+  std::vector<std::string> quoted;
+  for (const auto& s : v) quoted.push_back(CodeBuilder::quote(s));
+  return literal_switch(f, "const char*", "names", quoted, "\"\"");
 }
 
 }  // namespace
@@ -38,7 +47,15 @@ std::string singular_factor_class(const Analysis& a, const api::Function& f) {
   std::vector<std::string> classes;
   if (!a.identically_singular)
     for (const auto& c : a.conditions) classes.push_back(to_string(c.cls));
-  return string_switch(f, classes) + "\n";
+  return string_switch(f, classes);
+}
+
+std::string singular_factor_power(const Analysis& a, const api::Function& f) {
+  std::vector<std::string> powers;
+  if (!a.identically_singular)
+    for (const auto& factor : a.factorization.factors)
+      powers.push_back(std::to_string(factor.power));
+  return std::string(f.doc) + literal_switch(f, "int", "powers", powers, "0") + "\n";
 }
 
 }  // namespace kinegen::emitters

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "kinegen/runtime/dls.hpp"
+#include "kinegen/runtime/manipulability.hpp"
 #include "kinegen/runtime/pose_error.hpp"
 #include "kinegen/runtime/robot.hpp"
 #include "kinegen/runtime/singularity_monitor.hpp"
@@ -43,6 +44,13 @@ struct ResolvedRateOptions {
   // tracked: at a wrist singularity the lost direction is a rotation, and an unweighted solve
   // would spread its error onto the tool's position.
   double orientation_weight = 1.0;
+  // Redundant arms (more joints than task rows): joint rates gain the null-space term
+  // (I - J+ J) * manipulability_gain * grad w, which climbs the manipulability
+  // w = sqrt(det(J J^T)) away from rank loss without moving the tool (to first order: the
+  // projection onto J's null space is exact, undamped, from an SVD of J).
+  // 0 switches it off. The term is capped at half of each joint's speed limit. Needs the
+  // robot's jacobian_hessian() (every generated Robot has it).
+  double manipulability_gain = 0.0;
   // Arrived: at the end of the line and this close to the target.
   double position_tolerance = 1e-5;     // m
   double orientation_tolerance = 1e-4;  // rad
@@ -82,6 +90,13 @@ class ResolvedRateController {
     for (double v : options_.joint_speed_limits) {
       if (!(v > 0.0)) throw std::invalid_argument("ResolvedRateOptions: joint speed limit <= 0");
     }
+    if (!(options_.manipulability_gain >= 0.0)) {
+      throw std::invalid_argument("ResolvedRateOptions: manipulability_gain < 0");
+    }
+    if (options_.manipulability_gain > 0.0 && !HasJacobianHessian<Robot>) {
+      throw std::invalid_argument(
+          "ResolvedRateOptions: manipulability_gain needs the robot's jacobian_hessian()");
+    }
   }
 
   void start(const double* q, const Eigen::Matrix4d& target) {
@@ -120,7 +135,8 @@ class ResolvedRateController {
     }
     std::array<double, 6 * kMaxDof> jraw{};
     monitor_.robot().jacobian(q, jraw.data());
-    dls_.compute(weighted(select_rows(jraw.data(), dof_, monitor_.task_rows())));
+    const TaskJacobian jw = weighted(select_rows(jraw.data(), dof_, monitor_.task_rows()));
+    dls_.compute(jw);
     out.sigma_min = dls_.sigma_min_estimate();
     if (done_) {
       std::fill(qdot, qdot + dof_, 0.0);
@@ -136,8 +152,25 @@ class ResolvedRateController {
     double sdot = std::min(slow * rate_, (1.0 - s_) / options_.dt);
     const Twist command_ff = sdot * direction();
     const Twist command_fb = options_.feedback_gain * tracking;
-    JointVector rates = dls_.solve(weighted(select(command_ff + command_fb)),
-                                   damping_squared(out.sigma_min, options_.damping));
+    const double lambda2 = damping_squared(out.sigma_min, options_.damping);
+    JointVector rates = dls_.solve(weighted(select(command_ff + command_fb)), lambda2);
+    if constexpr (HasJacobianHessian<Robot>) {
+      if (options_.manipulability_gain > 0.0 && jw.rows() < dof_) {
+        std::array<double, kMaxDof> grad{};
+        manipulability_gradient(monitor_.robot(), q, grad.data());
+        JointVector z(dof_);
+        for (int i = 0; i < dof_; ++i) z(i) = options_.manipulability_gain * grad[idx(i)];
+        z = null_space_part(jw, z);
+        // At most half of each joint's speed limit, so that the motion along the line (scaled
+        // with everything else below) is never starved by the null-space motion.
+        double over = 0.0;
+        for (int i = 0; i < dof_; ++i) {
+          over = std::max(over, std::abs(z(i)) / (0.5 * options_.joint_speed_limits[idx(i)]));
+        }
+        if (over > 1.0) z /= over;
+        rates += z;
+      }
+    }
     double ratio = 0.0;
     for (int i = 0; i < dof_; ++i) {
       ratio = std::max(ratio, std::abs(rates(i)) / options_.joint_speed_limits[idx(i)]);
@@ -188,6 +221,24 @@ class ResolvedRateController {
     Eigen::Matrix4d t;
     monitor_.robot().forward(q, t.data());
     return t;
+  }
+
+  // The orthogonal projection of z onto the null space of j (from the right singular vectors
+  // whose singular values are round-off): no component that moves the tool, even where J is
+  // singular, which a damped pseudo-inverse would leak into the task.
+  static JointVector null_space_part(const TaskJacobian& j, const JointVector& z) {
+    using Square =
+        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxDof>;
+    Square m = Square::Zero(j.cols(), j.cols());
+    m.topRows(j.rows()) = j;  // square, so that the SVD's V is complete
+    const Eigen::JacobiSVD<Square> svd(m, Eigen::ComputeFullV);
+    const auto& sv = svd.singularValues();
+    const double tol = 1e-9 * (sv.size() > 0 ? sv(0) : 0.0);
+    JointVector out = JointVector::Zero(j.cols());
+    for (Eigen::Index k = 0; k < sv.size(); ++k) {
+      if (sv(k) <= tol) out += svd.matrixV().col(k).dot(z) * svd.matrixV().col(k);
+    }
+    return out;
   }
 
   // d(reference)/ds: constant, since the rotation vector is in the base frame.

@@ -13,12 +13,17 @@
 //     static kinegen::runtime::JointLimits limits() {  // +-infinity where a joint is free
 //       return kinegen::runtime::spec_joint_limits(r::dof, r::spec::has_limits, r::spec::limits);
 //     }
-//     static std::vector<int> task_rows() { return {std::begin(r::task_rows),
-//     std::end(r::task_rows)}; } static constexpr int num_singular_factors =
-//     r::num_singular_factors; static void singular_factors(const double* q, double* f) {
-//     r::singular_factors(q, r::Params{}, f); } static std::string_view singular_factor_name(int
-//     i);   // e.g. "s5" static double singular_factor_scale(int i);            // link-length
-//     scale of factor i
+//     static std::vector<int> task_rows() {
+//       return {r::task_rows, r::task_rows + r::num_task_rows};
+//     }
+//     static constexpr int num_singular_factors = r::num_singular_factors;
+//     static void singular_factors(const double* q, double* f) {
+//       r::singular_factors(q, r::Params{}, f);
+//     }
+//     static std::string_view singular_factor_name(int i);  // e.g. "s5"
+//     static double singular_factor_scale(int i);           // link-length scale of factor i
+//     static void singular_factor_gradients(const double* q, double* g);  // factors x dof
+//     static void jacobian_hessian(const double* q, double* h);           // 6 x dof x dof
 //   };
 //
 // A robot without a DH table gives chain() (a kinegen::runtime::ChainTable, as a URDF arm's
@@ -77,6 +82,21 @@ template <class R>
 concept HasSingularFactors = KinematicRobot<R> && requires(const R& r, const double* q, double* f) {
   { R::num_singular_factors } -> std::convertible_to<int>;
   r.singular_factors(q, f);
+};
+
+// The exact gradients of those factors (generated singular_factor_gradients(): factors x dof,
+// factor i's at grad_f + dof * i), for the first-order distance |f| / |grad f|.
+template <class R>
+concept HasSingularFactorGradients = HasSingularFactors<R> &&
+    requires(const R& r, const double* q, double* g) {
+  r.singular_factor_gradients(q, g);
+};
+
+// dJ/dq_k for every k (generated jacobian_hessian(): 6 x dof x dof, dJ/dq_k at H + 6 * dof * k),
+// for the manipulability gradient.
+template <class R>
+concept HasJacobianHessian = KinematicRobot<R> && requires(const R& r, const double* q, double* h) {
+  r.jacobian_hessian(q, h);
 };
 
 // Generated spec arrays -> limits, +-infinity where the spec gives none.

@@ -11,12 +11,18 @@
 // that is a length (UR5's a2*c2 + a3*c23 + d5*s234) that is the reach of the links it sums, for a
 // bare sine it is 1, and a constant or parameter factor (a2) normalises to exactly 1, so it is
 // never mistaken for a nearby singularity.
+//
+// Where the robot gives the factors' exact gradients (generated singular_factor_gradients()), the
+// monitor also reports each factor's first-order joint-space distance |f_i| / |grad f_i|: how far
+// q is from the set f_i = 0, in radians (metres for prismatic joints), to first order. Unlike the
+// normalised value it needs no scale, and it is the step a planner must avoid.
 #pragma once
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -36,7 +42,20 @@ struct SingularityReading {
   int nearest_factor = -1;  // index into singular_factors(); -1 if the robot exposes none
   double nearest_distance = std::numeric_limits<double>::infinity();  // |f| / scale, >= 0
   std::string_view nearest_name;  // the factor's text (e.g. "s5") where the robot names it
+  // The factor nearest in first-order joint-space distance |f| / |grad f| (rad, or m for
+  // prismatic joints), where the robot gives singular_factor_gradients(); else -1 and infinity.
+  int first_order_factor = -1;
+  double first_order_distance = std::numeric_limits<double>::infinity();
 };
+
+// |f| / |g| for one factor value f and its gradient g (n values): 0 on the singular set, infinity
+// for a factor that cannot vanish nearby (a constant: g = 0, f != 0).
+inline double first_order_distance(double f, const double* g, int n) {
+  double norm2 = 0.0;
+  for (int j = 0; j < n; ++j) norm2 += g[j] * g[j];
+  if (f == 0.0) return 0.0;
+  return norm2 > 0.0 ? std::abs(f) / std::sqrt(norm2) : std::numeric_limits<double>::infinity();
+}
 
 template <KinematicRobot Robot>
 class SingularityMonitor {
@@ -54,6 +73,19 @@ class SingularityMonitor {
     if constexpr (num_factors > 0) {
       robot_.singular_factors(q, out);
       for (int i = 0; i < num_factors; ++i) out[i] /= scales_[static_cast<std::size_t>(i)];
+    }
+  }
+
+  // |f_i| / |grad f_i| for every factor (num_factors values; see first_order_distance()).
+  void first_order_distances(const double* q,
+                             double* out) const requires HasSingularFactorGradients<Robot> {
+    std::array<double, (num_factors > 0 ? num_factors : 1)> f{};
+    std::array<double, (num_factors > 0 ? num_factors : 1) * kMaxDof> g{};
+    robot_.singular_factors(q, f.data());
+    robot_.singular_factor_gradients(q, g.data());
+    for (int i = 0; i < num_factors; ++i) {
+      out[i] = first_order_distance(f[static_cast<std::size_t>(i)],
+                                    g.data() + static_cast<std::ptrdiff_t>(dof_) * i, dof_);
     }
   }
 
@@ -85,6 +117,16 @@ class SingularityMonitor {
         }
       }
       if (reading.nearest_factor >= 0) reading.nearest_name = name(reading.nearest_factor);
+      if constexpr (HasSingularFactorGradients<Robot>) {
+        std::array<double, num_factors> d{};
+        first_order_distances(q, d.data());
+        for (int i = 0; i < num_factors; ++i) {
+          if (d[static_cast<std::size_t>(i)] < reading.first_order_distance) {
+            reading.first_order_distance = d[static_cast<std::size_t>(i)];
+            reading.first_order_factor = i;
+          }
+        }
+      }
     }
     return reading;
   }
