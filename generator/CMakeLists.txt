@@ -24,6 +24,7 @@ add_library(kinegen_core STATIC
   symbolic/kinematics.cpp
   symbolic/determinant.cpp
   symbolic/factorization.cpp
+  symbolic/flint_poly.cpp
   symbolic/canonical.cpp
   symbolic/angle_sums.cpp
   symbolic/numeric_eval.cpp
@@ -91,6 +92,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
                             <set> <string> <vector>)
 endif()
 target_link_libraries(kinegen_core PUBLIC PkgConfig::GINAC yaml-cpp Eigen3::Eigen)
+# FLINT (fmpz_mpoly factor and gcd): Debian 12's libflint-dev ships no pkg-config file.
+find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly_factor.h REQUIRED)
+find_library(FLINT_LIBRARY flint REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+target_include_directories(kinegen_core SYSTEM PUBLIC ${FLINT_INCLUDE_DIR})
+target_link_libraries(kinegen_core PUBLIC ${FLINT_LIBRARY} ${GMP_LIBRARY})
 target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
 target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB fmt::fmt tinyxml2::tinyxml2)
 find_package(Threads REQUIRED)
