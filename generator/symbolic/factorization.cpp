@@ -4,6 +4,7 @@
 
 #include "symbolic/budget.hpp"
 #include "symbolic/canonical.hpp"
+#include "symbolic/flint_poly.hpp"
 
 namespace kinegen {
 
@@ -99,21 +100,17 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
 
   numeric constant = 1;
   std::vector<Item> items;
-  auto collect = [&](const ex& f) {
-    if (is_a<numeric>(f))
-      constant *= ex_to<numeric>(f);
-    else if (is_a<power>(f) && is_a<numeric>(f.op(1)))
-      items.push_back({f.op(0), ex_to<numeric>(f.op(1)).to_int()});
-    else
-      items.push_back({f, 1});
-  };
-  budget_check("factoring", pt);  // factor() itself cannot be interrupted: check its input first
-  const ex fac = factor(pt);
+  budget_check("factoring", pt);  // the factoring cannot be interrupted: check its input first
+  {
+    // Over Z through FLINT: exact, fast, and its order of factors follows only the input (the
+    // variables in a fixed order), never memory layout.
+    const FlintRing fr(symbols_of(pt));
+    numeric denominator;
+    const FlintFactorization fac = factor(to_flint(fr, pt, denominator));
+    constant = fac.constant / denominator;
+    for (const auto& f : fac.factors) items.push_back({from_flint(f.poly), f.power});
+  }
   budget_check("factoring");
-  if (is_a<mul>(fac))
-    for (size_t i = 0; i < fac.nops(); ++i) collect(fac.op(i));
-  else
-    collect(fac);
 
   auto degs = [&](const ex& g) {
     std::vector<int> d;
