@@ -41,19 +41,36 @@ ex to_half_angle(const ex& p, HalfAnglePair& h) {
   return expand(add(out));
 }
 
-// g(t) / (1+t^2)^d in terms of c, s: t^k -> s^k (1+c)^(d-k) / 2^d for k <= d,
-// s^(2d-k) (1-c)^(k-d) / 2^d for k >= d. Valid for deg g <= 2d.
-ex from_half_angle(const ex& g, const HalfAnglePair& h, int d) {
-  ex e = expand(g);
-  const int deg = e.degree(h.t);
-  exvector out;
-  for (int k = 0; k <= deg; ++k) {
-    ex ck = e.coeff(h.t, k);
-    if (ck.is_zero()) continue;
-    ex m = k <= d ? pow(h.s, k) * pow(1 + h.c, d - k) : pow(h.s, 2 * d - k) * pow(1 - h.c, k - d);
-    out.push_back(ck * m / pow(numeric(2), d));
+// g(t) / (1+t^2)^d in terms of c, s, times 2^d: t^k -> s^k (1+c)^(d-k) for k <= d,
+// s^(2d-k) (1-c)^(k-d) for k >= d (valid for deg g <= 2d), with s^2 written 1 - c^2 at once so
+// that the result is in normal form in this pair. In FLINT: the mapping of a large factor through
+// GiNaC's expand cost more than the factoring itself.
+FlintPoly from_half_angle(const FlintPoly& g, int t, int c, int s, int d) {
+  const auto* ctx = g.ring().ctx();
+  FlintPoly out(g.ring()), coeff(g.ring()), power(g.ring()), sv(g.ring());
+  FlintPoly one_plus_c(g.ring()), one_minus_c(g.ring()), one_minus_c2(g.ring());
+  fmpz_mpoly_gen(one_plus_c.get(), c, ctx);
+  fmpz_mpoly_neg(one_minus_c.get(), one_plus_c.get(), ctx);
+  fmpz_mpoly_add_si(one_plus_c.get(), one_plus_c.get(), 1, ctx);
+  fmpz_mpoly_add_si(one_minus_c.get(), one_minus_c.get(), 1, ctx);
+  fmpz_mpoly_mul(one_minus_c2.get(), one_plus_c.get(), one_minus_c.get(), ctx);
+  fmpz_mpoly_gen(sv.get(), s, ctx);
+  const long deg = g.degree(t);
+  const slong var = t;
+  for (long k = 0; k <= deg; ++k) {
+    const ulong kk = static_cast<ulong>(k);
+    fmpz_mpoly_get_coeff_vars_ui(coeff.get(), g.get(), &var, &kk, 1, ctx);
+    if (coeff.is_zero()) continue;
+    const long sp = k <= d ? k : 2 * d - k;
+    if (sp % 2) fmpz_mpoly_mul(coeff.get(), coeff.get(), sv.get(), ctx);
+    fmpz_mpoly_pow_ui(power.get(), one_minus_c2.get(), static_cast<ulong>(sp / 2), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_pow_ui(power.get(), (k <= d ? one_plus_c : one_minus_c).get(),
+                      static_cast<ulong>(k <= d ? d - k : k - d), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_add(out.get(), out.get(), coeff.get(), ctx);
   }
-  return add(out);
+  return out;
 }
 
 struct Item {
@@ -124,16 +141,23 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   std::vector<int> mapped_pow;
   bool ok = true;
   // Map group g to (c, s) taking d_i = ceil(deg_i / 2); an odd degree takes a root at infinity.
+  // The mapping's ring: the half-angle polynomial's symbols and every pair's c and s.
+  std::vector<symbol> map_vars = symbols_of(pt);
+  for (const auto& h : pairs) map_vars.insert(map_vars.end(), {h.c, h.s});
+  const FlintRing map_ring(map_vars);
   auto map_group = [&](const ex& g, int m) {
-    ex e = g;
+    numeric denominator;
+    FlintPoly e = to_flint(map_ring, g, denominator);
     auto d = degs(g);
     for (size_t i = 0; i < pairs.size(); ++i) {
       int di = (d[i] + 1) / 2;
       pairs[i].pool -= m * (2 * di - d[i]);
       if (pairs[i].pool < 0) ok = false;
-      e = from_half_angle(e, pairs[i], di);
+      e = from_half_angle(e, map_ring.index_of(pairs[i].t), map_ring.index_of(pairs[i].c),
+                          map_ring.index_of(pairs[i].s), di);
+      denominator *= numeric(2).power(di);
     }
-    mapped.push_back(ring.reduce(e));
+    mapped.push_back(ring.reduce(from_flint(e) / denominator));
     mapped_pow.push_back(m);
   };
 
