@@ -48,9 +48,13 @@ FlintRing::FlintRing(std::vector<symbol> vars) : vars_(std::move(vars)) {
       throw std::invalid_argument("FlintRing: symbol " + vars_[i].get_name() + " given twice");
   // FLINT needs at least one variable; an unused one costs nothing.
   fmpz_mpoly_ctx_init(ctx_, std::max<slong>(1, static_cast<slong>(vars_.size())), ORD_LEX);
+  fmpq_mpoly_ctx_init(qctx_, std::max<slong>(1, static_cast<slong>(vars_.size())), ORD_LEX);
 }
 
-FlintRing::~FlintRing() { fmpz_mpoly_ctx_clear(ctx_); }
+FlintRing::~FlintRing() {
+  fmpq_mpoly_ctx_clear(qctx_);
+  fmpz_mpoly_ctx_clear(ctx_);
+}
 
 int FlintRing::index_of(const ex& sym) const {
   auto it = index_.find(sym);
@@ -77,6 +81,43 @@ long FlintPoly::terms() const { return fmpz_mpoly_length(p_, ring_->ctx()); }
 bool FlintPoly::is_zero() const { return fmpz_mpoly_is_zero(p_, ring_->ctx()); }
 bool FlintPoly::is_constant() const { return fmpz_mpoly_is_fmpz(p_, ring_->ctx()); }
 long FlintPoly::degree(int var) const { return fmpz_mpoly_degree_si(p_, var, ring_->ctx()); }
+
+FlintQPoly::FlintQPoly(const FlintRing& ring) : ring_(&ring) { fmpq_mpoly_init(p_, ring.qctx()); }
+FlintQPoly::~FlintQPoly() { fmpq_mpoly_clear(p_, ring_->qctx()); }
+FlintQPoly::FlintQPoly(const FlintQPoly& other) : ring_(other.ring_) {
+  fmpq_mpoly_init(p_, ring_->qctx());
+  fmpq_mpoly_set(p_, other.p_, ring_->qctx());
+}
+FlintQPoly::FlintQPoly(FlintQPoly&& other) noexcept : ring_(other.ring_) {
+  fmpq_mpoly_init(p_, ring_->qctx());
+  fmpq_mpoly_swap(p_, other.p_, ring_->qctx());
+}
+FlintQPoly& FlintQPoly::operator=(FlintQPoly other) noexcept {
+  std::swap(ring_, other.ring_);
+  fmpq_mpoly_swap(p_, other.p_, ring_->qctx());
+  return *this;
+}
+
+FlintQPoly to_flint_q(const FlintRing& ring, const ex& e) {
+  numeric denominator;
+  const FlintPoly z = to_flint(ring, e, denominator);
+  FlintQPoly out(ring);
+  std::vector<ulong> exp(std::max<size_t>(1, ring.vars().size()));
+  Fmpz den, c;
+  to_fmpz(den.v, denominator);
+  fmpq_t q;
+  fmpq_init(q);
+  for (long i = 0; i < z.terms(); ++i) {
+    fmpz_mpoly_get_term_coeff_fmpz(c.v, z.get(), i, ring.ctx());
+    fmpz_mpoly_get_term_exp_ui(exp.data(), z.get(), i, ring.ctx());
+    fmpq_set_fmpz_frac(q, c.v, den.v);
+    fmpq_mpoly_push_term_fmpq_ui(out.get(), q, exp.data(), ring.qctx());
+  }
+  fmpq_clear(q);
+  fmpq_mpoly_sort_terms(out.get(), ring.qctx());
+  fmpq_mpoly_combine_like_terms(out.get(), ring.qctx());
+  return out;
+}
 
 std::vector<symbol> symbols_of(const ex& e) {
   std::set<ex, ex_is_less> seen;

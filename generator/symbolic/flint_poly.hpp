@@ -5,6 +5,7 @@
 // an integer polynomial and a common denominator, every symbol a variable in a fixed order.
 #pragma once
 
+#include <flint/fmpq_mpoly.h>
 #include <flint/fmpz_mpoly.h>
 #include <flint/fmpz_mpoly_factor.h>
 #include <ginac/ginac.h>
@@ -28,11 +29,13 @@ class FlintRing {
   // -1 if the symbol is not a variable of this ring.
   int index_of(const GiNaC::ex& sym) const;
   const fmpz_mpoly_ctx_struct* ctx() const { return ctx_; }
+  const fmpq_mpoly_ctx_struct* qctx() const { return qctx_; }
 
  private:
   std::vector<GiNaC::symbol> vars_;
   std::map<GiNaC::ex, int, GiNaC::ex_is_less> index_;
   fmpz_mpoly_ctx_t ctx_;
+  fmpq_mpoly_ctx_t qctx_;
 };
 
 class FlintPoly {
@@ -55,6 +58,27 @@ class FlintPoly {
   const FlintRing* ring_;
   fmpz_mpoly_t p_;
 };
+
+// A polynomial over Q in the same ring (its own coefficients, no common denominator to track).
+class FlintQPoly {
+ public:
+  explicit FlintQPoly(const FlintRing& ring);
+  ~FlintQPoly();
+  FlintQPoly(const FlintQPoly& other);
+  FlintQPoly(FlintQPoly&& other) noexcept;
+  FlintQPoly& operator=(FlintQPoly other) noexcept;
+
+  const FlintRing& ring() const { return *ring_; }
+  fmpq_mpoly_struct* get() { return p_; }
+  const fmpq_mpoly_struct* get() const { return p_; }
+  long terms() const { return fmpq_mpoly_length(p_, ring_->qctx()); }
+
+ private:
+  const FlintRing* ring_;
+  fmpq_mpoly_t p_;
+};
+
+FlintQPoly to_flint_q(const FlintRing& ring, const GiNaC::ex& e);
 
 // The symbols of a polynomial, sorted by name (ties in the order GiNaC's ex_is_less gives).
 std::vector<GiNaC::symbol> symbols_of(const GiNaC::ex& e);
