@@ -6,6 +6,7 @@
 
 #include "symbolic/angle_sums.hpp"
 #include "symbolic/canonical.hpp"
+#include "symbolic/numeric_eval.hpp"
 #include "symbolic/numeric_jacobian.hpp"
 
 namespace kinegen {
@@ -127,6 +128,9 @@ Sample sample_on(const Ring& ring, const ex& f, const SolutionSet& sol, uint64_t
     return {q, LimitsCheck::Outside};
   }
   if (sol.kind != SolutionSet::Kind::Implicit) return {};
+  // Compiled once: the search evaluates f thousands of times (Ring::evaluate compiles each time).
+  const NumericEvaluator evaluator(ring);
+  const NumericEvaluator::Compiled compiled = evaluator.compile(f);
   auto search = [&](bool within_limits) -> std::vector<double> {
     for (int attempt = 0; attempt < 40; ++attempt) {
       auto q = random_q(within_limits);
@@ -136,7 +140,7 @@ Sample sample_on(const Ring& ring, const ex& f, const SolutionSet& sol, uint64_t
       if (within_limits && has_limits(box, j)) lo = box[j]->first, hi = box[j]->second;
       auto g = [&](double x) {
         q[j] = x;
-        return ring.evaluate(f, q);
+        return NumericEvaluator::eval(compiled, evaluator.slots(q));
       };
       const int N = 90;
       double x0 = lo, g0 = g(lo);
