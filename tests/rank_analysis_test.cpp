@@ -9,6 +9,7 @@
 #include "analysis/analysis.hpp"
 #include "report/solution_text.hpp"
 #include "support/analyze_spec.hpp"
+#include "support/random_arm.hpp"
 #include "support/robots.hpp"
 #include "symbolic/numeric_eval.hpp"
 
@@ -239,6 +240,58 @@ TEST(RedundantArm, LockedJointDeterminantsEqualTheNumericMinors) {
     }
   }
 }
+
+// Random 7- and 8-joint arms, the rank-drop search included (through FLINT it no longer depends on
+// memory layout, so it runs under the sanitizers too): the generic rank is the numeric one, every
+// reported rank drop has its rank at its sample (SVD), and with 7 joints every locked-joint
+// determinant equals the numeric 6x6 minor.
+class RandomRedundantArm : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomRedundantArm, RankDropsAndLockedDeterminantsMatchTheReference) {
+  const std::string text = random_redundant_arm_spec(GetParam());
+  SCOPED_TRACE("the arm:\n" + text);
+  NumericRobot robot = numeric_robot_of(parse_robot_spec_text(text, "random_redundant.yaml"));
+  Analysis a = analyze(robot.spec, {true});
+  const int n = robot.spec.dof();
+  std::mt19937_64 rng(5);
+  int rank = 0;
+  for (int k = 0; k < 50; ++k) {
+    auto q = robot.random_q(rng);
+    rank = std::max(rank,
+                    rank_of(runtime::task_jacobian(robot.table(), q.data(), robot.spec.task_rows)));
+  }
+  EXPECT_EQ(a.generic_rank, rank);
+  ASSERT_TRUE(a.rank_drop);
+  for (const auto& d : a.rank_drop->drops) {
+    ASSERT_FALSE(d.sample.empty()) << d.plain[0];
+    const Eigen::MatrixXd J =
+        runtime::task_jacobian(robot.table(), d.sample.data(), robot.spec.task_rows);
+    EXPECT_LT(rank_of(J), a.generic_rank) << d.plain[0];
+    EXPECT_EQ(rank_of(J), d.rank) << d.plain[0];
+  }
+  if (n != 7 || a.generic_rank != 6) return;
+  ASSERT_EQ(a.rank_drop->locked.size(), 7u);
+  NumericEvaluator ev(*a.ring);
+  for (int k = 0; k < 100; ++k) {
+    auto q = robot.random_q(rng);
+    const Eigen::MatrixXd J = runtime::jacobian(robot.table(), q.data());
+    for (const auto& lj : a.rank_drop->locked) {
+      Eigen::MatrixXd M(6, 6);
+      for (int c = 0, m = 0; c < 7; ++c)
+        if (c != lj.joint) M.col(m++) = J.col(c);
+      const double ref = M.determinant();
+      ASSERT_NEAR(product(ev, lj.det, q), ref, 1e-10 * (1 + std::fabs(ref)))
+          << "lock " << lj.joint + 1;
+    }
+  }
+}
+
+#ifdef KINEGEN_SANITIZED
+// Seed 3 (3.4 s in Release) is left to the Release stage: the CI budget.
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomRedundantArm, ::testing::Values(1, 2, 4, 5, 6, 7, 8));
+#else
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomRedundantArm, ::testing::Range(1, 9));
+#endif
 
 }  // namespace
 }  // namespace kinegen::test

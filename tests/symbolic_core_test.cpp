@@ -31,10 +31,9 @@ class SymbolicCore : public ::testing::TestWithParam<std::string> {
     }
     AnalysisOptions options;
     options.quiet = true;
-    // The random arms' rank-drop claims are not checked here (RankAnalysisAll and SeedArmGrid
-    // check them on robots/), and that phase's run time, in GiNaC's factor on the minors, varies
-    // with the memory layout: seconds in one build, minutes in another.
-    options.rank_drop = spec_text.empty();
+    // The rank-drop phase runs on the random arms too (its factoring is FLINT's: no longer
+    // dependent on memory layout); its claims are checked in rank_analysis_test.
+    options.rank_drop = true;
     analysis = analyze(robot.spec, options);
   }
   Eigen::MatrixXd ref_task_jacobian(const std::vector<double>& q) const {

@@ -107,4 +107,34 @@ inline std::string random_angle_param_arm_spec(uint64_t seed) {
          "joints:\n" + joints + "task_rows: [" + task + "]\n";
 }
 
+// 7 or 8 joints (redundant: the rank-drop search over C(n, 6) minors), otherwise as
+// random_arm_spec: twists multiples of 90 degrees, about one joint in five prismatic, lengths
+// zero, numbers or named parameters; every task row.
+inline std::string random_redundant_arm_spec(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto pick = [&](uint64_t n) { return static_cast<int>(rng() % n); };
+  const int n = 7 + pick(2);
+  std::string params, joints;
+  auto length = [&](const std::string& name) -> std::string {
+    const int kind = pick(10);
+    if (kind < 3) return "0";
+    const std::string value = "0." + std::to_string(10 + pick(80));
+    if (kind < 7) return value;
+    params += "  " + name + ": " + value + "\n";
+    return name;
+  };
+  for (int i = 1; i <= n; ++i) {
+    const bool prismatic = pick(5) == 0;
+    const char* twist[] = {"0", "90deg", "-90deg", "180deg"};
+    const std::string a = length("a" + std::to_string(i));
+    const std::string alpha = twist[pick(4)];
+    const std::string d = prismatic ? "0" : length("d" + std::to_string(i));
+    joints += "  - {type: " + std::string(prismatic ? "prismatic" : "revolute") + ", a: " + a +
+              ", alpha: " + alpha + ", d: " + d + ", theta: 0}\n";
+  }
+  return "name: random_redundant_" + std::to_string(seed) +
+         "\nconvention: " + (pick(2) ? "standard" : "modified") + "\n" +
+         (params.empty() ? "" : "parameters:\n" + params) + "joints:\n" + joints;
+}
+
 }  // namespace kinegen::test
