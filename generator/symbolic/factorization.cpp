@@ -18,27 +18,42 @@ struct HalfAnglePair {
   int pool = 0;  // roots at t = infinity (q = pi) not seen by the t-polynomial
 };
 
-// c^a s^b (1+t^2)^(D-a-b) -> (1-t^2)^a (2t)^b (1+t^2)^(D-a-b), one pair at a time.
-ex to_half_angle(const ex& p, HalfAnglePair& h) {
-  ex e = expand(p);
-  const int dc = e.degree(h.c), ds = e.degree(h.s);
-  std::vector<std::pair<std::pair<int, int>, ex>> parts;
-  int D = 0;
-  for (int b = 0; b <= ds; ++b) {
-    ex cb = e.coeff(h.s, b);
-    for (int a = 0; a <= dc; ++a) {
-      ex ca = cb.coeff(h.c, a);
-      if (ca.is_zero()) continue;
-      parts.push_back({{a, b}, ca});
-      D = std::max(D, a + b);
+// c^a s^b (1+t^2)^(D-a-b) -> (1-t^2)^a (2t)^b (1+t^2)^(D-a-b), one pair at a time, D the
+// degree in (c, s). In FLINT: GiNaC's expand of these products took most of the factoring time.
+FlintPoly to_half_angle(const FlintPoly& p, int c, int s, int t, int& D) {
+  const auto* ctx = p.ring().ctx();
+  const long dc = p.degree(c), ds = p.degree(s);
+  std::vector<std::pair<std::pair<long, long>, FlintPoly>> parts;
+  D = 0;
+  const slong vars[2] = {s, c};
+  for (long b = 0; b <= ds; ++b)
+    for (long a = 0; a <= dc; ++a) {
+      FlintPoly coeff(p.ring());
+      const ulong exps[2] = {static_cast<ulong>(b), static_cast<ulong>(a)};
+      fmpz_mpoly_get_coeff_vars_ui(coeff.get(), p.get(), vars, exps, 2, ctx);
+      if (coeff.is_zero()) continue;
+      parts.push_back({{a, b}, std::move(coeff)});
+      D = std::max(D, static_cast<int>(a + b));
     }
+  FlintPoly out(p.ring()), one_minus_t2(p.ring()), one_plus_t2(p.ring()), two_t(p.ring()),
+      power(p.ring());
+  fmpz_mpoly_gen(two_t.get(), t, ctx);
+  fmpz_mpoly_mul(one_plus_t2.get(), two_t.get(), two_t.get(), ctx);
+  fmpz_mpoly_neg(one_minus_t2.get(), one_plus_t2.get(), ctx);
+  fmpz_mpoly_add_si(one_plus_t2.get(), one_plus_t2.get(), 1, ctx);
+  fmpz_mpoly_add_si(one_minus_t2.get(), one_minus_t2.get(), 1, ctx);
+  fmpz_mpoly_scalar_mul_si(two_t.get(), two_t.get(), 2, ctx);
+  for (auto& [ab, coeff] : parts) {
+    const auto [a, b] = ab;
+    fmpz_mpoly_pow_ui(power.get(), one_minus_t2.get(), static_cast<ulong>(a), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_pow_ui(power.get(), two_t.get(), static_cast<ulong>(b), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_pow_ui(power.get(), one_plus_t2.get(), static_cast<ulong>(D - a - b), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_add(out.get(), out.get(), coeff.get(), ctx);
   }
-  h.D = D;
-  exvector out;
-  for (auto& [ab, coeff] : parts)
-    out.push_back(coeff * pow(1 - h.t * h.t, ab.first) * pow(2 * h.t, ab.second) *
-                  pow(1 + h.t * h.t, D - ab.first - ab.second));
-  return expand(add(out));
+  return out;
 }
 
 // g(t) / (1+t^2)^d in terms of c, s, times 2^d: t^k -> s^k (1+c)^(d-k) for k <= d,
@@ -106,13 +121,28 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   }
 
   std::vector<HalfAnglePair> pairs;
-  ex pt = poly;
   for (const auto& tp : ring.trig_pairs()) {
     if (!poly.has(tp.c) && !poly.has(tp.s)) continue;
-    HalfAnglePair h{tp.c, tp.s, symbol("t_" + tp.c.get_name()), 0, 0};
-    pt = to_half_angle(pt, h);
-    h.pool = 2 * h.D - pt.degree(h.t);
-    pairs.push_back(h);
+    pairs.push_back({tp.c, tp.s, symbol("t_" + tp.c.get_name()), 0, 0});
+  }
+  ex pt;
+  {
+    std::vector<symbol> vars = symbols_of(poly);
+    auto absent = [&](const symbol& x) {
+      return std::none_of(vars.begin(), vars.end(), [&](const symbol& v) { return v.is_equal(x); });
+    };
+    for (const auto& h : pairs)
+      for (const symbol& x : {h.c, h.s, h.t})
+        if (absent(x)) vars.push_back(x);
+    const FlintRing hr(vars);
+    numeric denominator;
+    FlintPoly p = to_flint(hr, poly, denominator);
+    for (auto& h : pairs) {
+      const int t = hr.index_of(h.t);
+      p = to_half_angle(p, hr.index_of(h.c), hr.index_of(h.s), t, h.D);
+      h.pool = 2 * h.D - static_cast<int>(p.degree(t));
+    }
+    pt = expand(from_flint(p) / denominator);
   }
 
   numeric constant = 1;
