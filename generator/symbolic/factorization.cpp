@@ -4,6 +4,7 @@
 
 #include "symbolic/budget.hpp"
 #include "symbolic/canonical.hpp"
+#include "symbolic/flint_poly.hpp"
 
 namespace kinegen {
 
@@ -17,42 +18,74 @@ struct HalfAnglePair {
   int pool = 0;  // roots at t = infinity (q = pi) not seen by the t-polynomial
 };
 
-// c^a s^b (1+t^2)^(D-a-b) -> (1-t^2)^a (2t)^b (1+t^2)^(D-a-b), one pair at a time.
-ex to_half_angle(const ex& p, HalfAnglePair& h) {
-  ex e = expand(p);
-  const int dc = e.degree(h.c), ds = e.degree(h.s);
-  std::vector<std::pair<std::pair<int, int>, ex>> parts;
-  int D = 0;
-  for (int b = 0; b <= ds; ++b) {
-    ex cb = e.coeff(h.s, b);
-    for (int a = 0; a <= dc; ++a) {
-      ex ca = cb.coeff(h.c, a);
-      if (ca.is_zero()) continue;
-      parts.push_back({{a, b}, ca});
-      D = std::max(D, a + b);
+// c^a s^b (1+t^2)^(D-a-b) -> (1-t^2)^a (2t)^b (1+t^2)^(D-a-b), one pair at a time, D the
+// degree in (c, s). In FLINT: GiNaC's expand of these products took most of the factoring time.
+FlintPoly to_half_angle(const FlintPoly& p, int c, int s, int t, int& D) {
+  const auto* ctx = p.ring().ctx();
+  const long dc = p.degree(c), ds = p.degree(s);
+  std::vector<std::pair<std::pair<long, long>, FlintPoly>> parts;
+  D = 0;
+  const slong vars[2] = {s, c};
+  for (long b = 0; b <= ds; ++b)
+    for (long a = 0; a <= dc; ++a) {
+      FlintPoly coeff(p.ring());
+      const ulong exps[2] = {static_cast<ulong>(b), static_cast<ulong>(a)};
+      fmpz_mpoly_get_coeff_vars_ui(coeff.get(), p.get(), vars, exps, 2, ctx);
+      if (coeff.is_zero()) continue;
+      parts.push_back({{a, b}, std::move(coeff)});
+      D = std::max(D, static_cast<int>(a + b));
     }
+  FlintPoly out(p.ring()), one_minus_t2(p.ring()), one_plus_t2(p.ring()), two_t(p.ring()),
+      power(p.ring());
+  fmpz_mpoly_gen(two_t.get(), t, ctx);
+  fmpz_mpoly_mul(one_plus_t2.get(), two_t.get(), two_t.get(), ctx);
+  fmpz_mpoly_neg(one_minus_t2.get(), one_plus_t2.get(), ctx);
+  fmpz_mpoly_add_si(one_plus_t2.get(), one_plus_t2.get(), 1, ctx);
+  fmpz_mpoly_add_si(one_minus_t2.get(), one_minus_t2.get(), 1, ctx);
+  fmpz_mpoly_scalar_mul_si(two_t.get(), two_t.get(), 2, ctx);
+  for (auto& [ab, coeff] : parts) {
+    const auto [a, b] = ab;
+    fmpz_mpoly_pow_ui(power.get(), one_minus_t2.get(), static_cast<ulong>(a), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_pow_ui(power.get(), two_t.get(), static_cast<ulong>(b), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_pow_ui(power.get(), one_plus_t2.get(), static_cast<ulong>(D - a - b), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_add(out.get(), out.get(), coeff.get(), ctx);
   }
-  h.D = D;
-  exvector out;
-  for (auto& [ab, coeff] : parts)
-    out.push_back(coeff * pow(1 - h.t * h.t, ab.first) * pow(2 * h.t, ab.second) *
-                  pow(1 + h.t * h.t, D - ab.first - ab.second));
-  return expand(add(out));
+  return out;
 }
 
-// g(t) / (1+t^2)^d in terms of c, s: t^k -> s^k (1+c)^(d-k) / 2^d for k <= d,
-// s^(2d-k) (1-c)^(k-d) / 2^d for k >= d. Valid for deg g <= 2d.
-ex from_half_angle(const ex& g, const HalfAnglePair& h, int d) {
-  ex e = expand(g);
-  const int deg = e.degree(h.t);
-  exvector out;
-  for (int k = 0; k <= deg; ++k) {
-    ex ck = e.coeff(h.t, k);
-    if (ck.is_zero()) continue;
-    ex m = k <= d ? pow(h.s, k) * pow(1 + h.c, d - k) : pow(h.s, 2 * d - k) * pow(1 - h.c, k - d);
-    out.push_back(ck * m / pow(numeric(2), d));
+// g(t) / (1+t^2)^d in terms of c, s, times 2^d: t^k -> s^k (1+c)^(d-k) for k <= d,
+// s^(2d-k) (1-c)^(k-d) for k >= d (valid for deg g <= 2d), with s^2 written 1 - c^2 at once so
+// that the result is in normal form in this pair. In FLINT: the mapping of a large factor through
+// GiNaC's expand cost more than the factoring itself.
+FlintPoly from_half_angle(const FlintPoly& g, int t, int c, int s, int d) {
+  const auto* ctx = g.ring().ctx();
+  FlintPoly out(g.ring()), coeff(g.ring()), power(g.ring()), sv(g.ring());
+  FlintPoly one_plus_c(g.ring()), one_minus_c(g.ring()), one_minus_c2(g.ring());
+  fmpz_mpoly_gen(one_plus_c.get(), c, ctx);
+  fmpz_mpoly_neg(one_minus_c.get(), one_plus_c.get(), ctx);
+  fmpz_mpoly_add_si(one_plus_c.get(), one_plus_c.get(), 1, ctx);
+  fmpz_mpoly_add_si(one_minus_c.get(), one_minus_c.get(), 1, ctx);
+  fmpz_mpoly_mul(one_minus_c2.get(), one_plus_c.get(), one_minus_c.get(), ctx);
+  fmpz_mpoly_gen(sv.get(), s, ctx);
+  const long deg = g.degree(t);
+  const slong var = t;
+  for (long k = 0; k <= deg; ++k) {
+    const ulong kk = static_cast<ulong>(k);
+    fmpz_mpoly_get_coeff_vars_ui(coeff.get(), g.get(), &var, &kk, 1, ctx);
+    if (coeff.is_zero()) continue;
+    const long sp = k <= d ? k : 2 * d - k;
+    if (sp % 2) fmpz_mpoly_mul(coeff.get(), coeff.get(), sv.get(), ctx);
+    fmpz_mpoly_pow_ui(power.get(), one_minus_c2.get(), static_cast<ulong>(sp / 2), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_pow_ui(power.get(), (k <= d ? one_plus_c : one_minus_c).get(),
+                      static_cast<ulong>(k <= d ? d - k : k - d), ctx);
+    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
+    fmpz_mpoly_add(out.get(), out.get(), coeff.get(), ctx);
   }
-  return add(out);
+  return out;
 }
 
 struct Item {
@@ -88,32 +121,43 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   }
 
   std::vector<HalfAnglePair> pairs;
-  ex pt = poly;
   for (const auto& tp : ring.trig_pairs()) {
     if (!poly.has(tp.c) && !poly.has(tp.s)) continue;
-    HalfAnglePair h{tp.c, tp.s, symbol("t_" + tp.c.get_name()), 0, 0};
-    pt = to_half_angle(pt, h);
-    h.pool = 2 * h.D - pt.degree(h.t);
-    pairs.push_back(h);
+    pairs.push_back({tp.c, tp.s, symbol("t_" + tp.c.get_name()), 0, 0});
+  }
+  ex pt;
+  {
+    std::vector<symbol> vars = symbols_of(poly);
+    auto absent = [&](const symbol& x) {
+      return std::none_of(vars.begin(), vars.end(), [&](const symbol& v) { return v.is_equal(x); });
+    };
+    for (const auto& h : pairs)
+      for (const symbol& x : {h.c, h.s, h.t})
+        if (absent(x)) vars.push_back(x);
+    const FlintRing hr(vars);
+    numeric denominator;
+    FlintPoly p = to_flint(hr, poly, denominator);
+    for (auto& h : pairs) {
+      const int t = hr.index_of(h.t);
+      p = to_half_angle(p, hr.index_of(h.c), hr.index_of(h.s), t, h.D);
+      h.pool = 2 * h.D - static_cast<int>(p.degree(t));
+    }
+    pt = expand(from_flint(p) / denominator);
   }
 
   numeric constant = 1;
   std::vector<Item> items;
-  auto collect = [&](const ex& f) {
-    if (is_a<numeric>(f))
-      constant *= ex_to<numeric>(f);
-    else if (is_a<power>(f) && is_a<numeric>(f.op(1)))
-      items.push_back({f.op(0), ex_to<numeric>(f.op(1)).to_int()});
-    else
-      items.push_back({f, 1});
-  };
-  budget_check("factoring", pt);  // factor() itself cannot be interrupted: check its input first
-  const ex fac = factor(pt);
+  budget_check("factoring", pt);  // the factoring cannot be interrupted: check its input first
+  {
+    // Over Z through FLINT: exact, fast, and its order of factors follows only the input (the
+    // variables in a fixed order), never memory layout.
+    const FlintRing fr(symbols_of(pt));
+    numeric denominator;
+    const FlintFactorization fac = factor(to_flint(fr, pt, denominator));
+    constant = fac.constant / denominator;
+    for (const auto& f : fac.factors) items.push_back({from_flint(f.poly), f.power});
+  }
   budget_check("factoring");
-  if (is_a<mul>(fac))
-    for (size_t i = 0; i < fac.nops(); ++i) collect(fac.op(i));
-  else
-    collect(fac);
 
   auto degs = [&](const ex& g) {
     std::vector<int> d;
@@ -127,16 +171,23 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   std::vector<int> mapped_pow;
   bool ok = true;
   // Map group g to (c, s) taking d_i = ceil(deg_i / 2); an odd degree takes a root at infinity.
+  // The mapping's ring: the half-angle polynomial's symbols and every pair's c and s.
+  std::vector<symbol> map_vars = symbols_of(pt);
+  for (const auto& h : pairs) map_vars.insert(map_vars.end(), {h.c, h.s});
+  const FlintRing map_ring(map_vars);
   auto map_group = [&](const ex& g, int m) {
-    ex e = g;
+    numeric denominator;
+    FlintPoly e = to_flint(map_ring, g, denominator);
     auto d = degs(g);
     for (size_t i = 0; i < pairs.size(); ++i) {
       int di = (d[i] + 1) / 2;
       pairs[i].pool -= m * (2 * di - d[i]);
       if (pairs[i].pool < 0) ok = false;
-      e = from_half_angle(e, pairs[i], di);
+      e = from_half_angle(e, map_ring.index_of(pairs[i].t), map_ring.index_of(pairs[i].c),
+                          map_ring.index_of(pairs[i].s), di);
+      denominator *= numeric(2).power(di);
     }
-    mapped.push_back(ring.reduce(e));
+    mapped.push_back(ring.reduce(from_flint(e) / denominator));
     mapped_pow.push_back(m);
   };
 
