@@ -9,8 +9,12 @@
 #include <cmath>
 #include <cstdio>
 #include <kinegen/robots/ik_parallel.hpp>
+#include <kinegen/robots/ik_parallel_13.hpp>
+#include <kinegen/robots/ik_parallel_13_spec.hpp>
 #include <kinegen/robots/ik_parallel_35.hpp>
 #include <kinegen/robots/ik_parallel_35_spec.hpp>
+#include <kinegen/robots/ik_parallel_46.hpp>
+#include <kinegen/robots/ik_parallel_46_spec.hpp>
 #include <kinegen/robots/ik_parallel_spec.hpp>
 #include <kinegen/robots/ik_pieper.hpp>
 #include <kinegen/robots/ik_pieper_spec.hpp>
@@ -70,6 +74,8 @@ KINEGEN_IK_ARM(Pieper, ik_pieper, -1)
 KINEGEN_IK_ARM(Parallel, ik_parallel, -1)
 KINEGEN_IK_ARM(WristFirst, ik_wrist_first, -1)
 KINEGEN_IK_ARM(Parallel35, ik_parallel_35, -1)
+KINEGEN_IK_ARM(Parallel13, ik_parallel_13, -1)
+KINEGEN_IK_ARM(Parallel46, ik_parallel_46, -1)
 KINEGEN_IK_ARM(Stanford, stanford, 2)
 #undef KINEGEN_IK_ARM
 
@@ -285,6 +291,19 @@ TEST(IkClosedForm, RandomParallel35Arms) {
   });
 }
 
+// Joints 1-3 parallel with axes 5 and 6 meeting, and the same read backwards (joints 4-6
+// parallel, axes 1 and 2 meeting).
+TEST(IkClosedForm, RandomParallel13Arms) {
+  run_family<Parallel13>("random joints-1-3-parallel arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_parallel_13::visit_params(p, r);
+  });
+}
+TEST(IkClosedForm, RandomParallel46Arms) {
+  run_family<Parallel46>("random joints-4-6-parallel arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_parallel_46::visit_params(p, r);
+  });
+}
+
 // Every returned solution reproduces T, none is NaN, no two are the same.
 template <class A>
 int check_solutions(const double* T, std::vector<double>& sols) {
@@ -359,6 +378,61 @@ TEST(IkClosedForm, WristFirstSingularity) {
   EXPECT_GE(singular, 1);
   const double rep[6] = {q[0] + q[2], 0.0, 0.0, q[3], q[4], q[5]};
   EXPECT_TRUE(contains(sols.data(), n, rep, 1e-9));
+}
+
+// Joints 1-3 parallel (about base z): where axis 6 (the tool's z column) lines up with them,
+// joints 1, 2, 3 and 6 turn about four parallel axes (a continuum); the documented rule picks
+// joint 6 so that the links a1 and a2 are at a right angle (cos q2 = 0), or as near to one as
+// the circle joint 6 moves axis 3's point on reaches. Checked against the continuum as the DLS
+// solver samples it from 300 random starts: no sampled solution has |cos q2| below the rule's.
+// Joints 4 and 5 that line axis 6 up by Newton on the tool z column's x and y.
+TEST(IkClosedForm, Parallel13WristSingularity) {
+  Parallel13::params = {};
+  double q[6] = {0.3, -0.7, 0.5, 0.4, 0.9, 0.6}, T[16];
+  for (int it = 0; it < 50; ++it) {
+    Parallel13::forward(q, T);
+    double J[2][2], F[16];
+    const double f[2] = {T[8], T[9]}, h = 1e-7;
+    for (int c = 0; c < 2; ++c) {
+      double x[6];
+      std::copy(q, q + 6, x);
+      x[3 + c] += h;
+      Parallel13::forward(x, F);
+      J[0][c] = (F[8] - f[0]) / h;
+      J[1][c] = (F[9] - f[1]) / h;
+    }
+    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    q[3] -= (J[1][1] * f[0] - J[0][1] * f[1]) / det;
+    q[4] -= (J[0][0] * f[1] - J[1][0] * f[0]) / det;
+  }
+  Parallel13::forward(q, T);
+  ASSERT_LT(std::hypot(T[8], T[9]), 1e-15);
+  std::vector<double> sols;
+  const int n = check_solutions<Parallel13>(T, sols);
+  EXPECT_GE(n, 2);  // the two elbow branches at least
+  double rule = 1;
+  for (int k = 0; k < n; ++k) rule = std::min(rule, std::fabs(std::cos(sols[6 * k + 1])));
+  rt::IkOptions o;
+  o.max_restarts = 0;
+  const rt::IkSolver<Parallel13> dls(Parallel13{}, o);
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  double sampled = 1;
+  int converged = 0;
+  for (int s = 0; s < 300; ++s) {
+    double start[6];
+    for (double& x : start) x = U(rng);
+    const rt::IkResult r = dls.solve(T, start);
+    if (r.status == rt::IkStatus::not_converged) continue;  // singular: within tolerance too
+    ++converged;
+    sampled = std::min(sampled, std::fabs(std::cos(r.q[1])));
+  }
+  std::printf(
+      "joints-1-3 wrist singularity: %d solutions, rule |cos q2| %.3g, DLS (%d converged) "
+      "least %.3g\n",
+      n, rule, converged, sampled);
+  EXPECT_GT(converged, 30);
+  EXPECT_LE(rule, sampled + 1e-9);
 }
 
 // The elbow stretched out: the two elbow branches meet and are returned once; q is among them.
@@ -449,6 +523,8 @@ void float_solves(const char* name) {
 }
 TEST(IkClosedForm, FloatPuma) { float_solves<Puma>("puma560"); }
 TEST(IkClosedForm, FloatUr5) { float_solves<Ur5>("ur5"); }
+TEST(IkClosedForm, FloatParallel13) { float_solves<Parallel13>("ik_parallel_13"); }
+TEST(IkClosedForm, FloatParallel46) { float_solves<Parallel46>("ik_parallel_46"); }
 
 }  // namespace
 

@@ -71,6 +71,17 @@ TEST(IkFamily, TestArms) {
   const IkMethod r = family_of_file(dir + "ik_parallel_35.yaml");
   EXPECT_EQ(r.family, IkMethod::Family::ParallelAxes) << r.reason;
   EXPECT_TRUE(r.reversed);
+  EXPECT_EQ(r.parallel_first, 1);
+  const IkMethod p13 = family_of_file(dir + "ik_parallel_13.yaml");
+  EXPECT_EQ(p13.family, IkMethod::Family::ParallelAxes) << p13.reason;
+  EXPECT_FALSE(p13.reversed);
+  EXPECT_EQ(p13.parallel_first, 0);
+  EXPECT_EQ(p13.max_solutions, 8);
+  const IkMethod p46 = family_of_file(dir + "ik_parallel_46.yaml");
+  EXPECT_EQ(p46.family, IkMethod::Family::ParallelAxes) << p46.reason;
+  EXPECT_TRUE(p46.reversed);
+  EXPECT_EQ(p46.parallel_first, 0);
+  EXPECT_NE(p46.method.find("joints 4-6 parallel"), std::string::npos) << p46.method;
 }
 
 const char* kWrist = R"(name: w
@@ -104,6 +115,35 @@ TEST(IkFamily, JustOffTheFamily) {
   const IkMethod param = family_of_text(
       with(with(kWrist, "A5", "a5"), "{a2: 0.4, d4: 0.4}", "{a2: 0.4, d4: 0.4, a5: 0}"));
   EXPECT_EQ(param.family, IkMethod::Family::None);
+}
+
+const char* kParallel13 = R"(name: p13
+convention: standard
+parameters: {a1: 0.4, a2: 0.35}
+joints:
+  - {type: revolute, a: a1, alpha: ALPHA1, d: 0.1}
+  - {type: revolute, a: a2, alpha: 0, d: 0}
+  - {type: revolute, a: 0.05, alpha: 90deg, d: 0.1}
+  - {type: revolute, a: 0.02, alpha: -90deg, d: 0.1}
+  - {type: revolute, a: A5, alpha: 90deg, d: 0.1}
+  - {type: revolute, a: 0, alpha: 0, d: 0.1}
+task_rows: [vx, vy, vz, wx, wy, wz]
+)";
+
+// Joints 1-3 parallel with axes 5 and 6 meeting; off it by an offset a5 (axes 5 and 6 skew) or
+// a twist of 1 degree between axes 1 and 2.
+TEST(IkFamily, Parallel13JustOffTheFamily) {
+  const IkMethod on = family_of_text(with(with(kParallel13, "A5", "0"), "ALPHA1", "0"));
+  EXPECT_EQ(on.family, IkMethod::Family::ParallelAxes) << on.reason;
+  EXPECT_EQ(on.parallel_first, 0);
+  EXPECT_FALSE(on.reversed);
+  const IkMethod skew = family_of_text(with(with(kParallel13, "A5", "0.01"), "ALPHA1", "0"));
+  EXPECT_EQ(skew.family, IkMethod::Family::None);
+  EXPECT_NE(skew.reason.find("joints 1-3 are parallel, but the axes of joints 5 and 6 do not meet"),
+            std::string::npos)
+      << skew.reason;
+  const IkMethod tilted = family_of_text(with(with(kParallel13, "A5", "0"), "ALPHA1", "1deg"));
+  EXPECT_EQ(tilted.family, IkMethod::Family::None) << tilted.method;
 }
 
 const char* kPlanar = R"(name: pl

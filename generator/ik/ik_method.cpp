@@ -198,34 +198,50 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
   for (int j = 0; j + 2 < 6; ++j) {
     if (!g.parallel(h[j], h[j + 1]) || !g.parallel(h[j + 1], h[j + 2])) continue;
     const std::string which = "joints " + std::to_string(j + 1) + "-" + std::to_string(j + 3);
-    if (j != 1) {
+    if (j > 1) {
       m.reason = "three parallel axes at " + which +
-                 "; closed forms are derived for parallel joints 2-4 with axes 5 and 6 meeting, or "
-                 "joints 3-5 with axes 1 and 2 meeting";
+                 "; closed forms are derived for parallel joints 1-3 or 2-4 with axes 5 and 6 "
+                 "meeting, or joints 4-6 or 3-5 with axes 1 and 2 meeting";
       return m;
     }
-    if (g.parallel(h[0], h[1])) {
-      m.reason = "the axes of joints 1-4 are all parallel";
+    // The fourth axis next to the three (joint 1 before 2-4, joint 4 after 1-3).
+    const int other = j == 1 ? 0 : 3;
+    if (g.parallel(h[other], h[j])) {
+      m.reason = "the axes of joints " + std::to_string(j + 1) + "-" + std::to_string(j + 4) +
+                 " are all parallel";
       return m;
     }
     if (!g.meet(o[4], h[4], o[5], h[5])) {
-      m.reason = "joints 2-4 are parallel, but the axes of joints 5 and 6 do not meet";
+      m.reason = which + " are parallel, but the axes of joints 5 and 6 do not meet";
       return m;
     }
-    if (g.parallel(h[4], h[1])) {
-      m.reason = "joints 2-4 are parallel and joint 5 is parallel to them";
+    // Joints 2-4 turn joint 5's axis about h only, so parallel at q = 0 means parallel always.
+    // Joint 4 after joints 1-3 turns it off h, but the height of the meeting point c of axes 5
+    // and 6 fixes joint 4 only if c is off axis 4.
+    if (j == 1 && g.parallel(h[4], h[j])) {
+      m.reason = which + " are parallel and joint 5 is parallel to them";
       return m;
     }
-    if (g.parallel(g.sub(o[2], o[1]), h[1]) || g.parallel(g.sub(o[3], o[2]), h[1])) {
-      m.reason = "joints 2-4 are parallel, but two of their axes coincide";
+    if (j == 0 && g.through_meeting_point(o[4], h[4], o[5], h[5], o[3], h[3])) {
+      m.reason =
+          which + " are parallel, but axis 4 passes through the meeting point of axes 5 and 6";
+      return m;
+    }
+    if (g.parallel(g.sub(o[j + 1], o[j]), h[j]) || g.parallel(g.sub(o[j + 2], o[j + 1]), h[j])) {
+      m.reason = which + " are parallel, but two of their axes coincide";
       return m;
     }
     m.family = IkMethod::Family::ParallelAxes;
+    m.parallel_first = j;
     m.max_solutions = 8;
     m.method =
-        "joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting point, "
-        "joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 and joint 4 "
-        "from the sum";
+        j == 1
+            ? "joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting "
+              "point, joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 "
+              "and joint 4 from the sum"
+            : "joints 1-3 parallel: joint 4 from the height of the 5-6 axes' meeting point along "
+              "them, joint 5 from the height of axis 6's direction, joint 6, then a planar 2R "
+              "for joints 1 and 2 and joint 3 from the sum";
     return m;
   }
   m.reason =
@@ -287,8 +303,11 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
     } else if (rev.family == IkMethod::Family::ParallelAxes) {
       rev.reversed = true;
       rev.method =
-          "joints 3-5 parallel, axes 1 and 2 meeting, solved on the reversed chain (T^-1 for "
-          "joints 6 to 1, the UR method on it)";
+          rev.parallel_first == 1
+              ? "joints 3-5 parallel, axes 1 and 2 meeting, solved on the reversed chain (T^-1 "
+                "for joints 6 to 1, the UR method on it)"
+              : "joints 4-6 parallel, axes 1 and 2 meeting, solved on the reversed chain (T^-1 "
+                "for joints 6 to 1, the method of parallel joints 1-3 on it)";
     }
     if (rev.family != IkMethod::Family::None) fwd = rev;
   }

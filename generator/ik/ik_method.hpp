@@ -34,6 +34,9 @@ struct IkMethod {
   // wrist at joints 1-3, or joints 3-5 parallel with axes 1 and 2 meeting. position_rank and
   // first_row_zero then describe the reversed chain.
   bool reversed = false;
+  // Three parallel axes: the first of them (1: joints 2-4 with axes 5 and 6 meeting, the UR
+  // family; 0: joints 1-3 with axes 5 and 6 meeting), on the reversed chain where `reversed`.
+  int parallel_first = -1;
   // Planar: the three revolute axes parallel to base axis `plane_axis`, at most one prismatic
   // joint (`prismatic_joint`, -1 for none) along it; the task rows are the two in-plane
   // velocities and the rotation about that axis (and the velocity along it with the prismatic
@@ -45,7 +48,8 @@ struct IkMethod {
 const char* to_string(IkMethod::Family f);
 
 // For six revolute joints on all six task rows: a spherical wrist at the end (joints 4-6 meet in
-// one point) or joints 2-4 parallel (the UR family) with axes 5 and 6 meeting. For fewer joints
+// one point), joints 2-4 parallel (the UR family) or joints 1-3 parallel, with axes 5 and 6
+// meeting, and the same families on the chain read backwards. For fewer joints
 // on as many task rows: a planar arm (Family::Planar above). Family::None with the reason
 // otherwise.
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model);

@@ -157,7 +157,10 @@ std::string inverse(const Analysis& a, const api::Function& f) {
       : m.family == IkMethod::Family::Planar
           ? "inverse_planar(h, o, M, T, fk_trig, dof, " + std::to_string(m.prismatic_joint) + ", " +
                 std::to_string(m.angle_column) + ", max_ik_solutions, q)"
-          : std::string(m.reversed ? "inverse_parallel_axes_3_5" : "inverse_parallel_axes") +
+          : std::string(
+                m.parallel_first == 0
+                    ? (m.reversed ? "inverse_parallel_axes_4_6" : "inverse_parallel_axes_1_3")
+                    : (m.reversed ? "inverse_parallel_axes_3_5" : "inverse_parallel_axes")) +
                 "(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)";
   std::string s;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
@@ -195,6 +198,15 @@ std::string inverse(const Analysis& a, const api::Function& f) {
                           "3 is 0 and joint 1 takes the whole turn"
                         : "where the axes of joints 4 and 6 line up (the wrist singularity) joint "
                           "4 is 0 and joint 6 takes the whole turn")
+      : m.parallel_first == 0
+          ? (m.reversed ? "where the axis of joint 1 lines up with the parallel axes 4-6 (the "
+                          "wrist singularity: four parallel axes) joint 1 puts the links between "
+                          "axes 6, 5 and 4 at a right angle, or as near to one as it reaches; "
+                          "where the axis of joint 2 lines up with them joint 2 is 0"
+                        : "where the axis of joint 6 lines up with the parallel axes 1-3 (the "
+                          "wrist singularity: four parallel axes) joint 6 puts the links between "
+                          "axes 1, 2 and 3 at a right angle, or as near to one as it reaches; "
+                          "where the axis of joint 5 lines up with them joint 5 is 0")
           : (m.reversed ? "where the axis of joint 1 lines up with the parallel axes 3-5 (the "
                           "wrist singularity) joint 1 is 0 and joint 3 takes the whole turn"
                         : "where the axis of joint 6 lines up with the parallel axes 2-4 (the "

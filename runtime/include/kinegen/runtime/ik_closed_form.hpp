@@ -624,6 +624,82 @@ inline int solve_parallel(const Problem<S>& P, Col& col) {
   return col.n;
 }
 
+// Joints 1-3 parallel (axis direction h = h0), axes 5 and 6 meeting at c: joints 1-3 keep every
+// point's height along h and every vector's component along it. Joint 4 from the height of G c
+// (joints 5 and 6 keep c; subproblem 4), joint 5 from h . G h6 = (R4^T h) . R5 h6 (subproblem 4;
+// where axis 5 lines up with h the rule is 0), joint 6 by subproblem 1 from R6 G^T h = R5^T R4^T h,
+// then joints 1 and 2 as a planar 2R reaching o3 (subproblem 3, then 1) and joint 3 from the
+// total turn about h. Where axis 6 lines up with h (the wrist singularity) joints 1, 2, 3 and 6
+// turn about parallel axes, a continuum: joint 6 then turns o3 on a circle about axis 6, and the
+// rule picks the angle that puts the links of joints 1 and 2 at a right angle (their squared span
+// k12), or as near to one as the circle reaches.
+template <class S, class Col>
+inline int solve_parallel_first(const Problem<S>& P, Col& col) {
+  using std::fabs;
+  using std::sqrt;
+  const V3<S>*h = P.h, *o = P.o;
+  const V3<S> hh = h[0];
+  const bool flip1 = dot(h[1], hh) < S(0), flip2 = dot(h[2], hh) < S(0);
+  const V3<S> c = meeting_point(o[4], h[4], o[5], h[5]);
+  const V3<S> v = c - o[3];
+  const V3<S> Gth = P.Gr_t(hh), Gh5 = P.Gr(h[5]);
+  const V3<S> n = normal_to(hh);
+  const V3<S> a01 = o[1] - o[0], a12 = o[2] - o[1];
+  const S k12 = S(2) * dot(a01, h[1]) * dot(h[1], a12) + dot(a01, a01) + dot(a12, a12);
+  const S A12 = S(2) * dot(a01, perp(h[1], a12)), B12 = S(2) * dot(a01, cross(h[1], a12));
+  const V3<S> Gth_perp = perp(h[5], Gth);
+  const S tiny = S(64) * eps<S>();
+  const bool aligned = !(dot(Gth_perp, Gth_perp) > tiny * tiny);
+  // hh . R(h3, q3) (c - o3) = hh . (G c - o3)
+  Angle<S> t3[2];
+  const int n3 = trig(dot(hh, perp(h[3], v)), dot(hh, cross(h[3], v)),
+                      dot(hh, h[3]) * dot(h[3], v) - dot(hh, P.G(c) - o[3]), t3);
+  for (int a = 0; a < n3; ++a) {
+    const Angle<S> q3 = t3[a];
+    const Turn<S> u3 = turn(h[3], -q3);
+    // w . R(h4, q4) h5 = hh . G h5 with w = R(h3, -q3) hh
+    const V3<S> w = u3(hh);
+    Angle<S> t4[2];
+    const int n4 = trig(dot(w, perp(h[4], h[5])), dot(w, cross(h[4], h[5])),
+                        dot(w, h[4]) * dot(h[4], h[5]) - dot(hh, Gh5), t4);
+    for (int b = 0; b < n4; ++b) {
+      const Angle<S> q4 = t4[b];
+      const Turn<S> u4 = turn(h[4], -q4);
+      // o3 before joint 6: z = E5^-1 E4^-1 o3.
+      const V3<S> z1 = o[3] + u3(o[2] - o[3]);
+      const V3<S> z = o[4] + u4(z1 - o[4]);
+      Angle<S> q5 = sp1(h[5], Gth, u4(w));
+      if (aligned) {
+        // |G E6(-t) z - o0|^2 = |pa|^2 + |pb|^2 + 2 pa . R(h6, -t) pb' with pa = G o6 - o0:
+        // in the base frame G R(h6, -t) = R(G h6, -t) G, so set it to k12 (clamped to reach).
+        const V3<S> pa = P.G(o[5]) - o[0], zb = z - o[5], g6 = Gh5;
+        const V3<S> pb = P.Gr(zb);
+        const S A = S(2) * dot(pa, perp(g6, pb)), B = -S(2) * dot(pa, cross(g6, pb));
+        const S K = dot(pa, pa) + dot(pb, pb) + S(2) * dot(pa, g6) * dot(g6, pb) - k12;
+        const S r = sqrt(A * A + B * B);
+        Angle<S> t5[2];
+        const S E = K > r ? r : (K < -r ? -r : K);
+        if (trig(A, B, E, t5) > 0) q5 = t5[0];
+      }
+      // Y = G E6^-1 E5^-1 E4^-1: the motion of joints 1-3 (E4^-1 applied first).
+      const Turn<S> u5 = turn(h[5], -q5);
+      auto Yr = [&](const V3<S>& x) { return P.Gr(u5(u4(u3(x)))); };
+      const Angle<S> total = sp1(hh, n, Yr(n));
+      const V3<S> target = P.G(o[5] + u5(z - o[5])) - o[0];
+      Angle<S> t1[2];
+      const int n1 = trig(A12, B12, k12 - dot(target, target), t1);
+      for (int e = 0; e < n1; ++e) {
+        const V3<S> r = a01 + turn(h[1], t1[e])(a12);
+        const Angle<S> q0 = sp1(h[0], r, target);
+        const Angle<S> rest = total - q0 - (flip1 ? -t1[e] : t1[e]);
+        const Angle<S> x[6] = {q0, t1[e], flip2 ? -rest : rest, q3, q4, q5};
+        col.add(x);
+      }
+    }
+  }
+  return col.n;
+}
+
 // Spherical wrist at joints 4-6, joint 3 prismatic along h2 and the axes of joints 1 and 2
 // meeting at m: joints 1 and 2 keep the distance from m, so |c - m + d h2| = |G c - m| is a
 // quadratic in d; joint 2 from the height along h0 (subproblem 4), joint 1 by subproblem 1.
@@ -854,6 +930,27 @@ int inverse_parallel_axes_3_5(const double (*h)[3], const double (*o)[3], const 
   Col col{T, fk, jac, fk_trig, q, 0, capacity};
   ik_detail::ReversedCollector<Col> rev{col};
   ik_detail::solve_parallel(P, rev);
+  return col.n;
+}
+
+// Joints 1-3 parallel, axes 5 and 6 meeting.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_parallel_axes_1_3(const double (*h)[3], const double (*o)[3], const double* M,
+                              const S* T, Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
+  return ik_detail::solve_parallel_first(P, col);
+}
+
+// Joints 4-6 parallel, axes 1 and 2 meeting: the solver of joints 1-3 on the reversed chain.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_parallel_axes_4_6(const double (*h)[3], const double (*o)[3], const double* M,
+                              const S* T, Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_detail::reversed(ik_problem<S>(h, o, M, T));
+  using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
+  Col col{T, fk, jac, fk_trig, q, 0, capacity};
+  ik_detail::ReversedCollector<Col> rev{col};
+  ik_detail::solve_parallel_first(P, rev);
   return col.n;
 }
 
