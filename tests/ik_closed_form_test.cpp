@@ -8,6 +8,10 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <kinegen/robots/ik_cylindrical.hpp>
+#include <kinegen/robots/ik_cylindrical_spec.hpp>
+#include <kinegen/robots/ik_gantry.hpp>
+#include <kinegen/robots/ik_gantry_spec.hpp>
 #include <kinegen/robots/ik_parallel.hpp>
 #include <kinegen/robots/ik_parallel_13.hpp>
 #include <kinegen/robots/ik_parallel_13_spec.hpp>
@@ -43,11 +47,11 @@ namespace rt = kinegen::runtime;
 constexpr double kPi = 3.14159265358979323846;
 
 // One arm of a generated namespace with its Params held statically (the DLS solver takes a type).
-#define KINEGEN_IK_ARM(TYPE, NS, PRISMATIC)                                                    \
+#define KINEGEN_IK_ARM(TYPE, NS, LENGTHS)                                                      \
   struct TYPE {                                                                                \
     static inline kinegen::robots::NS::Params params{};                                        \
     [[maybe_unused]] static constexpr int dof = 6;                                             \
-    static constexpr int prismatic = PRISMATIC; /* a length joint: not compared modulo 2 pi */ \
+    static constexpr unsigned lengths = LENGTHS; /* length joints: not compared modulo 2 pi */ \
     static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions;                \
     static kinegen::runtime::DhTable table() { return kinegen::robots::NS::spec::table; }      \
     static void forward(const double* q, double* t) {                                          \
@@ -67,16 +71,18 @@ constexpr double kPi = 3.14159265358979323846;
     static kinegen::runtime::JointLimits limits() { return {}; }                               \
     static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }                         \
   };
-KINEGEN_IK_ARM(Puma, puma560, -1)
-KINEGEN_IK_ARM(Ur5, ur5, -1)
-KINEGEN_IK_ARM(Rx90, rx90, -1)
-KINEGEN_IK_ARM(Pieper, ik_pieper, -1)
-KINEGEN_IK_ARM(Parallel, ik_parallel, -1)
-KINEGEN_IK_ARM(WristFirst, ik_wrist_first, -1)
-KINEGEN_IK_ARM(Parallel35, ik_parallel_35, -1)
-KINEGEN_IK_ARM(Parallel13, ik_parallel_13, -1)
-KINEGEN_IK_ARM(Parallel46, ik_parallel_46, -1)
-KINEGEN_IK_ARM(Stanford, stanford, 2)
+KINEGEN_IK_ARM(Puma, puma560, 0u)
+KINEGEN_IK_ARM(Ur5, ur5, 0u)
+KINEGEN_IK_ARM(Rx90, rx90, 0u)
+KINEGEN_IK_ARM(Pieper, ik_pieper, 0u)
+KINEGEN_IK_ARM(Parallel, ik_parallel, 0u)
+KINEGEN_IK_ARM(WristFirst, ik_wrist_first, 0u)
+KINEGEN_IK_ARM(Parallel35, ik_parallel_35, 0u)
+KINEGEN_IK_ARM(Parallel13, ik_parallel_13, 0u)
+KINEGEN_IK_ARM(Parallel46, ik_parallel_46, 0u)
+KINEGEN_IK_ARM(Stanford, stanford, 4u)
+KINEGEN_IK_ARM(Cylindrical, ik_cylindrical, 6u)
+KINEGEN_IK_ARM(Gantry, ik_gantry, 7u)
 #undef KINEGEN_IK_ARM
 
 double wrapped(double a) { return std::fabs(std::remainder(a, 2 * kPi)); }
@@ -93,15 +99,22 @@ double sigma_min(const double* J) {
   return Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(m).singularValues()(5);
 }
 
-bool contains(const double* sols, int n, const double* q, double tol, int prismatic = -1) {
+bool contains(const double* sols, int n, const double* q, double tol, unsigned lengths = 0) {
   for (int k = 0; k < n; ++k) {
     double d = 0;
     for (int j = 0; j < 6; ++j)
-      d = std::max(
-          d, j == prismatic ? std::fabs(sols[6 * k + j] - q[j]) : wrapped(sols[6 * k + j] - q[j]));
+      d = std::max(d, (lengths >> j) & 1u ? std::fabs(sols[6 * k + j] - q[j])
+                                          : wrapped(sols[6 * k + j] - q[j]));
     if (d <= tol) return true;
   }
   return false;
+}
+
+// The length joints' values drawn from the stroke 0.1..1 m.
+template <class A, class Dist>
+void stroke(double* q, Dist& U, std::mt19937_64& rng) {
+  for (int j = 0; j < 6; ++j)
+    if ((A::lengths >> j) & 1u) q[j] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
 }
 
 struct Tally {
@@ -119,7 +132,7 @@ void ikfast(int samples, std::mt19937_64& rng, Tally& t) {
     double q[6], T[16], J[36], F[16];
     std::vector<double> sols(6 * A::max_solutions + 6);
     for (double& x : q) x = U(rng);
-    if (A::prismatic >= 0) q[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
+    stroke<A>(q, U, rng);
     A::forward(q, T);
     A::jacobian(q, J);
     const int n = A::inverse(T, sols.data());
@@ -133,7 +146,7 @@ void ikfast(int samples, std::mt19937_64& rng, Tally& t) {
       t.worst_pose = std::max(t.worst_pose, e);
       if (!(e <= 1e-10)) ++t.wrong;
     }
-    const bool ok = contains(sols.data(), n, q, 1e-9, A::prismatic);
+    const bool ok = contains(sols.data(), n, q, 1e-9, A::lengths);
     if (sigma_min(J) < 1e-6) {
       ++t.near_singular;
       if (!ok) ++t.near_singular_missed;
@@ -175,7 +188,7 @@ void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
   for (int i = 0; i < poses; ++i) {
     double q[6], T[16], J[36];
     for (double& x : q) x = U(rng);
-    if (A::prismatic >= 0) q[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
+    stroke<A>(q, U, rng);
     A::forward(q, T);
     A::jacobian(q, J);
     if (sigma_min(J) < 1e-4) continue;
@@ -186,14 +199,14 @@ void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
     for (int s = 0; s < starts; ++s) {
       double start[6];
       for (double& x : start) x = U(rng);
-      if (A::prismatic >= 0) start[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
+      stroke<A>(start, U, rng);
       const rt::IkResult r = dls.solve(T, start);
       if (r.status != rt::IkStatus::converged) continue;
       const int distinct = static_cast<int>(found.size() / 6);
-      if (contains(found.data(), distinct, r.q.data(), 1e-6, A::prismatic)) continue;
+      if (contains(found.data(), distinct, r.q.data(), 1e-6, A::lengths)) continue;
       found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
       ++m.dls_distinct;
-      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::prismatic)) ++m.missed;
+      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::lengths)) ++m.missed;
     }
     if (static_cast<int>(found.size() / 6) >= n) ++m.poses_all_found;
   }
@@ -302,6 +315,19 @@ TEST(IkClosedForm, RandomParallel46Arms) {
   run_family<Parallel46>("random joints-4-6-parallel arms", 30, 300, [](auto& p, Randomize r) {
     kinegen::robots::ik_parallel_46::visit_params(p, r);
   });
+}
+
+// Prismatic position joints with a spherical wrist: a cylindrical arm (joint 1 revolute, joints 2
+// and 3 prismatic) and a gantry (joints 1-3 prismatic), every length, twist and the gantry's
+// joint-2 angle random; strokes 0.1..1 m sampled, the solver's lengths unbounded.
+TEST(IkClosedForm, RandomCylindricalArms) {
+  run_family<Cylindrical>("random cylindrical arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_cylindrical::visit_params(p, r);
+  });
+}
+TEST(IkClosedForm, RandomGantryArms) {
+  run_family<Gantry>("random gantry arms", 30, 300,
+                     [](auto& p, Randomize r) { kinegen::robots::ik_gantry::visit_params(p, r); });
 }
 
 // Every returned solution reproduces T, none is NaN, no two are the same.
@@ -435,6 +461,36 @@ TEST(IkClosedForm, Parallel13WristSingularity) {
   EXPECT_LE(rule, sampled + 1e-9);
 }
 
+// The prismatic-position arms at their wrist singularity (twists of joints 4 and 5 set to
+// +-90 degrees, so that q5 = 0 lines axes 4 and 6 up): the rule of the spherical wrist, joint 4 =
+// 0 and joint 6 takes the whole turn.
+template <class A>
+void prismatic_wrist_singularity(const char* name) {
+  A::params = {};
+  A::params.tw4 = kPi / 2;
+  A::params.tw5 = -kPi / 2;
+  double q[6] = {0.3, 0.5, 0.4, 0.7, 0.0, -0.2}, T[16];
+  for (int j = 0; j < 3; ++j)
+    if ((A::lengths >> j) & 1u) q[j] = 0.2 + 0.3 * j;
+  A::forward(q, T);
+  std::vector<double> sols;
+  const int n = check_solutions<A>(T, sols);
+  int singular = 0;
+  for (int k = 0; k < n; ++k)
+    if (wrapped(sols[6 * k + 4]) < 1e-9) {
+      ++singular;
+      EXPECT_EQ(sols[6 * k + 3], 0.0) << name;
+    }
+  EXPECT_GE(singular, 1) << name;
+  const double rep[6] = {q[0], q[1], q[2], 0.0, 0.0, q[3] + q[5]};
+  EXPECT_TRUE(contains(sols.data(), n, rep, 1e-9, A::lengths)) << name;
+  A::params = {};
+}
+TEST(IkClosedForm, PrismaticWristSingularity) {
+  prismatic_wrist_singularity<Cylindrical>("ik_cylindrical");
+  prismatic_wrist_singularity<Gantry>("ik_gantry");
+}
+
 // The elbow stretched out: the two elbow branches meet and are returned once; q is among them.
 TEST(IkClosedForm, Ur5StretchedElbow) {
   const double q[6] = {0.3, -0.9, 0.0, 0.4, 0.8, 0.6};
@@ -525,6 +581,8 @@ TEST(IkClosedForm, FloatPuma) { float_solves<Puma>("puma560"); }
 TEST(IkClosedForm, FloatUr5) { float_solves<Ur5>("ur5"); }
 TEST(IkClosedForm, FloatParallel13) { float_solves<Parallel13>("ik_parallel_13"); }
 TEST(IkClosedForm, FloatParallel46) { float_solves<Parallel46>("ik_parallel_46"); }
+TEST(IkClosedForm, FloatCylindrical) { float_solves<Cylindrical>("ik_cylindrical"); }
+TEST(IkClosedForm, FloatGantry) { float_solves<Gantry>("ik_gantry"); }
 
 }  // namespace
 

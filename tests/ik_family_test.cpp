@@ -82,6 +82,14 @@ TEST(IkFamily, TestArms) {
   EXPECT_TRUE(p46.reversed);
   EXPECT_EQ(p46.parallel_first, 0);
   EXPECT_NE(p46.method.find("joints 4-6 parallel"), std::string::npos) << p46.method;
+  const IkMethod cyl = family_of_file(dir + "ik_cylindrical.yaml");
+  EXPECT_EQ(cyl.family, IkMethod::Family::SphericalWrist) << cyl.reason;
+  EXPECT_EQ(cyl.prismatic_position, 2);
+  EXPECT_EQ(cyl.max_solutions, 4);
+  const IkMethod gantry = family_of_file(dir + "ik_gantry.yaml");
+  EXPECT_EQ(gantry.family, IkMethod::Family::SphericalWrist) << gantry.reason;
+  EXPECT_EQ(gantry.prismatic_position, 3);
+  EXPECT_EQ(gantry.max_solutions, 2);
 }
 
 const char* kWrist = R"(name: w
@@ -144,6 +152,55 @@ TEST(IkFamily, Parallel13JustOffTheFamily) {
       << skew.reason;
   const IkMethod tilted = family_of_text(with(with(kParallel13, "A5", "0"), "ALPHA1", "1deg"));
   EXPECT_EQ(tilted.family, IkMethod::Family::None) << tilted.method;
+}
+
+const char* kSlides = R"(name: sl
+convention: standard
+parameters: {d4: 0.1}
+joints:
+  - {type: JOINT1, a: 0.05, alpha: ALPHA1, d: 0, theta: 0}
+  - {type: prismatic, a: 0.04, alpha: -90deg, d: 0, theta: THETA2}
+  - {type: prismatic, a: 0.03, alpha: 0, d: 0, theta: 0}
+  - {type: revolute, a: 0, alpha: 90deg, d: d4}
+  - {type: revolute, a: A5, alpha: -90deg, d: 0}
+  - {type: revolute, a: 0, alpha: 0, d: 0.08}
+task_rows: [vx, vy, vz, wx, wy, wz]
+)";
+
+std::string slides(const std::string& joint1, const std::string& alpha1, const std::string& theta2,
+                   const std::string& a5) {
+  return with(with(with(with(kSlides, "JOINT1", joint1), "ALPHA1", alpha1), "THETA2", theta2), "A5",
+              a5);
+}
+
+// Prismatic position joints: a gantry (three slides spanning space) and a cylindrical arm (a turn
+// and two slides), each with a spherical wrist; just off: slides in one plane, the two slides of
+// the cylindrical arm both normal to axis 1, a wrist whose axes miss one point, a slide after the
+// wrist's first joint.
+TEST(IkFamily, PrismaticPositionJoints) {
+  using F = IkMethod::Family;
+  const IkMethod gantry = family_of_text(slides("prismatic", "-90deg", "90deg", "0"));
+  EXPECT_EQ(gantry.family, F::SphericalWrist) << gantry.reason;
+  EXPECT_EQ(gantry.prismatic_position, 3);
+  const IkMethod flat = family_of_text(slides("prismatic", "-90deg", "0", "0"));
+  EXPECT_EQ(flat.family, F::None);
+  EXPECT_NE(flat.reason.find("one plane"), std::string::npos) << flat.reason;
+  const IkMethod cyl = family_of_text(slides("revolute", "0", "0", "0"));
+  EXPECT_EQ(cyl.family, F::SphericalWrist) << cyl.reason;
+  EXPECT_EQ(cyl.prismatic_position, 2);
+  EXPECT_EQ(cyl.max_solutions, 4);
+  // Joint 1 about z, both slides horizontal (along -y and -x): no vertical reach.
+  const IkMethod level = family_of_text(slides("revolute", "90deg", "90deg", "0"));
+  EXPECT_EQ(level.family, F::None);
+  EXPECT_NE(level.reason.find("do not span"), std::string::npos) << level.reason;
+  const IkMethod skew = family_of_text(slides("revolute", "0", "0", "0.01"));
+  EXPECT_EQ(skew.family, F::None);
+  EXPECT_NE(skew.reason.find("no spherical wrist"), std::string::npos) << skew.reason;
+  const IkMethod late = family_of_text(with(slides("revolute", "0", "0", "0"),
+                                            "{type: revolute, a: 0, alpha: 90deg, d: d4}",
+                                            "{type: prismatic, a: 0, alpha: 90deg, d: 0}"));
+  EXPECT_EQ(late.family, F::None);
+  EXPECT_NE(late.reason.find("joint 4 is prismatic"), std::string::npos) << late.reason;
 }
 
 const char* kPlanar = R"(name: pl

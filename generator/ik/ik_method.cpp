@@ -256,10 +256,13 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
   if (model.dof() != 6 || model.task_rows.size() != 6) return derive_planar(ring, chain, model);
   IkMethod m;
   const bool third_prismatic = chain.prismatic(2);
+  const bool slides = chain.prismatic(1) && chain.prismatic(2);
+  const std::string prismatic_forms =
+      "; closed forms with prismatic joints are derived for a spherical wrist at joints 4-6 with "
+      "joint 3 prismatic, joints 2 and 3 prismatic, or joints 1-3 prismatic";
   for (int j = 0; j < 6; ++j)
-    if (chain.prismatic(j) && j != 2) {
-      m.reason = "joint " + std::to_string(j + 1) +
-                 " is prismatic; closed forms are derived for six revolute joints";
+    if (chain.prismatic(j) && j != 2 && !(slides && j < 2)) {
+      m.reason = "joint " + std::to_string(j + 1) + " is prismatic" + prismatic_forms;
       return m;
     }
   m.geometry = zero_configuration(ring, chain);
@@ -270,6 +273,32 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
   // keeps the point, so axes that meet in one point at q = 0 meet in one point everywhere.
   const bool wrist_end =
       g.meet(o[3], h[3], o[4], h[4]) && g.through_meeting_point(o[3], h[3], o[4], h[4], o[5], h[5]);
+  if (slides) {
+    if (!wrist_end || g.parallel(h[4], h[5])) {
+      m.reason =
+          "joints 2 and 3 are prismatic, but joints 4-6 are no spherical wrist" + prismatic_forms;
+      return m;
+    }
+    const Vec n = g.cross(h[1], h[2]);
+    if (chain.prismatic(0) ? g.zero(g.dot(h[0], n)) : (g.zero(n) || g.parallel(n, h[0]))) {
+      m.reason = chain.prismatic(0)
+                     ? "joints 1-3 are prismatic, but their directions lie in one plane"
+                     : "joints 2 and 3 are prismatic, but their directions together with a turn "
+                       "about axis 1 do not span the space";
+      return m;
+    }
+    m.family = IkMethod::Family::SphericalWrist;
+    m.prismatic_position = chain.prismatic(0) ? 3 : 2;
+    m.max_solutions = chain.prismatic(0) ? 2 : 4;
+    m.method =
+        std::string("spherical wrist at joints 4-6 (wrist centre decoupling), ") +
+        (chain.prismatic(0)
+             ? "joints 1-3 prismatic: their lengths from a 3 x 3 linear system"
+             : "joints 2 and 3 prismatic: joint 1 turns the wrist centre into the plane of the "
+               "two slides (subproblem 4), then their lengths from a 2 x 2 linear system") +
+        "; orientation: two wrist solutions";
+    return m;
+  }
   if (third_prismatic) {
     if (!wrist_end || !g.meet(o[0], h[0], o[1], h[1])) {
       m.reason =

@@ -30,6 +30,10 @@ struct IkMethod {
   // Spherical wrist with joint 3 prismatic and the axes of joints 1 and 2 meeting (the Stanford
   // arm): the distance from their meeting point fixes joint 3 (a quadratic), the height joint 2.
   bool prismatic_third = false;
+  // Spherical wrist at joints 4-6 and prismatic position joints: 2 for joints 2 and 3 prismatic
+  // (a cylindrical arm: joint 1 from the plane the two slides span, a subproblem 4), 3 for
+  // joints 1-3 prismatic (a gantry: a 3 x 3 linear system); 0 otherwise.
+  int prismatic_position = 0;
   // The family was found on the chain read backwards (joints 6 to 1, target T^-1): a spherical
   // wrist at joints 1-3, or joints 3-5 parallel with axes 1 and 2 meeting. position_rank and
   // first_row_zero then describe the reversed chain.

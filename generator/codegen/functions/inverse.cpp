@@ -146,9 +146,12 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
-      m.prismatic_third ? std::string(
-                              "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, fk_trig, "
-                              "max_ik_solutions, q)")
+      m.prismatic_position
+          ? "inverse_spherical_wrist_prismatic_position(h, o, M, T, fk, jac, fk_trig, " +
+                std::to_string(m.prismatic_position) + ", max_ik_solutions, q)"
+      : m.prismatic_third ? std::string(
+                                "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, fk_trig, "
+                                "max_ik_solutions, q)")
       : m.family == IkMethod::Family::SphericalWrist
           ? std::string(m.reversed ? "inverse_spherical_wrist_at_start"
                                    : "inverse_spherical_wrist") +

@@ -434,31 +434,32 @@ struct Collector {
   FkTrig& fk_trig;
   S* q;
   int n = 0, capacity = 0;
-  int prismatic = -1;  // a joint whose value is a length: neither wrapped nor bounded
+  int prismatic = -1;    // a joint whose value is a length: neither wrapped nor bounded
+  unsigned lengths = 0;  // more such joints, one bit each
+  bool length(int k) const { return k == prismatic || ((lengths >> k) & 1u); }
   void add(const Angle<S>* c) {
     using std::fabs;
     using std::sqrt;
     S x[6], qc[6], qs[6], F[16];
     for (int k = 0; k < 6; ++k) {
-      x[k] = k == prismatic ? c[k].t : wrap(c[k].t);
+      x[k] = length(k) ? c[k].t : wrap(c[k].t);
       qc[k] = c[k].c;
       qs[k] = c[k].s;
     }
     for (int k = 0; k < 6; ++k)
-      if (!(fabs(x[k]) <= (k == prismatic ? S(1e6) : S(4)))) return;  // NaN
+      if (!(fabs(x[k]) <= (length(k) ? S(1e6) : S(4)))) return;  // NaN
     fk_trig(x, qc, qs, F);
     S err = residual(T, F);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
     if (err > S(16) * eps<S>()) {
       err = polish(T, fk, jac, x, pose_residual(T, fk, x, F));
       if (!(err <= S(1e5) * eps<S>())) return;
-      for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? x[k] : wrap(x[k]);
+      for (int k = 0; k < 6; ++k) x[k] = length(k) ? x[k] : wrap(x[k]);
     }
     const S same = S(10) * sqrt(eps<S>());
     for (int i = 0; i < n; ++i) {
       int k = 0;
-      while (k < 6 &&
-             fabs(k == prismatic ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k])) <= same)
+      while (k < 6 && fabs(length(k) ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k])) <= same)
         ++k;
       if (k == 6) return;
     }
@@ -738,6 +739,45 @@ inline int solve_spherical_prismatic(const Problem<S>& P, Col& col) {
   return col.n;
 }
 
+// Spherical wrist at joints 4-6 and prismatic position joints (slides move along their home
+// directions, turned only by a revolute joint before them). kind 3, joints 1-3 prismatic:
+// G c = c + d0 h0 + d1 h1 + d2 h2, a 3 x 3 linear system (Cramer). kind 2, joints 2 and 3
+// prismatic: R(h0, -q0) (G c - o0) - (c - o0) = d1 h1 + d2 h2 lies in the plane of h1 and h2, so
+// its component along n = h1 x h2 vanishes (subproblem 4 for q0, two), then d1, d2 from the
+// plane's 2 x 2 normal equations.
+template <class S, class Col>
+inline int solve_spherical_prismatic_position(const Problem<S>& P, int kind, Col& col) {
+  const V3<S>*h = P.h, *o = P.o;
+  const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
+  const V3<S> pw = P.G(c);
+  auto out = [&](const Angle<S>* x) { col.add(x); };
+  if (kind == 3) {
+    const V3<S> b = pw - c;
+    const S det = dot(h[0], cross(h[1], h[2]));
+    const S d0 = dot(b, cross(h[1], h[2])) / det, d1 = dot(h[0], cross(b, h[2])) / det,
+            d2 = dot(h[0], cross(h[1], b)) / det;
+    const Angle<S> first[3] = {{d0, S(1), S(0)}, {d1, S(1), S(0)}, {d2, S(1), S(0)}};
+    auto to_wrist = [&](const V3<S>& x) { return P.Gr(x); };
+    solve_wrist(P, to_wrist, first, out);
+    return col.n;
+  }
+  const V3<S> r = pw - o[0], u = c - o[0], n = cross(h[1], h[2]);
+  Angle<S> t0[2];
+  const int n0 = trig(dot(n, perp(h[0], r)), -dot(n, cross(h[0], r)),
+                      dot(n, h[0]) * dot(h[0], r) - dot(n, u), t0);
+  const S g12 = dot(h[1], h[2]), gram = S(1) - g12 * g12;
+  for (int a = 0; a < n0; ++a) {
+    const Turn<S> b0 = turn(h[0], -t0[a]);
+    const V3<S> w = b0(r) - u;
+    const S w1 = dot(h[1], w), w2 = dot(h[2], w);
+    const S d1 = (w1 - g12 * w2) / gram, d2 = (w2 - g12 * w1) / gram;
+    const Angle<S> first[3] = {t0[a], {d1, S(1), S(0)}, {d2, S(1), S(0)}};
+    auto to_wrist = [&](const V3<S>& x) { return b0(P.Gr(x)); };
+    solve_wrist(P, to_wrist, first, out);
+  }
+  return col.n;
+}
+
 // The chain read backwards: T^-1 = M^-1 E6(-q6) ... E1(-q1) = E'6(-q6) ... E'1(-q1) M^-1 with
 // E'j the screw of joint j moved by M^-1 (axis R_M^T h, point R_M^T (o - p_M)). So joint k of
 // the reversed arm is joint 5 - k with the angle negated, its home pose M^-1, its target T^-1.
@@ -897,6 +937,17 @@ int inverse_spherical_wrist_prismatic(const double (*h)[3], const double (*o)[3]
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
   ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity, 2};
   return ik_detail::solve_spherical_prismatic(P, col);
+}
+
+// Spherical wrist at joints 4-6 with joints 2 and 3 (kind 2) or 1-3 (kind 3) prismatic.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_spherical_wrist_prismatic_position(const double (*h)[3], const double (*o)[3],
+                                               const double* M, const S* T, Fk fk, Jac jac,
+                                               FkTrig fk_trig, int kind, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{
+      T, fk, jac, fk_trig, q, 0, capacity, -1, kind == 3 ? 7u : 6u};
+  return ik_detail::solve_spherical_prismatic_position(P, kind, col);
 }
 
 // Joints 2-4 parallel, axes 5 and 6 meeting.
