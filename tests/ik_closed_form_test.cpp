@@ -10,6 +10,10 @@
 #include <cstdio>
 #include <kinegen/robots/ik_cylindrical.hpp>
 #include <kinegen/robots/ik_cylindrical_spec.hpp>
+#include <kinegen/robots/ik_five_parallel.hpp>
+#include <kinegen/robots/ik_five_parallel_spec.hpp>
+#include <kinegen/robots/ik_five_wrist.hpp>
+#include <kinegen/robots/ik_five_wrist_spec.hpp>
 #include <kinegen/robots/ik_gantry.hpp>
 #include <kinegen/robots/ik_gantry_spec.hpp>
 #include <kinegen/robots/ik_parallel.hpp>
@@ -633,8 +637,9 @@ namespace {
 // remaining entries of T are fixed by the arm. Tested as above on the robots' own lengths and on
 // random ones (each length +-[0.03, 0.5] m), with the task Jacobian's sigma_min for the
 // near-singular set and DLS on the task rows for the missing count.
-#define KINEGEN_IK_PLANAR(TYPE, NS, PRISMATIC)                                  \
+#define KINEGEN_IK_PLANAR(TYPE, NS, PRISMATIC, READS_ALL)                       \
   struct TYPE {                                                                 \
+    static constexpr bool reads_all = READS_ALL; /* inverse() reads all of T */ \
     using Robot = kinegen::robots::NS::spec::Robot;                             \
     using Params = kinegen::robots::NS::Params;                                 \
     static constexpr int dof = kinegen::robots::NS::dof;                        \
@@ -653,8 +658,13 @@ namespace {
       kinegen::robots::NS::visit_params(p, v);                                  \
     }                                                                           \
   };
-KINEGEN_IK_PLANAR(PlanarScara, scara, 2)
-KINEGEN_IK_PLANAR(Planar3R, planar3r, -1)
+KINEGEN_IK_PLANAR(PlanarScara, scara, 2, false)
+KINEGEN_IK_PLANAR(Planar3R, planar3r, -1, false)
+// Five-joint arms on vx vy vz wx wy: inverse() solves the whole pose (the arm reaches a
+// five-dimensional set of poses); the same harness, with DLS solutions on the task rows counted
+// only where they reproduce the whole pose.
+KINEGEN_IK_PLANAR(FiveWrist, ik_five_wrist, -1, true)
+KINEGEN_IK_PLANAR(FiveParallel, ik_five_parallel, -1, true)
 #undef KINEGEN_IK_PLANAR
 
 template <class A>
@@ -713,7 +723,10 @@ void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng
     }
     // The entries not read change nothing.
     double U[16];
-    for (int k = 0; k < 16; ++k) U[k] = read_entry(k, A::prismatic >= 0) ? T[k] : T[k] + 0.37;
+    if constexpr (A::reads_all)
+      std::copy(T, T + 16, U);
+    else
+      for (int k = 0; k < 16; ++k) U[k] = read_entry(k, A::prismatic >= 0) ? T[k] : T[k] + 0.37;
     const int m = A::inverse(U, r.p, other);
     if (m != n || !std::equal(sols, sols + A::dof * n, other)) ++t.wrong;
     const bool ok = planar_contains<A>(sols, n, q, 1e-9);
@@ -746,6 +759,11 @@ void planar_missing(const typename A::Robot& r, int poses, int starts, std::mt19
       random_q<A>(rng, start);
       const rt::IkResult res = dls.solve(T, start);
       if (res.status != rt::IkStatus::converged) continue;
+      if constexpr (A::reads_all) {
+        double F[16];
+        r.forward(res.q.data(), F);
+        if (!(pose_error(F, T) <= 1e-8)) continue;
+      }
       const int distinct = static_cast<int>(found.size() / A::dof);
       if (planar_contains<A>(found.data(), distinct, res.q.data(), 1e-6)) continue;
       found.insert(found.end(), res.q.begin(), res.q.begin() + A::dof);
@@ -757,9 +775,7 @@ void planar_missing(const typename A::Robot& r, int poses, int starts, std::mt19
 }
 
 template <class A>
-void run_planar(const char* name) {
-  std::mt19937_64 rng(24);
-  typename A::Robot r;
+void run_planar_own(const char* name, typename A::Robot& r, std::mt19937_64& rng) {
   Tally t;
   planar_ikfast<A>(r, 10000, rng, t);
   expect_clean(name, t);
@@ -771,6 +787,10 @@ void run_planar(const char* name) {
   if (kMissingStarts >= 500) {
     EXPECT_GE(m.poses_all_found, m.poses * 9 / 10) << name;
   }
+}
+
+template <class A>
+void run_planar_random(const char* name, typename A::Robot& r, std::mt19937_64& rng) {
   Tally rt_;
   MissingTally rm;
   for (int a = 0; a < 30; ++a) {
@@ -784,8 +804,47 @@ void run_planar(const char* name) {
   EXPECT_EQ(rm.missed, 0) << random;
 }
 
+// parts: 1 the arm's own parameters, 2 the 30 random arms, 3 both.
+template <class A>
+void run_planar(const char* name, int parts = 3) {
+  std::mt19937_64 rng(24);
+  typename A::Robot r;
+  if (parts & 1) run_planar_own<A>(name, r, rng);
+  if (parts & 2) run_planar_random<A>(name, r, rng);
+}
+
 TEST(IkClosedForm, PlanarScara) { run_planar<PlanarScara>("scara"); }
 TEST(IkClosedForm, Planar3R) { run_planar<Planar3R>("planar3r"); }
+// inverse<float> on the five-joint arms: right to float accuracy (checked in double).
+template <class A>
+void five_float(const char* name) {
+  const typename A::Robot r;
+  std::mt19937_64 rng(6);
+  int total = 0;
+  for (int i = 0; i < 200; ++i) {
+    double qd[A::dof], Td[16], F[16], x[A::dof];
+    float Tf[16], sf[A::dof * A::max_solutions];
+    random_q<A>(rng, qd);
+    r.forward(qd, Td);
+    for (int k = 0; k < 16; ++k) Tf[k] = static_cast<float>(Td[k]);
+    const int n = A::inverse(Tf, r.p, sf);
+    total += n;
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < A::dof; ++j) x[j] = sf[A::dof * k + j];
+      r.forward(x, F);
+      EXPECT_LE(pose_error(F, Td), 1e-4) << name;
+    }
+  }
+  EXPECT_GT(total, 150) << name;
+}
+TEST(IkClosedForm, FiveJointFloat) {
+  five_float<FiveWrist>("ik_five_wrist");
+  five_float<FiveParallel>("ik_five_parallel");
+}
+TEST(IkClosedForm, FiveJointWrist) { run_planar<FiveWrist>("ik_five_wrist", 1); }
+TEST(IkClosedForm, FiveJointWristRandom) { run_planar<FiveWrist>("ik_five_wrist", 2); }
+TEST(IkClosedForm, FiveJointParallel) { run_planar<FiveParallel>("ik_five_parallel", 1); }
+TEST(IkClosedForm, FiveJointParallelRandom) { run_planar<FiveParallel>("ik_five_parallel", 2); }
 
 // Out of reach: no solution; the stretched elbow: one; float: right to float accuracy.
 TEST(IkClosedForm, PlanarEdges) {

@@ -90,6 +90,12 @@ TEST(IkFamily, TestArms) {
   EXPECT_EQ(gantry.family, IkMethod::Family::SphericalWrist) << gantry.reason;
   EXPECT_EQ(gantry.prismatic_position, 3);
   EXPECT_EQ(gantry.max_solutions, 2);
+  const IkMethod five_w = family_of_file(dir + "ik_five_wrist.yaml");
+  EXPECT_EQ(five_w.family, IkMethod::Family::SphericalWrist) << five_w.reason;
+  EXPECT_EQ(five_w.virtual_joint, 1);
+  const IkMethod five_p = family_of_file(dir + "ik_five_parallel.yaml");
+  EXPECT_EQ(five_p.family, IkMethod::Family::ParallelAxes) << five_p.reason;
+  EXPECT_EQ(five_p.virtual_joint, 2);
 }
 
 const char* kWrist = R"(name: w
@@ -201,6 +207,36 @@ TEST(IkFamily, PrismaticPositionJoints) {
                                             "{type: prismatic, a: 0, alpha: 90deg, d: 0}"));
   EXPECT_EQ(late.family, F::None);
   EXPECT_NE(late.reason.find("joint 4 is prismatic"), std::string::npos) << late.reason;
+}
+
+const char* kFive = R"(name: five
+convention: standard
+joints:
+  - {type: revolute, a: 0.05, alpha: 90deg, d: 0.3}
+  - {type: revolute, a: 0.4, alpha: ALPHA2, d: 0}
+  - {type: revolute, a: 0.04, alpha: 90deg, d: 0}
+  - {type: revolute, a: A4, alpha: -90deg, d: 0.35}
+  - {type: revolute, a: 0, alpha: 0, d: 0.08}
+task_rows: ROWS
+)";
+
+// Five revolute joints on five task rows: axes 4 and 5 meeting (a4 = 0), or joints 2-4 parallel
+// (not in this arm: joint 3 twists by 90 degrees); off it
+// with a4 != 0, and with four task rows for five joints.
+TEST(IkFamily, FiveJointArms) {
+  using F = IkMethod::Family;
+  auto five = [](const std::string& alpha2, const std::string& a4, const std::string& rows) {
+    return family_of_text(with(with(with(kFive, "ALPHA2", alpha2), "A4", a4), "ROWS", rows));
+  };
+  const IkMethod on = five("0", "0", "[vx, vy, vz, wx, wy]");
+  EXPECT_EQ(on.family, F::SphericalWrist) << on.reason;
+  EXPECT_EQ(on.virtual_joint, 1);
+  const IkMethod off = five("0", "0.01", "[vx, vy, vz, wx, wy]");
+  EXPECT_EQ(off.family, F::None);
+  EXPECT_NE(off.reason.find("axes 4 and 5 meet or joints 2-4 are parallel"), std::string::npos)
+      << off.reason;
+  // Four task rows for five joints: no square problem.
+  EXPECT_EQ(five("0", "0", "[vx, vy, vz, wz]").family, F::None);
 }
 
 const char* kPlanar = R"(name: pl

@@ -161,6 +161,77 @@ const char* to_string(IkMethod::Family f) {
 
 namespace {
 
+// The wrist centre's position problem of joints 1-3 (DESIGN section 10): the rank of the map
+// (cos, sin of joint 2) -> the two invariants of joint 1; false where axes 1 and 2 coincide.
+bool pieper_position(const Geo& g, const std::vector<Vec>& h, const std::vector<Vec>& o,
+                     IkMethod& m) {
+  const Vec d = g.sub(o[1], o[0]);
+  const Vec g1p = g.sub(h[0], g.scale(h[1], g.dot(h[1], h[0])));
+  const Vec g2p = g.sub(d, g.scale(h[1], g.dot(h[1], d)));
+  if (!g.zero(g.dot(h[1], g.cross(h[0], d)))) {
+    m.position_rank = 2;
+  } else if (!g.zero(g1p) || !g.zero(g2p)) {
+    m.position_rank = 1;
+    m.first_row_zero = g.zero(g1p);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Five revolute joints on five task rows: the six-joint solver on the arm with a virtual sixth
+// revolute joint appended (its solutions with the virtual angle 0 are the arm's), where that arm
+// is of a family: axes 4 and 5 meeting (the virtual axis through their point: a spherical wrist)
+// or joints 2-4 parallel (the virtual axis meeting axis 5: the UR family). inverse() solves
+// forward(q) = T on the whole pose, which a five-joint arm reaches on a five-dimensional set.
+IkMethod derive_five(const Ring& ring, const Chain& chain) {
+  IkMethod m;
+  m.reason =
+      "five revolute joints get a closed form where axes 4 and 5 meet or joints 2-4 are "
+      "parallel";
+  for (int j = 0; j < 5; ++j)
+    if (chain.prismatic(j)) {
+      m.reason = "joint " + std::to_string(j + 1) +
+                 " is prismatic; closed forms for five joints are derived for revolute joints";
+      return m;
+    }
+  m.geometry = zero_configuration(ring, chain);
+  const auto& h = m.geometry.axis;
+  const auto& o = m.geometry.point;
+  const Geo g(ring);
+  if (g.meet(o[3], h[3], o[4], h[4])) {
+    if (!pieper_position(g, h, o, m)) {
+      m.reason = "axes 4 and 5 meet, but the axes of joints 1 and 2 coincide";
+      return m;
+    }
+    m.virtual_joint = 1;
+    m.method =
+        "five joints, axes 4 and 5 meeting: a virtual joint 6 through their point makes a "
+        "spherical wrist (wrist centre decoupling), the solutions with it at 0 are the arm's";
+  } else if (g.parallel(h[1], h[2]) && g.parallel(h[2], h[3])) {
+    if (g.parallel(h[0], h[1]) || g.parallel(h[4], h[1]) || g.parallel(g.sub(o[2], o[1]), h[1]) ||
+        g.parallel(g.sub(o[3], o[2]), h[1])) {
+      m.reason =
+          "five joints with joints 2-4 parallel, but axis 1 or 5 is parallel to them too, or two "
+          "of them coincide";
+      return m;
+    }
+    m.virtual_joint = 2;
+    m.method =
+        "five joints, joints 2-4 parallel: a virtual joint 6 meeting axis 5 makes the UR family "
+        "(joint 1 from a height, joint 5, then a planar 2R), the solutions with it at 0 are the "
+        "arm's";
+  } else {
+    return m;
+  }
+  m.reason.clear();
+  m.family =
+      m.virtual_joint == 1 ? IkMethod::Family::SphericalWrist : IkMethod::Family::ParallelAxes;
+  m.parallel_first = m.virtual_joint == 2 ? 1 : -1;
+  m.max_solutions = 8;
+  return m;
+}
+
 // The six-revolute families on a geometry (axes h, points o at q = 0): a spherical wrist at
 // joints 4-6 or joints 2-4 parallel with axes 5 and 6 meeting; Family::None with the reason.
 IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::vector<Vec>& o) {
@@ -170,15 +241,7 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
   const bool wrist_end = g.meet(o[3], h[3], o[4], h[4]) && !g.parallel(h[4], h[5]) &&
                          g.through_meeting_point(o[3], h[3], o[4], h[4], o[5], h[5]);
   if (wrist_end) {
-    const Vec d = g.sub(o[1], o[0]);
-    const Vec g1p = g.sub(h[0], g.scale(h[1], g.dot(h[1], h[0])));
-    const Vec g2p = g.sub(d, g.scale(h[1], g.dot(h[1], d)));
-    if (!g.zero(g.dot(h[1], g.cross(h[0], d)))) {
-      m.position_rank = 2;
-    } else if (!g.zero(g1p) || !g.zero(g2p)) {
-      m.position_rank = 1;
-      m.first_row_zero = g.zero(g1p);
-    } else {
+    if (!pieper_position(g, h, o, m)) {
       m.reason = "spherical wrist at joints 4-6, but the axes of joints 1 and 2 coincide";
       return m;
     }
@@ -253,6 +316,7 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
 }  // namespace
 
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
+  if (model.dof() == 5 && model.task_rows.size() == 5) return derive_five(ring, chain);
   if (model.dof() != 6 || model.task_rows.size() != 6) return derive_planar(ring, chain, model);
   IkMethod m;
   const bool third_prismatic = chain.prismatic(2);

@@ -34,6 +34,10 @@ struct IkMethod {
   // (a cylindrical arm: joint 1 from the plane the two slides span, a subproblem 4), 3 for
   // joints 1-3 prismatic (a gantry: a 3 x 3 linear system); 0 otherwise.
   int prismatic_position = 0;
+  // Five revolute joints on five task rows, solved as a six-joint arm with a virtual joint 6
+  // appended (solutions with it at 0): 1 through the meeting point of axes 4 and 5 (a spherical
+  // wrist; position_rank, first_row_zero as above), 2 meeting axis 5 with joints 2-4 parallel.
+  int virtual_joint = 0;
   // The family was found on the chain read backwards (joints 6 to 1, target T^-1): a spherical
   // wrist at joints 1-3, or joints 3-5 parallel with axes 1 and 2 meeting. position_rank and
   // first_row_zero then describe the reversed chain.

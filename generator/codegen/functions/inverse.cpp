@@ -146,7 +146,11 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
-      m.prismatic_position
+      m.virtual_joint
+          ? "inverse_five(h, o, M, T, fk, jac, fk_trig, " + std::to_string(m.virtual_joint) + ", " +
+                std::to_string(m.position_rank) + ", " + (m.first_row_zero ? "true" : "false") +
+                ", max_ik_solutions, q)"
+      : m.prismatic_position
           ? "inverse_spherical_wrist_prismatic_position(h, o, M, T, fk, jac, fk_trig, " +
                 std::to_string(m.prismatic_position) + ", max_ik_solutions, q)"
       : m.prismatic_third ? std::string(
@@ -190,6 +194,25 @@ std::string inverse(const Analysis& a, const api::Function& f) {
     s += "template <class S>\n" + std::string(f.signature) + " {\n";
     s += forward_from_trig(a) + temps + h + o + M;
     s += "  return kinegen::runtime::" + solve + ";\n}\n\n";
+    return s;
+  }
+  if (m.virtual_joint) {
+    s += "// Every joint solution q of forward(q, p) = T, in closed form.\n" +
+         comment_lines("Method: " + m.method + ".") +
+         comment_lines(
+             "The arm has five joints: it reaches a five-dimensional set of poses, and inverse() "
+             "solves forward(q) = T on the whole pose (all 12 entries), so T must be such a pose "
+             "(as forward() gives it, to round-off); any other T gives 0 solutions. q: room for "
+             "max_ik_solutions * dof values; solution i is written at q + i * dof, each angle in "
+             "[-pi, pi]. Returns the number of solutions (never NaN); each is checked against "
+             "forward() and returned once. Where a point to be turned lies on the axis turning "
+             "it (a shoulder singularity) that joint is 0. Scalar S only (double, float).");
+    s += "template <class S>\n" + std::string(f.signature) + " {\n";
+    s += forward_from_trig(a) + temps + h + o + M;
+    s += "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
+         "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
+         "  return kinegen::runtime::" +
+         solve + ";\n}\n\n";
     return s;
   }
   // The rule at the wrist singularity, as the solvers apply it (sp1's rule 0 on the joint they

@@ -778,6 +778,117 @@ inline int solve_spherical_prismatic_position(const Problem<S>& P, int kind, Col
   return col.n;
 }
 
+// One Gauss-Newton step for a five-joint arm: the least-squares step on the six pose-error rows
+// (normal equations J^T J dx = J^T e, partial pivoting); kept only if it lowers the residual.
+template <class S, class Fk, class Jac>
+inline S polish_five(const S* T, Fk& fk, Jac& jac, S* x, S err) {
+  using std::fabs;
+  S F[16], J[30], e[6], A[5][6];
+  fk(x, F);
+  jac(x, J);
+  for (int r = 0; r < 3; ++r) e[r] = T[12 + r] - F[12 + r];
+  for (int r = 3; r < 6; ++r) e[r] = S(0);
+  for (int c = 0; c < 3; ++c) {
+    const S* a = F + 4 * c;
+    const S* b = T + 4 * c;
+    e[3] += S(0.5) * (a[1] * b[2] - a[2] * b[1]);
+    e[4] += S(0.5) * (a[2] * b[0] - a[0] * b[2]);
+    e[5] += S(0.5) * (a[0] * b[1] - a[1] * b[0]);
+  }
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      A[i][j] = S(0);
+      for (int r = 0; r < 6; ++r) A[i][j] += J[6 * i + r] * J[6 * j + r];
+    }
+    A[i][5] = S(0);
+    for (int r = 0; r < 6; ++r) A[i][5] += J[6 * i + r] * e[r];
+  }
+  for (int c = 0; c < 5; ++c) {
+    int best = c;
+    for (int r = c + 1; r < 5; ++r)
+      if (fabs(A[r][c]) > fabs(A[best][c])) best = r;
+    if (!(fabs(A[best][c]) > S(1e3) * eps<S>())) return err;
+    for (int k = 0; k < 6; ++k) {
+      const S tmp = A[c][k];
+      A[c][k] = A[best][k];
+      A[best][k] = tmp;
+    }
+    for (int r = c + 1; r < 5; ++r) {
+      const S f = A[r][c] / A[c][c];
+      for (int k = c; k < 6; ++k) A[r][k] -= f * A[c][k];
+    }
+  }
+  S dx[5], y[5];
+  for (int c = 4; c >= 0; --c) {
+    S v = A[c][5];
+    for (int k = c + 1; k < 5; ++k) v -= A[c][k] * dx[k];
+    dx[c] = v / A[c][c];
+  }
+  for (int k = 0; k < 5; ++k) y[k] = x[k] + dx[k];
+  const S better = pose_residual(T, fk, y, F);
+  if (!(better < err)) return err;
+  for (int k = 0; k < 5; ++k) x[k] = y[k];
+  return better;
+}
+
+// A five-joint arm's candidates from the six-joint solver on it with a virtual joint 6: kept
+// where the virtual angle is near 0 (the six-joint solution is only as accurate as its
+// conditioning), then polished on the five joints (two steps at most where the residual is above
+// round-off), checked by the arm's forward() on the whole pose, wrapped and returned once.
+template <class S, class Fk, class Jac, class FkTrig>
+struct FiveCollector {
+  const S* T;
+  Fk& fk;
+  Jac& jac;
+  FkTrig& fk_trig;
+  S* q;
+  int n = 0, capacity = 0;
+  void add(const Angle<S>* c) {
+    using std::fabs;
+    using std::sqrt;
+    if (!(fabs(c[5].s) <= S(1e-3)) || !(c[5].c > S(0))) return;
+    S x[5], qc[5], qs[5], F[16];
+    for (int k = 0; k < 5; ++k) {
+      x[k] = wrap(c[k].t);
+      qc[k] = c[k].c;
+      qs[k] = c[k].s;
+      if (!(fabs(x[k]) <= S(4))) return;  // NaN
+    }
+    fk_trig(x, qc, qs, F);
+    S err = residual(T, F);
+    if (!(err <= S(1e-2))) return;
+    for (int it = 0; it < 2 && err > S(16) * eps<S>(); ++it) {
+      const S before = err;
+      err = polish_five(T, fk, jac, x, it == 0 ? pose_residual(T, fk, x, F) : err);
+      if (!(err < before)) break;
+    }
+    if (!(err <= S(1e5) * eps<S>())) return;
+    const S same = S(10) * sqrt(eps<S>());
+    for (int k = 0; k < 5; ++k) x[k] = wrap(x[k]);
+    for (int i = 0; i < n; ++i) {
+      int k = 0;
+      while (k < 5 && fabs(wrap(q[5 * i + k] - x[k])) <= same) ++k;
+      if (k == 5) return;
+    }
+    if (n >= capacity) return;
+    for (int k = 0; k < 5; ++k) q[5 * n + k] = x[k];
+    ++n;
+  }
+};
+
+// The virtual axis: at an angle beta from axis `turning` (the joint that turns it) whose cosine
+// keeps 0.35 away from that of the angle between `turning` and `other`, the axis the solver's
+// wrist singularity would line it up with; e normal to both.
+template <class S>
+inline V3<S> virtual_axis(const V3<S>& turning, const V3<S>& other) {
+  using std::fabs;
+  using std::sqrt;
+  const V3<S> n = cross(other, turning);
+  const V3<S> e = n * (S(1) / sqrt(dot(n, n)));
+  const S cb = fabs(dot(turning, other)) < S(0.5) ? S(0.85) : S(0.15);
+  return turning * cb + e * sqrt(S(1) - cb * cb);
+}
+
 // The chain read backwards: T^-1 = M^-1 E6(-q6) ... E1(-q1) = E'6(-q6) ... E'1(-q1) M^-1 with
 // E'j the screw of joint j moved by M^-1 (axis R_M^T h, point R_M^T (o - p_M)). So joint k of
 // the reversed arm is joint 5 - k with the angle negated, its home pose M^-1, its target T^-1.
@@ -937,6 +1048,29 @@ int inverse_spherical_wrist_prismatic(const double (*h)[3], const double (*o)[3]
   const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
   ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity, 2};
   return ik_detail::solve_spherical_prismatic(P, col);
+}
+
+// Five revolute joints (h, o: 5 rows) with a virtual joint 6: kind 1 through the meeting point
+// of axes 4 and 5 (a spherical wrist; rank, first_row_zero of its position problem), kind 2
+// meeting axis 5 with joints 2-4 parallel. fk, jac and fk_trig are the five-joint arm's.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_five(const double (*h)[3], const double (*o)[3], const double* M, const S* T, Fk fk,
+                 Jac jac, FkTrig fk_trig, int kind, int rank, bool first_row_zero, int capacity,
+                 S* q) {
+  double h6[6][3], o6[6][3];
+  for (int k = 0; k < 5; ++k)
+    for (int i = 0; i < 3; ++i) {
+      h6[k][i] = h[k][i];
+      o6[k][i] = o[k][i];
+    }
+  h6[5][0] = h6[5][1] = h6[5][2] = o6[5][0] = o6[5][1] = o6[5][2] = 0.0;
+  ik_detail::Problem<S> P = ik_problem<S>(h6, o6, M, T);
+  P.h[5] =
+      kind == 1 ? ik_detail::virtual_axis(P.h[4], P.h[3]) : ik_detail::virtual_axis(P.h[4], P.h[1]);
+  P.o[5] = kind == 1 ? ik_detail::meeting_point(P.o[3], P.h[3], P.o[4], P.h[4]) : P.o[4];
+  ik_detail::FiveCollector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
+  if (kind == 1) return ik_detail::solve_spherical(P, rank, first_row_zero, col);
+  return ik_detail::solve_parallel(P, col);
 }
 
 // Spherical wrist at joints 4-6 with joints 2 and 3 (kind 2) or 1-3 (kind 3) prismatic.
