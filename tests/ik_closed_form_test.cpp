@@ -495,6 +495,30 @@ TEST(IkClosedForm, PrismaticWristSingularity) {
   prismatic_wrist_singularity<Gantry>("ik_gantry");
 }
 
+// Joints 1-3 parallel with axis 5 lined up with them (twist 4 = twist 3 and q4 = pi: joints 1, 2,
+// 3 and 5 parallel, a continuum): solutions are returned, every one is right, and the rule (the
+// links of joints 1 and 2 at a right angle, or as near as reachable) does no worse than q.
+TEST(IkClosedForm, Parallel13Axis5Aligned) {
+  Parallel13::params = {};
+  Parallel13::params.tw4 = Parallel13::params.tw3;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  for (int i = 0; i < 20; ++i) {
+    double q[6], T[16];
+    for (double& x : q) x = U(rng);
+    q[3] = kPi;
+    Parallel13::forward(q, T);
+    std::vector<double> sols;
+    const int n = check_solutions<Parallel13>(T, sols);
+    EXPECT_GE(n, 1) << i;
+    // q lies on the continuum the rule picks from: the rule's links are nearer a right angle.
+    double rule = 1;
+    for (int k = 0; k < n; ++k) rule = std::min(rule, std::fabs(std::cos(sols[6 * k + 1])));
+    EXPECT_LE(rule, std::fabs(std::cos(q[1])) + 1e-9) << i;
+  }
+  Parallel13::params = {};
+}
+
 // The elbow stretched out: the two elbow branches meet and are returned once; q is among them.
 TEST(IkClosedForm, Ur5StretchedElbow) {
   const double q[6] = {0.3, -0.9, 0.0, 0.4, 0.8, 0.6};

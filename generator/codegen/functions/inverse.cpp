@@ -228,11 +228,13 @@ std::string inverse(const Analysis& a, const api::Function& f) {
           ? (m.reversed ? "where the axis of joint 1 lines up with the parallel axes 4-6 (the "
                           "wrist singularity: four parallel axes) joint 1 puts the links between "
                           "axes 6, 5 and 4 at a right angle, or as near to one as it reaches; "
-                          "where the axis of joint 2 lines up with them joint 2 is 0"
+                          "where the axis of joint 2 lines up with them joint 2 follows the same "
+                          "rule"
                         : "where the axis of joint 6 lines up with the parallel axes 1-3 (the "
                           "wrist singularity: four parallel axes) joint 6 puts the links between "
                           "axes 1, 2 and 3 at a right angle, or as near to one as it reaches; "
-                          "where the axis of joint 5 lines up with them joint 5 is 0")
+                          "where the axis of joint 5 lines up with them joint 5 follows the same "
+                          "rule")
           : (m.reversed ? "where the axis of joint 1 lines up with the parallel axes 3-5 (the "
                           "wrist singularity) joint 1 is 0 and joint 3 takes the whole turn"
                         : "where the axis of joint 6 lines up with the parallel axes 2-4 (the "

@@ -628,12 +628,14 @@ inline int solve_parallel(const Problem<S>& P, Col& col) {
 // Joints 1-3 parallel (axis direction h = h0), axes 5 and 6 meeting at c: joints 1-3 keep every
 // point's height along h and every vector's component along it. Joint 4 from the height of G c
 // (joints 5 and 6 keep c; subproblem 4), joint 5 from h . G h6 = (R4^T h) . R5 h6 (subproblem 4;
-// where axis 5 lines up with h the rule is 0), joint 6 by subproblem 1 from R6 G^T h = R5^T R4^T h,
-// then joints 1 and 2 as a planar 2R reaching o3 (subproblem 3, then 1) and joint 3 from the
-// total turn about h. Where axis 6 lines up with h (the wrist singularity) joints 1, 2, 3 and 6
-// turn about parallel axes, a continuum: joint 6 then turns o3 on a circle about axis 6, and the
-// rule picks the angle that puts the links of joints 1 and 2 at a right angle (their squared span
-// k12), or as near to one as the circle reaches.
+// where axis 5 lines up with h, four parallel axes, the rule below picks it), joint 6 by
+// subproblem 1 from
+// R6 G^T h = R5^T R4^T h, then joints 1 and 2 as a planar 2R reaching o3 (subproblem 3, then 1)
+// and joint 3 from the total turn about h. Where axis 6 lines up with h (the wrist singularity)
+// joints 1, 2, 3 and 6 turn about parallel axes, a continuum: joint 6 then turns o3 on a circle
+// about axis 6, and the rule picks the angle that puts the links of joints 1 and 2 at a right angle
+// (their squared span k12), or as near to one as the circle reaches; joint 5 likewise where axis 5
+// lines up with h.
 template <class S, class Col>
 inline int solve_parallel_first(const Problem<S>& P, Col& col) {
   using std::fabs;
@@ -661,13 +663,27 @@ inline int solve_parallel_first(const Problem<S>& P, Col& col) {
     // w . R(h4, q4) h5 = hh . G h5 with w = R(h3, -q3) hh
     const V3<S> w = u3(hh);
     Angle<S> t4[2];
-    const int n4 = trig(dot(w, perp(h[4], h[5])), dot(w, cross(h[4], h[5])),
-                        dot(w, h[4]) * dot(h[4], h[5]) - dot(hh, Gh5), t4);
+    int n4 = trig(dot(w, perp(h[4], h[5])), dot(w, cross(h[4], h[5])),
+                  dot(w, h[4]) * dot(h[4], h[5]) - dot(hh, Gh5), t4);
+    // o3 before joints 5 and 6: z1 = E4^-1 o3.
+    const V3<S> z1 = o[3] + u3(o[2] - o[3]);
+    const V3<S> wx = cross(w, h[4]);
+    if (!(dot(wx, wx) > tiny * tiny)) {
+      // Axis 5 along h: joints 1, 2, 3 and 5 parallel (a continuum). Joint 6 no longer depends
+      // on joint 5 (R5^T w = w); joint 5 turns o3 on a circle about G R6^T h5 = +-h, and the rule
+      // is the axis-6 one: the links of joints 1 and 2 at a right angle, or as near as it reaches.
+      const Turn<S> v5 = turn(h[5], -sp1(h[5], Gth, w));
+      const V3<S> pa = P.G(o[5] + v5(o[4] - o[5])) - o[0], pb = P.Gr(v5(z1 - o[4]));
+      const V3<S> g5 = P.Gr(v5(h[4]));
+      const S A = S(2) * dot(pa, perp(g5, pb)), B = -S(2) * dot(pa, cross(g5, pb));
+      const S K = dot(pa, pa) + dot(pb, pb) + S(2) * dot(pa, g5) * dot(g5, pb) - k12;
+      const S r = sqrt(A * A + B * B), E = K > r ? r : (K < -r ? -r : K);
+      n4 = trig(A, B, E, t4) > 0 ? 1 : 0;
+    }
     for (int b = 0; b < n4; ++b) {
       const Angle<S> q4 = t4[b];
       const Turn<S> u4 = turn(h[4], -q4);
       // o3 before joint 6: z = E5^-1 E4^-1 o3.
-      const V3<S> z1 = o[3] + u3(o[2] - o[3]);
       const V3<S> z = o[4] + u4(z1 - o[4]);
       Angle<S> q5 = sp1(h[5], Gth, u4(w));
       if (aligned) {
