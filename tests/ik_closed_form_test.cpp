@@ -8,9 +8,21 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <kinegen/robots/ik_cylindrical.hpp>
+#include <kinegen/robots/ik_cylindrical_spec.hpp>
+#include <kinegen/robots/ik_five_parallel.hpp>
+#include <kinegen/robots/ik_five_parallel_spec.hpp>
+#include <kinegen/robots/ik_five_wrist.hpp>
+#include <kinegen/robots/ik_five_wrist_spec.hpp>
+#include <kinegen/robots/ik_gantry.hpp>
+#include <kinegen/robots/ik_gantry_spec.hpp>
 #include <kinegen/robots/ik_parallel.hpp>
+#include <kinegen/robots/ik_parallel_13.hpp>
+#include <kinegen/robots/ik_parallel_13_spec.hpp>
 #include <kinegen/robots/ik_parallel_35.hpp>
 #include <kinegen/robots/ik_parallel_35_spec.hpp>
+#include <kinegen/robots/ik_parallel_46.hpp>
+#include <kinegen/robots/ik_parallel_46_spec.hpp>
 #include <kinegen/robots/ik_parallel_spec.hpp>
 #include <kinegen/robots/ik_pieper.hpp>
 #include <kinegen/robots/ik_pieper_spec.hpp>
@@ -39,11 +51,11 @@ namespace rt = kinegen::runtime;
 constexpr double kPi = 3.14159265358979323846;
 
 // One arm of a generated namespace with its Params held statically (the DLS solver takes a type).
-#define KINEGEN_IK_ARM(TYPE, NS, PRISMATIC)                                                    \
+#define KINEGEN_IK_ARM(TYPE, NS, LENGTHS)                                                      \
   struct TYPE {                                                                                \
     static inline kinegen::robots::NS::Params params{};                                        \
     [[maybe_unused]] static constexpr int dof = 6;                                             \
-    static constexpr int prismatic = PRISMATIC; /* a length joint: not compared modulo 2 pi */ \
+    static constexpr unsigned lengths = LENGTHS; /* length joints: not compared modulo 2 pi */ \
     static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions;                \
     static kinegen::runtime::DhTable table() { return kinegen::robots::NS::spec::table; }      \
     static void forward(const double* q, double* t) {                                          \
@@ -63,14 +75,18 @@ constexpr double kPi = 3.14159265358979323846;
     static kinegen::runtime::JointLimits limits() { return {}; }                               \
     static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }                         \
   };
-KINEGEN_IK_ARM(Puma, puma560, -1)
-KINEGEN_IK_ARM(Ur5, ur5, -1)
-KINEGEN_IK_ARM(Rx90, rx90, -1)
-KINEGEN_IK_ARM(Pieper, ik_pieper, -1)
-KINEGEN_IK_ARM(Parallel, ik_parallel, -1)
-KINEGEN_IK_ARM(WristFirst, ik_wrist_first, -1)
-KINEGEN_IK_ARM(Parallel35, ik_parallel_35, -1)
-KINEGEN_IK_ARM(Stanford, stanford, 2)
+KINEGEN_IK_ARM(Puma, puma560, 0u)
+KINEGEN_IK_ARM(Ur5, ur5, 0u)
+KINEGEN_IK_ARM(Rx90, rx90, 0u)
+KINEGEN_IK_ARM(Pieper, ik_pieper, 0u)
+KINEGEN_IK_ARM(Parallel, ik_parallel, 0u)
+KINEGEN_IK_ARM(WristFirst, ik_wrist_first, 0u)
+KINEGEN_IK_ARM(Parallel35, ik_parallel_35, 0u)
+KINEGEN_IK_ARM(Parallel13, ik_parallel_13, 0u)
+KINEGEN_IK_ARM(Parallel46, ik_parallel_46, 0u)
+KINEGEN_IK_ARM(Stanford, stanford, 4u)
+KINEGEN_IK_ARM(Cylindrical, ik_cylindrical, 6u)
+KINEGEN_IK_ARM(Gantry, ik_gantry, 7u)
 #undef KINEGEN_IK_ARM
 
 double wrapped(double a) { return std::fabs(std::remainder(a, 2 * kPi)); }
@@ -87,15 +103,22 @@ double sigma_min(const double* J) {
   return Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(m).singularValues()(5);
 }
 
-bool contains(const double* sols, int n, const double* q, double tol, int prismatic = -1) {
+bool contains(const double* sols, int n, const double* q, double tol, unsigned lengths = 0) {
   for (int k = 0; k < n; ++k) {
     double d = 0;
     for (int j = 0; j < 6; ++j)
-      d = std::max(
-          d, j == prismatic ? std::fabs(sols[6 * k + j] - q[j]) : wrapped(sols[6 * k + j] - q[j]));
+      d = std::max(d, (lengths >> j) & 1u ? std::fabs(sols[6 * k + j] - q[j])
+                                          : wrapped(sols[6 * k + j] - q[j]));
     if (d <= tol) return true;
   }
   return false;
+}
+
+// The length joints' values drawn from the stroke 0.1..1 m.
+template <class A, class Dist>
+void stroke(double* q, Dist& U, std::mt19937_64& rng) {
+  for (int j = 0; j < 6; ++j)
+    if ((A::lengths >> j) & 1u) q[j] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
 }
 
 struct Tally {
@@ -113,7 +136,7 @@ void ikfast(int samples, std::mt19937_64& rng, Tally& t) {
     double q[6], T[16], J[36], F[16];
     std::vector<double> sols(6 * A::max_solutions + 6);
     for (double& x : q) x = U(rng);
-    if (A::prismatic >= 0) q[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
+    stroke<A>(q, U, rng);
     A::forward(q, T);
     A::jacobian(q, J);
     const int n = A::inverse(T, sols.data());
@@ -127,7 +150,7 @@ void ikfast(int samples, std::mt19937_64& rng, Tally& t) {
       t.worst_pose = std::max(t.worst_pose, e);
       if (!(e <= 1e-10)) ++t.wrong;
     }
-    const bool ok = contains(sols.data(), n, q, 1e-9, A::prismatic);
+    const bool ok = contains(sols.data(), n, q, 1e-9, A::lengths);
     if (sigma_min(J) < 1e-6) {
       ++t.near_singular;
       if (!ok) ++t.near_singular_missed;
@@ -169,7 +192,7 @@ void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
   for (int i = 0; i < poses; ++i) {
     double q[6], T[16], J[36];
     for (double& x : q) x = U(rng);
-    if (A::prismatic >= 0) q[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
+    stroke<A>(q, U, rng);
     A::forward(q, T);
     A::jacobian(q, J);
     if (sigma_min(J) < 1e-4) continue;
@@ -180,14 +203,14 @@ void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
     for (int s = 0; s < starts; ++s) {
       double start[6];
       for (double& x : start) x = U(rng);
-      if (A::prismatic >= 0) start[A::prismatic] = 0.1 + 0.9 * (U(rng) + kPi) / (2 * kPi);
+      stroke<A>(start, U, rng);
       const rt::IkResult r = dls.solve(T, start);
       if (r.status != rt::IkStatus::converged) continue;
       const int distinct = static_cast<int>(found.size() / 6);
-      if (contains(found.data(), distinct, r.q.data(), 1e-6, A::prismatic)) continue;
+      if (contains(found.data(), distinct, r.q.data(), 1e-6, A::lengths)) continue;
       found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
       ++m.dls_distinct;
-      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::prismatic)) ++m.missed;
+      if (!contains(sols.data(), n, r.q.data(), 1e-6, A::lengths)) ++m.missed;
     }
     if (static_cast<int>(found.size() / 6) >= n) ++m.poses_all_found;
   }
@@ -285,6 +308,32 @@ TEST(IkClosedForm, RandomParallel35Arms) {
   });
 }
 
+// Joints 1-3 parallel with axes 5 and 6 meeting, and the same read backwards (joints 4-6
+// parallel, axes 1 and 2 meeting).
+TEST(IkClosedForm, RandomParallel13Arms) {
+  run_family<Parallel13>("random joints-1-3-parallel arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_parallel_13::visit_params(p, r);
+  });
+}
+TEST(IkClosedForm, RandomParallel46Arms) {
+  run_family<Parallel46>("random joints-4-6-parallel arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_parallel_46::visit_params(p, r);
+  });
+}
+
+// Prismatic position joints with a spherical wrist: a cylindrical arm (joint 1 revolute, joints 2
+// and 3 prismatic) and a gantry (joints 1-3 prismatic), every length, twist and the gantry's
+// joint-2 angle random; strokes 0.1..1 m sampled, the solver's lengths unbounded.
+TEST(IkClosedForm, RandomCylindricalArms) {
+  run_family<Cylindrical>("random cylindrical arms", 30, 300, [](auto& p, Randomize r) {
+    kinegen::robots::ik_cylindrical::visit_params(p, r);
+  });
+}
+TEST(IkClosedForm, RandomGantryArms) {
+  run_family<Gantry>("random gantry arms", 30, 300,
+                     [](auto& p, Randomize r) { kinegen::robots::ik_gantry::visit_params(p, r); });
+}
+
 // Every returned solution reproduces T, none is NaN, no two are the same.
 template <class A>
 int check_solutions(const double* T, std::vector<double>& sols) {
@@ -359,6 +408,115 @@ TEST(IkClosedForm, WristFirstSingularity) {
   EXPECT_GE(singular, 1);
   const double rep[6] = {q[0] + q[2], 0.0, 0.0, q[3], q[4], q[5]};
   EXPECT_TRUE(contains(sols.data(), n, rep, 1e-9));
+}
+
+// Joints 1-3 parallel (about base z): where axis 6 (the tool's z column) lines up with them,
+// joints 1, 2, 3 and 6 turn about four parallel axes (a continuum); the documented rule picks
+// joint 6 so that the links a1 and a2 are at a right angle (cos q2 = 0), or as near to one as
+// the circle joint 6 moves axis 3's point on reaches. Checked against the continuum as the DLS
+// solver samples it from 300 random starts: no sampled solution has |cos q2| below the rule's.
+// Joints 4 and 5 that line axis 6 up by Newton on the tool z column's x and y.
+TEST(IkClosedForm, Parallel13WristSingularity) {
+  Parallel13::params = {};
+  double q[6] = {0.3, -0.7, 0.5, 0.4, 0.9, 0.6}, T[16];
+  for (int it = 0; it < 50; ++it) {
+    Parallel13::forward(q, T);
+    double J[2][2], F[16];
+    const double f[2] = {T[8], T[9]}, h = 1e-7;
+    for (int c = 0; c < 2; ++c) {
+      double x[6];
+      std::copy(q, q + 6, x);
+      x[3 + c] += h;
+      Parallel13::forward(x, F);
+      J[0][c] = (F[8] - f[0]) / h;
+      J[1][c] = (F[9] - f[1]) / h;
+    }
+    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    q[3] -= (J[1][1] * f[0] - J[0][1] * f[1]) / det;
+    q[4] -= (J[0][0] * f[1] - J[1][0] * f[0]) / det;
+  }
+  Parallel13::forward(q, T);
+  ASSERT_LT(std::hypot(T[8], T[9]), 1e-15);
+  std::vector<double> sols;
+  const int n = check_solutions<Parallel13>(T, sols);
+  EXPECT_GE(n, 2);  // the two elbow branches at least
+  double rule = 1;
+  for (int k = 0; k < n; ++k) rule = std::min(rule, std::fabs(std::cos(sols[6 * k + 1])));
+  rt::IkOptions o;
+  o.max_restarts = 0;
+  const rt::IkSolver<Parallel13> dls(Parallel13{}, o);
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  double sampled = 1;
+  int converged = 0;
+  for (int s = 0; s < 300; ++s) {
+    double start[6];
+    for (double& x : start) x = U(rng);
+    const rt::IkResult r = dls.solve(T, start);
+    if (r.status == rt::IkStatus::not_converged) continue;  // singular: within tolerance too
+    ++converged;
+    sampled = std::min(sampled, std::fabs(std::cos(r.q[1])));
+  }
+  std::printf(
+      "joints-1-3 wrist singularity: %d solutions, rule |cos q2| %.3g, DLS (%d converged) "
+      "least %.3g\n",
+      n, rule, converged, sampled);
+  EXPECT_GT(converged, 30);
+  EXPECT_LE(rule, sampled + 1e-9);
+}
+
+// The prismatic-position arms at their wrist singularity (twists of joints 4 and 5 set to
+// +-90 degrees, so that q5 = 0 lines axes 4 and 6 up): the rule of the spherical wrist, joint 4 =
+// 0 and joint 6 takes the whole turn.
+template <class A>
+void prismatic_wrist_singularity(const char* name) {
+  A::params = {};
+  A::params.tw4 = kPi / 2;
+  A::params.tw5 = -kPi / 2;
+  double q[6] = {0.3, 0.5, 0.4, 0.7, 0.0, -0.2}, T[16];
+  for (int j = 0; j < 3; ++j)
+    if ((A::lengths >> j) & 1u) q[j] = 0.2 + 0.3 * j;
+  A::forward(q, T);
+  std::vector<double> sols;
+  const int n = check_solutions<A>(T, sols);
+  int singular = 0;
+  for (int k = 0; k < n; ++k)
+    if (wrapped(sols[6 * k + 4]) < 1e-9) {
+      ++singular;
+      EXPECT_EQ(sols[6 * k + 3], 0.0) << name;
+    }
+  EXPECT_GE(singular, 1) << name;
+  const double rep[6] = {q[0], q[1], q[2], 0.0, 0.0, q[3] + q[5]};
+  EXPECT_TRUE(contains(sols.data(), n, rep, 1e-9, A::lengths)) << name;
+  A::params = {};
+}
+TEST(IkClosedForm, PrismaticWristSingularity) {
+  prismatic_wrist_singularity<Cylindrical>("ik_cylindrical");
+  prismatic_wrist_singularity<Gantry>("ik_gantry");
+}
+
+// Joints 1-3 parallel with axis 5 lined up with them (twist 4 = twist 3 and q4 = pi: joints 1, 2,
+// 3 and 5 parallel, a continuum): solutions are returned, every one is right, and the rule (the
+// links of joints 1 and 2 at a right angle, or as near as reachable) does no worse than q.
+TEST(IkClosedForm, Parallel13Axis5Aligned) {
+  Parallel13::params = {};
+  Parallel13::params.tw4 = Parallel13::params.tw3;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  for (int i = 0; i < 20; ++i) {
+    double q[6], T[16];
+    for (double& x : q) x = U(rng);
+    q[3] = kPi;
+    Parallel13::forward(q, T);
+    std::vector<double> sols;
+    const int n = check_solutions<Parallel13>(T, sols);
+    EXPECT_GE(n, 1) << i;
+    // q lies on the continuum the rule picks from: the rule's links are nearer a right angle.
+    double rule = 1;
+    for (int k = 0; k < n; ++k) rule = std::min(rule, std::fabs(std::cos(sols[6 * k + 1])));
+    EXPECT_LE(rule, std::fabs(std::cos(q[1])) + 1e-9) << i;
+  }
+  Parallel13::params = {};
 }
 
 // The elbow stretched out: the two elbow branches meet and are returned once; q is among them.
@@ -449,6 +607,10 @@ void float_solves(const char* name) {
 }
 TEST(IkClosedForm, FloatPuma) { float_solves<Puma>("puma560"); }
 TEST(IkClosedForm, FloatUr5) { float_solves<Ur5>("ur5"); }
+TEST(IkClosedForm, FloatParallel13) { float_solves<Parallel13>("ik_parallel_13"); }
+TEST(IkClosedForm, FloatParallel46) { float_solves<Parallel46>("ik_parallel_46"); }
+TEST(IkClosedForm, FloatCylindrical) { float_solves<Cylindrical>("ik_cylindrical"); }
+TEST(IkClosedForm, FloatGantry) { float_solves<Gantry>("ik_gantry"); }
 
 }  // namespace
 
@@ -499,8 +661,9 @@ namespace {
 // remaining entries of T are fixed by the arm. Tested as above on the robots' own lengths and on
 // random ones (each length +-[0.03, 0.5] m), with the task Jacobian's sigma_min for the
 // near-singular set and DLS on the task rows for the missing count.
-#define KINEGEN_IK_PLANAR(TYPE, NS, PRISMATIC)                                  \
+#define KINEGEN_IK_PLANAR(TYPE, NS, PRISMATIC, READS_ALL)                       \
   struct TYPE {                                                                 \
+    static constexpr bool reads_all = READS_ALL; /* inverse() reads all of T */ \
     using Robot = kinegen::robots::NS::spec::Robot;                             \
     using Params = kinegen::robots::NS::Params;                                 \
     static constexpr int dof = kinegen::robots::NS::dof;                        \
@@ -519,8 +682,13 @@ namespace {
       kinegen::robots::NS::visit_params(p, v);                                  \
     }                                                                           \
   };
-KINEGEN_IK_PLANAR(PlanarScara, scara, 2)
-KINEGEN_IK_PLANAR(Planar3R, planar3r, -1)
+KINEGEN_IK_PLANAR(PlanarScara, scara, 2, false)
+KINEGEN_IK_PLANAR(Planar3R, planar3r, -1, false)
+// Five-joint arms on vx vy vz wx wy: inverse() solves the whole pose (the arm reaches a
+// five-dimensional set of poses); the same harness, with DLS solutions on the task rows counted
+// only where they reproduce the whole pose.
+KINEGEN_IK_PLANAR(FiveWrist, ik_five_wrist, -1, true)
+KINEGEN_IK_PLANAR(FiveParallel, ik_five_parallel, -1, true)
 #undef KINEGEN_IK_PLANAR
 
 template <class A>
@@ -579,7 +747,10 @@ void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng
     }
     // The entries not read change nothing.
     double U[16];
-    for (int k = 0; k < 16; ++k) U[k] = read_entry(k, A::prismatic >= 0) ? T[k] : T[k] + 0.37;
+    if constexpr (A::reads_all)
+      std::copy(T, T + 16, U);
+    else
+      for (int k = 0; k < 16; ++k) U[k] = read_entry(k, A::prismatic >= 0) ? T[k] : T[k] + 0.37;
     const int m = A::inverse(U, r.p, other);
     if (m != n || !std::equal(sols, sols + A::dof * n, other)) ++t.wrong;
     const bool ok = planar_contains<A>(sols, n, q, 1e-9);
@@ -612,6 +783,11 @@ void planar_missing(const typename A::Robot& r, int poses, int starts, std::mt19
       random_q<A>(rng, start);
       const rt::IkResult res = dls.solve(T, start);
       if (res.status != rt::IkStatus::converged) continue;
+      if constexpr (A::reads_all) {
+        double F[16];
+        r.forward(res.q.data(), F);
+        if (!(pose_error(F, T) <= 1e-8)) continue;
+      }
       const int distinct = static_cast<int>(found.size() / A::dof);
       if (planar_contains<A>(found.data(), distinct, res.q.data(), 1e-6)) continue;
       found.insert(found.end(), res.q.begin(), res.q.begin() + A::dof);
@@ -623,9 +799,7 @@ void planar_missing(const typename A::Robot& r, int poses, int starts, std::mt19
 }
 
 template <class A>
-void run_planar(const char* name) {
-  std::mt19937_64 rng(24);
-  typename A::Robot r;
+void run_planar_own(const char* name, typename A::Robot& r, std::mt19937_64& rng) {
   Tally t;
   planar_ikfast<A>(r, 10000, rng, t);
   expect_clean(name, t);
@@ -637,6 +811,10 @@ void run_planar(const char* name) {
   if (kMissingStarts >= 500) {
     EXPECT_GE(m.poses_all_found, m.poses * 9 / 10) << name;
   }
+}
+
+template <class A>
+void run_planar_random(const char* name, typename A::Robot& r, std::mt19937_64& rng) {
   Tally rt_;
   MissingTally rm;
   for (int a = 0; a < 30; ++a) {
@@ -650,8 +828,47 @@ void run_planar(const char* name) {
   EXPECT_EQ(rm.missed, 0) << random;
 }
 
+// parts: 1 the arm's own parameters, 2 the 30 random arms, 3 both.
+template <class A>
+void run_planar(const char* name, int parts = 3) {
+  std::mt19937_64 rng(24);
+  typename A::Robot r;
+  if (parts & 1) run_planar_own<A>(name, r, rng);
+  if (parts & 2) run_planar_random<A>(name, r, rng);
+}
+
 TEST(IkClosedForm, PlanarScara) { run_planar<PlanarScara>("scara"); }
 TEST(IkClosedForm, Planar3R) { run_planar<Planar3R>("planar3r"); }
+// inverse<float> on the five-joint arms: right to float accuracy (checked in double).
+template <class A>
+void five_float(const char* name) {
+  const typename A::Robot r;
+  std::mt19937_64 rng(6);
+  int total = 0;
+  for (int i = 0; i < 200; ++i) {
+    double qd[A::dof], Td[16], F[16], x[A::dof];
+    float Tf[16], sf[A::dof * A::max_solutions];
+    random_q<A>(rng, qd);
+    r.forward(qd, Td);
+    for (int k = 0; k < 16; ++k) Tf[k] = static_cast<float>(Td[k]);
+    const int n = A::inverse(Tf, r.p, sf);
+    total += n;
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < A::dof; ++j) x[j] = sf[A::dof * k + j];
+      r.forward(x, F);
+      EXPECT_LE(pose_error(F, Td), 1e-4) << name;
+    }
+  }
+  EXPECT_GT(total, 150) << name;
+}
+TEST(IkClosedForm, FiveJointFloat) {
+  five_float<FiveWrist>("ik_five_wrist");
+  five_float<FiveParallel>("ik_five_parallel");
+}
+TEST(IkClosedForm, FiveJointWrist) { run_planar<FiveWrist>("ik_five_wrist", 1); }
+TEST(IkClosedForm, FiveJointWristRandom) { run_planar<FiveWrist>("ik_five_wrist", 2); }
+TEST(IkClosedForm, FiveJointParallel) { run_planar<FiveParallel>("ik_five_parallel", 1); }
+TEST(IkClosedForm, FiveJointParallelRandom) { run_planar<FiveParallel>("ik_five_parallel", 2); }
 
 // Out of reach: no solution; the stretched elbow: one; float: right to float accuracy.
 TEST(IkClosedForm, PlanarEdges) {

@@ -71,6 +71,31 @@ TEST(IkFamily, TestArms) {
   const IkMethod r = family_of_file(dir + "ik_parallel_35.yaml");
   EXPECT_EQ(r.family, IkMethod::Family::ParallelAxes) << r.reason;
   EXPECT_TRUE(r.reversed);
+  EXPECT_EQ(r.parallel_first, 1);
+  const IkMethod p13 = family_of_file(dir + "ik_parallel_13.yaml");
+  EXPECT_EQ(p13.family, IkMethod::Family::ParallelAxes) << p13.reason;
+  EXPECT_FALSE(p13.reversed);
+  EXPECT_EQ(p13.parallel_first, 0);
+  EXPECT_EQ(p13.max_solutions, 8);
+  const IkMethod p46 = family_of_file(dir + "ik_parallel_46.yaml");
+  EXPECT_EQ(p46.family, IkMethod::Family::ParallelAxes) << p46.reason;
+  EXPECT_TRUE(p46.reversed);
+  EXPECT_EQ(p46.parallel_first, 0);
+  EXPECT_NE(p46.method.find("joints 4-6 parallel"), std::string::npos) << p46.method;
+  const IkMethod cyl = family_of_file(dir + "ik_cylindrical.yaml");
+  EXPECT_EQ(cyl.family, IkMethod::Family::SphericalWrist) << cyl.reason;
+  EXPECT_EQ(cyl.prismatic_position, 2);
+  EXPECT_EQ(cyl.max_solutions, 4);
+  const IkMethod gantry = family_of_file(dir + "ik_gantry.yaml");
+  EXPECT_EQ(gantry.family, IkMethod::Family::SphericalWrist) << gantry.reason;
+  EXPECT_EQ(gantry.prismatic_position, 3);
+  EXPECT_EQ(gantry.max_solutions, 2);
+  const IkMethod five_w = family_of_file(dir + "ik_five_wrist.yaml");
+  EXPECT_EQ(five_w.family, IkMethod::Family::SphericalWrist) << five_w.reason;
+  EXPECT_EQ(five_w.virtual_joint, 1);
+  const IkMethod five_p = family_of_file(dir + "ik_five_parallel.yaml");
+  EXPECT_EQ(five_p.family, IkMethod::Family::ParallelAxes) << five_p.reason;
+  EXPECT_EQ(five_p.virtual_joint, 2);
 }
 
 const char* kWrist = R"(name: w
@@ -104,6 +129,114 @@ TEST(IkFamily, JustOffTheFamily) {
   const IkMethod param = family_of_text(
       with(with(kWrist, "A5", "a5"), "{a2: 0.4, d4: 0.4}", "{a2: 0.4, d4: 0.4, a5: 0}"));
   EXPECT_EQ(param.family, IkMethod::Family::None);
+}
+
+const char* kParallel13 = R"(name: p13
+convention: standard
+parameters: {a1: 0.4, a2: 0.35}
+joints:
+  - {type: revolute, a: a1, alpha: ALPHA1, d: 0.1}
+  - {type: revolute, a: a2, alpha: 0, d: 0}
+  - {type: revolute, a: 0.05, alpha: 90deg, d: 0.1}
+  - {type: revolute, a: 0.02, alpha: -90deg, d: 0.1}
+  - {type: revolute, a: A5, alpha: 90deg, d: 0.1}
+  - {type: revolute, a: 0, alpha: 0, d: 0.1}
+task_rows: [vx, vy, vz, wx, wy, wz]
+)";
+
+// Joints 1-3 parallel with axes 5 and 6 meeting; off it by an offset a5 (axes 5 and 6 skew) or
+// a twist of 1 degree between axes 1 and 2.
+TEST(IkFamily, Parallel13JustOffTheFamily) {
+  const IkMethod on = family_of_text(with(with(kParallel13, "A5", "0"), "ALPHA1", "0"));
+  EXPECT_EQ(on.family, IkMethod::Family::ParallelAxes) << on.reason;
+  EXPECT_EQ(on.parallel_first, 0);
+  EXPECT_FALSE(on.reversed);
+  const IkMethod skew = family_of_text(with(with(kParallel13, "A5", "0.01"), "ALPHA1", "0"));
+  EXPECT_EQ(skew.family, IkMethod::Family::None);
+  EXPECT_NE(skew.reason.find("joints 1-3 are parallel, but the axes of joints 5 and 6 do not meet"),
+            std::string::npos)
+      << skew.reason;
+  const IkMethod tilted = family_of_text(with(with(kParallel13, "A5", "0"), "ALPHA1", "1deg"));
+  EXPECT_EQ(tilted.family, IkMethod::Family::None) << tilted.method;
+}
+
+const char* kSlides = R"(name: sl
+convention: standard
+parameters: {d4: 0.1}
+joints:
+  - {type: JOINT1, a: 0.05, alpha: ALPHA1, d: 0, theta: 0}
+  - {type: prismatic, a: 0.04, alpha: -90deg, d: 0, theta: THETA2}
+  - {type: prismatic, a: 0.03, alpha: 0, d: 0, theta: 0}
+  - {type: revolute, a: 0, alpha: 90deg, d: d4}
+  - {type: revolute, a: A5, alpha: -90deg, d: 0}
+  - {type: revolute, a: 0, alpha: 0, d: 0.08}
+task_rows: [vx, vy, vz, wx, wy, wz]
+)";
+
+std::string slides(const std::string& joint1, const std::string& alpha1, const std::string& theta2,
+                   const std::string& a5) {
+  return with(with(with(with(kSlides, "JOINT1", joint1), "ALPHA1", alpha1), "THETA2", theta2), "A5",
+              a5);
+}
+
+// Prismatic position joints: a gantry (three slides spanning space) and a cylindrical arm (a turn
+// and two slides), each with a spherical wrist; just off: slides in one plane, the two slides of
+// the cylindrical arm both normal to axis 1, a wrist whose axes miss one point, a slide after the
+// wrist's first joint.
+TEST(IkFamily, PrismaticPositionJoints) {
+  using F = IkMethod::Family;
+  const IkMethod gantry = family_of_text(slides("prismatic", "-90deg", "90deg", "0"));
+  EXPECT_EQ(gantry.family, F::SphericalWrist) << gantry.reason;
+  EXPECT_EQ(gantry.prismatic_position, 3);
+  const IkMethod flat = family_of_text(slides("prismatic", "-90deg", "0", "0"));
+  EXPECT_EQ(flat.family, F::None);
+  EXPECT_NE(flat.reason.find("one plane"), std::string::npos) << flat.reason;
+  const IkMethod cyl = family_of_text(slides("revolute", "0", "0", "0"));
+  EXPECT_EQ(cyl.family, F::SphericalWrist) << cyl.reason;
+  EXPECT_EQ(cyl.prismatic_position, 2);
+  EXPECT_EQ(cyl.max_solutions, 4);
+  // Joint 1 about z, both slides horizontal (along -y and -x): no vertical reach.
+  const IkMethod level = family_of_text(slides("revolute", "90deg", "90deg", "0"));
+  EXPECT_EQ(level.family, F::None);
+  EXPECT_NE(level.reason.find("do not span"), std::string::npos) << level.reason;
+  const IkMethod skew = family_of_text(slides("revolute", "0", "0", "0.01"));
+  EXPECT_EQ(skew.family, F::None);
+  EXPECT_NE(skew.reason.find("no spherical wrist"), std::string::npos) << skew.reason;
+  const IkMethod late = family_of_text(with(slides("revolute", "0", "0", "0"),
+                                            "{type: revolute, a: 0, alpha: 90deg, d: d4}",
+                                            "{type: prismatic, a: 0, alpha: 90deg, d: 0}"));
+  EXPECT_EQ(late.family, F::None);
+  EXPECT_NE(late.reason.find("joint 4 is prismatic"), std::string::npos) << late.reason;
+}
+
+const char* kFive = R"(name: five
+convention: standard
+joints:
+  - {type: revolute, a: 0.05, alpha: 90deg, d: 0.3}
+  - {type: revolute, a: 0.4, alpha: ALPHA2, d: 0}
+  - {type: revolute, a: 0.04, alpha: 90deg, d: 0}
+  - {type: revolute, a: A4, alpha: -90deg, d: 0.35}
+  - {type: revolute, a: 0, alpha: 0, d: 0.08}
+task_rows: ROWS
+)";
+
+// Five revolute joints on five task rows: axes 4 and 5 meeting (a4 = 0), or joints 2-4 parallel
+// (not in this arm: joint 3 twists by 90 degrees); off it
+// with a4 != 0, and with four task rows for five joints.
+TEST(IkFamily, FiveJointArms) {
+  using F = IkMethod::Family;
+  auto five = [](const std::string& alpha2, const std::string& a4, const std::string& rows) {
+    return family_of_text(with(with(with(kFive, "ALPHA2", alpha2), "A4", a4), "ROWS", rows));
+  };
+  const IkMethod on = five("0", "0", "[vx, vy, vz, wx, wy]");
+  EXPECT_EQ(on.family, F::SphericalWrist) << on.reason;
+  EXPECT_EQ(on.virtual_joint, 1);
+  const IkMethod off = five("0", "0.01", "[vx, vy, vz, wx, wy]");
+  EXPECT_EQ(off.family, F::None);
+  EXPECT_NE(off.reason.find("axes 4 and 5 meet or joints 2-4 are parallel"), std::string::npos)
+      << off.reason;
+  // Four task rows for five joints: no square problem.
+  EXPECT_EQ(five("0", "0", "[vx, vy, vz, wz]").family, F::None);
 }
 
 const char* kPlanar = R"(name: pl

@@ -161,6 +161,77 @@ const char* to_string(IkMethod::Family f) {
 
 namespace {
 
+// The wrist centre's position problem of joints 1-3 (DESIGN section 10): the rank of the map
+// (cos, sin of joint 2) -> the two invariants of joint 1; false where axes 1 and 2 coincide.
+bool pieper_position(const Geo& g, const std::vector<Vec>& h, const std::vector<Vec>& o,
+                     IkMethod& m) {
+  const Vec d = g.sub(o[1], o[0]);
+  const Vec g1p = g.sub(h[0], g.scale(h[1], g.dot(h[1], h[0])));
+  const Vec g2p = g.sub(d, g.scale(h[1], g.dot(h[1], d)));
+  if (!g.zero(g.dot(h[1], g.cross(h[0], d)))) {
+    m.position_rank = 2;
+  } else if (!g.zero(g1p) || !g.zero(g2p)) {
+    m.position_rank = 1;
+    m.first_row_zero = g.zero(g1p);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// Five revolute joints on five task rows: the six-joint solver on the arm with a virtual sixth
+// revolute joint appended (its solutions with the virtual angle 0 are the arm's), where that arm
+// is of a family: axes 4 and 5 meeting (the virtual axis through their point: a spherical wrist)
+// or joints 2-4 parallel (the virtual axis meeting axis 5: the UR family). inverse() solves
+// forward(q) = T on the whole pose, which a five-joint arm reaches on a five-dimensional set.
+IkMethod derive_five(const Ring& ring, const Chain& chain) {
+  IkMethod m;
+  m.reason =
+      "five revolute joints get a closed form where axes 4 and 5 meet or joints 2-4 are "
+      "parallel";
+  for (int j = 0; j < 5; ++j)
+    if (chain.prismatic(j)) {
+      m.reason = "joint " + std::to_string(j + 1) +
+                 " is prismatic; closed forms for five joints are derived for revolute joints";
+      return m;
+    }
+  m.geometry = zero_configuration(ring, chain);
+  const auto& h = m.geometry.axis;
+  const auto& o = m.geometry.point;
+  const Geo g(ring);
+  if (g.meet(o[3], h[3], o[4], h[4])) {
+    if (!pieper_position(g, h, o, m)) {
+      m.reason = "axes 4 and 5 meet, but the axes of joints 1 and 2 coincide";
+      return m;
+    }
+    m.virtual_joint = 1;
+    m.method =
+        "five joints, axes 4 and 5 meeting: a virtual joint 6 through their point makes a "
+        "spherical wrist (wrist centre decoupling), the solutions with it at 0 are the arm's";
+  } else if (g.parallel(h[1], h[2]) && g.parallel(h[2], h[3])) {
+    if (g.parallel(h[0], h[1]) || g.parallel(h[4], h[1]) || g.parallel(g.sub(o[2], o[1]), h[1]) ||
+        g.parallel(g.sub(o[3], o[2]), h[1])) {
+      m.reason =
+          "five joints with joints 2-4 parallel, but axis 1 or 5 is parallel to them too, or two "
+          "of them coincide";
+      return m;
+    }
+    m.virtual_joint = 2;
+    m.method =
+        "five joints, joints 2-4 parallel: a virtual joint 6 meeting axis 5 makes the UR family "
+        "(joint 1 from a height, joint 5, then a planar 2R), the solutions with it at 0 are the "
+        "arm's";
+  } else {
+    return m;
+  }
+  m.reason.clear();
+  m.family =
+      m.virtual_joint == 1 ? IkMethod::Family::SphericalWrist : IkMethod::Family::ParallelAxes;
+  m.parallel_first = m.virtual_joint == 2 ? 1 : -1;
+  m.max_solutions = 8;
+  return m;
+}
+
 // The six-revolute families on a geometry (axes h, points o at q = 0): a spherical wrist at
 // joints 4-6 or joints 2-4 parallel with axes 5 and 6 meeting; Family::None with the reason.
 IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::vector<Vec>& o) {
@@ -170,15 +241,7 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
   const bool wrist_end = g.meet(o[3], h[3], o[4], h[4]) && !g.parallel(h[4], h[5]) &&
                          g.through_meeting_point(o[3], h[3], o[4], h[4], o[5], h[5]);
   if (wrist_end) {
-    const Vec d = g.sub(o[1], o[0]);
-    const Vec g1p = g.sub(h[0], g.scale(h[1], g.dot(h[1], h[0])));
-    const Vec g2p = g.sub(d, g.scale(h[1], g.dot(h[1], d)));
-    if (!g.zero(g.dot(h[1], g.cross(h[0], d)))) {
-      m.position_rank = 2;
-    } else if (!g.zero(g1p) || !g.zero(g2p)) {
-      m.position_rank = 1;
-      m.first_row_zero = g.zero(g1p);
-    } else {
+    if (!pieper_position(g, h, o, m)) {
       m.reason = "spherical wrist at joints 4-6, but the axes of joints 1 and 2 coincide";
       return m;
     }
@@ -198,34 +261,50 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
   for (int j = 0; j + 2 < 6; ++j) {
     if (!g.parallel(h[j], h[j + 1]) || !g.parallel(h[j + 1], h[j + 2])) continue;
     const std::string which = "joints " + std::to_string(j + 1) + "-" + std::to_string(j + 3);
-    if (j != 1) {
+    if (j > 1) {
       m.reason = "three parallel axes at " + which +
-                 "; closed forms are derived for parallel joints 2-4 with axes 5 and 6 meeting, or "
-                 "joints 3-5 with axes 1 and 2 meeting";
+                 "; closed forms are derived for parallel joints 1-3 or 2-4 with axes 5 and 6 "
+                 "meeting, or joints 4-6 or 3-5 with axes 1 and 2 meeting";
       return m;
     }
-    if (g.parallel(h[0], h[1])) {
-      m.reason = "the axes of joints 1-4 are all parallel";
+    // The fourth axis next to the three (joint 1 before 2-4, joint 4 after 1-3).
+    const int other = j == 1 ? 0 : 3;
+    if (g.parallel(h[other], h[j])) {
+      m.reason = "the axes of joints " + std::to_string(j + 1) + "-" + std::to_string(j + 4) +
+                 " are all parallel";
       return m;
     }
     if (!g.meet(o[4], h[4], o[5], h[5])) {
-      m.reason = "joints 2-4 are parallel, but the axes of joints 5 and 6 do not meet";
+      m.reason = which + " are parallel, but the axes of joints 5 and 6 do not meet";
       return m;
     }
-    if (g.parallel(h[4], h[1])) {
-      m.reason = "joints 2-4 are parallel and joint 5 is parallel to them";
+    // Joints 2-4 turn joint 5's axis about h only, so parallel at q = 0 means parallel always.
+    // Joint 4 after joints 1-3 turns it off h, but the height of the meeting point c of axes 5
+    // and 6 fixes joint 4 only if c is off axis 4.
+    if (j == 1 && g.parallel(h[4], h[j])) {
+      m.reason = which + " are parallel and joint 5 is parallel to them";
       return m;
     }
-    if (g.parallel(g.sub(o[2], o[1]), h[1]) || g.parallel(g.sub(o[3], o[2]), h[1])) {
-      m.reason = "joints 2-4 are parallel, but two of their axes coincide";
+    if (j == 0 && g.through_meeting_point(o[4], h[4], o[5], h[5], o[3], h[3])) {
+      m.reason =
+          which + " are parallel, but axis 4 passes through the meeting point of axes 5 and 6";
+      return m;
+    }
+    if (g.parallel(g.sub(o[j + 1], o[j]), h[j]) || g.parallel(g.sub(o[j + 2], o[j + 1]), h[j])) {
+      m.reason = which + " are parallel, but two of their axes coincide";
       return m;
     }
     m.family = IkMethod::Family::ParallelAxes;
+    m.parallel_first = j;
     m.max_solutions = 8;
     m.method =
-        "joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting point, "
-        "joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 and joint 4 "
-        "from the sum";
+        j == 1
+            ? "joints 2-4 parallel (UR family): joint 1 from the height of the 5-6 axes' meeting "
+              "point, joint 5 from the orientation, joint 6, then a planar 2R for joints 2 and 3 "
+              "and joint 4 from the sum"
+            : "joints 1-3 parallel: joint 4 from the height of the 5-6 axes' meeting point along "
+              "them, joint 5 from the height of axis 6's direction, joint 6, then a planar 2R "
+              "for joints 1 and 2 and joint 3 from the sum";
     return m;
   }
   m.reason =
@@ -237,13 +316,17 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
 }  // namespace
 
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
+  if (model.dof() == 5 && model.task_rows.size() == 5) return derive_five(ring, chain);
   if (model.dof() != 6 || model.task_rows.size() != 6) return derive_planar(ring, chain, model);
   IkMethod m;
   const bool third_prismatic = chain.prismatic(2);
+  const bool slides = chain.prismatic(1) && chain.prismatic(2);
+  const std::string prismatic_forms =
+      "; closed forms with prismatic joints are derived for a spherical wrist at joints 4-6 with "
+      "joint 3 prismatic, joints 2 and 3 prismatic, or joints 1-3 prismatic";
   for (int j = 0; j < 6; ++j)
-    if (chain.prismatic(j) && j != 2) {
-      m.reason = "joint " + std::to_string(j + 1) +
-                 " is prismatic; closed forms are derived for six revolute joints";
+    if (chain.prismatic(j) && j != 2 && !(slides && j < 2)) {
+      m.reason = "joint " + std::to_string(j + 1) + " is prismatic" + prismatic_forms;
       return m;
     }
   m.geometry = zero_configuration(ring, chain);
@@ -254,6 +337,32 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
   // keeps the point, so axes that meet in one point at q = 0 meet in one point everywhere.
   const bool wrist_end =
       g.meet(o[3], h[3], o[4], h[4]) && g.through_meeting_point(o[3], h[3], o[4], h[4], o[5], h[5]);
+  if (slides) {
+    if (!wrist_end || g.parallel(h[4], h[5])) {
+      m.reason =
+          "joints 2 and 3 are prismatic, but joints 4-6 are no spherical wrist" + prismatic_forms;
+      return m;
+    }
+    const Vec n = g.cross(h[1], h[2]);
+    if (chain.prismatic(0) ? g.zero(g.dot(h[0], n)) : (g.zero(n) || g.parallel(n, h[0]))) {
+      m.reason = chain.prismatic(0)
+                     ? "joints 1-3 are prismatic, but their directions lie in one plane"
+                     : "joints 2 and 3 are prismatic, but their directions together with a turn "
+                       "about axis 1 do not span the space";
+      return m;
+    }
+    m.family = IkMethod::Family::SphericalWrist;
+    m.prismatic_position = chain.prismatic(0) ? 3 : 2;
+    m.max_solutions = chain.prismatic(0) ? 2 : 4;
+    m.method =
+        std::string("spherical wrist at joints 4-6 (wrist centre decoupling), ") +
+        (chain.prismatic(0)
+             ? "joints 1-3 prismatic: their lengths from a 3 x 3 linear system"
+             : "joints 2 and 3 prismatic: joint 1 turns the wrist centre into the plane of the "
+               "two slides (subproblem 4), then their lengths from a 2 x 2 linear system") +
+        "; orientation: two wrist solutions";
+    return m;
+  }
   if (third_prismatic) {
     if (!wrist_end || !g.meet(o[0], h[0], o[1], h[1])) {
       m.reason =
@@ -287,8 +396,11 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
     } else if (rev.family == IkMethod::Family::ParallelAxes) {
       rev.reversed = true;
       rev.method =
-          "joints 3-5 parallel, axes 1 and 2 meeting, solved on the reversed chain (T^-1 for "
-          "joints 6 to 1, the UR method on it)";
+          rev.parallel_first == 1
+              ? "joints 3-5 parallel, axes 1 and 2 meeting, solved on the reversed chain (T^-1 "
+                "for joints 6 to 1, the UR method on it)"
+              : "joints 4-6 parallel, axes 1 and 2 meeting, solved on the reversed chain (T^-1 "
+                "for joints 6 to 1, the method of parallel joints 1-3 on it)";
     }
     if (rev.family != IkMethod::Family::None) fwd = rev;
   }

@@ -146,9 +146,16 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
-      m.prismatic_third ? std::string(
-                              "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, fk_trig, "
-                              "max_ik_solutions, q)")
+      m.virtual_joint
+          ? "inverse_five(h, o, M, T, fk, jac, fk_trig, " + std::to_string(m.virtual_joint) + ", " +
+                std::to_string(m.position_rank) + ", " + (m.first_row_zero ? "true" : "false") +
+                ", max_ik_solutions, q)"
+      : m.prismatic_position
+          ? "inverse_spherical_wrist_prismatic_position(h, o, M, T, fk, jac, fk_trig, " +
+                std::to_string(m.prismatic_position) + ", max_ik_solutions, q)"
+      : m.prismatic_third ? std::string(
+                                "inverse_spherical_wrist_prismatic(h, o, M, T, fk, jac, fk_trig, "
+                                "max_ik_solutions, q)")
       : m.family == IkMethod::Family::SphericalWrist
           ? std::string(m.reversed ? "inverse_spherical_wrist_at_start"
                                    : "inverse_spherical_wrist") +
@@ -157,7 +164,10 @@ std::string inverse(const Analysis& a, const api::Function& f) {
       : m.family == IkMethod::Family::Planar
           ? "inverse_planar(h, o, M, T, fk_trig, dof, " + std::to_string(m.prismatic_joint) + ", " +
                 std::to_string(m.angle_column) + ", max_ik_solutions, q)"
-          : std::string(m.reversed ? "inverse_parallel_axes_3_5" : "inverse_parallel_axes") +
+          : std::string(
+                m.parallel_first == 0
+                    ? (m.reversed ? "inverse_parallel_axes_4_6" : "inverse_parallel_axes_1_3")
+                    : (m.reversed ? "inverse_parallel_axes_3_5" : "inverse_parallel_axes")) +
                 "(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)";
   std::string s;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
@@ -186,6 +196,25 @@ std::string inverse(const Analysis& a, const api::Function& f) {
     s += "  return kinegen::runtime::" + solve + ";\n}\n\n";
     return s;
   }
+  if (m.virtual_joint) {
+    s += "// Every joint solution q of forward(q, p) = T, in closed form.\n" +
+         comment_lines("Method: " + m.method + ".") +
+         comment_lines(
+             "The arm has five joints: it reaches a five-dimensional set of poses, and inverse() "
+             "solves forward(q) = T on the whole pose (all 12 entries), so T must be such a pose "
+             "(as forward() gives it, to round-off); any other T gives 0 solutions. q: room for "
+             "max_ik_solutions * dof values; solution i is written at q + i * dof, each angle in "
+             "[-pi, pi]. Returns the number of solutions (never NaN); each is checked against "
+             "forward() and returned once. Where a point to be turned lies on the axis turning "
+             "it (a shoulder singularity) that joint is 0. Scalar S only (double, float).");
+    s += "template <class S>\n" + std::string(f.signature) + " {\n";
+    s += forward_from_trig(a) + temps + h + o + M;
+    s += "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
+         "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
+         "  return kinegen::runtime::" +
+         solve + ";\n}\n\n";
+    return s;
+  }
   // The rule at the wrist singularity, as the solvers apply it (sp1's rule 0 on the joint they
   // solve last of the two aligned ones; the other takes the whole turn).
   const bool wrist = m.family == IkMethod::Family::SphericalWrist;
@@ -195,6 +224,17 @@ std::string inverse(const Analysis& a, const api::Function& f) {
                           "3 is 0 and joint 1 takes the whole turn"
                         : "where the axes of joints 4 and 6 line up (the wrist singularity) joint "
                           "4 is 0 and joint 6 takes the whole turn")
+      : m.parallel_first == 0
+          ? (m.reversed ? "where the axis of joint 1 lines up with the parallel axes 4-6 (the "
+                          "wrist singularity: four parallel axes) joint 1 puts the links between "
+                          "axes 6, 5 and 4 at a right angle, or as near to one as it reaches; "
+                          "where the axis of joint 2 lines up with them joint 2 follows the same "
+                          "rule"
+                        : "where the axis of joint 6 lines up with the parallel axes 1-3 (the "
+                          "wrist singularity: four parallel axes) joint 6 puts the links between "
+                          "axes 1, 2 and 3 at a right angle, or as near to one as it reaches; "
+                          "where the axis of joint 5 lines up with them joint 5 follows the same "
+                          "rule")
           : (m.reversed ? "where the axis of joint 1 lines up with the parallel axes 3-5 (the "
                           "wrist singularity) joint 1 is 0 and joint 3 takes the whole turn"
                         : "where the axis of joint 6 lines up with the parallel axes 2-4 (the "

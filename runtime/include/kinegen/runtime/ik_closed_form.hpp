@@ -434,31 +434,32 @@ struct Collector {
   FkTrig& fk_trig;
   S* q;
   int n = 0, capacity = 0;
-  int prismatic = -1;  // a joint whose value is a length: neither wrapped nor bounded
+  int prismatic = -1;    // a joint whose value is a length: neither wrapped nor bounded
+  unsigned lengths = 0;  // more such joints, one bit each
+  bool length(int k) const { return k == prismatic || ((lengths >> k) & 1u); }
   void add(const Angle<S>* c) {
     using std::fabs;
     using std::sqrt;
     S x[6], qc[6], qs[6], F[16];
     for (int k = 0; k < 6; ++k) {
-      x[k] = k == prismatic ? c[k].t : wrap(c[k].t);
+      x[k] = length(k) ? c[k].t : wrap(c[k].t);
       qc[k] = c[k].c;
       qs[k] = c[k].s;
     }
     for (int k = 0; k < 6; ++k)
-      if (!(fabs(x[k]) <= (k == prismatic ? S(1e6) : S(4)))) return;  // NaN
+      if (!(fabs(x[k]) <= (length(k) ? S(1e6) : S(4)))) return;  // NaN
     fk_trig(x, qc, qs, F);
     S err = residual(T, F);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
     if (err > S(16) * eps<S>()) {
       err = polish(T, fk, jac, x, pose_residual(T, fk, x, F));
       if (!(err <= S(1e5) * eps<S>())) return;
-      for (int k = 0; k < 6; ++k) x[k] = k == prismatic ? x[k] : wrap(x[k]);
+      for (int k = 0; k < 6; ++k) x[k] = length(k) ? x[k] : wrap(x[k]);
     }
     const S same = S(10) * sqrt(eps<S>());
     for (int i = 0; i < n; ++i) {
       int k = 0;
-      while (k < 6 &&
-             fabs(k == prismatic ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k])) <= same)
+      while (k < 6 && fabs(length(k) ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k])) <= same)
         ++k;
       if (k == 6) return;
     }
@@ -624,6 +625,98 @@ inline int solve_parallel(const Problem<S>& P, Col& col) {
   return col.n;
 }
 
+// Joints 1-3 parallel (axis direction h = h0), axes 5 and 6 meeting at c: joints 1-3 keep every
+// point's height along h and every vector's component along it. Joint 4 from the height of G c
+// (joints 5 and 6 keep c; subproblem 4), joint 5 from h . G h6 = (R4^T h) . R5 h6 (subproblem 4;
+// where axis 5 lines up with h, four parallel axes, the rule below picks it), joint 6 by
+// subproblem 1 from
+// R6 G^T h = R5^T R4^T h, then joints 1 and 2 as a planar 2R reaching o3 (subproblem 3, then 1)
+// and joint 3 from the total turn about h. Where axis 6 lines up with h (the wrist singularity)
+// joints 1, 2, 3 and 6 turn about parallel axes, a continuum: joint 6 then turns o3 on a circle
+// about axis 6, and the rule picks the angle that puts the links of joints 1 and 2 at a right angle
+// (their squared span k12), or as near to one as the circle reaches; joint 5 likewise where axis 5
+// lines up with h.
+template <class S, class Col>
+inline int solve_parallel_first(const Problem<S>& P, Col& col) {
+  using std::fabs;
+  using std::sqrt;
+  const V3<S>*h = P.h, *o = P.o;
+  const V3<S> hh = h[0];
+  const bool flip1 = dot(h[1], hh) < S(0), flip2 = dot(h[2], hh) < S(0);
+  const V3<S> c = meeting_point(o[4], h[4], o[5], h[5]);
+  const V3<S> v = c - o[3];
+  const V3<S> Gth = P.Gr_t(hh), Gh5 = P.Gr(h[5]);
+  const V3<S> n = normal_to(hh);
+  const V3<S> a01 = o[1] - o[0], a12 = o[2] - o[1];
+  const S k12 = S(2) * dot(a01, h[1]) * dot(h[1], a12) + dot(a01, a01) + dot(a12, a12);
+  const S A12 = S(2) * dot(a01, perp(h[1], a12)), B12 = S(2) * dot(a01, cross(h[1], a12));
+  const V3<S> Gth_perp = perp(h[5], Gth);
+  const S tiny = S(64) * eps<S>();
+  const bool aligned = !(dot(Gth_perp, Gth_perp) > tiny * tiny);
+  // hh . R(h3, q3) (c - o3) = hh . (G c - o3)
+  Angle<S> t3[2];
+  const int n3 = trig(dot(hh, perp(h[3], v)), dot(hh, cross(h[3], v)),
+                      dot(hh, h[3]) * dot(h[3], v) - dot(hh, P.G(c) - o[3]), t3);
+  for (int a = 0; a < n3; ++a) {
+    const Angle<S> q3 = t3[a];
+    const Turn<S> u3 = turn(h[3], -q3);
+    // w . R(h4, q4) h5 = hh . G h5 with w = R(h3, -q3) hh
+    const V3<S> w = u3(hh);
+    Angle<S> t4[2];
+    int n4 = trig(dot(w, perp(h[4], h[5])), dot(w, cross(h[4], h[5])),
+                  dot(w, h[4]) * dot(h[4], h[5]) - dot(hh, Gh5), t4);
+    // o3 before joints 5 and 6: z1 = E4^-1 o3.
+    const V3<S> z1 = o[3] + u3(o[2] - o[3]);
+    const V3<S> wx = cross(w, h[4]);
+    if (!(dot(wx, wx) > tiny * tiny)) {
+      // Axis 5 along h: joints 1, 2, 3 and 5 parallel (a continuum). Joint 6 no longer depends
+      // on joint 5 (R5^T w = w); joint 5 turns o3 on a circle about G R6^T h5 = +-h, and the rule
+      // is the axis-6 one: the links of joints 1 and 2 at a right angle, or as near as it reaches.
+      const Turn<S> v5 = turn(h[5], -sp1(h[5], Gth, w));
+      const V3<S> pa = P.G(o[5] + v5(o[4] - o[5])) - o[0], pb = P.Gr(v5(z1 - o[4]));
+      const V3<S> g5 = P.Gr(v5(h[4]));
+      const S A = S(2) * dot(pa, perp(g5, pb)), B = -S(2) * dot(pa, cross(g5, pb));
+      const S K = dot(pa, pa) + dot(pb, pb) + S(2) * dot(pa, g5) * dot(g5, pb) - k12;
+      const S r = sqrt(A * A + B * B), E = K > r ? r : (K < -r ? -r : K);
+      n4 = trig(A, B, E, t4) > 0 ? 1 : 0;
+    }
+    for (int b = 0; b < n4; ++b) {
+      const Angle<S> q4 = t4[b];
+      const Turn<S> u4 = turn(h[4], -q4);
+      // o3 before joint 6: z = E5^-1 E4^-1 o3.
+      const V3<S> z = o[4] + u4(z1 - o[4]);
+      Angle<S> q5 = sp1(h[5], Gth, u4(w));
+      if (aligned) {
+        // |G E6(-t) z - o0|^2 = |pa|^2 + |pb|^2 + 2 pa . R(h6, -t) pb' with pa = G o6 - o0:
+        // in the base frame G R(h6, -t) = R(G h6, -t) G, so set it to k12 (clamped to reach).
+        const V3<S> pa = P.G(o[5]) - o[0], zb = z - o[5], g6 = Gh5;
+        const V3<S> pb = P.Gr(zb);
+        const S A = S(2) * dot(pa, perp(g6, pb)), B = -S(2) * dot(pa, cross(g6, pb));
+        const S K = dot(pa, pa) + dot(pb, pb) + S(2) * dot(pa, g6) * dot(g6, pb) - k12;
+        const S r = sqrt(A * A + B * B);
+        Angle<S> t5[2];
+        const S E = K > r ? r : (K < -r ? -r : K);
+        if (trig(A, B, E, t5) > 0) q5 = t5[0];
+      }
+      // Y = G E6^-1 E5^-1 E4^-1: the motion of joints 1-3 (E4^-1 applied first).
+      const Turn<S> u5 = turn(h[5], -q5);
+      auto Yr = [&](const V3<S>& x) { return P.Gr(u5(u4(u3(x)))); };
+      const Angle<S> total = sp1(hh, n, Yr(n));
+      const V3<S> target = P.G(o[5] + u5(z - o[5])) - o[0];
+      Angle<S> t1[2];
+      const int n1 = trig(A12, B12, k12 - dot(target, target), t1);
+      for (int e = 0; e < n1; ++e) {
+        const V3<S> r = a01 + turn(h[1], t1[e])(a12);
+        const Angle<S> q0 = sp1(h[0], r, target);
+        const Angle<S> rest = total - q0 - (flip1 ? -t1[e] : t1[e]);
+        const Angle<S> x[6] = {q0, t1[e], flip2 ? -rest : rest, q3, q4, q5};
+        col.add(x);
+      }
+    }
+  }
+  return col.n;
+}
+
 // Spherical wrist at joints 4-6, joint 3 prismatic along h2 and the axes of joints 1 and 2
 // meeting at m: joints 1 and 2 keep the distance from m, so |c - m + d h2| = |G c - m| is a
 // quadratic in d; joint 2 from the height along h0 (subproblem 4), joint 1 by subproblem 1.
@@ -660,6 +753,156 @@ inline int solve_spherical_prismatic(const Problem<S>& P, Col& col) {
     }
   }
   return col.n;
+}
+
+// Spherical wrist at joints 4-6 and prismatic position joints (slides move along their home
+// directions, turned only by a revolute joint before them). kind 3, joints 1-3 prismatic:
+// G c = c + d0 h0 + d1 h1 + d2 h2, a 3 x 3 linear system (Cramer). kind 2, joints 2 and 3
+// prismatic: R(h0, -q0) (G c - o0) - (c - o0) = d1 h1 + d2 h2 lies in the plane of h1 and h2, so
+// its component along n = h1 x h2 vanishes (subproblem 4 for q0, two), then d1, d2 from the
+// plane's 2 x 2 normal equations.
+template <class S, class Col>
+inline int solve_spherical_prismatic_position(const Problem<S>& P, int kind, Col& col) {
+  const V3<S>*h = P.h, *o = P.o;
+  const V3<S> c = meeting_point(o[3], h[3], o[4], h[4]);
+  const V3<S> pw = P.G(c);
+  auto out = [&](const Angle<S>* x) { col.add(x); };
+  if (kind == 3) {
+    const V3<S> b = pw - c;
+    const S det = dot(h[0], cross(h[1], h[2]));
+    const S d0 = dot(b, cross(h[1], h[2])) / det, d1 = dot(h[0], cross(b, h[2])) / det,
+            d2 = dot(h[0], cross(h[1], b)) / det;
+    const Angle<S> first[3] = {{d0, S(1), S(0)}, {d1, S(1), S(0)}, {d2, S(1), S(0)}};
+    auto to_wrist = [&](const V3<S>& x) { return P.Gr(x); };
+    solve_wrist(P, to_wrist, first, out);
+    return col.n;
+  }
+  const V3<S> r = pw - o[0], u = c - o[0], n = cross(h[1], h[2]);
+  Angle<S> t0[2];
+  const int n0 = trig(dot(n, perp(h[0], r)), -dot(n, cross(h[0], r)),
+                      dot(n, h[0]) * dot(h[0], r) - dot(n, u), t0);
+  const S g12 = dot(h[1], h[2]), gram = S(1) - g12 * g12;
+  for (int a = 0; a < n0; ++a) {
+    const Turn<S> b0 = turn(h[0], -t0[a]);
+    const V3<S> w = b0(r) - u;
+    const S w1 = dot(h[1], w), w2 = dot(h[2], w);
+    const S d1 = (w1 - g12 * w2) / gram, d2 = (w2 - g12 * w1) / gram;
+    const Angle<S> first[3] = {t0[a], {d1, S(1), S(0)}, {d2, S(1), S(0)}};
+    auto to_wrist = [&](const V3<S>& x) { return b0(P.Gr(x)); };
+    solve_wrist(P, to_wrist, first, out);
+  }
+  return col.n;
+}
+
+// One Gauss-Newton step for a five-joint arm: the least-squares step on the six pose-error rows
+// (normal equations J^T J dx = J^T e, partial pivoting); kept only if it lowers the residual.
+template <class S, class Fk, class Jac>
+inline S polish_five(const S* T, Fk& fk, Jac& jac, S* x, S err) {
+  using std::fabs;
+  S F[16], J[30], e[6], A[5][6];
+  fk(x, F);
+  jac(x, J);
+  for (int r = 0; r < 3; ++r) e[r] = T[12 + r] - F[12 + r];
+  for (int r = 3; r < 6; ++r) e[r] = S(0);
+  for (int c = 0; c < 3; ++c) {
+    const S* a = F + 4 * c;
+    const S* b = T + 4 * c;
+    e[3] += S(0.5) * (a[1] * b[2] - a[2] * b[1]);
+    e[4] += S(0.5) * (a[2] * b[0] - a[0] * b[2]);
+    e[5] += S(0.5) * (a[0] * b[1] - a[1] * b[0]);
+  }
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      A[i][j] = S(0);
+      for (int r = 0; r < 6; ++r) A[i][j] += J[6 * i + r] * J[6 * j + r];
+    }
+    A[i][5] = S(0);
+    for (int r = 0; r < 6; ++r) A[i][5] += J[6 * i + r] * e[r];
+  }
+  for (int c = 0; c < 5; ++c) {
+    int best = c;
+    for (int r = c + 1; r < 5; ++r)
+      if (fabs(A[r][c]) > fabs(A[best][c])) best = r;
+    if (!(fabs(A[best][c]) > S(1e3) * eps<S>())) return err;
+    for (int k = 0; k < 6; ++k) {
+      const S tmp = A[c][k];
+      A[c][k] = A[best][k];
+      A[best][k] = tmp;
+    }
+    for (int r = c + 1; r < 5; ++r) {
+      const S f = A[r][c] / A[c][c];
+      for (int k = c; k < 6; ++k) A[r][k] -= f * A[c][k];
+    }
+  }
+  S dx[5], y[5];
+  for (int c = 4; c >= 0; --c) {
+    S v = A[c][5];
+    for (int k = c + 1; k < 5; ++k) v -= A[c][k] * dx[k];
+    dx[c] = v / A[c][c];
+  }
+  for (int k = 0; k < 5; ++k) y[k] = x[k] + dx[k];
+  const S better = pose_residual(T, fk, y, F);
+  if (!(better < err)) return err;
+  for (int k = 0; k < 5; ++k) x[k] = y[k];
+  return better;
+}
+
+// A five-joint arm's candidates from the six-joint solver on it with a virtual joint 6: kept
+// where the virtual angle is near 0 (the six-joint solution is only as accurate as its
+// conditioning), then polished on the five joints (two steps at most where the residual is above
+// round-off), checked by the arm's forward() on the whole pose, wrapped and returned once.
+template <class S, class Fk, class Jac, class FkTrig>
+struct FiveCollector {
+  const S* T;
+  Fk& fk;
+  Jac& jac;
+  FkTrig& fk_trig;
+  S* q;
+  int n = 0, capacity = 0;
+  void add(const Angle<S>* c) {
+    using std::fabs;
+    using std::sqrt;
+    if (!(fabs(c[5].s) <= S(1e-3)) || !(c[5].c > S(0))) return;
+    S x[5], qc[5], qs[5], F[16];
+    for (int k = 0; k < 5; ++k) {
+      x[k] = wrap(c[k].t);
+      qc[k] = c[k].c;
+      qs[k] = c[k].s;
+      if (!(fabs(x[k]) <= S(4))) return;  // NaN
+    }
+    fk_trig(x, qc, qs, F);
+    S err = residual(T, F);
+    if (!(err <= S(1e-2))) return;
+    for (int it = 0; it < 2 && err > S(16) * eps<S>(); ++it) {
+      const S before = err;
+      err = polish_five(T, fk, jac, x, it == 0 ? pose_residual(T, fk, x, F) : err);
+      if (!(err < before)) break;
+    }
+    if (!(err <= S(1e5) * eps<S>())) return;
+    const S same = S(10) * sqrt(eps<S>());
+    for (int k = 0; k < 5; ++k) x[k] = wrap(x[k]);
+    for (int i = 0; i < n; ++i) {
+      int k = 0;
+      while (k < 5 && fabs(wrap(q[5 * i + k] - x[k])) <= same) ++k;
+      if (k == 5) return;
+    }
+    if (n >= capacity) return;
+    for (int k = 0; k < 5; ++k) q[5 * n + k] = x[k];
+    ++n;
+  }
+};
+
+// The virtual axis: at an angle beta from axis `turning` (the joint that turns it) whose cosine
+// keeps 0.35 away from that of the angle between `turning` and `other`, the axis the solver's
+// wrist singularity would line it up with; e normal to both.
+template <class S>
+inline V3<S> virtual_axis(const V3<S>& turning, const V3<S>& other) {
+  using std::fabs;
+  using std::sqrt;
+  const V3<S> n = cross(other, turning);
+  const V3<S> e = n * (S(1) / sqrt(dot(n, n)));
+  const S cb = fabs(dot(turning, other)) < S(0.5) ? S(0.85) : S(0.15);
+  return turning * cb + e * sqrt(S(1) - cb * cb);
 }
 
 // The chain read backwards: T^-1 = M^-1 E6(-q6) ... E1(-q1) = E'6(-q6) ... E'1(-q1) M^-1 with
@@ -823,6 +1066,40 @@ int inverse_spherical_wrist_prismatic(const double (*h)[3], const double (*o)[3]
   return ik_detail::solve_spherical_prismatic(P, col);
 }
 
+// Five revolute joints (h, o: 5 rows) with a virtual joint 6: kind 1 through the meeting point
+// of axes 4 and 5 (a spherical wrist; rank, first_row_zero of its position problem), kind 2
+// meeting axis 5 with joints 2-4 parallel. fk, jac and fk_trig are the five-joint arm's.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_five(const double (*h)[3], const double (*o)[3], const double* M, const S* T, Fk fk,
+                 Jac jac, FkTrig fk_trig, int kind, int rank, bool first_row_zero, int capacity,
+                 S* q) {
+  double h6[6][3], o6[6][3];
+  for (int k = 0; k < 5; ++k)
+    for (int i = 0; i < 3; ++i) {
+      h6[k][i] = h[k][i];
+      o6[k][i] = o[k][i];
+    }
+  h6[5][0] = h6[5][1] = h6[5][2] = o6[5][0] = o6[5][1] = o6[5][2] = 0.0;
+  ik_detail::Problem<S> P = ik_problem<S>(h6, o6, M, T);
+  P.h[5] =
+      kind == 1 ? ik_detail::virtual_axis(P.h[4], P.h[3]) : ik_detail::virtual_axis(P.h[4], P.h[1]);
+  P.o[5] = kind == 1 ? ik_detail::meeting_point(P.o[3], P.h[3], P.o[4], P.h[4]) : P.o[4];
+  ik_detail::FiveCollector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
+  if (kind == 1) return ik_detail::solve_spherical(P, rank, first_row_zero, col);
+  return ik_detail::solve_parallel(P, col);
+}
+
+// Spherical wrist at joints 4-6 with joints 2 and 3 (kind 2) or 1-3 (kind 3) prismatic.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_spherical_wrist_prismatic_position(const double (*h)[3], const double (*o)[3],
+                                               const double* M, const S* T, Fk fk, Jac jac,
+                                               FkTrig fk_trig, int kind, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{
+      T, fk, jac, fk_trig, q, 0, capacity, -1, kind == 3 ? 7u : 6u};
+  return ik_detail::solve_spherical_prismatic_position(P, kind, col);
+}
+
 // Joints 2-4 parallel, axes 5 and 6 meeting.
 template <class S, class Fk, class Jac, class FkTrig>
 int inverse_parallel_axes(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
@@ -854,6 +1131,27 @@ int inverse_parallel_axes_3_5(const double (*h)[3], const double (*o)[3], const 
   Col col{T, fk, jac, fk_trig, q, 0, capacity};
   ik_detail::ReversedCollector<Col> rev{col};
   ik_detail::solve_parallel(P, rev);
+  return col.n;
+}
+
+// Joints 1-3 parallel, axes 5 and 6 meeting.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_parallel_axes_1_3(const double (*h)[3], const double (*o)[3], const double* M,
+                              const S* T, Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_problem<S>(h, o, M, T);
+  ik_detail::Collector<S, Fk, Jac, FkTrig> col{T, fk, jac, fk_trig, q, 0, capacity};
+  return ik_detail::solve_parallel_first(P, col);
+}
+
+// Joints 4-6 parallel, axes 1 and 2 meeting: the solver of joints 1-3 on the reversed chain.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_parallel_axes_4_6(const double (*h)[3], const double (*o)[3], const double* M,
+                              const S* T, Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+  const ik_detail::Problem<S> P = ik_detail::reversed(ik_problem<S>(h, o, M, T));
+  using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
+  Col col{T, fk, jac, fk_trig, q, 0, capacity};
+  ik_detail::ReversedCollector<Col> rev{col};
+  ik_detail::solve_parallel_first(P, rev);
   return col.n;
 }
 
