@@ -213,6 +213,20 @@ TEST(ResolvedRate, NullSpaceTermKeepsIiwaAwayFromRankLoss) {
   EXPECT_LT(steered.max_deviation, 2 * plain.max_deviation + 1e-4);
 }
 
+// Why the demo avoids {q2 = 0, q3 = pi/2} and not q4 = 0: iiwa7's self-motion (the null space of
+// J, one direction wherever J has rank 6) never moves joint 4, so no null-space term can take the
+// arm away from its stretched-out elbow singularity.
+TEST(ResolvedRate, Iiwa7SelfMotionNeverMovesJoint4) {
+  std::mt19937_64 rng(47);
+  for (int k = 0; k < 200; ++k) {
+    const std::vector<double> q = rt::random_configuration(Iiwa7::table(), rng, Iiwa7::limits());
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(task_jacobian_of<Iiwa7>(q)),
+                                                Eigen::ComputeFullV);
+    ASSERT_GT(svd.singularValues()(5), 1e-6);
+    EXPECT_LT(std::abs(svd.matrixV()(3, 6)), 1e-10);
+  }
+}
+
 // A robot with forward() and jacobian() only.
 struct Iiwa7WithoutHessian {
   static rt::DhTable table() { return Iiwa7::table(); }

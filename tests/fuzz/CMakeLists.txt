@@ -34,10 +34,17 @@ add_library(fuzz_core OBJECT
   ${KINEGEN_ROOT}/generator/symbolic/numeric_eval.cpp
   ${KINEGEN_ROOT}/generator/symbolic/chain.cpp
   ${KINEGEN_ROOT}/generator/symbolic/kinematics.cpp
+  ${KINEGEN_ROOT}/generator/symbolic/flint_poly.cpp
   ${KINEGEN_ROOT}/generator/symbolic/budget.cpp)
 target_include_directories(fuzz_core PUBLIC ${KINEGEN_ROOT}/generator)
 target_compile_options(fuzz_core PUBLIC ${sanitizers} -Wall -Wextra)
-target_link_libraries(fuzz_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)
+# FLINT: the determinant frame search counts terms in it (kinematics.cpp); no pkg-config file.
+find_path(FLINT_INCLUDE_DIR flint/fmpz_mpoly_factor.h REQUIRED)
+find_library(FLINT_LIBRARY flint REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+target_include_directories(fuzz_core SYSTEM PUBLIC ${FLINT_INCLUDE_DIR})
+target_link_libraries(fuzz_core PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt ${FLINT_LIBRARY}
+                      ${GMP_LIBRARY})
 
 add_executable(spec_fuzzer fuzz_spec.cpp)
 target_link_options(spec_fuzzer PRIVATE ${sanitizers})
