@@ -362,54 +362,68 @@ inline S pose_residual(const S* T, Fk& fk, const S* x, S* F) {
   return residual(T, F);
 }
 
-// One Gauss-Newton step on the pose for round-off (J dx = pose error, partial pivoting); kept only
-// if it lowers the residual. Skipped where J is singular to working precision.
-template <class S, class Fk, class Jac>
-inline S polish(const S* T, Fk& fk, Jac& jac, S* x, S err) {
-  using std::fabs;
-  S F[16], J[36], A[6][7];
-  fk(x, F);
-  jac(x, J);
-  S e[6];
+// The pose error of F against T as six values: the position difference, and 0.5 sum of
+// F_c x T_c (the rotation error, base frame).
+template <class S>
+inline void pose_error_rows(const S* T, const S* F, S* e) {
   for (int r = 0; r < 3; ++r) e[r] = T[12 + r] - F[12 + r];
   for (int r = 0; r < 3; ++r) e[3 + r] = S(0);
-  for (int c = 0; c < 3; ++c) {  // 0.5 sum of F_c x T_c: the rotation error, base frame
+  for (int c = 0; c < 3; ++c) {
     const S* a = F + 4 * c;
     const S* b = T + 4 * c;
     e[3] += S(0.5) * (a[1] * b[2] - a[2] * b[1]);
     e[4] += S(0.5) * (a[2] * b[0] - a[0] * b[2]);
     e[5] += S(0.5) * (a[0] * b[1] - a[1] * b[0]);
   }
-  for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) A[r][c] = J[6 * c + r];
-    A[r][6] = e[r];
-  }
-  for (int c = 0; c < 6; ++c) {
+}
+
+// Solves the N x N system A dx = A[.][N] (partial pivoting) and moves x to x + dx only if that
+// lowers the residual; returns the residual kept. Skipped where A is singular to working
+// precision.
+template <int N, class S, class Fk>
+inline S step_if_better(const S* T, Fk& fk, S (&A)[N][N + 1], S* x, S err) {
+  using std::fabs;
+  for (int c = 0; c < N; ++c) {
     int best = c;
-    for (int r = c + 1; r < 6; ++r)
+    for (int r = c + 1; r < N; ++r)
       if (fabs(A[r][c]) > fabs(A[best][c])) best = r;
     if (!(fabs(A[best][c]) > S(1e3) * eps<S>())) return err;
-    for (int k = 0; k < 7; ++k) {
+    for (int k = 0; k <= N; ++k) {
       const S tmp = A[c][k];
       A[c][k] = A[best][k];
       A[best][k] = tmp;
     }
-    for (int r = c + 1; r < 6; ++r) {
+    for (int r = c + 1; r < N; ++r) {
       const S f = A[r][c] / A[c][c];
-      for (int k = c; k < 7; ++k) A[r][k] -= f * A[c][k];
+      for (int k = c; k <= N; ++k) A[r][k] -= f * A[c][k];
     }
   }
-  S dx[6], y[6];
-  for (int c = 5; c >= 0; --c) {
-    S v = A[c][6];
-    for (int k = c + 1; k < 6; ++k) v -= A[c][k] * dx[k];
+  S dx[N], y[N], F[16];
+  for (int c = N - 1; c >= 0; --c) {
+    S v = A[c][N];
+    for (int k = c + 1; k < N; ++k) v -= A[c][k] * dx[k];
     dx[c] = v / A[c][c];
   }
-  for (int k = 0; k < 6; ++k) y[k] = x[k] + dx[k];
+  for (int k = 0; k < N; ++k) y[k] = x[k] + dx[k];
   const S better = pose_residual(T, fk, y, F);
   if (!(better < err)) return err;
-  for (int k = 0; k < 6; ++k) x[k] = y[k];
+  for (int k = 0; k < N; ++k) x[k] = y[k];
   return better;
+}
+
+// One Gauss-Newton step on the pose for round-off (J dx = pose error); kept only if it lowers the
+// residual.
+template <class S, class Fk, class Jac>
+inline S polish(const S* T, Fk& fk, Jac& jac, S* x, S err) {
+  S F[16], J[36], e[6], A[6][7];
+  fk(x, F);
+  jac(x, J);
+  pose_error_rows(T, F, e);
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) A[r][c] = J[6 * c + r];
+    A[r][6] = e[r];
+  }
+  return step_if_better(T, fk, A, x, err);
 }
 
 // An angle to [-pi, pi]: one fold where |a| <= 3 pi (every candidate angle is a sum of at most
@@ -795,22 +809,13 @@ inline int solve_spherical_prismatic_position(const Problem<S>& P, int kind, Col
 }
 
 // One Gauss-Newton step for a five-joint arm: the least-squares step on the six pose-error rows
-// (normal equations J^T J dx = J^T e, partial pivoting); kept only if it lowers the residual.
+// (normal equations J^T J dx = J^T e); kept only if it lowers the residual.
 template <class S, class Fk, class Jac>
 inline S polish_five(const S* T, Fk& fk, Jac& jac, S* x, S err) {
-  using std::fabs;
   S F[16], J[30], e[6], A[5][6];
   fk(x, F);
   jac(x, J);
-  for (int r = 0; r < 3; ++r) e[r] = T[12 + r] - F[12 + r];
-  for (int r = 3; r < 6; ++r) e[r] = S(0);
-  for (int c = 0; c < 3; ++c) {
-    const S* a = F + 4 * c;
-    const S* b = T + 4 * c;
-    e[3] += S(0.5) * (a[1] * b[2] - a[2] * b[1]);
-    e[4] += S(0.5) * (a[2] * b[0] - a[0] * b[2]);
-    e[5] += S(0.5) * (a[0] * b[1] - a[1] * b[0]);
-  }
+  pose_error_rows(T, F, e);
   for (int i = 0; i < 5; ++i) {
     for (int j = 0; j < 5; ++j) {
       A[i][j] = S(0);
@@ -819,32 +824,7 @@ inline S polish_five(const S* T, Fk& fk, Jac& jac, S* x, S err) {
     A[i][5] = S(0);
     for (int r = 0; r < 6; ++r) A[i][5] += J[6 * i + r] * e[r];
   }
-  for (int c = 0; c < 5; ++c) {
-    int best = c;
-    for (int r = c + 1; r < 5; ++r)
-      if (fabs(A[r][c]) > fabs(A[best][c])) best = r;
-    if (!(fabs(A[best][c]) > S(1e3) * eps<S>())) return err;
-    for (int k = 0; k < 6; ++k) {
-      const S tmp = A[c][k];
-      A[c][k] = A[best][k];
-      A[best][k] = tmp;
-    }
-    for (int r = c + 1; r < 5; ++r) {
-      const S f = A[r][c] / A[c][c];
-      for (int k = c; k < 6; ++k) A[r][k] -= f * A[c][k];
-    }
-  }
-  S dx[5], y[5];
-  for (int c = 4; c >= 0; --c) {
-    S v = A[c][5];
-    for (int k = c + 1; k < 5; ++k) v -= A[c][k] * dx[k];
-    dx[c] = v / A[c][c];
-  }
-  for (int k = 0; k < 5; ++k) y[k] = x[k] + dx[k];
-  const S better = pose_residual(T, fk, y, F);
-  if (!(better < err)) return err;
-  for (int k = 0; k < 5; ++k) x[k] = y[k];
-  return better;
+  return step_if_better(T, fk, A, x, err);
 }
 
 // A five-joint arm's candidates from the six-joint solver on it with a virtual joint 6: kept
