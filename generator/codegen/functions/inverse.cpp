@@ -196,6 +196,16 @@ std::string inverse(const Analysis& a, const api::Function& f) {
     s += "  return kinegen::runtime::" + solve + ";\n}\n\n";
     return s;
   }
+  // The function that hands the solver the arm's forward() and jacobian() for its polish step.
+  auto polished_body = [&] {
+    std::string b = "template <class S>\n" + std::string(f.signature) + " {\n";
+    b += forward_from_trig(a) + temps + h + o + M;
+    return b +
+           "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
+           "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
+           "  return kinegen::runtime::" +
+           solve + ";\n}\n\n";
+  };
   if (m.virtual_joint) {
     s += "// Every joint solution q of forward(q, p) = T, in closed form.\n" +
          comment_lines("Method: " + m.method + ".") +
@@ -207,13 +217,7 @@ std::string inverse(const Analysis& a, const api::Function& f) {
              "[-pi, pi]. Returns the number of solutions (never NaN); each is checked against "
              "forward() and returned once. Where a point to be turned lies on the axis turning "
              "it (a shoulder singularity) that joint is 0. Scalar S only (double, float).");
-    s += "template <class S>\n" + std::string(f.signature) + " {\n";
-    s += forward_from_trig(a) + temps + h + o + M;
-    s += "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
-         "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
-         "  return kinegen::runtime::" +
-         solve + ";\n}\n\n";
-    return s;
+    return s + polished_body();
   }
   // The rule at the wrist singularity, as the solvers apply it (sp1's rule 0 on the joint they
   // solve last of the two aligned ones; the other takes the whole turn).
@@ -252,13 +256,7 @@ std::string inverse(const Analysis& a, const api::Function& f) {
           "Singular poses with a continuum of solutions give representatives: " + aligned +
           "; where a point to be turned lies on the axis turning it (a shoulder singularity) "
           "that joint is 0. Scalar S only (double, float).");
-  s += "template <class S>\n" + std::string(f.signature) + " {\n";
-  s += forward_from_trig(a) + temps + h + o + M;
-  s += "  auto fk = [&p](const S* x, S* F) { forward(x, p, F); };\n"
-       "  auto jac = [&p](const S* x, S* J) { jacobian(x, p, J); };\n"
-       "  return kinegen::runtime::" +
-       solve + ";\n}\n\n";
-  return s;
+  return s + polished_body();
 }
 
 }  // namespace kinegen::emitters
