@@ -4,10 +4,11 @@
 //
 // Why: GiNaC seeds the hash of each of its classes with the address of the class's type name
 // (ginac/hash_seed.h), and orders the terms of sums and products by those hashes. With ASLR the
-// address, and with it the term order, changes from run to run; factor() and the rank-drop search
-// follow the order, and their time on one arm was seen to vary from seconds to minutes between
-// runs. Without randomisation one build on one machine gives one order: a slow arm is slow every
-// time (and a test's time is what it was), never by chance in one CI run.
+// address, and with it the term order, changes from run to run; expansion, normal forms and the
+// rank-drop search follow the order (GiNaC's factor() did too, and its time on one arm was seen to
+// vary from seconds to minutes between runs; factoring is FLINT's now). Without randomisation one
+// build on one machine gives one order: a slow arm is slow every time (and a test's time is what it
+// was), never by chance in one CI run.
 //
 // How: before main, a process that still randomises sets ADDR_NO_RANDOMIZE (inherited across
 // exec) and executes itself again with the same arguments and environment. Where personality()
