@@ -96,10 +96,9 @@ void second_order_section(const Analysis& a, TextPage& o) {
     o.line("not printed: more than " + std::to_string(kMaxPrintedTerms) + " terms");
     return;
   }
-  static const char* rows[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
   for (int c = 0; c < n; ++c)
     for (int r = 0; r < 6; ++r)
-      o.code(std::string("Jdot[") + rows[r] + "," + std::to_string(c + 1) +
+      o.code(std::string("Jdot[") + kTaskRowNames[r] + "," + std::to_string(c + 1) +
              "] = " + entry(a, Jd[r][c]));
 }
 
@@ -149,15 +148,14 @@ std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
     o.line(
         "tool twist in the base frame (equals J * q', checked exactly in normal form by the "
         "tests):");
-    static const char* rows6[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
-    for (int r = 0; r < 6; ++r) o.code(std::string(rows6[r]) + " = " + entry(a, vp.tool_twist[r]));
+    for (int r = 0; r < 6; ++r)
+      o.code(std::string(kTaskRowNames[r]) + " = " + entry(a, vp.tool_twist[r]));
   }
 
   o.heading("Geometric Jacobian (base frame, tool origin; rows vx vy vz wx wy wz)");
-  static const char* rows[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
   for (int c = 0; c < n; ++c)
     for (int r = 0; r < 6; ++r)
-      o.code(std::string("J[") + rows[r] + "," + std::to_string(c + 1) +
+      o.code(std::string("J[") + kTaskRowNames[r] + "," + std::to_string(c + 1) +
              "] = " + entry(a, a.jacobian[r][c]));
   if (opt.second_order) second_order_section(a, o);
 

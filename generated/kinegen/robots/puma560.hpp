@@ -2100,14 +2100,14 @@ S det_jacobian(const S* q, const Params& p) {
   const S t0 = c3 * p.d4;
   const S t1 = p.a3 * s3;
   const S t2 = t0 + t1;
-  const S t3 = p.a2 * t2;
-  const S t4 = s5 * t3;
-  const S t5 = c2 * p.a2;
-  const S t6 = c23 * p.a3;
-  const S t7 = t5 + t6;
-  const S t8 = p.d4 * s23;
-  const S t9 = t7 - t8;
-  const S t10 = t4 * t9;
+  const S t3 = c2 * p.a2;
+  const S t4 = c23 * p.a3;
+  const S t5 = t3 + t4;
+  const S t6 = p.d4 * s23;
+  const S t7 = t5 - t6;
+  const S t8 = p.a2 * t2;
+  const S t9 = s5 * t8;
+  const S t10 = t7 * t9;
   // outputs (1)
   return t10;
 }

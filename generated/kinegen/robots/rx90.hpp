@@ -1942,17 +1942,17 @@ S det_jacobian(const S* q, const Params& p) {
   const S s3 = sin(q[2]);
   const S s5 = sin(q[4]);
   // intermediate terms (11)
-  const double t0 = p.D3 * p.RL4;
-  const S t1 = c3 * t0;
-  const S t2 = s5 * t1;
-  const S t3 = c2 * p.D3;
-  const S t4 = c2 * p.RL4;
-  const S t5 = s3 * t4;
+  const S t0 = c2 * p.D3;
+  const S t1 = c2 * p.RL4;
+  const S t2 = s3 * t1;
+  const S t3 = t0 + t2;
+  const S t4 = p.RL4 * s2;
+  const S t5 = c3 * t4;
   const S t6 = t3 + t5;
-  const S t7 = p.RL4 * s2;
+  const double t7 = p.D3 * p.RL4;
   const S t8 = c3 * t7;
-  const S t9 = t6 + t8;
-  const S t10 = t2 * t9;
+  const S t9 = s5 * t8;
+  const S t10 = t6 * t9;
   // outputs (1)
   return t10;
 }

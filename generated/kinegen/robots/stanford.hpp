@@ -1985,8 +1985,8 @@ S det_jacobian(const S* q, const Params& p) {
   const S s2 = sin(q[1]);
   const S s5 = sin(q[4]);
   // intermediate terms (3)
-  const S t0 = q[2] * s2;
-  const S t1 = q[2] * t0;
+  const S t0 = q[2] * q[2];
+  const S t1 = s2 * t0;
   const S t2 = s5 * t1;
   // outputs (1)
   return t2;

@@ -2539,15 +2539,15 @@ S det_jacobian(const S* q, const Params& p) {
   const S s23 = s2 * c3 + c2 * s3;
   const S s234 = s23 * c4 + c23 * s4;
   // intermediate terms (9)
-  const double t0 = p.a2 * p.a3;
-  const S t1 = s3 * t0;
-  const S t2 = s5 * t1;
-  const S t3 = c2 * p.a2;
-  const S t4 = c23 * p.a3;
-  const S t5 = t3 + t4;
-  const S t6 = p.d5 * s234;
-  const S t7 = t5 + t6;
-  const S t8 = t2 * t7;
+  const S t0 = c2 * p.a2;
+  const S t1 = c23 * p.a3;
+  const S t2 = t0 + t1;
+  const S t3 = p.d5 * s234;
+  const S t4 = t2 + t3;
+  const double t5 = p.a2 * p.a3;
+  const S t6 = s3 * t5;
+  const S t7 = s5 * t6;
+  const S t8 = t4 * t7;
   // outputs (1)
   return t8;
 }

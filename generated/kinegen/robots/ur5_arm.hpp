@@ -2626,14 +2626,14 @@ S det_jacobian(const S* q, const Params& p) {
   const S s23 = s2 * c3 + c2 * s3;
   const S s234 = s23 * c4 + c23 * s4;
   // intermediate terms (8)
-  const S t0 = 8.3353125e-06 * s3;
-  const S t1 = s5 * t0;
-  const S t2 = 8500.0 * c2;
-  const S t3 = 7845.0 * c23;
-  const S t4 = t2 + t3;
-  const S t5 = 1893.0 * s234;
-  const S t6 = t4 - t5;
-  const S t7 = t1 * t6;
+  const S t0 = 8500.0 * c2;
+  const S t1 = 7845.0 * c23;
+  const S t2 = t0 + t1;
+  const S t3 = 1893.0 * s234;
+  const S t4 = t2 - t3;
+  const S t5 = 8.3353125e-06 * s3;
+  const S t6 = s5 * t5;
+  const S t7 = t4 * t6;
   // outputs (1)
   return -t7;
 }

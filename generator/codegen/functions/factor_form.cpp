@@ -24,6 +24,18 @@ int cost(const Ring& ring, const GiNaC::ex& e) {
 
 }  // namespace
 
+FactorValues factor_values(const Analysis& a, CodeBuilder& b, Lowering& low) {
+  FactorValues out;
+  if (a.identically_singular) return out;
+  for (std::size_t k = 0; k < a.factorization.factors.size(); ++k) {
+    out.value.push_back(low.value(factor_form(a, k)));
+    CodeValue p = CodeBuilder::num(1);
+    for (int i = 0; i < a.factorization.factors[k].power; ++i) p = b.mul(p, out.value.back());
+    out.powered.push_back(p);
+  }
+  return out;
+}
+
 const GiNaC::ex& factor_form(const Analysis& a, std::size_t k) {
   const GiNaC::ex& expanded = a.factorization.factors[k].expr;
   if (k >= a.conditions.size() || !a.conditions[k].factor.expr.is_equal(expanded)) return expanded;

@@ -44,13 +44,7 @@ std::string det_jacobian_gradient(const Analysis& a, const api::Function& f) {
   std::vector<CodeValue> grad(static_cast<std::size_t>(n), CodeBuilder::num(0));
   if (!a.identically_singular) {
     const auto& fs = a.factorization.factors;
-    std::vector<CodeValue> value, powered;
-    for (std::size_t k = 0; k < fs.size(); ++k) {
-      value.push_back(low.value(factor_form(a, k)));
-      CodeValue p = CodeBuilder::num(1);
-      for (int i = 0; i < fs[k].power; ++i) p = b.mul(p, value.back());
-      powered.push_back(p);
-    }
+    const auto [value, powered] = factor_values(a, b, low);
     // prefix[k] * suffix[k + 1]: the product of every other factor's power.
     std::vector<CodeValue> prefix{CodeBuilder::num(a.factorization.sign)};
     for (const CodeValue& p : powered) prefix.push_back(b.mul(prefix.back(), p));

@@ -157,7 +157,10 @@ class ResolvedRateController {
     if constexpr (HasJacobianHessian<Robot>) {
       if (options_.manipulability_gain > 0.0 && jw.rows() < dof_) {
         std::array<double, kMaxDof> grad{};
-        manipulability_gradient(monitor_.robot(), q, grad.data());
+        std::array<double, 6 * kMaxDof * kMaxDof> hessian{};
+        monitor_.robot().jacobian_hessian(q, hessian.data());
+        manipulability_gradient(select_rows(jraw.data(), dof_, monitor_.task_rows()),
+                                hessian.data(), monitor_.task_rows(), grad.data());
         JointVector z(dof_);
         for (int i = 0; i < dof_; ++i) z(i) = options_.manipulability_gain * grad[idx(i)];
         z = null_space_part(jw, z);
@@ -227,16 +230,14 @@ class ResolvedRateController {
   // whose singular values are round-off): no component that moves the tool, even where J is
   // singular, which a damped pseudo-inverse would leak into the task.
   static JointVector null_space_part(const TaskJacobian& j, const JointVector& z) {
-    using Square =
-        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxDof, kMaxDof>;
-    Square m = Square::Zero(j.cols(), j.cols());
-    m.topRows(j.rows()) = j;  // square, so that the SVD's V is complete
-    const Eigen::JacobiSVD<Square> svd(m, Eigen::ComputeFullV);
+    const Eigen::JacobiSVD<TaskJacobian> svd(j, Eigen::ComputeFullV);
     const auto& sv = svd.singularValues();
     const double tol = 1e-9 * (sv.size() > 0 ? sv(0) : 0.0);
+    Eigen::Index rank = 0;
+    while (rank < sv.size() && sv(rank) > tol) ++rank;
     JointVector out = JointVector::Zero(j.cols());
-    for (Eigen::Index k = 0; k < sv.size(); ++k) {
-      if (sv(k) <= tol) out += svd.matrixV().col(k).dot(z) * svd.matrixV().col(k);
+    for (Eigen::Index k = rank; k < j.cols(); ++k) {
+      out += svd.matrixV().col(k).dot(z) * svd.matrixV().col(k);
     }
     return out;
   }

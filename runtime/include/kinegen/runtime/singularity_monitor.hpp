@@ -28,6 +28,8 @@
 #include <random>
 #include <stdexcept>
 #include <string_view>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "kinegen/runtime/dls.hpp"
@@ -80,13 +82,8 @@ class SingularityMonitor {
   void first_order_distances(const double* q,
                              double* out) const requires HasSingularFactorGradients<Robot> {
     std::array<double, (num_factors > 0 ? num_factors : 1)> f{};
-    std::array<double, (num_factors > 0 ? num_factors : 1) * kMaxDof> g{};
     robot_.singular_factors(q, f.data());
-    robot_.singular_factor_gradients(q, g.data());
-    for (int i = 0; i < num_factors; ++i) {
-      out[i] = first_order_distance(f[static_cast<std::size_t>(i)],
-                                    g.data() + static_cast<std::ptrdiff_t>(dof_) * i, dof_);
-    }
+    first_order_distances_at(q, f.data(), out);
   }
 
   // Factors plus sigma_min of J(q).
@@ -103,29 +100,18 @@ class SingularityMonitor {
     return reading;
   }
 
-  // Only the factors: no Jacobian, no SVD.
+  // Only the factors: no Jacobian, no SVD. The factors are evaluated once for both measures.
   SingularityReading nearest(const double* q) const {
     SingularityReading reading;
     if constexpr (num_factors > 0) {
-      std::array<double, num_factors> f{};
-      normalised_factors(q, f.data());
-      for (int i = 0; i < num_factors; ++i) {
-        const double d = std::abs(f[static_cast<std::size_t>(i)]);
-        if (d < reading.nearest_distance) {
-          reading.nearest_distance = d;
-          reading.nearest_factor = i;
-        }
-      }
+      std::array<double, num_factors> f{}, d{};
+      robot_.singular_factors(q, f.data());
+      for (std::size_t i = 0; i < f.size(); ++i) d[i] = std::abs(f[i]) / scales_[i];
+      std::tie(reading.nearest_factor, reading.nearest_distance) = smallest(d);
       if (reading.nearest_factor >= 0) reading.nearest_name = name(reading.nearest_factor);
       if constexpr (HasSingularFactorGradients<Robot>) {
-        std::array<double, num_factors> d{};
-        first_order_distances(q, d.data());
-        for (int i = 0; i < num_factors; ++i) {
-          if (d[static_cast<std::size_t>(i)] < reading.first_order_distance) {
-            reading.first_order_distance = d[static_cast<std::size_t>(i)];
-            reading.first_order_factor = i;
-          }
-        }
+        first_order_distances_at(q, f.data(), d.data());
+        std::tie(reading.first_order_factor, reading.first_order_distance) = smallest(d);
       }
     }
     return reading;
@@ -150,6 +136,26 @@ class SingularityMonitor {
   const std::vector<int>& task_rows() const { return rows_; }
 
  private:
+  // From the factors' values f at q: only their gradients are evaluated here.
+  void first_order_distances_at(const double* q, const double* f,
+                                double* out) const requires HasSingularFactorGradients<Robot> {
+    std::array<double, (num_factors > 0 ? num_factors : 1) * kMaxDof> g{};
+    robot_.singular_factor_gradients(q, g.data());
+    for (int i = 0; i < num_factors; ++i) {
+      out[i] = first_order_distance(f[i], g.data() + static_cast<std::ptrdiff_t>(dof_) * i, dof_);
+    }
+  }
+
+  // The index of the smallest value and the value: (-1, infinity) if none is finite.
+  template <std::size_t N>
+  static std::pair<int, double> smallest(const std::array<double, N>& v) {
+    std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
+    for (std::size_t i = 0; i < N; ++i) {
+      if (v[i] < best.second) best = {static_cast<int>(i), v[i]};
+    }
+    return best;
+  }
+
   void measure_scales(int samples, std::uint64_t seed) {
     if constexpr (num_factors > 0) {
       scales_.fill(0.0);
