@@ -24,7 +24,9 @@ add_library(kinegen_core STATIC
   symbolic/kinematics.cpp
   symbolic/determinant.cpp
   symbolic/factorization.cpp
+  symbolic/flint_form.cpp
   symbolic/flint_poly.cpp
+  symbolic/irreducible.cpp
   symbolic/canonical.cpp
   symbolic/angle_sums.cpp
   symbolic/numeric_eval.cpp

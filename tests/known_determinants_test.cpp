@@ -7,9 +7,12 @@
 #include <random>
 
 #include "analysis/analysis.hpp"
+#include "spec/spec_parser.hpp"
 #include "support/analyze_spec.hpp"
 #include "support/robots.hpp"
 #include "symbolic/flint_poly.hpp"
+#include "symbolic/irreducible.hpp"
+#include "symbolic/kinematics.hpp"
 
 namespace kinegen::test {
 namespace {
@@ -89,6 +92,48 @@ INSTANTIATE_TEST_SUITE_P(
                       Known{"rx90", {"D3", "RL4", "c3", "s5", "D3*c2 + RL4*s23"}},
                       Known{"scara", {"L1", "L2", "s2"}}, Known{"planar3r", {"L1", "L2", "s2"}}),
     [](const auto& info) { return info.param.robot; });
+
+// The Jacobian and det J are computed over FLINT (symbolic/flint_form); the GiNaC chain algorithm
+// and GiNaC's own matrix determinant must give the same polynomials exactly, on every robot and
+// on arms with unusual constants (45 and 150 degree twists, a 1e-7 rad twist, named lengths).
+TEST(FlintForm, JacobianAndDeterminantEqualGinacs) {
+  std::vector<RobotSpec> specs;
+  for (const auto& name : robot_names()) specs.push_back(parse_robot_spec_file(robot_path(name)));
+  specs.push_back(parse_robot_spec_text(R"(name: odd
+convention: standard
+parameters: {a1: 0.3, d2: 0.2, a3: 0.25, d4: 0.4}
+joints:
+  - {type: revolute, a: a1, alpha: 45deg, d: 0.1, theta: 0}
+  - {type: revolute, a: 0.2, alpha: 150deg, d: d2, theta: 0}
+  - {type: prismatic, a: a3, alpha: 1e-7, d: 0.3, theta: 30deg}
+  - {type: revolute, a: 0, alpha: 0.7, d: d4, theta: 0}
+  - {type: revolute, a: 0.1, alpha: 90deg, d: 0, theta: 0}
+  - {type: revolute, a: 0, alpha: -90deg, d: 0.05, theta: 0}
+)",
+                                        "odd.yaml"));
+  for (const auto& spec : specs) {
+    SCOPED_TRACE(spec.name);
+    const Analysis a = analyze(spec, {true});
+    const Ring& ring = *a.ring;
+    const SymMatrix ginac =
+        jacobian_about(ring, a.chain, poses_relative_to(ring, a.chain, 0), a.chain.tool_pose());
+    for (size_t r = 0; r < 6; ++r)
+      for (size_t c = 0; c < ginac[r].size(); ++c)
+        EXPECT_TRUE(ring.reduce(a.jacobian[r][c] - ginac[r][c]).is_zero()) << r << "," << c;
+    if (!a.square) continue;
+    const size_t n = a.det_frame.J.size();
+    matrix m(n, n);
+    for (size_t r = 0; r < n; ++r)
+      for (size_t c = 0; c < n; ++c) m(r, c) = a.det_frame.J[r][c];
+    const ex det = ring.reduce(m.determinant(determinant_algo::laplace));
+    int inversions = 0;  // det J of the task rows in the spec's order: the permutation's sign
+    const auto& rows = spec.task_rows;
+    for (size_t i = 0; i < rows.size(); ++i)
+      for (size_t j = i + 1; j < rows.size(); ++j) inversions += rows[i] > rows[j];
+    const int sign = rows.size() == 6 && inversions % 2 ? -1 : 1;
+    EXPECT_TRUE(ring.reduce(a.det - sign * det).is_zero());
+  }
+}
 
 // The FLINT boundary (symbolic/flint_poly): random polynomials with rational coefficients, some
 // past a machine word, in five symbols (one of them unused, so that the variable list is not the
@@ -211,6 +256,47 @@ TEST(FlintPoly, GcdAndDivisibility) {
   EXPECT_FALSE(divides(to_flint(ring, x * y + 1, d), to_flint(ring, x, d)).has_value());
   EXPECT_FALSE(divides(to_flint(ring, x * x + y * y, d), to_flint(ring, x + y, d)).has_value());
   EXPECT_THROW(divides(to_flint(ring, R.vars[0], d), FlintPoly(ring)), std::invalid_argument);
+}
+
+// The irreducibility proof by specialisation (symbolic/irreducible) against FLINT's factoring:
+// it must never call a reducible polynomial irreducible, and must find the proof for most
+// irreducible ones (random polynomials are irreducible with high probability).
+TEST(FlintPoly, IrreducibilityProofAgreesWithFactoring) {
+  RandomPolys R(14);
+  const FlintRing ring(R.vars);
+  int proved = 0, irreducible = 0, reducible = 0;
+  for (int k = 0; k < 150; ++k) {
+    numeric den;
+    // Integer coefficients; every third input a product (one of them with a squared factor or a
+    // factor free of x, the cases the content argument must catch).
+    ex input = from_flint(to_flint(ring, R.poly(2 + R.pick(12), 1 + R.pick(3)), den));
+    if (k % 3 == 1)
+      input = expand(input * from_flint(to_flint(ring, R.poly(1 + R.pick(4), 2), den)));
+    if (k % 3 == 2 && k % 2) input = expand(input * pow(R.vars[1] * R.vars[2] + 3, 2));
+    if (k % 3 == 2 && !(k % 2)) input = expand(input * (R.vars[3] - 5));
+    if (is_a<numeric>(input)) continue;
+    const FlintPoly p = to_flint(ring, input, den);
+    const FlintFactorization fac = factor(p);  // FLINT's own answer (these are small: no proof)
+    int count = 0;
+    for (const auto& f : fac.factors) count += f.power;
+    const auto proof = factor_if_irreducible(p);
+    (count == 1 ? irreducible : reducible) += 1;
+    if (!proof) continue;
+    ++proved;
+    EXPECT_EQ(count, 1) << "called irreducible: " << input;
+    ASSERT_EQ(proof->factors.size(), 1u);
+    EXPECT_TRUE(expand(proof->constant * from_flint(proof->factors[0].poly) - input).is_zero());
+  }
+  SCOPED_TRACE(testing::Message() << proved << " proved of " << irreducible << " irreducible, "
+                                  << reducible << " reducible");
+  EXPECT_GT(reducible, 40);
+  EXPECT_GT(irreducible, 30);
+  EXPECT_GE(proved, irreducible * 8 / 10);  // the proof is found for most irreducible inputs
+  // Coprimality: a shared factor is never missed; random pairs are coprime.
+  numeric d;
+  const ex a = R.poly(6, 2), b = R.poly(5, 2), h = R.vars[0] * R.vars[1] - R.vars[2] + 2;
+  EXPECT_FALSE(proved_coprime(to_flint(ring, expand(a * h), d), to_flint(ring, expand(b * h), d)));
+  EXPECT_TRUE(proved_coprime(to_flint(ring, a, d), to_flint(ring, b, d)));
 }
 
 }  // namespace

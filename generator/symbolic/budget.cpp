@@ -65,9 +65,13 @@ void budget_check(const char* phase) {
 }
 
 void budget_check(const char* phase, const GiNaC::ex& e) {
+  budget_check_terms(phase, term_count(e));
+}
+
+void budget_check_terms(const char* phase, size_t terms) {
   if (const Budget* b = Budget::current()) {
     b->check_time(phase);
-    b->check_terms(term_count(e), phase);
+    b->check_terms(terms, phase);
   }
 }
 

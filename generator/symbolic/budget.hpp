@@ -68,5 +68,6 @@ class Budget {
 // Checks the current budget, if any: time, and (with e) the size of e.
 void budget_check(const char* phase);
 void budget_check(const char* phase, const GiNaC::ex& e);
+void budget_check_terms(const char* phase, size_t terms);
 
 }  // namespace kinegen

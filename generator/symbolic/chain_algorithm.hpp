@@ -91,13 +91,22 @@ std::vector<PoseOf<typename Alg::Value>> chain_poses(Alg& alg, const ChainT& cha
   return rel;
 }
 
+struct NeverStop {
+  template <class Column>
+  bool operator()(const Column&) const {
+    return false;
+  }
+};
+
 // The geometric Jacobian in the frame of `rel`, about the origin of pose `point`, as 6 columns per
 // joint (rows vx vy vz wx wy wz): revolute [z x (r - o); z], prismatic [z; 0], z the joint's axis
 // and o the origin of the pose its op starts from. A joint that moves several ops (a mimic joint)
-// gets the sum of their columns, each times its op's scale.
-template <class Alg, class ChainT>
+// gets the sum of their columns, each times its op's scale. stop(column) after each op's column
+// is added may end the computation early (a search that already knows the result is no better).
+template <class Alg, class ChainT, class Stop = NeverStop>
 std::vector<std::array<typename Alg::Value, 6>> jacobian_columns(
-    Alg& alg, const ChainT& chain, const std::vector<PoseOf<typename Alg::Value>>& rel, int point) {
+    Alg& alg, const ChainT& chain, const std::vector<PoseOf<typename Alg::Value>>& rel, int point,
+    Stop stop = {}) {
   using V = typename Alg::Value;
   std::vector<std::array<V, 6>> cols(chain.joint_op.size());
   std::vector<bool> started(chain.joint_op.size(), false);
@@ -127,6 +136,7 @@ std::vector<std::array<typename Alg::Value, 6>> jacobian_columns(
     else
       for (int k = 0; k < 6; ++k) out[k] = alg.finish(alg.add(out[k], col[k]));
     started[e.joint] = true;
+    if (stop(out)) break;
   }
   return cols;
 }

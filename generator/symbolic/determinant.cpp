@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "symbolic/budget.hpp"
+#include "symbolic/flint_form.hpp"
 
 namespace kinegen {
 
@@ -42,9 +43,56 @@ struct Laplace {
   }
 };
 
+// The same expansion over FLINT: the products and their normal form cost a fraction of GiNaC's.
+struct FlintLaplace {
+  const FlintNormalForm& nf;
+  std::vector<std::vector<FlintQPoly>> m;  // the columns taken, in order
+  std::unordered_map<unsigned, FlintQPoly> memo;
+
+  FlintQPoly minor(size_t row, unsigned mask) {
+    const auto* ctx = nf.ring().qctx();
+    FlintQPoly r(nf.ring());
+    if (row == m.size()) {
+      fmpq_mpoly_one(r.get(), ctx);
+      return r;
+    }
+    auto it = memo.find(mask);
+    if (it != memo.end()) return it->second;
+    FlintQPoly term(nf.ring());
+    int sign = 1;
+    for (size_t c = 0; c < m[row].size(); ++c) {
+      if (!(mask & (1u << c))) continue;
+      const FlintQPoly& a = m[row][c];
+      if (!fmpq_mpoly_is_zero(a.get(), ctx)) {
+        const FlintQPoly sub = minor(row + 1, mask & ~(1u << c));
+        if (!fmpq_mpoly_is_zero(sub.get(), ctx)) {
+          fmpq_mpoly_mul(term.get(), a.get(), sub.get(), ctx);
+          term = nf.reduce(term);
+          budget_check_terms("determinant", static_cast<size_t>(term.terms()));
+          (sign > 0 ? fmpq_mpoly_add : fmpq_mpoly_sub)(r.get(), r.get(), term.get(), ctx);
+        }
+      }
+      sign = -sign;
+    }
+    budget_check_terms("determinant", static_cast<size_t>(r.terms()));
+    memo.emplace(mask, r);
+    return r;
+  }
+};
+
 }  // namespace
 
 ex determinant_of_columns(const Ring& ring, const SymMatrix& m, const std::vector<int>& cols) {
+  try {
+    const FlintNormalForm nf(ring);
+    FlintLaplace l{nf, {}, {}};
+    for (const auto& row : m) {
+      l.m.emplace_back();
+      for (int c : cols) l.m.back().push_back(nf.from_ex(row[c]));
+    }
+    return from_flint(l.minor(0, (1u << cols.size()) - 1));
+  } catch (const std::invalid_argument&) {  // an entry outside the ring's symbols: GiNaC
+  }
   Laplace l{ring, m, cols, {}};
   return l.minor(0, (1u << cols.size()) - 1);
 }

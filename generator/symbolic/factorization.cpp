@@ -89,9 +89,15 @@ FlintPoly from_half_angle(const FlintPoly& g, int t, int c, int s, int d) {
 }
 
 struct Item {
-  ex g;
+  FlintPoly g;
   int m;
 };
+
+FlintPoly product(const FlintPoly& a, const FlintPoly& b) {
+  FlintPoly r(a.ring());
+  fmpz_mpoly_mul(r.get(), a.get(), b.get(), a.ring().ctx());
+  return r;
+}
 
 }  // namespace
 
@@ -125,43 +131,44 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
     if (!poly.has(tp.c) && !poly.has(tp.s)) continue;
     pairs.push_back({tp.c, tp.s, symbol("t_" + tp.c.get_name()), 0, 0});
   }
-  ex pt;
-  {
-    std::vector<symbol> vars = symbols_of(poly);
-    auto absent = [&](const symbol& x) {
-      return std::none_of(vars.begin(), vars.end(), [&](const symbol& v) { return v.is_equal(x); });
-    };
-    for (const auto& h : pairs)
-      for (const symbol& x : {h.c, h.s, h.t})
-        if (absent(x)) vars.push_back(x);
-    const FlintRing hr(vars);
-    numeric denominator;
-    FlintPoly p = to_flint(hr, poly, denominator);
-    for (auto& h : pairs) {
-      const int t = hr.index_of(h.t);
-      p = to_half_angle(p, hr.index_of(h.c), hr.index_of(h.s), t, h.D);
-      h.pool = 2 * h.D - static_cast<int>(p.degree(t));
-    }
-    pt = expand(from_flint(p) / denominator);
+  // Everything up to the mapped factors stays in FLINT: GiNaC's expand of the large half-angle
+  // polynomial and its conversions cost more than the factoring itself.
+  std::vector<symbol> vars = symbols_of(poly);
+  auto absent = [&](const symbol& x) {
+    return std::none_of(vars.begin(), vars.end(), [&](const symbol& v) { return v.is_equal(x); });
+  };
+  for (const auto& h : pairs)
+    for (const symbol& x : {h.c, h.s, h.t})
+      if (absent(x)) vars.push_back(x);
+  const FlintRing hr(vars);
+  numeric denominator;
+  FlintPoly p = to_flint(hr, poly, denominator);
+  for (auto& h : pairs) {
+    const int t = hr.index_of(h.t);
+    p = to_half_angle(p, hr.index_of(h.c), hr.index_of(h.s), t, h.D);
+    h.pool = 2 * h.D - static_cast<int>(p.degree(t));
   }
 
   numeric constant = 1;
   std::vector<Item> items;
-  budget_check("factoring", pt);  // the factoring cannot be interrupted: check its input first
+  // The factoring ring: the half-angle polynomial's variables sorted by name. FLINT's order of
+  // factors follows only the input in that ring, never memory layout.
+  const FlintRing fr(symbols_of(p));
+  // The factoring cannot be interrupted: check its input first.
+  budget_check_terms("factoring", static_cast<size_t>(p.terms()));
   {
-    // Over Z through FLINT: exact, fast, and its order of factors follows only the input (the
-    // variables in a fixed order), never memory layout.
-    const FlintRing fr(symbols_of(pt));
-    numeric denominator;
-    const FlintFactorization fac = factor(to_flint(fr, pt, denominator));
+    const FlintFactorization fac = factor(in_ring(p, fr));
     constant = fac.constant / denominator;
-    for (const auto& f : fac.factors) items.push_back({from_flint(f.poly), f.power});
+    for (const auto& f : fac.factors) items.push_back({f.poly, f.power});
   }
   budget_check("factoring");
 
-  auto degs = [&](const ex& g) {
+  auto degs = [&](const FlintPoly& g) {
     std::vector<int> d;
-    for (auto& h : pairs) d.push_back(g.degree(h.t));
+    for (auto& h : pairs) {
+      const int t = fr.index_of(h.t);
+      d.push_back(t < 0 ? 0 : static_cast<int>(std::max(0L, g.degree(t))));
+    }
     return d;
   };
   auto odd = [](const std::vector<int>& d) {
@@ -172,12 +179,12 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   bool ok = true;
   // Map group g to (c, s) taking d_i = ceil(deg_i / 2); an odd degree takes a root at infinity.
   // The mapping's ring: the half-angle polynomial's symbols and every pair's c and s.
-  std::vector<symbol> map_vars = symbols_of(pt);
+  std::vector<symbol> map_vars = fr.vars();
   for (const auto& h : pairs) map_vars.insert(map_vars.end(), {h.c, h.s});
   const FlintRing map_ring(map_vars);
-  auto map_group = [&](const ex& g, int m) {
-    numeric denominator;
-    FlintPoly e = to_flint(map_ring, g, denominator);
+  auto map_group = [&](const FlintPoly& g, int m) {
+    FlintPoly e = in_ring(g, map_ring);
+    numeric den = 1;
     auto d = degs(g);
     for (size_t i = 0; i < pairs.size(); ++i) {
       int di = (d[i] + 1) / 2;
@@ -185,9 +192,9 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
       if (pairs[i].pool < 0) ok = false;
       e = from_half_angle(e, map_ring.index_of(pairs[i].t), map_ring.index_of(pairs[i].c),
                           map_ring.index_of(pairs[i].s), di);
-      denominator *= numeric(2).power(di);
+      den *= numeric(2).power(di);
     }
-    mapped.push_back(ring.reduce(from_flint(e) / denominator));
+    mapped.push_back(ring.reduce(from_flint(e) / den));
     mapped_pow.push_back(m);
   };
 
@@ -196,10 +203,18 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   for (auto& it : items) {
     bool taken = false;
     for (auto& h : pairs) {
-      int sgn = it.g.is_equal(h.t) ? 1 : ((-it.g).is_equal(h.t) ? -1 : 0);
+      const int t = fr.index_of(h.t);
+      if (t < 0 || it.g.terms() != 1 || it.g.degree(t) != 1) continue;
+      FlintPoly minus(fr);
+      fmpz_mpoly_neg(minus.get(), it.g.get(), fr.ctx());
+      const int sgn = fmpz_mpoly_is_gen(it.g.get(), t, fr.ctx())
+                          ? 1
+                          : (fmpz_mpoly_is_gen(minus.get(), t, fr.ctx()) ? -1 : 0);
       if (sgn != 0 && h.pool >= it.m) {
         if (sgn < 0 && it.m % 2) constant = -constant;
-        map_group(h.t, it.m);
+        FlintPoly gen(fr);
+        fmpz_mpoly_gen(gen.get(), t, fr.ctx());
+        map_group(gen, it.m);
         taken = true;
         break;
       }
@@ -214,38 +229,38 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
       map_group(it.g, it.m);
       continue;
     }
-    if (it.m >= 2) map_group(expand(it.g * it.g), it.m / 2);
+    if (it.m >= 2) map_group(product(it.g, it.g), it.m / 2);
     if (it.m % 2) odd_items.push_back({it.g, 1});
   }
   std::vector<bool> used(odd_items.size(), false);
-  std::vector<ex> unpaired;
+  std::vector<const FlintPoly*> unpaired;
   for (size_t a = 0; a < odd_items.size(); ++a) {
     if (used[a]) continue;
     used[a] = true;
     auto pa = degs(odd_items[a].g);
     int best = -1;
-    size_t best_terms = 0;
+    long best_terms = 0;
     for (size_t b = a + 1; b < odd_items.size(); ++b) {
       if (used[b]) continue;
       auto pb = degs(odd_items[b].g);
       bool same = true;
       for (size_t i = 0; i < pa.size(); ++i) same &= (pa[i] % 2) == (pb[i] % 2);
       if (!same) continue;
-      ex prod = expand(odd_items[a].g * odd_items[b].g);
-      size_t n = is_a<add>(prod) ? prod.nops() : 1;
+      const long n = product(odd_items[a].g, odd_items[b].g).terms();
       if (best < 0 || n < best_terms) best = static_cast<int>(b), best_terms = n;
     }
     if (best >= 0) {
       used[best] = true;
-      map_group(expand(odd_items[a].g * odd_items[best].g), 1);
+      map_group(product(odd_items[a].g, odd_items[best].g), 1);
     } else {
-      unpaired.push_back(odd_items[a].g);
+      unpaired.push_back(&odd_items[a].g);
     }
   }
   if (!unpaired.empty()) {
     // Whatever is left shares the remaining roots at infinity as one factor.
-    ex g = 1;
-    for (auto& u : unpaired) g = expand(g * u);
+    FlintPoly g(fr);
+    fmpz_mpoly_one(g.get(), fr.ctx());
+    for (const auto* u : unpaired) g = product(g, *u);
     map_group(g, 1);
   }
   for (auto& h : pairs) {

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "symbolic/irreducible.hpp"
+
 namespace kinegen {
 
 using namespace GiNaC;
@@ -24,14 +26,6 @@ void to_fmpz(fmpz_t out, const numeric& n) {
     throw std::invalid_argument("to_flint: not an integer: " + s.str());
 }
 
-numeric to_numeric(const fmpz_t z) {
-  if (fmpz_fits_si(z)) return numeric(static_cast<long>(fmpz_get_si(z)));
-  char* str = fmpz_get_str(nullptr, 10, z);
-  numeric n(str);
-  flint_free(str);
-  return n;
-}
-
 struct Fmpz {
   fmpz_t v;
   Fmpz() { fmpz_init(v); }
@@ -41,6 +35,14 @@ struct Fmpz {
 };
 
 }  // namespace
+
+numeric to_numeric(const fmpz_t z) {
+  if (fmpz_fits_si(z)) return numeric(static_cast<long>(fmpz_get_si(z)));
+  char* str = fmpz_get_str(nullptr, 10, z);
+  numeric n(str);
+  flint_free(str);
+  return n;
+}
 
 FlintRing::FlintRing(std::vector<symbol> vars) : vars_(std::move(vars)) {
   for (size_t i = 0; i < vars_.size(); ++i)
@@ -119,14 +121,39 @@ FlintQPoly to_flint_q(const FlintRing& ring, const ex& e) {
   return out;
 }
 
-std::vector<symbol> symbols_of(const ex& e) {
-  std::set<ex, ex_is_less> seen;
-  for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
-    if (is_a<symbol>(*it)) seen.insert(*it);
+std::vector<symbol> sorted_symbols(const std::vector<symbol>& symbols) {
+  std::set<ex, ex_is_less> seen(symbols.begin(), symbols.end());
   std::vector<symbol> out;
   for (const auto& s : seen) out.push_back(ex_to<symbol>(s));
   std::stable_sort(out.begin(), out.end(),
                    [](const symbol& a, const symbol& b) { return a.get_name() < b.get_name(); });
+  return out;
+}
+
+std::vector<symbol> symbols_of(const ex& e) {
+  std::vector<symbol> found;
+  for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (is_a<symbol>(*it)) found.push_back(ex_to<symbol>(*it));
+  return sorted_symbols(found);
+}
+
+std::vector<symbol> symbols_of(const FlintPoly& p) {
+  std::vector<symbol> found;
+  for (size_t v = 0; v < p.ring().vars().size(); ++v)
+    if (p.degree(static_cast<int>(v)) > 0) found.push_back(p.ring().vars()[v]);
+  return sorted_symbols(found);
+}
+
+FlintPoly in_ring(const FlintPoly& p, const FlintRing& target) {
+  std::vector<slong> to(std::max<size_t>(1, p.ring().vars().size()), -1);
+  for (size_t v = 0; v < p.ring().vars().size(); ++v) {
+    to[v] = target.index_of(p.ring().vars()[v]);
+    if (to[v] < 0 && p.degree(static_cast<int>(v)) > 0)
+      throw std::invalid_argument("in_ring: " + p.ring().vars()[v].get_name() +
+                                  " is not a variable of the target ring");
+  }
+  FlintPoly out(target);
+  fmpz_mpoly_compose_fmpz_mpoly_gen(out.get(), p.get(), to.data(), p.ring().ctx(), target.ctx());
   return out;
 }
 
@@ -205,7 +232,30 @@ ex from_flint(const FlintPoly& p) {
   return add(terms);
 }
 
+ex from_flint(const FlintQPoly& p) {
+  const FlintRing& ring = p.ring();
+  const long n = p.terms();
+  std::vector<ulong> exp(std::max<size_t>(1, ring.vars().size()));
+  fmpq_t c;
+  fmpq_init(c);
+  exvector terms;
+  terms.reserve(n);
+  for (long i = 0; i < n; ++i) {
+    fmpq_mpoly_get_term_coeff_fmpq(c, p.get(), i, ring.qctx());
+    fmpq_mpoly_get_term_exp_ui(exp.data(), p.get(), i, ring.qctx());
+    exvector factors{to_numeric(fmpq_numref(c)) / to_numeric(fmpq_denref(c))};
+    for (size_t v = 0; v < ring.vars().size(); ++v)
+      if (exp[v] != 0) factors.push_back(pow(ring.vars()[v], static_cast<long>(exp[v])));
+    terms.push_back(mul(factors));
+  }
+  fmpq_clear(c);
+  return add(terms);
+}
+
 FlintFactorization factor(const FlintPoly& p) {
+  // Below a few hundred terms FLINT is as fast as the proof; above, the proof saves seconds.
+  if (p.terms() >= 256)
+    if (auto irreducible = factor_if_irreducible(p)) return std::move(*irreducible);
   const FlintRing& ring = p.ring();
   fmpz_mpoly_factor_t f;
   fmpz_mpoly_factor_init(f, ring.ctx());

@@ -79,15 +79,22 @@ class FlintQPoly {
 };
 
 FlintQPoly to_flint_q(const FlintRing& ring, const GiNaC::ex& e);
+GiNaC::ex from_flint(const FlintQPoly& p);
 
 // The symbols of a polynomial, sorted by name (ties in the order GiNaC's ex_is_less gives).
 std::vector<GiNaC::symbol> symbols_of(const GiNaC::ex& e);
+// The variables p depends on, in the same order.
+std::vector<GiNaC::symbol> symbols_of(const FlintPoly& p);
 
 // e (expanded or not; expanded here) = result / denominator, denominator > 0 the least common
 // denominator of e's coefficients; the integer content is kept. Throws std::invalid_argument if e
 // is not a polynomial with rational coefficients in the ring's variables.
 FlintPoly to_flint(const FlintRing& ring, const GiNaC::ex& e, GiNaC::numeric& denominator);
 GiNaC::ex from_flint(const FlintPoly& p);
+// p in another ring holding p's variables (by symbol); throws std::invalid_argument if one is
+// missing.
+FlintPoly in_ring(const FlintPoly& p, const FlintRing& target);
+GiNaC::numeric to_numeric(const fmpz_t z);
 
 struct FlintFactor {
   FlintPoly poly;  // irreducible over Z, primitive, FLINT's sign (positive leading term)

@@ -34,7 +34,9 @@ add_library(fuzz_core OBJECT
   ${KINEGEN_ROOT}/generator/symbolic/numeric_eval.cpp
   ${KINEGEN_ROOT}/generator/symbolic/chain.cpp
   ${KINEGEN_ROOT}/generator/symbolic/kinematics.cpp
+  ${KINEGEN_ROOT}/generator/symbolic/flint_form.cpp
   ${KINEGEN_ROOT}/generator/symbolic/flint_poly.cpp
+  ${KINEGEN_ROOT}/generator/symbolic/irreducible.cpp
   ${KINEGEN_ROOT}/generator/symbolic/budget.cpp)
 target_include_directories(fuzz_core PUBLIC ${KINEGEN_ROOT}/generator)
 target_compile_options(fuzz_core PUBLIC ${sanitizers} -Wall -Wextra)
