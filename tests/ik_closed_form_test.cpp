@@ -13,6 +13,8 @@
 #include <kinegen/robots/ik_five_parallel.hpp>
 #include <kinegen/robots/ik_five_parallel_spec.hpp>
 #include <kinegen/robots/ik_five_wrist.hpp>
+#include <kinegen/robots/ik_five_wrist_rows.hpp>
+#include <kinegen/robots/ik_five_wrist_rows_spec.hpp>
 #include <kinegen/robots/ik_five_wrist_spec.hpp>
 #include <kinegen/robots/ik_gantry.hpp>
 #include <kinegen/robots/ik_gantry_spec.hpp>
@@ -661,34 +663,65 @@ namespace {
 // remaining entries of T are fixed by the arm. Tested as above on the robots' own lengths and on
 // random ones (each length +-[0.03, 0.5] m), with the task Jacobian's sigma_min for the
 // near-singular set and DLS on the task rows for the missing count.
-#define KINEGEN_IK_PLANAR(TYPE, NS, PRISMATIC, READS_ALL)                       \
-  struct TYPE {                                                                 \
-    static constexpr bool reads_all = READS_ALL; /* inverse() reads all of T */ \
-    using Robot = kinegen::robots::NS::spec::Robot;                             \
-    using Params = kinegen::robots::NS::Params;                                 \
-    static constexpr int dof = kinegen::robots::NS::dof;                        \
-    static constexpr int prismatic = PRISMATIC;                                 \
-    static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions; \
-    template <class S>                                                          \
-    static int inverse(const S* t, const Params& p, S* q) {                     \
-      return kinegen::robots::NS::inverse(t, p, q);                             \
-    }                                                                           \
-    template <class S>                                                          \
-    static void forward(const S* q, const Params& p, S* t) {                    \
-      kinegen::robots::NS::forward(q, p, t);                                    \
-    }                                                                           \
-    template <class V>                                                          \
-    static void visit(Params& p, V v) {                                         \
-      kinegen::robots::NS::visit_params(p, v);                                  \
-    }                                                                           \
+#define KINEGEN_IK_PLANAR(TYPE, NS, PRISMATIC, READS_ALL, ROWS)                          \
+  struct TYPE {                                                                          \
+    static constexpr bool reads_all = READS_ALL; /* inverse() reads all of T */          \
+    static constexpr int rows = ROWS;            /* the uncontrolled base axis, or -1 */ \
+    using Robot = kinegen::robots::NS::spec::Robot;                                      \
+    using Params = kinegen::robots::NS::Params;                                          \
+    static constexpr int dof = kinegen::robots::NS::dof;                                 \
+    static constexpr int prismatic = PRISMATIC;                                          \
+    static constexpr int max_solutions = kinegen::robots::NS::max_ik_solutions;          \
+    template <class S>                                                                   \
+    static int inverse(const S* t, const Params& p, S* q) {                              \
+      return kinegen::robots::NS::inverse(t, p, q);                                      \
+    }                                                                                    \
+    template <class S>                                                                   \
+    static void forward(const S* q, const Params& p, S* t) {                             \
+      kinegen::robots::NS::forward(q, p, t);                                             \
+    }                                                                                    \
+    template <class V>                                                                   \
+    static void visit(Params& p, V v) {                                                  \
+      kinegen::robots::NS::visit_params(p, v);                                           \
+    }                                                                                    \
   };
-KINEGEN_IK_PLANAR(PlanarScara, scara, 2, false)
-KINEGEN_IK_PLANAR(Planar3R, planar3r, -1, false)
-// Five-joint arms on vx vy vz wx wy: inverse() solves the whole pose (the arm reaches a
-// five-dimensional set of poses); the same harness, with DLS solutions on the task rows counted
-// only where they reproduce the whole pose.
-KINEGEN_IK_PLANAR(FiveWrist, ik_five_wrist, -1, true)
-KINEGEN_IK_PLANAR(FiveParallel, ik_five_parallel, -1, true)
+KINEGEN_IK_PLANAR(PlanarScara, scara, 2, false, -1)
+KINEGEN_IK_PLANAR(Planar3R, planar3r, -1, false, -1)
+// Five-joint arms on vx vy vz wx wy. ik_five_wrist (tool point off the wrist): inverse() solves
+// the whole pose (the arm reaches a five-dimensional set of poses), DLS solutions on the task
+// rows counted only where they reproduce the whole pose. ik_five_parallel and ik_five_wrist_rows:
+// inverse() solves the controlled rows (position and the base z axis seen from the tool, T[2],
+// T[6], T[10]); the target is forward(q) turned about the base z axis through its position by a
+// random angle, and solutions are checked on those entries.
+KINEGEN_IK_PLANAR(FiveWrist, ik_five_wrist, -1, true, -1)
+KINEGEN_IK_PLANAR(FiveParallel, ik_five_parallel, -1, false, 2)
+KINEGEN_IK_PLANAR(FiveWristRows, ik_five_wrist_rows, -1, false, 2)
+
+// The error of F against T on the entries an arm controls: all of the pose, or (rows >= 0) the
+// position and the row `rows` of the rotation.
+template <class A>
+double task_error(const double* F, const double* T) {
+  if constexpr (A::rows < 0) {
+    return pose_error(F, T);
+  } else {
+    double e = 0;
+    for (int k = 12; k < 15; ++k) e = std::max(e, std::fabs(F[k] - T[k]));
+    for (int c = 0; c < 3; ++c) e = std::max(e, std::fabs(F[4 * c + A::rows] - T[4 * c + A::rows]));
+    return e;
+  }
+}
+
+// T turned about the base axis `axis` through its position by t (the turn a rows arm does not
+// control).
+void turn_about_base(double* T, int axis, double t) {
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  const double c = std::cos(t), s = std::sin(t);
+  for (int col = 0; col < 3; ++col) {
+    const double a = T[4 * col + i], b = T[4 * col + j];
+    T[4 * col + i] = c * a - s * b;
+    T[4 * col + j] = s * a + c * b;
+  }
+}
 #undef KINEGEN_IK_PLANAR
 
 template <class A>
@@ -723,8 +756,10 @@ void random_q(std::mt19937_64& rng, double* q) {
 }
 
 // The entries of T inverse() reads: the position (z only with the prismatic joint) and x, y of
-// column 0 (both arms' tool x axis lies in the plane at q = 0).
-bool read_entry(int k, bool prismatic) {
+// column 0 (both arms' tool x axis lies in the plane at q = 0); for a rows arm the position and
+// the row `rows` of the rotation.
+bool read_entry(int k, bool prismatic, int rows = -1) {
+  if (rows >= 0) return k >= 12 || k == rows || k == 4 + rows || k == 8 + rows;
   return k == 0 || k == 1 || k == 12 || k == 13 || (prismatic && k == 14);
 }
 
@@ -734,6 +769,8 @@ void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng
     double q[A::dof], T[16], F[16], sols[A::dof * A::max_solutions], other[A::dof * 2];
     random_q<A>(rng, q);
     r.forward(q, T);
+    if constexpr (A::rows >= 0)
+      turn_about_base(T, A::rows, std::uniform_real_distribution<double>(-kPi, kPi)(rng));
     const int n = A::inverse(T, r.p, sols);
     ++t.samples;
     if (n > A::max_solutions) ++t.over_bound;
@@ -741,7 +778,7 @@ void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng
       for (int j = 0; j < A::dof; ++j)
         if (!std::isfinite(sols[A::dof * k + j])) ++t.nan;
       r.forward(sols + A::dof * k, F);
-      const double e = pose_error(F, T);
+      const double e = task_error<A>(F, T);
       t.worst_pose = std::max(t.worst_pose, e);
       if (!(e <= 1e-10)) ++t.wrong;
     }
@@ -750,7 +787,8 @@ void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng
     if constexpr (A::reads_all)
       std::copy(T, T + 16, U);
     else
-      for (int k = 0; k < 16; ++k) U[k] = read_entry(k, A::prismatic >= 0) ? T[k] : T[k] + 0.37;
+      for (int k = 0; k < 16; ++k)
+        U[k] = read_entry(k, A::prismatic >= 0, A::rows) ? T[k] : T[k] + 0.37;
     const int m = A::inverse(U, r.p, other);
     if (m != n || !std::equal(sols, sols + A::dof * n, other)) ++t.wrong;
     const bool ok = planar_contains<A>(sols, n, q, 1e-9);
@@ -759,8 +797,57 @@ void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng
       if (!ok) ++t.near_singular_missed;
     } else if (ok) {
       ++t.found;
+    } else {
+      std::printf("missed q =");
+      for (int j = 0; j < A::dof; ++j) std::printf(" %.17g", q[j]);
+      std::printf(" (task sigma_min %.3g, %d solutions)\n", task_sigma_min<A>(r, q), n);
     }
   }
+}
+
+// Damped least squares on the controlled equations of a rows arm, independent of inverse() and
+// of the runtime solver's pose error: the position and R(q)^T e_k - u (d(R^T e_k)/dq_j =
+// R^T (e_k x w_j), w_j joint j's angular Jacobian column), from `start`; true where it reaches
+// the entries to 1e-12.
+template <class A>
+bool rows_dls(const typename A::Robot& r, const double* T, double* q) {
+  constexpr int n = A::dof, k = A::rows;
+  double lambda = 1e-3;
+  double F[16], J[6 * n];
+  r.forward(q, F);
+  double err = task_error<A>(F, T);
+  for (int it = 0; it < 100 && err > 1e-12; ++it) {
+    r.jacobian(q, J);
+    Eigen::Matrix<double, 6, n> G;
+    Eigen::Matrix<double, 6, 1> e;
+    for (int i = 0; i < 3; ++i) e(i) = T[12 + i] - F[12 + i];
+    for (int c = 0; c < 3; ++c) e(3 + c) = T[4 * c + k] - F[4 * c + k];
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector3d w(J[6 * j + 3], J[6 * j + 4], J[6 * j + 5]);
+      const Eigen::Vector3d d = Eigen::Vector3d::Unit(k).cross(w);
+      for (int i = 0; i < 3; ++i) G(i, j) = J[6 * j + i];
+      for (int c = 0; c < 3; ++c)
+        G(3 + c, j) = F[4 * c] * d(0) + F[4 * c + 1] * d(1) + F[4 * c + 2] * d(2);
+    }
+    const Eigen::Matrix<double, n, n> H =
+        G.transpose() * G + lambda * Eigen::Matrix<double, n, n>::Identity();
+    const Eigen::Matrix<double, n, 1> dq = H.ldlt().solve(G.transpose() * e);
+    double y[n], Fy[16];
+    for (int j = 0; j < n; ++j) y[j] = q[j] + dq(j);
+    r.forward(y, Fy);
+    const double ey = task_error<A>(Fy, T);
+    if (ey < err) {
+      std::copy(y, y + n, q);
+      std::copy(Fy, Fy + 16, F);
+      err = ey;
+      lambda = std::max(lambda * 0.1, 1e-12);
+    } else {
+      lambda *= 10;
+      if (lambda > 1e6) break;
+    }
+  }
+  for (int j = 0; j < n; ++j) q[j] = std::remainder(q[j], 2 * kPi);
+  return err <= 1e-12;
 }
 
 template <class A>
@@ -773,6 +860,8 @@ void planar_missing(const typename A::Robot& r, int poses, int starts, std::mt19
     double q[A::dof], T[16], sols[A::dof * A::max_solutions];
     random_q<A>(rng, q);
     r.forward(q, T);
+    if constexpr (A::rows >= 0)
+      turn_about_base(T, A::rows, std::uniform_real_distribution<double>(-kPi, kPi)(rng));
     if (task_sigma_min<A>(r, q) < 1e-4) continue;
     ++m.poses;
     const int n = A::inverse(T, r.p, sols);
@@ -781,12 +870,21 @@ void planar_missing(const typename A::Robot& r, int poses, int starts, std::mt19
     for (int s = 0; s < starts; ++s) {
       double start[A::dof];
       random_q<A>(rng, start);
+      if constexpr (A::rows >= 0) {
+        if (!rows_dls<A>(r, T, start)) continue;
+        const int distinct = static_cast<int>(found.size() / A::dof);
+        if (planar_contains<A>(found.data(), distinct, start, 1e-6)) continue;
+        found.insert(found.end(), start, start + A::dof);
+        ++m.dls_distinct;
+        if (!planar_contains<A>(sols, n, start, 1e-6)) ++m.missed;
+        continue;
+      }
       const rt::IkResult res = dls.solve(T, start);
       if (res.status != rt::IkStatus::converged) continue;
       if constexpr (A::reads_all) {
         double F[16];
         r.forward(res.q.data(), F);
-        if (!(pose_error(F, T) <= 1e-8)) continue;
+        if (!(task_error<A>(F, T) <= 1e-8)) continue;
       }
       const int distinct = static_cast<int>(found.size() / A::dof);
       if (planar_contains<A>(found.data(), distinct, res.q.data(), 1e-6)) continue;
@@ -856,7 +954,7 @@ void five_float(const char* name) {
     for (int k = 0; k < n; ++k) {
       for (int j = 0; j < A::dof; ++j) x[j] = sf[A::dof * k + j];
       r.forward(x, F);
-      EXPECT_LE(pose_error(F, Td), 1e-4) << name;
+      EXPECT_LE(task_error<A>(F, Td), 1e-4) << name;
     }
   }
   EXPECT_GT(total, 150) << name;
@@ -864,11 +962,143 @@ void five_float(const char* name) {
 TEST(IkClosedForm, FiveJointFloat) {
   five_float<FiveWrist>("ik_five_wrist");
   five_float<FiveParallel>("ik_five_parallel");
+  five_float<FiveWristRows>("ik_five_wrist_rows");
 }
 TEST(IkClosedForm, FiveJointWrist) { run_planar<FiveWrist>("ik_five_wrist", 1); }
 TEST(IkClosedForm, FiveJointWristRandom) { run_planar<FiveWrist>("ik_five_wrist", 2); }
 TEST(IkClosedForm, FiveJointParallel) { run_planar<FiveParallel>("ik_five_parallel", 1); }
 TEST(IkClosedForm, FiveJointParallelRandom) { run_planar<FiveParallel>("ik_five_parallel", 2); }
+TEST(IkClosedForm, FiveJointWristRows) { run_planar<FiveWristRows>("ik_five_wrist_rows", 1); }
+TEST(IkClosedForm, FiveJointWristRowsRandom) { run_planar<FiveWristRows>("ik_five_wrist_rows", 2); }
+
+// Singular poses of the rows arms, each a continuum, and the rule the header documents: joint
+// `joint` (0-based), whose axis lines up with the base z axis through a point it leaves in place,
+// turns the tool about that line, which the entries read do not see; inverse() returns the
+// representative with that joint at 0. Set up by solving for one joint `by` (Newton on the
+// direction of axis `axis` (0-based), or on the tool point's x, y with two joints).
+template <class A>
+double axis_tilt(const typename A::Robot& r, double* q, int axis) {
+  double J[6 * A::dof];
+  r.jacobian(q, J);
+  return std::hypot(J[6 * axis + 3], J[6 * axis + 4]);
+}
+
+template <class A>
+void expect_rows_rule(const typename A::Robot& r, const double* q, int joint, const char* what,
+                      int& checked, bool others_kept = true) {
+  ++checked;
+  double T[16], F[16], sols[A::dof * A::max_solutions];
+  r.forward(q, T);
+  turn_about_base(T, 2, 0.7);
+  const int n = A::inverse(T, r.p, sols);
+  EXPECT_GE(n, 1) << what;
+  for (int k = 0; k < n; ++k) {
+    r.forward(sols + A::dof * k, F);
+    EXPECT_LE(task_error<A>(F, T), 1e-10) << what;
+  }
+  double rep[A::dof];
+  std::copy(q, q + A::dof, rep);
+  rep[joint] = 0;
+  bool ok = planar_contains<A>(sols, n, rep, 1e-7);
+  // Where the other joints move with it: some solution has the joint at 0.
+  for (int k = 0; k < n && !others_kept && !ok; ++k)
+    ok = std::fabs(sols[A::dof * k + joint]) <= 1e-12;
+  EXPECT_TRUE(ok) << what;
+  if (!ok) {
+    std::printf("%s: q =", what);
+    for (int j = 0; j < A::dof; ++j) std::printf(" %.17g", q[j]);
+    std::printf(", %d solutions:\n", n);
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < A::dof; ++j) std::printf(" %.12g", sols[A::dof * k + j]);
+      std::printf("\n");
+    }
+  }
+}
+
+// Newton on joints b1, b2 until the axis of joint `axis` is along z (d w / d q_b = h_b x w).
+template <class A>
+bool align_axis(const typename A::Robot& r, double* q, int axis, int b1, int b2) {
+  for (int it = 0; it < 60; ++it) {
+    double J[6 * A::dof];
+    r.jacobian(q, J);
+    const Eigen::Vector3d w(J[6 * axis + 3], J[6 * axis + 4], J[6 * axis + 5]);
+    if (std::hypot(w(0), w(1)) < 1e-15) return true;
+    const Eigen::Vector3d h1(J[6 * b1 + 3], J[6 * b1 + 4], J[6 * b1 + 5]);
+    if (b2 < 0) {  // w sweeps a circle about h1: the angle from z to it in the plane normal to h1
+      const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+      q[b1] += std::atan2(h1.dot(w.cross(z)), w.dot(z) - h1.dot(w) * h1.dot(z));
+      continue;
+    }
+    const Eigen::Vector3d h2(J[6 * b2 + 3], J[6 * b2 + 4], J[6 * b2 + 5]);
+    const Eigen::Vector3d d1 = h1.cross(w), d2 = h2.cross(w);
+    const Eigen::Vector3d target(0, 0, w(2) < 0 ? -1.0 : 1.0);
+    Eigen::Matrix<double, 3, 2> G;
+    G << d1, d2;
+    const Eigen::Vector2d d = G.colPivHouseholderQr().solve(target - w);
+    q[b1] += d(0);
+    q[b2] += d(1);
+  }
+  return axis_tilt<A>(r, q, axis) < 1e-13;
+}
+
+// Newton on joints b1, b2 until the tool point is on the z axis.
+template <class A>
+bool tool_on_z(const typename A::Robot& r, double* q, int b1, int b2) {
+  for (int it = 0; it < 60; ++it) {
+    double T[16], J[6 * A::dof];
+    r.forward(q, T);
+    if (std::hypot(T[12], T[13]) < 1e-15) return true;
+    r.jacobian(q, J);
+    Eigen::Matrix2d G;
+    G << J[6 * b1], J[6 * b2], J[6 * b1 + 1], J[6 * b2 + 1];
+    const Eigen::Vector2d d = G.fullPivLu().solve(Eigen::Vector2d(-T[12], -T[13]));
+    q[b1] += d(0);
+    q[b2] += d(1);
+  }
+  double T[16];
+  r.forward(q, T);
+  return std::hypot(T[12], T[13]) < 1e-13;
+}
+
+TEST(IkClosedForm, FiveJointRowsSingular) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  int checked = 0;
+  for (int i = 0; i < 20; ++i) {
+    {  // axes 4 and 5 meet at the tool point: axis 4 or axis 5 along z through it.
+      const FiveWristRows::Robot r;
+      double q[5];
+      for (double& x : q) x = U(rng);
+      if (align_axis<FiveWristRows>(r, q, 3, 2, -1))
+        expect_rows_rule<FiveWristRows>(r, q, 3, "ik_five_wrist_rows, axis 4 along z", checked);
+      else
+        ADD_FAILURE() << "no alignment";
+      for (double& x : q) x = U(rng);
+      if (align_axis<FiveWristRows>(r, q, 4, 2, 3))
+        expect_rows_rule<FiveWristRows>(r, q, 4, "ik_five_wrist_rows, axis 5 along z", checked);
+      else
+        ADD_FAILURE() << "no alignment";
+      for (double& x : q) x = U(rng);
+      if (tool_on_z<FiveWristRows>(r, q, 1, 2))
+        expect_rows_rule<FiveWristRows>(r, q, 0, "ik_five_wrist_rows, tool point on axis 1",
+                                        checked);
+    }
+    {  // joints 2-4 parallel: the tool point on axis 1.
+      const FiveParallel::Robot r;
+      double q[5];
+      for (double& x : q) x = U(rng);
+      if (tool_on_z<FiveParallel>(r, q, 1, 2))
+        expect_rows_rule<FiveParallel>(r, q, 0, "ik_five_parallel, tool point on axis 1", checked);
+      for (double& x : q) x = U(rng);
+      if (align_axis<FiveParallel>(r, q, 4, 3, -1))
+        expect_rows_rule<FiveParallel>(r, q, 4, "ik_five_parallel, axis 5 along z", checked, false);
+      else
+        ADD_FAILURE() << "no alignment";
+    }
+  }
+  std::printf("rows arms: %d singular poses checked\n", checked);
+  EXPECT_GE(checked, 50);
+}
 
 // Out of reach: no solution; the stretched elbow: one; float: right to float accuracy.
 TEST(IkClosedForm, PlanarEdges) {

@@ -96,6 +96,14 @@ TEST(IkFamily, TestArms) {
   const IkMethod five_p = family_of_file(dir + "ik_five_parallel.yaml");
   EXPECT_EQ(five_p.family, IkMethod::Family::ParallelAxes) << five_p.reason;
   EXPECT_EQ(five_p.virtual_joint, 2);
+  // Solved on its controlled rows: axis 1 along base z, the row wz left out.
+  EXPECT_EQ(five_p.controlled_axis, 2);
+  // The tool point off the meeting point of axes 4 and 5: the whole pose.
+  EXPECT_EQ(five_w.controlled_axis, -1);
+  const IkMethod five_r = family_of_file(dir + "ik_five_wrist_rows.yaml");
+  EXPECT_EQ(five_r.family, IkMethod::Family::SphericalWrist) << five_r.reason;
+  EXPECT_EQ(five_r.controlled_axis, 2);
+  EXPECT_EQ(five_r.max_solutions, 8);
 }
 
 const char* kWrist = R"(name: w
@@ -237,6 +245,28 @@ TEST(IkFamily, FiveJointArms) {
       << off.reason;
   // Four task rows for five joints: no square problem.
   EXPECT_EQ(five("0", "0", "[vx, vy, vz, wz]").family, F::None);
+  // The tool point (d5 = 0.08 along axis 5) is off the meeting point: the whole pose, whichever
+  // angular row is left out; a linear row left out: the whole pose too.
+  EXPECT_EQ(on.controlled_axis, -1);
+  EXPECT_EQ(five("0", "0", "[vx, vy, vz, wy, wz]").controlled_axis, -1);
+  EXPECT_EQ(five("0", "0", "[vx, vy, wx, wy, wz]").controlled_axis, -1);
+}
+
+// Axes 4 and 5 meeting at the tool point: the controlled rows, the base axis of the angular row
+// left out; not where a linear row is left out.
+TEST(IkFamily, FiveJointControlledRows) {
+  auto five = [](const std::string& rows) {
+    std::string t = with(with(with(kFive, "ALPHA2", "0"), "A4", "0"), "ROWS", rows);
+    const std::string d5 = "d: 0.08}";
+    t.replace(t.rfind(d5), d5.size(), "d: 0}");
+    return family_of_text(t);
+  };
+  EXPECT_EQ(five("[vx, vy, vz, wx, wy]").controlled_axis, 2);
+  EXPECT_EQ(five("[vx, vy, vz, wx, wz]").controlled_axis, 1);
+  EXPECT_EQ(five("[vx, vy, vz, wy, wz]").controlled_axis, 0);
+  const IkMethod lin = five("[vx, vy, wx, wy, wz]");
+  EXPECT_EQ(lin.controlled_axis, -1);
+  EXPECT_EQ(lin.virtual_joint, 1);
 }
 
 const char* kPlanar = R"(name: pl

@@ -27,7 +27,7 @@ add_dependencies(ik_factor_names_test kinegen)
 # Closed-form inverse(): the robots/ arms that get one, and two test arms generated at build time
 # whose lengths (and twists) are parameters, so that the test draws random arms of each family.
 foreach(arm ik_pieper ik_parallel ik_wrist_first ik_parallel_35 ik_parallel_13 ik_parallel_46
-        ik_cylindrical ik_gantry ik_five_wrist ik_five_parallel)
+        ik_cylindrical ik_gantry ik_five_wrist ik_five_parallel ik_five_wrist_rows)
   kinegen_generate(${arm}_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/${arm}.yaml
                    OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/${arm})
 endforeach()
@@ -35,7 +35,8 @@ kinegen_ik_test(ik_closed_form_test)
 target_link_libraries(ik_closed_form_test PRIVATE ik_pieper_kin ik_parallel_kin ik_wrist_first_kin
                                                   ik_parallel_35_kin ik_parallel_13_kin
                                                   ik_parallel_46_kin ik_cylindrical_kin ik_gantry_kin
-                                                  ik_five_wrist_kin ik_five_parallel_kin)
+                                                  ik_five_wrist_kin ik_five_parallel_kin
+                                                  ik_five_wrist_rows_kin)
 # The missing-solution count with issue 14's 500 DLS starts per pose only without sanitizers
 # (about 3 s per robot in Release; ten times that under ASan).
 if(NOT KINEGEN_SANITIZE)
@@ -56,5 +57,6 @@ if(KINEGEN_CLANGXX)
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_gantry
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_five_wrist
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_five_parallel
+            -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_five_wrist_rows
             -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_closed_form_test.cpp)
 endif()

@@ -184,7 +184,25 @@ bool pieper_position(const Geo& g, const std::vector<Vec>& h, const std::vector<
 // is of a family: axes 4 and 5 meeting (the virtual axis through their point: a spherical wrist)
 // or joints 2-4 parallel (the virtual axis meeting axis 5: the UR family). inverse() solves
 // forward(q) = T on the whole pose, which a five-joint arm reaches on a five-dimensional set.
-IkMethod derive_five(const Ring& ring, const Chain& chain) {
+// The base axis k whose angular task row a five-joint arm leaves out (task rows vx vy vz and the
+// other two), where its family has a closed form on those rows; -1 otherwise.
+int controlled_axis(const Geo& g, const IkMethod& m, const std::vector<int>& task_rows) {
+  std::vector<int> rows = task_rows;
+  std::sort(rows.begin(), rows.end());
+  if (rows.size() != 5 || rows[0] != 0 || rows[1] != 1 || rows[2] != 2) return -1;
+  const int k = rows[3] == 4 ? 0 : (rows[4] == 5 ? 1 : 2);
+  const auto& h = m.geometry.axis;
+  const auto& o = m.geometry.point;
+  if (m.virtual_joint == 1) {
+    const Vec& p = m.geometry.home.p;
+    return g.parallel(g.sub(p, o[3]), h[3]) && g.parallel(g.sub(p, o[4]), h[4]) ? k : -1;
+  }
+  Vec e{ex(0), ex(0), ex(0)};
+  e[k] = 1;
+  return g.parallel(h[0], e) ? k : -1;
+}
+
+IkMethod derive_five(const Ring& ring, const Chain& chain, const std::vector<int>& task_rows) {
   IkMethod m;
   m.reason =
       "five revolute joints get a closed form where axes 4 and 5 meet or joints 2-4 are "
@@ -223,6 +241,21 @@ IkMethod derive_five(const Ring& ring, const Chain& chain) {
         "arm's";
   } else {
     return m;
+  }
+  m.controlled_axis = controlled_axis(g, m, task_rows);
+  if (m.controlled_axis >= 0) {
+    const std::string axis = m.controlled_axis == 0 ? "x" : (m.controlled_axis == 1 ? "y" : "z");
+    m.method =
+        m.virtual_joint == 1
+            ? "five joints, axes 4 and 5 meeting at the tool point, on the position and the base " +
+                  axis +
+                  " axis seen from the tool: joints 1-3 place the point (wrist centre "
+                  "decoupling), joints 4 and 5 turn the tool onto that axis (subproblem 4, then 1)"
+            : "five joints, joints 2-4 parallel and axis 1 along base " + axis +
+                  ", on the position and the base " + axis +
+                  " axis seen from the tool: the sum of joints 2-4 and joint 5 from that axis "
+                  "(subproblem 4, then 1), the point before joint 5 where a line meets a cylinder "
+                  "(a quadratic), joint 1, then a planar 2R";
   }
   m.reason.clear();
   m.family =
@@ -316,7 +349,8 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
 }  // namespace
 
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
-  if (model.dof() == 5 && model.task_rows.size() == 5) return derive_five(ring, chain);
+  if (model.dof() == 5 && model.task_rows.size() == 5)
+    return derive_five(ring, chain, model.task_rows);
   if (model.dof() != 6 || model.task_rows.size() != 6) return derive_planar(ring, chain, model);
   IkMethod m;
   const bool third_prismatic = chain.prismatic(2);

@@ -38,6 +38,11 @@ struct IkMethod {
   // appended (solutions with it at 0): 1 through the meeting point of axes 4 and 5 (a spherical
   // wrist; position_rank, first_row_zero as above), 2 meeting axis 5 with joints 2-4 parallel.
   int virtual_joint = 0;
+  // Five joints on vx vy vz and two angular rows: the base axis k of the row left out, where the
+  // arm is solved on its controlled rows (position and row k of the rotation; kind 1 with the
+  // tool point where axes 4 and 5 meet, kind 2 with axis 1 along base axis k); -1 where inverse()
+  // solves the whole pose instead.
+  int controlled_axis = -1;
   // The family was found on the chain read backwards (joints 6 to 1, target T^-1): a spherical
   // wrist at joints 1-3, or joints 3-5 parallel with axes 1 and 2 meeting. position_rank and
   // first_row_zero then describe the reversed chain.

@@ -146,7 +146,11 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
-      m.virtual_joint
+      m.controlled_axis >= 0
+          ? "inverse_five_rows(h, o, M, T, fk, jac, fk_trig, " + std::to_string(m.virtual_joint) +
+                ", " + std::to_string(m.controlled_axis) + ", " + std::to_string(m.position_rank) +
+                ", " + (m.first_row_zero ? "true" : "false") + ", max_ik_solutions, q)"
+      : m.virtual_joint
           ? "inverse_five(h, o, M, T, fk, jac, fk_trig, " + std::to_string(m.virtual_joint) + ", " +
                 std::to_string(m.position_rank) + ", " + (m.first_row_zero ? "true" : "false") +
                 ", max_ik_solutions, q)"
@@ -206,6 +210,37 @@ std::string inverse(const Analysis& a, const api::Function& f) {
            "  return kinegen::runtime::" +
            solve + ";\n}\n\n";
   };
+  if (m.controlled_axis >= 0) {
+    const int k = m.controlled_axis;
+    const std::string axis(1, static_cast<char>('x' + k)), K = std::to_string(k);
+    s += "// Every joint solution q of forward(q, p) = T on the task rows, in closed form.\n" +
+         comment_lines("Method: " + m.method + ".") +
+         comment_lines(
+             "The arm has five joints and does not control the turn about the base " + axis +
+             " axis (the task row w" + axis +
+             " is left out): inverse() reads the position T[12], "
+             "T[13], T[14] and the base " +
+             axis + " axis seen from the tool, the row T[" + K + "], T[" + std::to_string(4 + k) +
+             "], T[" + std::to_string(8 + k) +
+             "] of the rotation; the other entries of T are not read, so any turn of T about "
+             "the base " +
+             axis +
+             " axis through its position gives the same solutions. q: room "
+             "for max_ik_solutions * dof values; solution i is written at q + i * dof, each "
+             "angle in [-pi, pi]. Returns the number of solutions: 0 where those entries are out "
+             "of reach (never NaN). Each solution is checked against forward() on the entries "
+             "read and returned once. Singular poses with a continuum of solutions give "
+             "representatives: " +
+             (m.virtual_joint == 1
+                  ? "where axis 5 or axis 4 lies along the base " + axis +
+                        " axis through the tool point (it then turns the tool about that line) "
+                        "that joint is 0"
+                  : std::string("where axis 5 lies along the base ") + axis +
+                        " axis (the entries read then do not fix joint 5) joint 5 is 0") +
+             "; where a point to be turned lies on the axis turning it (a shoulder singularity) "
+             "that joint is 0. Scalar S only (double, float).");
+    return s + polished_body();
+  }
   if (m.virtual_joint) {
     s += "// Every joint solution q of forward(q, p) = T, in closed form.\n" +
          comment_lines("Method: " + m.method + ".") +

@@ -537,8 +537,13 @@ inline int solve_spherical(const Problem<S>& P, int rank, bool first_row_zero, C
     const Angle<S> first[3] = {q0, q1, q2};
     const Turn<S> u0 = turn(h[0], -q0), u1 = t1.inverse(), u2 = turn(h[2], -q2);
     auto to_wrist = [&](const V3<S>& v) { return u2(u1(u0(P.Gr(v)))); };
-    auto out = [&](const Angle<S>* x) { col.add(x); };
-    solve_wrist(P, to_wrist, first, out);
+    // A collector with a wrist of its own (a five-joint arm on its task rows) solves it.
+    if constexpr (requires { col.wrist(P, to_wrist, first); }) {
+      col.wrist(P, to_wrist, first);
+    } else {
+      auto out = [&](const Angle<S>* x) { col.add(x); };
+      solve_wrist(P, to_wrist, first, out);
+    }
   };
   Angle<S> t3[4];
   if (rank == 1) {
@@ -1144,3 +1149,5 @@ int inverse_planar(const double (*h)[3], const double (*o)[3], const double* M, 
 }
 
 }  // namespace kinegen::runtime
+
+#include "kinegen/runtime/ik_closed_form_rows.hpp"
