@@ -43,6 +43,7 @@ add_library(kinegen_core STATIC
   analysis/rank_branches.cpp
   analysis/block_decoupling.cpp
   ik/ik_method.cpp
+  ik/free_joint.cpp
   report/report.cpp
   report/solution_text.cpp
   report/text_layout.cpp
@@ -66,6 +67,7 @@ add_library(kinegen_core STATIC
   codegen/functions/singular_gradients.cpp
   codegen/functions/factor_form.cpp
   codegen/functions/inverse.cpp
+  codegen/functions/inverse_free.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
   cli/watchdog.cpp

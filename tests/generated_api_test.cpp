@@ -74,9 +74,11 @@ TEST(GeneratedApi, EachFunctionIsEmittedWhereItApplies) {
         text.find("inline constexpr int num_singular_factors = ") != std::string::npos;
     for (const api::Function& f : api::functions()) {
       const bool ik = text.find("inline constexpr int max_ik_solutions = ") != std::string::npos;
+      const bool free = text.find("inline constexpr int ik_free_joints[] = ") != std::string::npos;
       const bool expected = f.when == api::When::Always ||
                             (f.when == api::When::SquareTask && square) ||
-                            (f.when == api::When::ClosedFormIk && ik);
+                            (f.when == api::When::ClosedFormIk && ik && !free) ||
+                            (f.when == api::When::FreeJointIk && free);
       EXPECT_EQ(text.find("\n" + std::string(f.signature) + " {\n") != std::string::npos, expected)
           << h.filename() << ": " << f.signature;
     }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "ik/free_joint.hpp"
 #include "ik/ik_method.hpp"
 #include "spec/dh_model.hpp"
 #include "spec/spec_parser.hpp"
@@ -34,13 +35,10 @@ TEST(IkFamily, RobotsDirectory) {
     const char* robot;
     F family;
     int rank;
-  } cases[] = {{"puma560", F::SphericalWrist, 1},
-               {"rx90", F::SphericalWrist, 1},
-               {"ur5", F::ParallelAxes, 0},
-               {"stanford", F::SphericalWrist, 1},
-               {"iiwa7", F::None, 0},
-               {"scara", F::Planar, 0},
-               {"planar3r", F::Planar, 0},
+  } cases[] = {{"puma560", F::SphericalWrist, 1}, {"rx90", F::SphericalWrist, 1},
+               {"ur5", F::ParallelAxes, 0},       {"stanford", F::SphericalWrist, 1},
+               {"iiwa7", F::SphericalWrist, 1},  // with q3 free: ik_free_joint.cpp
+               {"scara", F::Planar, 0},           {"planar3r", F::Planar, 0},
                {"seed_rrrrrr", F::None, 0}};
   for (const auto& c : cases) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -53,6 +51,44 @@ TEST(IkFamily, RobotsDirectory) {
         << c.robot;
     EXPECT_LT(s, 1.0) << c.robot << ": the IK derivation took " << s << " s";
   }
+}
+
+// Seven joints: the six-joint model with the free joint a parameter, through the same detection.
+TEST(IkFamily, FreeJoint) {
+  ArmModel iiwa =
+      dh_arm_model(parse_robot_spec_file(std::string(KINEGEN_ROBOTS_DIR) + "/iiwa7.yaml"));
+  const IkMethod m = family_of_model(iiwa);
+  EXPECT_EQ(m.free_joint, 2);
+  EXPECT_EQ(m.family, IkMethod::Family::SphericalWrist);
+  EXPECT_FALSE(m.first_row_zero);  // axes 1 and 2 meet
+  ASSERT_TRUE(m.sub);
+  EXPECT_EQ(m.sub->model.dof(), 6);
+  // Every choice: fixing the elbow q4 leaves shoulder and wrist at a fixed distance (rank 5);
+  // every other joint leaves a closed form (a spherical wrist at one end).
+  for (int j = 0; j < 7; ++j) {
+    iiwa.ik_free_joint = j;
+    const IkMethod f = family_of_model(iiwa);
+    EXPECT_EQ(f.free_joint, j);
+    EXPECT_EQ(f.family == IkMethod::Family::None, j == 3) << j << ": " << f.reason;
+  }
+  const std::string dir = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/";
+  EXPECT_EQ(family_of_file(dir + "ik_srs.yaml").free_joint, 2);
+  // An offset that breaks the wrist's common point (a6 != 0) and one that breaks the shoulder's
+  // (a1 != 0): no joint leaves a closed form.
+  const std::string broken = R"(name: broken
+convention: standard
+joints:
+  - {type: revolute, a: 0.05, alpha: -90deg, d: 0.34}
+  - {type: revolute, a: 0, alpha: 90deg, d: 0}
+  - {type: revolute, a: 0, alpha: 90deg, d: 0.4}
+  - {type: revolute, a: 0, alpha: -90deg, d: 0}
+  - {type: revolute, a: 0, alpha: -90deg, d: 0.4}
+  - {type: revolute, a: 0.07, alpha: 90deg, d: 0}
+  - {type: revolute, a: 0, alpha: 0, d: 0.126}
+)";
+  const IkMethod b = family_of_text(broken);
+  EXPECT_EQ(b.family, IkMethod::Family::None);
+  EXPECT_NE(b.reason.find("no joint"), std::string::npos) << b.reason;
 }
 
 TEST(IkFamily, TestArms) {
@@ -293,12 +329,37 @@ TEST(IkFamily, AnalyzeReportsIt) {
   const auto pl = nlohmann::json::parse(planar.out).at("inverse_kinematics");
   EXPECT_EQ(pl.at("family"), "planar");
   EXPECT_EQ(pl.at("max_solutions"), 2);
-  const CliResult iiwa = run_kinegen("analyze robots/iiwa7.yaml --format json --quiet");
-  ASSERT_EQ(iiwa.status, 0) << iiwa.err;
-  const auto none = nlohmann::json::parse(iiwa.out).at("inverse_kinematics");
+  const CliResult seed = run_kinegen("analyze robots/seed_rrrrrr.yaml --format json --quiet");
+  ASSERT_EQ(seed.status, 0) << seed.err;
+  const auto none = nlohmann::json::parse(seed.out).at("inverse_kinematics");
   EXPECT_EQ(none.at("method"), "none");
   EXPECT_EQ(none.at("max_solutions"), 0);
-  EXPECT_NE(none.at("reason").get<std::string>().find("six joints"), std::string::npos);
+  EXPECT_FALSE(none.at("reason").get<std::string>().empty());
+  EXPECT_FALSE(none.contains("free_joints"));
+  // Seven joints: the free joint the rule picks, and --ik-free.
+  const CliResult iiwa = run_kinegen("analyze robots/iiwa7.yaml --format json --quiet");
+  ASSERT_EQ(iiwa.status, 0) << iiwa.err;
+  const auto free = nlohmann::json::parse(iiwa.out).at("inverse_kinematics");
+  EXPECT_EQ(free.at("family"), "spherical wrist");
+  EXPECT_EQ(free.at("max_solutions"), 8);
+  EXPECT_EQ(free.at("free_joints"), nlohmann::json::array({"q3"}));
+  EXPECT_EQ(free.at("free_joint_indices"), nlohmann::json::array({2}));
+  EXPECT_NE(free.at("free_joint_choice").get<std::string>().find("not q4"), std::string::npos);
+  const CliResult q4 = run_kinegen("analyze robots/iiwa7.yaml --ik-free q4 --format json --quiet");
+  ASSERT_EQ(q4.status, 0) << q4.err;
+  const auto elbow = nlohmann::json::parse(q4.out).at("inverse_kinematics");
+  EXPECT_EQ(elbow.at("method"), "none");
+  EXPECT_EQ(elbow.at("free_joints"), nlohmann::json::array({"q4"}));
+  EXPECT_NE(elbow.at("reason").get<std::string>().find("generic rank below 6"), std::string::npos);
+  const CliResult iiwa_text = run_kinegen("analyze robots/iiwa7.yaml --quiet");
+  EXPECT_NE(iiwa_text.out.find("free joint q3:"), std::string::npos);
+  const CliResult bad = run_kinegen("analyze robots/iiwa7.yaml --ik-free q9 --quiet");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("the joints of iiwa7 are q1, q2, q3, q4, q5, q6, q7"), std::string::npos)
+      << bad.err;
+  const CliResult six = run_kinegen("analyze robots/puma560.yaml --ik-free q3 --quiet");
+  EXPECT_EQ(six.status, 2);
+  EXPECT_NE(six.err.find("seven joints"), std::string::npos) << six.err;
   const CliResult text = run_kinegen("analyze robots/puma560.yaml --quiet");
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("Inverse kinematics"), std::string::npos);

@@ -58,3 +58,13 @@ if(KINEGEN_CLANGXX)
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_five_parallel
             -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_closed_form_test.cpp)
 endif()
+
+# Free-joint inverse() of seven-joint arms: iiwa7 and the Panda from generated/, and an S-R-S test
+# arm generated at build time whose lengths, offsets and twists are parameters (random arms).
+kinegen_generate(ik_srs_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/ik_srs.yaml
+                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_srs)
+kinegen_ik_test(ik_free_joint_test)
+target_link_libraries(ik_free_joint_test PRIVATE ik_srs_kin)
+if(NOT KINEGEN_SANITIZE)
+  target_compile_definitions(ik_free_joint_test PRIVATE KINEGEN_IK_MISSING_STARTS=500)
+endif()

@@ -91,6 +91,9 @@ constexpr std::array kFunctions{
     // The documentation names the arm's method, so the emitter writes it.
     Function{"inverse", "int inverse(const S* T, const Params& p, S* q)", "", When::ClosedFormIk,
              true, "", "<kinegen/runtime/ik_closed_form.hpp>"},
+    // Seven joints: inverse() with the free joint's value (IKFast's convention).
+    Function{"inverse", "int inverse(const S* T, const S* free, const Params& p, S* q)", "",
+             When::FreeJointIk, true, "", "<kinegen/runtime/ik_free_joint.hpp>"},
 };
 
 constexpr std::array kOtherNames{
@@ -100,10 +103,12 @@ constexpr std::array kOtherNames{
     ReservedName{"num_singular_factors",
                  "the generated constant with the number of det J's factors"},
     ReservedName{"max_ik_solutions", "the generated bound of inverse()'s solution count"},
+    ReservedName{"ik_free_joints", "the generated list of inverse()'s free joints"},
     ReservedName{"Params", "the generated struct of link parameters"},
     ReservedName{"visit_params", "the generated walk over Params"},
     ReservedName{"S", "the scalar type of every generated function"},
     ReservedName{"kg_zero", "a local variable of the generated functions"},
+    ReservedName{"kg_free", "the free joint's variable in the inverse kinematics"},
     ReservedName{"Robot", "the runtime adapter in <name>_spec.hpp"},
     ReservedName{"spec", "the namespace of <name>_spec.hpp"},
     ReservedName{"rows", "the DH rows in <name>_spec.hpp"},

@@ -18,6 +18,7 @@ enum class When {
   Always,
   SquareTask,    // the task Jacobian is square: det J and its factors exist
   ClosedFormIk,  // the arm is of a family with a closed-form inverse (generator/ik/)
+  FreeJointIk,   // seven joints, the other six of a closed-form family with one joint free
 };
 
 struct Function {

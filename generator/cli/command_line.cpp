@@ -131,6 +131,8 @@ std::optional<AnalyzeArgs> parse_analyze_args(const std::vector<std::string>& ar
   app.add_option("--plots", p.plots_dir, "also write the analysis plots into DIR")
       ->type_name("DIR");
   app.add_flag("--timings", p.timings, "phase timings on stderr");
+  app.add_option("--ik-free", p.ik_free, "seven-joint arms: the IK's free joint (as for generate)")
+      ->type_name("JOINT");
   if (!run(app, c, args, "")) return std::nullopt;
   p.spec = finish(c, p.limits, "no spec file given");
   return p;
@@ -145,6 +147,10 @@ std::optional<GenerateArgs> parse_generate_args(const std::vector<std::string>& 
   app.add_option("-o,--output", p.output, "the output directory (needed)")->type_name("DIR");
   app.add_flag("-q,--quiet", p.quiet, "no progress on stderr");
   app.add_flag("--timings", p.timings, "phase timings on stderr");
+  app.add_option("--ik-free", p.ik_free,
+                 "seven-joint arms: the joint inverse() takes as given\n(default: the rule "
+                 "kinegen analyze reports)")
+      ->type_name("JOINT");
   if (!run(app, c, args, "")) return std::nullopt;
   p.spec = finish(c, p.limits, "no spec file given");
   return p;

@@ -13,14 +13,14 @@ namespace kinegen::cli {
 
 struct AnalyzeArgs {
   ImportArgs import;
-  std::string spec, output, format = "text", plots_dir;
+  std::string spec, output, format = "text", plots_dir, ik_free;
   bool quiet = false, frames = false, timings = false, velocities = false, second_order = false;
   Limits limits;
 };
 
 struct GenerateArgs {
   ImportArgs import;
-  std::string spec, output;
+  std::string spec, output, ik_free;
   bool quiet = false, timings = false;
   Limits limits;
 };

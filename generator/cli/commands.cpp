@@ -24,6 +24,26 @@ AnalysisOptions options_of(const Args& p) {
   return o;
 }
 
+// --ik-free: a joint's name, or q1..qN by position (the default names); status 2 naming the
+// choices otherwise.
+void set_ik_free(ArmModel& spec, const std::string& joint) {
+  if (joint.empty()) return;
+  if (spec.dof() != 7 || spec.task_rows.size() != 6)
+    throw UsageError("--ik-free applies to arms of seven joints on six task rows; " + spec.name +
+                     " has " + std::to_string(spec.dof()) + " joints and " +
+                     std::to_string(spec.task_rows.size()) + " task rows");
+  std::string names;
+  for (int j = 0; j < spec.dof(); ++j) {
+    if (spec.joints[j].name == joint || joint == "q" + std::to_string(j + 1)) {
+      spec.ik_free_joint = j;
+      return;
+    }
+    names += (j ? ", " : "") + spec.joints[j].name;
+  }
+  throw UsageError("--ik-free: unknown joint '" + joint + "'; the joints of " + spec.name +
+                   " are " + names + " (or q1..q7 by position)");
+}
+
 }  // namespace
 
 int analyze(const std::vector<std::string>& args) {
@@ -42,6 +62,7 @@ int analyze(const std::vector<std::string>& args) {
   else
     throw UsageError("--format must be text, markdown, latex or json; found '" + p.format + "'");
   ArmModel spec = read_model(p.spec, p.import);
+  set_ik_free(spec, p.ik_free);
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   std::string out = render_report(a, f, {p.frames, p.velocities, p.second_order});
   if (!p.plots_dir.empty()) write_analysis_plots(a, p.plots_dir);
@@ -58,6 +79,7 @@ int generate(const std::vector<std::string>& args) {
   const GenerateArgs& p = *parsed;
   if (p.output.empty()) throw UsageError("generate needs -o DIR");
   ArmModel spec = read_model(p.spec, p.import);
+  set_ik_free(spec, p.ik_free);
   Analysis a = analyze_within_limits(spec, options_of(p), p.limits);
   auto files = emit_robot_files(a);
   // Everything is rendered before anything is written; each file is renamed into place whole.

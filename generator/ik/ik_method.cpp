@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ik/free_joint.hpp"
+
 namespace kinegen {
 
 using namespace GiNaC;
@@ -317,6 +319,7 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
 
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
   if (model.dof() == 5 && model.task_rows.size() == 5) return derive_five(ring, chain);
+  if (model.dof() == 7 && model.task_rows.size() == 6) return derive_free_joint_ik(model);
   if (model.dof() != 6 || model.task_rows.size() != 6) return derive_planar(ring, chain, model);
   IkMethod m;
   const bool third_prismatic = chain.prismatic(2);

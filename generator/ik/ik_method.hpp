@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct IkGeometry {
   std::vector<std::array<ex, 3>> axis, point;  // per joint, q = 0, base frame
   Transform home;                              // tool pose at q = 0
 };
+
+struct FreeJointArm;  // ik/free_joint.hpp
 
 struct IkMethod {
   enum class Family { None, SphericalWrist, ParallelAxes, Planar } family = Family::None;
@@ -51,6 +54,12 @@ struct IkMethod {
   // joint). The angle is read from T's column `angle_column` (a tool axis normal to plane_axis).
   int plane_axis = -1, prismatic_joint = -1, angle_column = -1;
   IkGeometry geometry;
+  // Seven joints (ik/free_joint.hpp): the free joint (0-based, -1 for none) whose value inverse()
+  // takes, why it was chosen, and the six-joint arm of the others that the fields above describe
+  // (its ring owns the symbols of `geometry`).
+  int free_joint = -1;
+  std::string free_choice;
+  std::shared_ptr<const FreeJointArm> sub;
 };
 
 const char* to_string(IkMethod::Family f);
@@ -58,7 +67,8 @@ const char* to_string(IkMethod::Family f);
 // For six revolute joints on all six task rows: a spherical wrist at the end (joints 4-6 meet in
 // one point), joints 2-4 parallel (the UR family) or joints 1-3 parallel, with axes 5 and 6
 // meeting, and the same families on the chain read backwards. For fewer joints
-// on as many task rows: a planar arm (Family::Planar above). Family::None with the reason
+// on as many task rows: a planar arm (Family::Planar above). Seven joints on six task rows: one
+// joint free and the other six as above (derive_free_joint_ik). Family::None with the reason
 // otherwise.
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model);
 

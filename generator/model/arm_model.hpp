@@ -87,6 +87,9 @@ struct ArmModel {
   std::optional<ImportedChain> imported;  // URDF arms
   std::string source_text;                // the description's bytes, for hashing
   std::vector<std::string> warnings;      // complete "FILE:LINE:COL: warning: ..." lines
+  // Seven-joint arms: the joint (0-based) the generated inverse() takes as given (kinegen generate
+  // --ik-free); -1: the generator's rule (ik/free_joint.hpp).
+  int ik_free_joint = -1;
 
   const ParameterSpec* find_parameter(const std::string& n) const {
     for (const auto& p : parameters)

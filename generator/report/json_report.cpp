@@ -364,6 +364,15 @@ std::string render_json(const Analysis& a, const ReportOptions& opt) {
     w.key("family").value(to_string(ik.family));
     w.key("max_solutions").value(ik.max_solutions);
     if (ik.family == IkMethod::Family::None) w.key("reason").value(ik.reason);
+    if (ik.free_joint >= 0) {
+      w.key("free_joints").begin_array();
+      w.value(a.model.joints[ik.free_joint].name);
+      w.end_array();
+      w.key("free_joint_indices").begin_array();
+      w.value(ik.free_joint);
+      w.end_array();
+      w.key("free_joint_choice").value(ik.free_choice);
+    }
     w.end_object();
   }
   if (a.model.imported) imported_chain(w, *a.model.imported);

@@ -259,6 +259,9 @@ std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
                      " solutions; `kinegen generate` emits "
                      "inverse(): " +
                      ik.method + ".");
+    if (ik.free_joint >= 0 && ik.family != IkMethod::Family::None)
+      o.line("free joint " + a.model.joints[ik.free_joint].name + ": " + ik.free_choice +
+             "; inverse(T, free, p, q) takes its value (ik_free_joints in the header).");
   }
   if (a.rank_drop) {
     const RankAnalysis& r = *a.rank_drop;

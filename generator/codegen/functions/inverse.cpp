@@ -4,8 +4,10 @@
 
 #include "codegen/code_builder.hpp"
 #include "codegen/functions/functions.hpp"
+#include "codegen/functions/inverse_free.hpp"
 #include "codegen/lowering.hpp"
 #include "codegen/render_function.hpp"
+#include "ik/free_joint.hpp"
 #include "ik/ik_method.hpp"
 #include "symbolic/canonical.hpp"
 
@@ -19,6 +21,12 @@ namespace {
 // folded double code.
 class ParamLowering {
  public:
+  // The free joint's value (a seven-joint arm's inverse() takes it), where the six-joint model
+  // has the parameter kFreeJointParameter.
+  static constexpr const char* kFreeValue = "static_cast<double>(free[0])";
+  static constexpr const char* kFreeCos = "kg_fc";  // its cosine and sine: free_joint_inverse()
+  static constexpr const char* kFreeSin = "kg_fs";
+
   ParamLowering(const Ring& ring, CodeBuilder& b) : ring_(ring), b_(b) {}
 
   CodeValue value(const ex& e) {
@@ -41,7 +49,9 @@ class ParamLowering {
  private:
   CodeValue symbol_value(const ex& s) const {
     for (const auto& [sym, val] : ring_.parameters())
-      if (sym == s) return CodeBuilder::sym("p." + sym.get_name(), true);
+      if (sym == s)
+        return CodeBuilder::sym(
+            sym.get_name() == kFreeJointParameter ? kFreeValue : "p." + sym.get_name(), true);
     for (const auto& a : ring_.algebraic_constants())
       if (a.sym == s) return CodeBuilder::num(std::sqrt(static_cast<double>(a.square)));
     for (const auto& t : ring_.trig_pairs()) {
@@ -49,8 +59,11 @@ class ParamLowering {
       const bool c = t.c == s;
       if (!c && t.s != s) continue;
       if (!t.param.empty())
-        return CodeBuilder::sym(std::string(c ? "std::cos" : "std::sin") + "(p." + t.param + ")",
-                                true);
+        return CodeBuilder::sym(
+            t.param == kFreeJointParameter
+                ? std::string(c ? kFreeCos : kFreeSin)
+                : std::string(c ? "std::cos" : "std::sin") + "(p." + t.param + ")",
+            true);
       return CodeBuilder::num(c ? std::cos(t.value) : std::sin(t.value));
     }
     throw std::logic_error("emit_inverse: a joint symbol in the zero-configuration geometry");
@@ -60,7 +73,8 @@ class ParamLowering {
   CodeBuilder& b_;
 };
 
-// Text as // comment lines of at most 100 columns, broken at spaces.
+}  // namespace
+
 std::string comment_lines(const std::string& text) {
   std::string out, line;
   size_t i = 0;
@@ -78,6 +92,8 @@ std::string comment_lines(const std::string& text) {
   if (!line.empty()) out += "// " + line + "\n";
   return out;
 }
+
+namespace {
 
 // forward()'s body as a lambda that takes the joints' cosines and sines (qc, qs) instead of
 // computing them from the joint values x: the solver has them for every candidate it checks, so the
@@ -121,8 +137,9 @@ std::string forward_from_trig(const Analysis& a) {
 std::string inverse(const Analysis& a, const api::Function& f) {
   const IkMethod m = derive_ik(*a.ring, a.chain, a.model);
   if (m.family == IkMethod::Family::None) return "";
+  if ((m.free_joint >= 0) != (f.when == api::When::FreeJointIk)) return "";
   CodeBuilder b;
-  ParamLowering low(*a.ring, b);
+  ParamLowering low(m.sub ? *m.sub->ring : *a.ring, b);
   auto vec3 = [&](const std::array<ex, 3>& v) {
     return "{" + low.text(v[0]) + ", " + low.text(v[1]) + ", " + low.text(v[2]) + "}";
   };
@@ -172,6 +189,8 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   std::string s;
   s += "\n// An upper bound of the number of solutions inverse() returns.\n";
   s += "inline constexpr int max_ik_solutions = " + std::to_string(m.max_solutions) + ";\n\n";
+  if (m.free_joint >= 0)
+    return s + free_joint_inverse(a, m, f, forward_from_trig(a), temps + h + o + M, solve);
   if (m.family == IkMethod::Family::Planar) {
     const int k = m.plane_axis, i = (k + 1) % 3, j = (k + 2) % 3, c = m.angle_column;
     const std::string axis(1, static_cast<char>('x' + k));

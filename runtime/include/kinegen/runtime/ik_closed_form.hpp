@@ -149,12 +149,16 @@ inline int trig(S A, S B, S E, Angle<S>* t) {
     return 0;
   }
   S k = -E / r;
-  const S slack = S(1e4) * eps<S>();
-  if (k > S(1)) {
+  // Within a few rounding errors below 1 it is tangent too: sqrt(1 - k^2) would turn a rounding
+  // error of eps into an angle of sqrt(eps), which no polish recovers at the singular pose a
+  // tangent root is (a wrist exactly lined up would lose its solutions). Not for float, whose
+  // sqrt(64 eps) would be an angle error of its own.
+  const S slack = S(1e4) * eps<S>(), tangent = sizeof(S) >= 8 ? S(64) * eps<S>() : S(0);
+  if (k > S(1) - tangent) {
     if (k > S(1) + slack) return 0;
     k = S(1);
   }
-  if (k < S(-1)) {
+  if (k < S(-1) + tangent) {
     if (k < S(-1) - slack) return 0;
     k = S(-1);
   }
