@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <span>
+#include <kinegen/runtime/ik_free_joint.hpp>
 
 namespace kinegen::robots::iiwa7 {
 
@@ -3161,6 +3162,196 @@ void jacobian_hessian(const S* q, const Params& p, S* dJdq) {
 template <class S>
 void jacobian_hessian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof * dof> dJdq) {
   jacobian_hessian(q.data(), p, dJdq.data());
+}
+
+
+// An upper bound of the number of solutions inverse() returns.
+inline constexpr int max_ik_solutions = 8;
+
+// The joints inverse() takes as given, 0-based (joint q3).
+inline constexpr int ik_free_joints[] = {2};
+
+// Every joint solution q of forward(q, p) = T with joint q3 at free[0], in closed form.
+// Free joint q3: the first joint, by distance from the middle joint (ties: the lower), whose fixing
+// leaves a closed-form six-joint arm of rank 6 (not q4). The other six (q1, q2, q4, q5, q6, q7,
+// numbered 1-6 in what follows): spherical wrist at joints 4-6 (wrist centre decoupling); position:
+// joints 1 and 2 meet: joint 3 from the distance, joint 2 from the height; orientation: two wrist
+// solutions.
+// T: a pose in forward()'s layout (16 values, column-major). free: the values of the
+// ik_free_joints, in that order. q: room for max_ik_solutions * dof values; solution i is written
+// at q + i * dof, the free joint's value as given, every other angle in [-pi, pi]. Returns the
+// number of solutions: 0 where T is out of reach with the free joint there (never NaN). Each
+// solution is checked against forward() and returned once. Singular poses with a continuum of
+// solutions give representatives: where the axes of joints q5 and q7 line up (the wrist
+// singularity) joint q5 is 0 and joint q7 takes the whole turn; where a point to be turned lies on
+// the axis turning it (a shoulder singularity, the elbow stretched out) that joint is 0.
+// kinegen::runtime::sweep_free_joint (kinegen/runtime/ik_free_joint.hpp) collects the solutions
+// over a grid of free values, nearest to a seed first. Scalar S only (double, float).
+template <class S>
+int inverse(const S* T, const S* free, const Params& p, S* q) {
+  auto fk_trig_full = [&p](const S* x, const S* qc, const S* qs, S* F) {
+    (void)x;
+    (void)qc;
+    (void)qs;
+    // sines and cosines (14)
+    const S c1 = qc[0];
+    const S s1 = qs[0];
+    const S c2 = qc[1];
+    const S s2 = qs[1];
+    const S c3 = qc[2];
+    const S s3 = qs[2];
+    const S c4 = qc[3];
+    const S s4 = qs[3];
+    const S c5 = qc[4];
+    const S s5 = qs[4];
+    const S c6 = qc[5];
+    const S s6 = qs[5];
+    const S c7 = qc[6];
+    const S s7 = qs[6];
+    // constants (1)
+    const S kg_zero = x[0] * 0.0 + 0.0;
+    // intermediate terms (106)
+    const S t0 = c1 * c2;
+    const S t1 = c1 * s2;
+    const S t2 = c2 * s1;
+    const S t3 = s1 * s2;
+    const S t4 = s1 * s3;
+    const S t5 = c3 * t0;
+    const S t6 = t5 - t4;
+    const S t7 = s3 * t0;
+    const S t8 = c3 * s1;
+    const S t9 = t7 + t8;
+    const S t10 = c1 * s3;
+    const S t11 = c3 * t2;
+    const S t12 = t10 + t11;
+    const S t13 = s3 * t2;
+    const S t14 = c1 * c3;
+    const S t15 = t14 - t13;
+    const S t16 = c3 * s2;
+    const S t17 = s2 * s3;
+    const S t18 = p.d3 * t1;
+    const S t19 = p.d3 * t3;
+    const S t20 = c2 * p.d3;
+    const S t21 = p.d1 + t20;
+    const S t22 = s4 * t1;
+    const S t23 = c4 * t6;
+    const S t24 = t22 + t23;
+    const S t25 = s4 * t6;
+    const S t26 = c4 * t1;
+    const S t27 = t26 - t25;
+    const S t28 = s4 * t3;
+    const S t29 = c4 * t12;
+    const S t30 = t28 + t29;
+    const S t31 = s4 * t12;
+    const S t32 = c4 * t3;
+    const S t33 = t32 - t31;
+    const S t34 = c2 * s4;
+    const S t35 = c4 * t16;
+    const S t36 = t34 - t35;
+    const S t37 = s4 * t16;
+    const S t38 = c2 * c4;
+    const S t39 = t37 + t38;
+    const S t40 = s5 * t9;
+    const S t41 = c5 * t24;
+    const S t42 = t41 - t40;
+    const S t43 = s5 * t24;
+    const S t44 = c5 * t9;
+    const S t45 = t43 + t44;
+    const S t46 = s5 * t15;
+    const S t47 = c5 * t30;
+    const S t48 = t46 + t47;
+    const S t49 = s5 * t30;
+    const S t50 = c5 * t15;
+    const S t51 = t50 - t49;
+    const S t52 = s5 * t17;
+    const S t53 = c5 * t36;
+    const S t54 = t52 + t53;
+    const S t55 = s5 * t36;
+    const S t56 = c5 * t17;
+    const S t57 = t56 - t55;
+    const S t58 = p.d5 * t27;
+    const S t59 = t18 + t58;
+    const S t60 = p.d5 * t33;
+    const S t61 = t19 + t60;
+    const S t62 = p.d5 * t39;
+    const S t63 = t21 + t62;
+    const S t64 = s6 * t27;
+    const S t65 = c6 * t42;
+    const S t66 = t65 - t64;
+    const S t67 = s6 * t42;
+    const S t68 = c6 * t27;
+    const S t69 = t67 + t68;
+    const S t70 = s6 * t33;
+    const S t71 = c6 * t48;
+    const S t72 = t71 - t70;
+    const S t73 = s6 * t48;
+    const S t74 = c6 * t33;
+    const S t75 = t73 + t74;
+    const S t76 = s6 * t39;
+    const S t77 = c6 * t54;
+    const S t78 = t77 - t76;
+    const S t79 = s6 * t54;
+    const S t80 = c6 * t39;
+    const S t81 = t79 + t80;
+    const S t82 = s7 * t45;
+    const S t83 = c7 * t66;
+    const S t84 = t83 - t82;
+    const S t85 = s7 * t66;
+    const S t86 = c7 * t45;
+    const S t87 = t85 + t86;
+    const S t88 = s7 * t51;
+    const S t89 = c7 * t72;
+    const S t90 = t88 + t89;
+    const S t91 = s7 * t72;
+    const S t92 = c7 * t51;
+    const S t93 = t92 - t91;
+    const S t94 = s7 * t57;
+    const S t95 = c7 * t78;
+    const S t96 = t94 + t95;
+    const S t97 = s7 * t78;
+    const S t98 = c7 * t57;
+    const S t99 = t98 - t97;
+    const S t100 = p.d7 * t69;
+    const S t101 = t100 + t59;
+    const S t102 = p.d7 * t75;
+    const S t103 = t102 + t61;
+    const S t104 = p.d7 * t81;
+    const S t105 = t104 + t63;
+    // outputs (16)
+    F[0] = t84;
+    F[1] = t90;
+    F[2] = t96;
+    F[3] = kg_zero;
+    F[4] = -t87;
+    F[5] = t93;
+    F[6] = t99;
+    F[7] = kg_zero;
+    F[8] = t69;
+    F[9] = t75;
+    F[10] = t81;
+    F[11] = kg_zero;
+    F[12] = t101;
+    F[13] = t103;
+    F[14] = t105;
+    F[15] = kg_zero + 1.0;
+  };
+  const double kg_fc = std::cos(static_cast<double>(free[0]));
+  const double kg_fs = std::sin(static_cast<double>(free[0]));
+  (void)kg_fc;
+  (void)kg_fs;
+  const double t0 = p.d1 + p.d3;
+  const double t1 = p.d5 + t0;
+  const double t2 = p.d7 + t1;
+  const double h[6][3] = {{0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {kg_fs, -kg_fc, 0.0}, {0.0, 0.0, 1.0}, {-kg_fs, kg_fc, 0.0}, {0.0, 0.0, 1.0}};
+  const double o[6][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, p.d1}, {0.0, 0.0, t0}, {0.0, 0.0, t0}, {0.0, 0.0, t1}, {0.0, 0.0, t1}};
+  const double M[16] = {kg_fc, kg_fs, 0.0, 0.0, -kg_fs, kg_fc, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, t2, 1.0};
+  auto fk_full = [&p](const S* x, S* F) { forward(x, p, F); };
+  auto jac_full = [&p](const S* x, S* J) { jacobian(x, p, J); };
+  auto solve = [&](auto fk, auto jac, auto fk_trig, S* q6) {
+    return kinegen::runtime::inverse_spherical_wrist(h, o, M, T, fk, jac, fk_trig, 1, false, max_ik_solutions, q6);
+  };
+  return kinegen::runtime::inverse_free_joint<dof, max_ik_solutions>(
+      ik_free_joints, free, fk_full, jac_full, fk_trig_full, solve, q);
 }
 
 }  // namespace kinegen::robots::iiwa7

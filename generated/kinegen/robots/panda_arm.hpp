@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <span>
+#include <kinegen/runtime/ik_free_joint.hpp>
 
 namespace kinegen::robots::panda_arm {
 
@@ -3703,6 +3704,253 @@ void jacobian_hessian(const S* q, const Params& p, S* dJdq) {
 template <class S>
 void jacobian_hessian(std::span<const S, dof> q, const Params& p, std::span<S, 6 * dof * dof> dJdq) {
   jacobian_hessian(q.data(), p, dJdq.data());
+}
+
+
+// An upper bound of the number of solutions inverse() returns.
+inline constexpr int max_ik_solutions = 8;
+
+// The joints inverse() takes as given, 0-based (joint panda_joint4).
+inline constexpr int ik_free_joints[] = {3};
+
+// Every joint solution q of forward(q, p) = T with joint panda_joint4 at free[0], in closed form.
+// Free joint panda_joint4: the first joint, by distance from the middle joint (ties: the lower),
+// whose fixing leaves a closed-form six-joint arm of rank 6. The other six (panda_joint1,
+// panda_joint2, panda_joint3, panda_joint5, panda_joint6, panda_joint7, numbered 1-6 in what
+// follows): spherical wrist at joints 1-3, solved on the reversed chain (T^-1 for joints 6 to 1,
+// its wrist at the end): position: a degree-2 trigonometric polynomial in joint 3 (quartic), then
+// joints 2 and 1; orientation: two wrist solutions (joints numbered along the reversed chain).
+// T: a pose in forward()'s layout (16 values, column-major). free: the values of the
+// ik_free_joints, in that order. q: room for max_ik_solutions * dof values; solution i is written
+// at q + i * dof, the free joint's value as given, every other angle in [-pi, pi]. Returns the
+// number of solutions: 0 where T is out of reach with the free joint there (never NaN). Each
+// solution is checked against forward() and returned once. Singular poses with a continuum of
+// solutions give representatives: the rules of the six-joint solver for this family (joints
+// numbered 1-6 along the six); where a point to be turned lies on the axis turning it (a shoulder
+// singularity, the elbow stretched out) that joint is 0. kinegen::runtime::sweep_free_joint
+// (kinegen/runtime/ik_free_joint.hpp) collects the solutions over a grid of free values, nearest to
+// a seed first. Scalar S only (double, float).
+template <class S>
+int inverse(const S* T, const S* free, const Params& p, S* q) {
+  auto fk_trig_full = [&p](const S* x, const S* qc, const S* qs, S* F) {
+    (void)x;
+    (void)qc;
+    (void)qs;
+    (void)p;
+    // sines and cosines (14)
+    const S c1 = qc[0];
+    const S s1 = qs[0];
+    const S c2 = qc[1];
+    const S s2 = qs[1];
+    const S c3 = qc[2];
+    const S s3 = qs[2];
+    const S c4 = qc[3];
+    const S s4 = qs[3];
+    const S c5 = qc[4];
+    const S s5 = qs[4];
+    const S c6 = qc[5];
+    const S s6 = qs[5];
+    const S c7 = qc[6];
+    const S s7 = qs[6];
+    // constants (2)
+    const double kr2 = 1.4142135623730951;
+    const S kg_zero = x[0] * 0.0 + 0.0;
+    // intermediate terms (143)
+    const S t0 = c1 * c2;
+    const S t1 = c1 * s2;
+    const S t2 = c2 * s1;
+    const S t3 = s1 * s2;
+    const S t4 = 0.316 * t1;
+    const S t5 = 0.316 * t3;
+    const S t6 = 0.316 * c2;
+    const S t7 = 0.333 + t6;
+    const S t8 = s1 * s3;
+    const S t9 = c3 * t0;
+    const S t10 = t9 - t8;
+    const S t11 = s3 * t0;
+    const S t12 = c3 * s1;
+    const S t13 = t11 + t12;
+    const S t14 = c1 * s3;
+    const S t15 = c3 * t2;
+    const S t16 = t14 + t15;
+    const S t17 = s3 * t2;
+    const S t18 = c1 * c3;
+    const S t19 = t18 - t17;
+    const S t20 = c3 * s2;
+    const S t21 = s2 * s3;
+    const S t22 = 0.0825 * t10;
+    const S t23 = t22 + t4;
+    const S t24 = 0.0825 * t16;
+    const S t25 = t24 + t5;
+    const S t26 = 0.0825 * t20;
+    const S t27 = t7 - t26;
+    const S t28 = s4 * t1;
+    const S t29 = c4 * t10;
+    const S t30 = t28 + t29;
+    const S t31 = s4 * t10;
+    const S t32 = c4 * t1;
+    const S t33 = t32 - t31;
+    const S t34 = s4 * t3;
+    const S t35 = c4 * t16;
+    const S t36 = t34 + t35;
+    const S t37 = s4 * t16;
+    const S t38 = c4 * t3;
+    const S t39 = t38 - t37;
+    const S t40 = c2 * s4;
+    const S t41 = c4 * t20;
+    const S t42 = t40 - t41;
+    const S t43 = s4 * t20;
+    const S t44 = c2 * c4;
+    const S t45 = t43 + t44;
+    const S t46 = 0.0825 * t30;
+    const S t47 = t23 - t46;
+    const S t48 = 0.0825 * t36;
+    const S t49 = t25 - t48;
+    const S t50 = 0.0825 * t42;
+    const S t51 = t27 - t50;
+    const S t52 = 0.384 * t33;
+    const S t53 = t47 + t52;
+    const S t54 = 0.384 * t39;
+    const S t55 = t49 + t54;
+    const S t56 = 0.384 * t45;
+    const S t57 = t51 + t56;
+    const S t58 = s5 * t13;
+    const S t59 = c5 * t30;
+    const S t60 = t59 - t58;
+    const S t61 = s5 * t30;
+    const S t62 = c5 * t13;
+    const S t63 = t61 + t62;
+    const S t64 = s5 * t19;
+    const S t65 = c5 * t36;
+    const S t66 = t64 + t65;
+    const S t67 = s5 * t36;
+    const S t68 = c5 * t19;
+    const S t69 = t68 - t67;
+    const S t70 = s5 * t21;
+    const S t71 = c5 * t42;
+    const S t72 = t70 + t71;
+    const S t73 = s5 * t42;
+    const S t74 = c5 * t21;
+    const S t75 = t74 - t73;
+    const S t76 = s6 * t33;
+    const S t77 = c6 * t60;
+    const S t78 = t76 + t77;
+    const S t79 = s6 * t60;
+    const S t80 = c6 * t33;
+    const S t81 = t80 - t79;
+    const S t82 = s6 * t39;
+    const S t83 = c6 * t66;
+    const S t84 = t82 + t83;
+    const S t85 = s6 * t66;
+    const S t86 = c6 * t39;
+    const S t87 = t86 - t85;
+    const S t88 = s6 * t45;
+    const S t89 = c6 * t72;
+    const S t90 = t88 + t89;
+    const S t91 = s6 * t72;
+    const S t92 = c6 * t45;
+    const S t93 = t92 - t91;
+    const S t94 = 0.088 * t78;
+    const S t95 = t53 + t94;
+    const S t96 = 0.088 * t84;
+    const S t97 = t55 + t96;
+    const S t98 = 0.088 * t90;
+    const S t99 = t57 + t98;
+    const S t100 = s7 * t63;
+    const S t101 = c7 * t78;
+    const S t102 = t100 + t101;
+    const S t103 = s7 * t78;
+    const S t104 = c7 * t63;
+    const S t105 = t104 - t103;
+    const S t106 = s7 * t69;
+    const S t107 = c7 * t84;
+    const S t108 = t107 - t106;
+    const S t109 = s7 * t84;
+    const S t110 = c7 * t69;
+    const S t111 = t109 + t110;
+    const S t112 = s7 * t75;
+    const S t113 = c7 * t90;
+    const S t114 = t113 - t112;
+    const S t115 = s7 * t90;
+    const S t116 = c7 * t75;
+    const S t117 = t115 + t116;
+    const S t118 = 0.107 * t81;
+    const S t119 = t95 - t118;
+    const S t120 = 0.107 * t87;
+    const S t121 = t97 - t120;
+    const S t122 = 0.107 * t93;
+    const S t123 = t99 - t122;
+    const double t124 = 0.5 * kr2;
+    const S t125 = t105 * t124;
+    const S t126 = t102 * t124;
+    const S t127 = t126 - t125;
+    const S t128 = t125 + t126;
+    const S t129 = t111 * t124;
+    const S t130 = t108 * t124;
+    const S t131 = t129 + t130;
+    const S t132 = t130 - t129;
+    const S t133 = t117 * t124;
+    const S t134 = t114 * t124;
+    const S t135 = t133 + t134;
+    const S t136 = t134 - t133;
+    const S t137 = 0.1034 * t81;
+    const S t138 = t119 - t137;
+    const S t139 = 0.1034 * t87;
+    const S t140 = t121 - t139;
+    const S t141 = 0.1034 * t93;
+    const S t142 = t123 - t141;
+    // outputs (16)
+    F[0] = t127;
+    F[1] = t131;
+    F[2] = t135;
+    F[3] = kg_zero;
+    F[4] = t128;
+    F[5] = t132;
+    F[6] = t136;
+    F[7] = kg_zero;
+    F[8] = -t81;
+    F[9] = -t87;
+    F[10] = -t93;
+    F[11] = kg_zero;
+    F[12] = t138;
+    F[13] = t140;
+    F[14] = t142;
+    F[15] = kg_zero + 1.0;
+  };
+  const double kg_fc = std::cos(static_cast<double>(free[0]));
+  const double kg_fs = std::sin(static_cast<double>(free[0]));
+  (void)kg_fc;
+  (void)kg_fs;
+  const double t0 = 0.384 * kg_fc;
+  const double t1 = 0.649 + t0;
+  const double t2 = 0.0825 * kg_fs;
+  const double t3 = t1 - t2;
+  const double t4 = 0.0825 * kg_fc;
+  const double t5 = 0.0825 - t4;
+  const double t6 = 0.384 * kg_fs;
+  const double t7 = t5 - t6;
+  const double t8 = 0.0055 * kg_fs;
+  const double t9 = t1 + t8;
+  const double t10 = 0.0055 * kg_fc;
+  const double t11 = 0.0825 + t10;
+  const double t12 = t11 - t6;
+  const double t13 = 0.7071067811865476 * kg_fc;
+  const double t14 = 0.7071067811865476 * kg_fs;
+  const double t15 = 0.1736 * kg_fs;
+  const double t16 = t11 - t15;
+  const double t17 = 0.1736 * kg_fc;
+  const double t18 = 0.649 + t17;
+  const double t19 = t18 + t8;
+  const double h[6][3] = {{0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, {-kg_fs, 0.0, kg_fc}, {0.0, -1.0, 0.0}, {kg_fs, 0.0, -kg_fc}};
+  const double o[6][3] = {{0.0, 0.0, 0.333}, {0.0, 0.0, 0.333}, {0.0, 0.0, 0.649}, {t7, 0.0, t3}, {t7, 0.0, t3}, {t12, 0.0, t9}};
+  const double M[16] = {t13, 0.7071067811865476, t14, 0.0, t13, -0.7071067811865476, t14, 0.0, kg_fs, 0.0, -kg_fc, 0.0, t16, 0.0, t19, 1.0};
+  auto fk_full = [&p](const S* x, S* F) { forward(x, p, F); };
+  auto jac_full = [&p](const S* x, S* J) { jacobian(x, p, J); };
+  auto solve = [&](auto fk, auto jac, auto fk_trig, S* q6) {
+    return kinegen::runtime::inverse_spherical_wrist_at_start(h, o, M, T, fk, jac, fk_trig, 2, false, max_ik_solutions, q6);
+  };
+  return kinegen::runtime::inverse_free_joint<dof, max_ik_solutions>(
+      ik_free_joints, free, fk_full, jac_full, fk_trig_full, solve, q);
 }
 
 }  // namespace kinegen::robots::panda_arm
