@@ -235,6 +235,45 @@ void register_analytic(Inverse inverse) {
   })->Unit(benchmark::kMicrosecond);
 }
 
+// The generated free-joint inverse() of a seven-joint arm (every solution at the free joint's
+// value, IKFast's convention) on targets of the same kind: FK of random q within the limits, the
+// free value that q's. Beside register_analytic's six-joint arms, same counters.
+template <class R, class Inverse>
+void register_analytic_free(int free, Inverse inverse) {
+  const std::string name(R::name);
+  benchmark::RegisterBenchmark(
+      ("ik/kinegen_analytic_free/" + name).c_str(),
+      [free, inverse](benchmark::State& s) {
+        const rt::JointLimits ranges = rt::sampling_ranges(R::table(), R::limits());
+        std::mt19937_64 rng(20260101);
+        std::vector<Eigen::Matrix4d> targets(1024, Eigen::Matrix4d::Identity());
+        std::vector<double> values;
+        for (auto& t : targets) {
+          const std::vector<double> q = rt::random_configuration(R::table(), rng, ranges);
+          R{}.forward(q.data(), t.data());
+          values.push_back(q[static_cast<std::size_t>(free)]);
+        }
+        double q[8 * 7];
+        std::size_t i = 0;
+        double solutions = 0, calls = 0, reached = 0;
+        for (auto _ : s) {
+          const int k = inverse(targets[i].data(), &values[i], q);
+          benchmark::DoNotOptimize(q);
+          solutions += k;
+          reached += k > 0 ? 1 : 0;
+          calls += 1;
+          i = (i + 1) % targets.size();
+        }
+        s.counters["iterations"] = 1.0;
+        s.counters["solved_1e-10"] = calls > 0 ? reached / calls : 0.0;
+        s.counters["solved_1e-6"] = calls > 0 ? reached / calls : 0.0;
+        char label[40];
+        std::snprintf(label, sizeof label, "solutions=%.2f", calls > 0 ? solutions / calls : 0.0);
+        s.SetLabel(label);
+      })
+      ->Unit(benchmark::kMicrosecond);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -280,6 +319,11 @@ int main(int argc, char** argv) {
       [](const double* T, double* q) { return ur5::inverse(T, ur5::Params{}, q); });
   register_analytic<Rx90>(
       [](const double* T, double* q) { return rx90::inverse(T, rx90::Params{}, q); });
+  namespace iiwa = kinegen::robots::iiwa7;
+  register_analytic_free<Iiwa7>(iiwa::ik_free_joints[0],
+                                [](const double* T, const double* f, double* q) {
+                                  return iiwa::inverse(T, f, iiwa::Params{}, q);
+                                });
   int bargc = static_cast<int>(rest.size());
   benchmark::Initialize(&bargc, rest.data());
   benchmark::RunSpecifiedBenchmarks();

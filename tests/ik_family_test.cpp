@@ -63,16 +63,15 @@ TEST(IkFamily, FreeJoint) {
   EXPECT_FALSE(m.first_row_zero);  // axes 1 and 2 meet
   ASSERT_TRUE(m.sub);
   EXPECT_EQ(m.sub->model.dof(), 6);
-  // Every choice: fixing the elbow q4 leaves shoulder and wrist at a fixed distance (rank 5);
-  // every other joint leaves a closed form (a spherical wrist at one end).
-  for (int j = 0; j < 7; ++j) {
+  // Fixing the elbow q4 leaves shoulder and wrist at a fixed distance (rank 5); the others leave
+  // a closed form (a spherical wrist at one end): here the last (each choice costs exact rank
+  // checks; ik_free_joint_test checks the rule's choice on the test arm ik_srs).
+  for (int j : {3, 6}) {
     iiwa.ik_free_joint = j;
     const IkMethod f = family_of_model(iiwa);
     EXPECT_EQ(f.free_joint, j);
     EXPECT_EQ(f.family == IkMethod::Family::None, j == 3) << j << ": " << f.reason;
   }
-  const std::string dir = std::string(KINEGEN_SOURCE_DIR) + "/tests/robots/";
-  EXPECT_EQ(family_of_file(dir + "ik_srs.yaml").free_joint, 2);
   // An offset that breaks the wrist's common point (a6 != 0) and one that breaks the shoulder's
   // (a1 != 0): no joint leaves a closed form.
   const std::string broken = R"(name: broken

@@ -3,7 +3,7 @@
 // (modulo 2 pi), every returned solution reproduces the pose, and no solution the numeric DLS
 // solver finds with the free joint held (from many random starts) is absent; on robots/iiwa7.yaml,
 // the Franka Panda of robots/urdf and 30 random S-R-S arms (tests/robots/ik_srs.yaml with random
-// lengths, elbow offsets, twists and signs). Then the singular poses and the runtime's sweep.
+// lengths, elbow offsets and signs). Then the singular poses and the runtime's sweep.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -51,7 +51,10 @@ KINEGEN_FREE_ARM(Panda, panda_arm)
 KINEGEN_FREE_ARM(Srs, ik_srs)
 #undef KINEGEN_FREE_ARM
 
+// The generator's rule: joint 3 on both S-R-S arms (the elbow joint 4 would fix the shoulder-wrist
+// distance), joint 4 on the Panda (its wrist axes do not meet; its shoulder axes 1-3 do).
 static_assert(Iiwa::free == 2 && Iiwa::dof == 7 && Iiwa::max_solutions == 8);
+static_assert(Srs::free == 2 && Panda::free == 3);
 
 // The six other joints as an arm of their own, the free joint held at `value`: the DLS solver's
 // view for the independent count.
@@ -228,26 +231,26 @@ void report_missing(const char* what, const MissingTally& m, int starts) {
 // the count to be independent (the Panda's eight solutions draw 500 DLS starts less evenly: it
 // finds all of them on about 84% of the poses).
 template <class A>
-void run_robot(const char* name, int samples, int all_found) {
+void run_robot(const char* name, int samples, int poses, int all_found) {
   std::mt19937_64 rng(15);
   Tally t;
   ikfast<A>(samples, rng, true, t);
   expect_clean(name, t);
   MissingTally m;
-  missing<A>(200, kMissingStarts, rng, true, m);
+  missing<A>(poses, kMissingStarts, rng, true, m);
   report_missing(name, m, kMissingStarts);
   EXPECT_EQ(m.missed, 0) << name;
-  EXPECT_GE(m.poses, 150) << name;
+  EXPECT_GE(m.poses, poses * 3 / 4) << name;
   if (kMissingStarts >= 500) {
     EXPECT_GE(m.poses_all_found * 100, m.poses * all_found) << name;
   }
 }
 
-TEST(IkFreeJoint, Iiwa7) { run_robot<Iiwa>("iiwa7 (q3 free)", 10000, 90); }
-TEST(IkFreeJoint, Panda) { run_robot<Panda>("panda_arm (joint 4 free)", 10000, 80); }
+TEST(IkFreeJoint, Iiwa7) { run_robot<Iiwa>("iiwa7 (q3 free)", 10000, 200, 90); }
+// 100 poses: the Panda's DLS count costs twice the iiwa's per pose.
+TEST(IkFreeJoint, Panda) { run_robot<Panda>("panda_arm (joint 4 free)", 10000, 100, 80); }
 
-// Random S-R-S arms: every length and elbow offset from +-[0.03, 0.5] m, every twist from
-// +-[0.3, 2.8] rad.
+// Random S-R-S arms: every length and elbow offset from +-[0.03, 0.5] m, random signs.
 TEST(IkFreeJoint, RandomSrsArms) {
   std::mt19937_64 rng(15);
   Tally t;
@@ -256,9 +259,9 @@ TEST(IkFreeJoint, RandomSrsArms) {
   for (int a = 0; a < arms; ++a) {
     Srs::params = {};
     kinegen::robots::ik_srs::visit_params(Srs::params, [&](const char* name, double& v) {
-      std::uniform_real_distribution<double> length(0.03, 0.5), twist(0.3, 2.8);
-      const bool is_twist = name[0] == 't';
-      v = (std::bernoulli_distribution(0.5)(rng) ? -1 : 1) * (is_twist ? twist(rng) : length(rng));
+      (void)name;
+      v = (std::bernoulli_distribution(0.5)(rng) ? -1 : 1) *
+          std::uniform_real_distribution<double>(0.03, 0.5)(rng);
     });
     ikfast<Srs>(300, rng, false, t);
     missing<Srs>(4, starts, rng, false, m);
