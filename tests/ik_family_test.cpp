@@ -356,6 +356,20 @@ TEST(IkFamily, AnalyzeReportsIt) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("the joints of iiwa7 are q1, q2, q3, q4, q5, q6, q7"), std::string::npos)
       << bad.err;
+  // generate --ik-free overrides the rule; an invalid choice writes nothing.
+  const test::TempDir out;
+  const CliResult q5 = run_kinegen("generate robots/iiwa7.yaml --ik-free q5 -q -o " +
+                                   test::shell_quote(out.path.string()));
+  ASSERT_EQ(q5.status, 0) << q5.err;
+  const std::string header = test::read_file(out.path / "kinegen/robots/iiwa7.hpp");
+  EXPECT_NE(header.find("inline constexpr int ik_free_joints[] = {4};"), std::string::npos);
+  EXPECT_NE(header.find("int inverse(const S* T, const S* free, const Params& p, S* q) {"),
+            std::string::npos);
+  const test::TempDir untouched;
+  const CliResult wrong = run_kinegen("generate robots/iiwa7.yaml --ik-free elbow -q -o " +
+                                      test::shell_quote(untouched.path.string()));
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_TRUE(untouched.empty());
   const CliResult six = run_kinegen("analyze robots/puma560.yaml --ik-free q3 --quiet");
   EXPECT_EQ(six.status, 2);
   EXPECT_NE(six.err.find("seven joints"), std::string::npos) << six.err;
