@@ -68,3 +68,12 @@ target_link_libraries(ik_free_joint_test PRIVATE ik_srs_kin)
 if(NOT KINEGEN_SANITIZE)
   target_compile_definitions(ik_free_joint_test PRIVATE KINEGEN_IK_MISSING_STARTS=500)
 endif()
+# The free-joint inverse() (double and float) under clang++ with -Wpedantic -Werror, in the
+# Release stage only (the sanitizer stage builds with clang++ already).
+if(KINEGEN_CLANGXX AND NOT KINEGEN_SANITIZE)
+  add_test(NAME ik_free_joint_compiles_with_clang
+    COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+            -I${PROJECT_SOURCE_DIR}/generated -I${PROJECT_SOURCE_DIR}/runtime/include
+            -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_srs
+            -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_free_joint_test.cpp)
+endif()
