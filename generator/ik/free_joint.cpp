@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <random>
+#include <stdexcept>
 
 #include "symbolic/chain.hpp"
 #include "symbolic/exact_rank.hpp"
@@ -24,9 +25,9 @@ std::unique_ptr<FreeJointArm> free_joint_arm(const ArmModel& model, int free) {
   for (const ChainOp& op : model.ops) {
     ChainOp kept = op;
     if (op.joint == free) {
-      // The op's constant part stays; the free variable (times the op's scale of 1 or -1 for a
-      // rotation, any exact scale for a slide) becomes a constant op about the same axis after it
-      // (rotations about one axis commute, as do translations along one).
+      // The op's constant part stays; the free variable (times the op's scale, 1 or -1) becomes a
+      // constant op about the same axis after it (rotations about one axis commute, as do
+      // translations along one).
       kept.joint = -1;
       ChainOp var;
       var.kind = op.kind;
@@ -37,7 +38,7 @@ std::unique_ptr<FreeJointArm> free_joint_arm(const ArmModel& model, int free) {
         var.angle.text = kFreeJointParameter;
       } else {
         if (op.scale != 1 && op.scale != -1)
-          throw std::logic_error("free_joint_arm: a prismatic free joint with scale other than 1");
+          throw std::logic_error("free_joint_arm: a free slide scaled by other than 1 or -1");
         var.length.param = kFreeJointParameter;
         var.length.sign = op.scale < 0 ? -1 : 1;
       }
