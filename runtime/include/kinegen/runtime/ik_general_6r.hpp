@@ -301,21 +301,17 @@ inline double half_angle(double a, double b) {
   return 2 * std::atan2(b < 0 ? -a : a, std::fabs(b));
 }
 
-}  // namespace kinegen::runtime::ik6r
+// Q's conditioning on this chain: the ratio of the smallest to the largest diagonal entry of
+// its R factor (0 where Q has rank below 8: that chain's elimination loses solutions).
+inline double q_ratio(const Solver& sv) {
+  const auto d = sv.qr.matrixQR().diagonal().cwiseAbs();
+  const double mx = d.maxCoeff();
+  return mx > 0 ? d.minCoeff() / mx : 0.0;
+}
 
-namespace kinegen::runtime {
-
-// All real solutions (at most 16) of forward(q) = T for a six-revolute arm with axes h, points o
-// and tool pose M at q = 0; fk, jac, fk_trig as for the closed-form solvers. Returns the count.
-template <class S, class Fk, class Jac, class FkTrig>
-int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
-                       Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
-  using namespace ik6r;
-  double Td[16];
-  for (int k = 0; k < 16; ++k) Td[k] = double(T[k]);
-  const ik_detail::Problem<double> P = ik_problem<double>(h, o, M, Td);
-  Solver sv;
-  sv.build(P);
+// Every candidate of one chain (Problem P) to col.add(angles of P's joints), as Angle<double>.
+template <class Col>
+inline void solve(const Solver& sv, Col& col) {
   // delta: the best conditioned leading matrix of a few shifts.
   Mat12 A, B, C;
   Eigen::PartialPivLU<Mat12> lu;
@@ -341,9 +337,7 @@ int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double*
   Cm.bottomLeftCorner<12, 12>() = -lu.solve(C);
   Cm.bottomRightCorner<12, 12>() = -lu.solve(B);
   Eigen::EigenSolver<Mat24> es(Cm, true);
-  if (es.info() != Eigen::Success) return 0;
-  using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
-  Col col{T, fk, jac, fk_trig, q, 0, capacity};
+  if (es.info() != Eigen::Success) return;
   const auto& values = es.eigenvalues();
   const auto& vectors = es.eigenvectors();
   for (int e = 0; e < 24; ++e) {
@@ -392,8 +386,26 @@ int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double*
     }
     const Rigid R6 = compose(inverse(Hc), sv.L[5]);
     const double t6 = std::atan2(R6.R[1][0], R6.R[0][0]);
-    S x[6] = {S(t1), S(t2), S(t3), S(t4), S(t5), S(t6)};
-    S F[16];
+    const ik_detail::Angle<double> x[6] = {ik_detail::angle_of(t1), ik_detail::angle_of(t2),
+                                           ik_detail::angle_of(t3), ik_detail::angle_of(t4),
+                                           ik_detail::angle_of(t5), ik_detail::angle_of(t6)};
+    col.add(x);
+  }
+}
+
+// A candidate in the arm's joint order: polished by Gauss-Newton on the arm's forward() and
+// jacobian() (a few steps at most, while they halve the residual), then handed to the
+// closed-form Collector, which checks it, wraps it and keeps it once.
+template <class S, class Col, class Fk, class Jac>
+struct Polisher {
+  const S* T;
+  Fk& fk;
+  Jac& jac;
+  Col& col;
+  int n = 0;
+  void add(const ik_detail::Angle<double>* c) {
+    S x[6], F[16];
+    for (int k = 0; k < 6; ++k) x[k] = S(c[k].t);
     S err = ik_detail::pose_residual(T, fk, x, F);
     for (int it = 0; it < 4 && err > S(16) * ik_detail::eps<S>(); ++it) {
       const S before = err;
@@ -403,7 +415,37 @@ int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double*
     ik_detail::Angle<S> a[6];
     for (int k = 0; k < 6; ++k) a[k] = ik_detail::angle_of(x[k]);
     col.add(a);
+    n = col.n;
   }
+};
+
+}  // namespace kinegen::runtime::ik6r
+
+namespace kinegen::runtime {
+
+// All real solutions (at most 16) of forward(q) = T for a six-revolute arm with axes h, points o
+// and tool pose M at q = 0; fk, jac, fk_trig as for the closed-form solvers. Returns the count.
+// Joint 3 is eliminated on the chain as given; where Q is rank-deficient there (an arm special
+// enough for the first two joints' 8 products to be dependent), joint 4 on the reversed chain.
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
+                       Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+  using namespace ik6r;
+  double Td[16];
+  for (int k = 0; k < 16; ++k) Td[k] = double(T[k]);
+  const ik_detail::Problem<double> P = ik_problem<double>(h, o, M, Td);
+  using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
+  Col col{T, fk, jac, fk_trig, q, 0, capacity};
+  Polisher<S, Col, Fk, Jac> pol{T, fk, jac, col};
+  Solver sv;
+  sv.build(P);
+  if (q_ratio(sv) > 1e-9) {
+    solve(sv, pol);
+    return col.n;
+  }
+  sv.build(ik_detail::reversed(P));
+  ik_detail::ReversedCollector<Polisher<S, Col, Fk, Jac>> rev{pol};
+  solve(sv, rev);
   return col.n;
 }
 
