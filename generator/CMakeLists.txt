@@ -43,6 +43,7 @@ add_library(kinegen_core STATIC
   analysis/rank_branches.cpp
   analysis/block_decoupling.cpp
   ik/ik_method.cpp
+  ik/general_6r.cpp
   report/report.cpp
   report/solution_text.cpp
   report/text_layout.cpp

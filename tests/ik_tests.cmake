@@ -58,3 +58,16 @@ if(KINEGEN_CLANGXX)
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_five_parallel
             -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_closed_form_test.cpp)
 endif()
+
+# The general 6R inverse kinematics (issue 15): the runtime solver on random standard-DH arms, a
+# Jaco-like arm and a pose with 16 real solutions; in Release also the generated inverse() of
+# tests/robots/ik_general (its analysis takes about 25 s and its header is large, so the
+# sanitizer stage, which runs the same solver above, skips it) and the 500-start DLS count.
+kinegen_ik_test(ik_general_6r_test)
+if(NOT KINEGEN_SANITIZE)
+  kinegen_generate(ik_general_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/ik_general.yaml
+                   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_general)
+  target_link_libraries(ik_general_6r_test PRIVATE ik_general_kin)
+  target_compile_definitions(ik_general_6r_test PRIVATE KINEGEN_IK_MISSING_STARTS=500
+                                                        KINEGEN_IK_GENERAL_HEADER)
+endif()

@@ -72,6 +72,9 @@ std::string emit_main_header(Analysis& a, const std::string& banner) {
     h += text;
     if (!text.empty() && !f.include.empty())
       includes += "#include " + std::string(f.include) + "\n";
+    // The general 6R solver needs Eigen: only the headers that call it include it.
+    if (text.find("runtime::inverse_general_6r(") != std::string::npos)
+      includes += "#include <kinegen/runtime/ik_general_6r.hpp>\n";
   }
   h += "}  // namespace kinegen::robots::" + name + "\n";
   return banner + "#pragma once\n\n" + includes + "\n" + h;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ik/general_6r.hpp"
+
 namespace kinegen {
 
 using namespace GiNaC;
@@ -153,6 +155,8 @@ const char* to_string(IkMethod::Family f) {
       return "spherical wrist";
     case IkMethod::Family::ParallelAxes:
       return "three parallel axes";
+    case IkMethod::Family::General6R:
+      return "general 6R";
     case IkMethod::Family::None:
       break;
   }
@@ -315,7 +319,9 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
 
 }  // namespace
 
-IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
+namespace {
+
+IkMethod derive_closed_form(const Ring& ring, const Chain& chain, const ArmModel& model) {
   if (model.dof() == 5 && model.task_rows.size() == 5) return derive_five(ring, chain);
   if (model.dof() != 6 || model.task_rows.size() != 6) return derive_planar(ring, chain, model);
   IkMethod m;
@@ -406,6 +412,12 @@ IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) 
   }
   fwd.geometry = std::move(m.geometry);
   return fwd;
+}
+
+}  // namespace
+
+IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
+  return general_6r(ring, chain, model, derive_closed_form(ring, chain, model));
 }
 
 }  // namespace kinegen

@@ -18,7 +18,7 @@ struct IkGeometry {
 };
 
 struct IkMethod {
-  enum class Family { None, SphericalWrist, ParallelAxes, Planar } family = Family::None;
+  enum class Family { None, SphericalWrist, ParallelAxes, Planar, General6R } family = Family::None;
   std::string method;  // one line, for the reports
   std::string reason;  // Family::None: why there is no closed form here
   int max_solutions = 0;
@@ -59,7 +59,7 @@ const char* to_string(IkMethod::Family f);
 // one point), joints 2-4 parallel (the UR family) or joints 1-3 parallel, with axes 5 and 6
 // meeting, and the same families on the chain read backwards. For fewer joints
 // on as many task rows: a planar arm (Family::Planar above). Family::None with the reason
-// otherwise.
+// otherwise. Six revolute joints with none of these: Family::General6R (generator/ik/general_6r).
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model);
 
 }  // namespace kinegen

@@ -254,8 +254,9 @@ std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
     o.heading("Inverse kinematics");
     o.line(ik.family == IkMethod::Family::None
                ? "no closed form: " + ik.reason + "."
-               : std::string("closed form (") + to_string(ik.family) + "), at most " +
-                     std::to_string(ik.max_solutions) +
+               : std::string(ik.family == IkMethod::Family::General6R ? "analytic ("
+                                                                      : "closed form (") +
+                     to_string(ik.family) + "), at most " + std::to_string(ik.max_solutions) +
                      " solutions; `kinegen generate` emits "
                      "inverse(): " +
                      ik.method + ".");

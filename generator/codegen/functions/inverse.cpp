@@ -146,7 +146,9 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
-      m.virtual_joint
+      m.family == IkMethod::Family::General6R
+          ? std::string("inverse_general_6r(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)")
+      : m.virtual_joint
           ? "inverse_five(h, o, M, T, fk, jac, fk_trig, " + std::to_string(m.virtual_joint) + ", " +
                 std::to_string(m.position_rank) + ", " + (m.first_row_zero ? "true" : "false") +
                 ", max_ik_solutions, q)"
@@ -217,6 +219,19 @@ std::string inverse(const Analysis& a, const api::Function& f) {
              "[-pi, pi]. Returns the number of solutions (never NaN); each is checked against "
              "forward() and returned once. Where a point to be turned lies on the axis turning "
              "it (a shoulder singularity) that joint is 0. Scalar S only (double, float).");
+    return s + polished_body();
+  }
+  if (m.family == IkMethod::Family::General6R) {
+    s += "// Every real joint solution q of forward(q, p) = T (at most 16), by elimination.\n" +
+         comment_lines("Method: " + m.method + ".") +
+         comment_lines(
+             "T: a pose in forward()'s layout (16 values, column-major). q: room for "
+             "max_ik_solutions * dof values; solution i is written at q + i * dof, each angle in "
+             "[-pi, pi]. Returns the number of solutions: 0 where T is out of reach (never NaN). "
+             "Each solution is checked against forward() and returned once. Near a singular "
+             "pose (two roots merging) a solution may be missed rather than returned wrong. "
+             "Solved in double (kinegen/runtime/ik_general_6r.hpp, Eigen); Scalar S: double, "
+             "float.");
     return s + polished_body();
   }
   // The rule at the wrist singularity, as the solvers apply it (sp1's rule 0 on the joint they

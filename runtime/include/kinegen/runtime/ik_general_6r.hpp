@@ -202,22 +202,39 @@ inline constexpr double kHalf[3][3] = {{1, 0, 1}, {1, 0, -1}, {0, 2, 0}};
 
 // The solver's state for one pose: the links, the reduced equations and Q's factorization.
 struct Solver {
-  Rigid L[6];  // L[j] = F_j^-1 F_{j+1} for j = 0..4 (joint j to j + 1); L[5] = F_0^-1 G F_5
+  // The chain as solved, starting at joint `shift` of the arm (a cyclic rotation of the closure):
+  // Rz(t0) L[0] Rz(t1) ... L[4] Rz(t5) = L[5], t_i the angle of joint (shift + i) mod 6.
+  Rigid L[6];
+  int shift = 0;
   Eigen::Matrix<double, 14, 9> P0, Pc, Ps;
   Eigen::Matrix<double, 14, 8> Q;
   Eigen::HouseholderQR<Eigen::Matrix<double, 14, 8>> qr;
   Eigen::Matrix<double, 6, 9> R0, Rc, Rs;  // the left null space of Q times P0, Pc, Ps
 
-  void build(const ik_detail::Problem<double>& P) {
+  // The closure Rz(q1) C0 Rz(q2) C1 ... C4 Rz(q6) C5 = I of the arm's links C_j = F_j^-1 F_j+1
+  // and C5 = (F_0^-1 G F_5)^-1 (the pose closes the loop from joint 6 back to joint 1).
+  static void loop_links(const ik_detail::Problem<double>& P, Rigid* C) {
     Rigid F[6];
     for (int j = 0; j < 6; ++j) F[j] = frame_on(P.o[j], P.h[j]);
-    for (int j = 0; j < 5; ++j) L[j] = compose(inverse(F[j]), F[j + 1]);
+    for (int j = 0; j < 5; ++j) C[j] = compose(inverse(F[j]), F[j + 1]);
     Rigid G;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) G.R[r][c] = P.GR[r][c];
       G.t[r] = P.Gp[r];
     }
-    L[5] = compose(compose(inverse(F[0]), G), F[5]);
+    C[5] = inverse(compose(compose(inverse(F[0]), G), F[5]));
+  }
+  // How far the two axes a link joins are from meeting or being parallel: |t . (z x z')|, the
+  // common normal's length times the sine of the twist (0 for axes that meet or are parallel,
+  // where the first two joints' equations degenerate).
+  static double generality(const Rigid& C) {
+    return std::fabs(C.t[0] * -C.R[1][2] + C.t[1] * C.R[0][2]);
+  }
+
+  void build(const Rigid* C, int k) {
+    shift = k;
+    for (int i = 0; i < 5; ++i) L[i] = C[(k + i) % 6];
+    L[5] = inverse(C[(k + 5) % 6]);
     // Left: Rz(q3) [L23 Rz(q4) L34 Rz(q5) (L45 point, L45 direction)] (0-based links).
     const double o6[3] = {L[4].t[0], L[4].t[1], L[4].t[2]};
     const double z6[3] = {L[4].R[0][2], L[4].R[1][2], L[4].R[2][2]};
@@ -386,9 +403,9 @@ inline void solve(const Solver& sv, Col& col) {
     }
     const Rigid R6 = compose(inverse(Hc), sv.L[5]);
     const double t6 = std::atan2(R6.R[1][0], R6.R[0][0]);
-    const ik_detail::Angle<double> x[6] = {ik_detail::angle_of(t1), ik_detail::angle_of(t2),
-                                           ik_detail::angle_of(t3), ik_detail::angle_of(t4),
-                                           ik_detail::angle_of(t5), ik_detail::angle_of(t6)};
+    const double ts[6] = {t1, t2, t3, t4, t5, t6};
+    ik_detail::Angle<double> x[6];
+    for (int i = 0; i < 6; ++i) x[(sv.shift + i) % 6] = ik_detail::angle_of(ts[i]);
     col.add(x);
   }
 }
@@ -425,8 +442,12 @@ namespace kinegen::runtime {
 
 // All real solutions (at most 16) of forward(q) = T for a six-revolute arm with axes h, points o
 // and tool pose M at q = 0; fk, jac, fk_trig as for the closed-form solvers. Returns the count.
-// Joint 3 is eliminated on the chain as given; where Q is rank-deficient there (an arm special
-// enough for the first two joints' 8 products to be dependent), joint 4 on the reversed chain.
+// The closure is a loop of six joints and seven links (the pose one of them), and the elimination
+// may start at any joint of it: it needs the link between the first two joints of general
+// position (their axes neither meet nor parallel: otherwise the 12 x 12 pencil is singular), so
+// the start is the joint whose outgoing link is farthest from that (for a Jaco-like arm, where
+// every link of the arm is special, the pose's link from joint 6 to joint 1), and the next one
+// where Q is rank-deficient there.
 template <class S, class Fk, class Jac, class FkTrig>
 int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
                        Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
@@ -437,15 +458,23 @@ int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double*
   using Col = ik_detail::Collector<S, Fk, Jac, FkTrig>;
   Col col{T, fk, jac, fk_trig, q, 0, capacity};
   Polisher<S, Col, Fk, Jac> pol{T, fk, jac, col};
+  Rigid C[6];
+  Solver::loop_links(P, C);
+  int order[6] = {0, 1, 2, 3, 4, 5};
+  double score[6];
+  for (int k = 0; k < 6; ++k) score[k] = Solver::generality(C[k]);
+  for (int i = 1; i < 6; ++i)  // by generality, joint 1 first among equals
+    for (int j = i; j > 0 && score[order[j]] > score[order[j - 1]]; --j) {
+      const int tmp = order[j];
+      order[j] = order[j - 1];
+      order[j - 1] = tmp;
+    }
   Solver sv;
-  sv.build(P);
-  if (q_ratio(sv) > 1e-9) {
-    solve(sv, pol);
-    return col.n;
+  for (int i = 0; i < 6; ++i) {
+    sv.build(C, order[i]);
+    if (q_ratio(sv) > 1e-9) break;
   }
-  sv.build(ik_detail::reversed(P));
-  ik_detail::ReversedCollector<Polisher<S, Col, Fk, Jac>> rev{pol};
-  solve(sv, rev);
+  solve(sv, pol);
   return col.n;
 }
 

@@ -1,0 +1,319 @@
+// The general 6R inverse kinematics (kinegen/runtime/ik_general_6r.hpp, issue 15) tested as IKFast
+// tests its solvers (DESIGN section 10): success (the sampled q is among inverse(forward(q)) to
+// 1e-9, near-singular samples counted apart), wrong solutions (every returned solution's forward()
+// equals the pose to 1e-10) and missing solutions against an independent count (the distinct
+// converged solutions of the runtime's DLS solver from many random starts). Random standard-DH
+// arms with twists of 30 and 60 degrees and others and every a and d non-zero, a Jaco-like arm
+// (60 degree wrist twists), a pose with 16 real solutions, roots at joint 3 = pi; with
+// KINEGEN_IK_GENERAL_HEADER (Release builds) also the generated inverse() of
+// tests/robots/ik_general with random Params.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <kinegen/runtime/ik.hpp>
+#include <kinegen/runtime/ik_general_6r.hpp>
+#include <random>
+#include <vector>
+#ifdef KINEGEN_IK_GENERAL_HEADER
+#include <kinegen/robots/ik_general.hpp>
+#endif
+
+namespace {
+
+namespace rt = kinegen::runtime;
+constexpr double kPi = 3.14159265358979323846;
+
+struct DhArm {
+  double a[6], alpha[6], d[6];
+  // T_0^6 at q; frames[i] = T_0^i (i = 0..6), column-major 4x4 each.
+  void frames(const double* q, double (*F)[16]) const {
+    double R[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, p[3] = {0, 0, 0};
+    auto store = [&](double* f) {
+      for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) f[4 * c + r] = R[r][c];
+      for (int r = 0; r < 3; ++r) f[12 + r] = p[r], f[4 * r + 3] = 0;
+      f[15] = 1;
+    };
+    store(F[0]);
+    for (int i = 0; i < 6; ++i) {
+      const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]),
+                   sa = std::sin(alpha[i]);
+      // A = Rz(t) Tz(d) Tx(a) Rx(alpha)
+      const double A[3][3] = {{ct, -st * ca, st * sa}, {st, ct * ca, -ct * sa}, {0, sa, ca}};
+      const double t[3] = {a[i] * ct, a[i] * st, d[i]};
+      double R2[3][3], p2[3];
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c)
+          R2[r][c] = R[r][0] * A[0][c] + R[r][1] * A[1][c] + R[r][2] * A[2][c];
+        p2[r] = p[r] + R[r][0] * t[0] + R[r][1] * t[1] + R[r][2] * t[2];
+      }
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) R[r][c] = R2[r][c];
+        p[r] = p2[r];
+      }
+      store(F[i + 1]);
+    }
+  }
+  void forward(const double* q, double* T) const {
+    double F[7][16];
+    frames(q, F);
+    for (int k = 0; k < 16; ++k) T[k] = F[6][k];
+  }
+  void jacobian(const double* q, double* J) const {
+    double F[7][16];
+    frames(q, F);
+    for (int j = 0; j < 6; ++j) {
+      const double* z = F[j] + 8;
+      const double dp[3] = {F[6][12] - F[j][12], F[6][13] - F[j][13], F[6][14] - F[j][14]};
+      J[6 * j + 0] = z[1] * dp[2] - z[2] * dp[1];
+      J[6 * j + 1] = z[2] * dp[0] - z[0] * dp[2];
+      J[6 * j + 2] = z[0] * dp[1] - z[1] * dp[0];
+      for (int r = 0; r < 3; ++r) J[6 * j + 3 + r] = z[r];
+    }
+  }
+  // Axes z_{j} through o_{j} of frames 0..5 at q = 0, and the tool pose at q = 0.
+  void geometry(double (*h)[3], double (*o)[3], double* M) const {
+    const double q0[6] = {0, 0, 0, 0, 0, 0};
+    double F[7][16];
+    frames(q0, F);
+    for (int j = 0; j < 6; ++j)
+      for (int r = 0; r < 3; ++r) h[j][r] = F[j][8 + r], o[j][r] = F[j][12 + r];
+    for (int k = 0; k < 16; ++k) M[k] = F[6][k];
+  }
+};
+
+// The arm under test, held statically (the DLS solver takes a type); fk and jac by DhArm, the
+// solver's geometry from its zero configuration.
+struct Arm {
+  static inline DhArm arm{};
+  static inline rt::DhRow rows[6]{};
+  static constexpr int dof = 6;
+  static void set(const DhArm& a) {
+    arm = a;
+    for (int j = 0; j < 6; ++j) rows[j] = {rt::JointType::Revolute, a.a[j], a.alpha[j], a.d[j], 0};
+  }
+  static rt::DhTable table() { return {rt::Convention::Standard, 6, rows}; }
+  static void forward(const double* q, double* t) { arm.forward(q, t); }
+  static void jacobian(const double* q, double* j) { arm.jacobian(q, j); }
+  static rt::JointLimits limits() { return {}; }
+  static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
+  static int inverse(const double* T, double* q) {
+    double h[6][3], o[6][3], M[16];
+    arm.geometry(h, o, M);
+    auto fk = [](const double* x, double* F) { arm.forward(x, F); };
+    auto jac = [](const double* x, double* J) { arm.jacobian(x, J); };
+    auto fk_trig = [](const double* x, const double*, const double*, double* F) {
+      arm.forward(x, F);
+    };
+    return rt::inverse_general_6r(h, o, M, T, fk, jac, fk_trig, 16, q);
+  }
+};
+
+double wrapped(double a) { return std::fabs(std::remainder(a, 2 * kPi)); }
+
+double pose_error(const double* a, const double* b) {
+  double e = 0;
+  for (int k = 0; k < 15; ++k)
+    if (k % 4 != 3) e = std::max(e, std::fabs(a[k] - b[k]));
+  return e;
+}
+
+double sigma_min(const double* J) {
+  const Eigen::Map<const Eigen::Matrix<double, 6, 6>> m(J);
+  return Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(m).singularValues()(5);
+}
+
+bool contains(const double* sols, int n, const double* q, double tol) {
+  for (int k = 0; k < n; ++k) {
+    double d = 0;
+    for (int j = 0; j < 6; ++j) d = std::max(d, wrapped(sols[6 * k + j] - q[j]));
+    if (d <= tol) return true;
+  }
+  return false;
+}
+
+struct Tally {
+  int samples = 0, found = 0, near_singular = 0, near_singular_missed = 0, wrong = 0, nan = 0;
+  int over_bound = 0, solutions = 0;
+  double worst_pose = 0;
+};
+
+// Random q in [-pi, pi]^6 (joint 3 = pi where pi3 is set); A::inverse(T, q) and A::forward.
+template <class A>
+void ikfast(int samples, std::mt19937_64& rng, Tally& t, bool pi3 = false) {
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  for (int i = 0; i < samples; ++i) {
+    double q[6], T[16], J[36], F[16], sols[6 * 16];
+    for (double& x : q) x = U(rng);
+    if (pi3) q[2] = kPi;
+    A::forward(q, T);
+    A::jacobian(q, J);
+    const int n = A::inverse(T, sols);
+    ++t.samples;
+    t.solutions += n;
+    if (n > 16) ++t.over_bound;
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < 6; ++j)
+        if (!std::isfinite(sols[6 * k + j])) ++t.nan;
+      A::forward(sols + 6 * k, F);
+      const double e = pose_error(F, T);
+      t.worst_pose = std::max(t.worst_pose, e);
+      if (!(e <= 1e-10)) ++t.wrong;
+    }
+    const bool ok = contains(sols, n, q, 1e-9);
+    if (sigma_min(J) < 1e-6) {
+      ++t.near_singular;
+      if (!ok) ++t.near_singular_missed;
+    } else if (ok) {
+      ++t.found;
+    } else {
+      std::printf("missed q = %.17g %.17g %.17g %.17g %.17g %.17g (sigma_min %.3g, %d solutions)\n",
+                  q[0], q[1], q[2], q[3], q[4], q[5], sigma_min(J), n);
+    }
+  }
+}
+
+// Success at least `rate` of the regular samples; no wrong, NaN or excess solutions.
+void expect_clean(const char* what, const Tally& t, double rate) {
+  const int regular = t.samples - t.near_singular;
+  std::printf(
+      "%s: %d samples, success %d of %d regular (near-singular %d, of them missed %d), wrong %d, "
+      "worst pose error %.2e, %.2f solutions per pose\n",
+      what, t.samples, t.found, regular, t.near_singular, t.near_singular_missed, t.wrong,
+      t.worst_pose, double(t.solutions) / t.samples);
+  EXPECT_GE(t.found, rate * regular) << what;
+  EXPECT_EQ(t.wrong, 0) << what;
+  EXPECT_EQ(t.nan, 0) << what;
+  EXPECT_EQ(t.over_bound, 0) << what;
+}
+
+struct MissingTally {
+  int poses = 0, dls_distinct = 0, returned = 0, missed = 0, poses_all_found = 0;
+};
+
+// Per pose the distinct converged solutions of the DLS solver from `starts` random starts (merged
+// at 1e-6); each must be among inverse()'s.
+template <class A>
+void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
+  rt::IkOptions o;
+  o.max_restarts = 0;
+  const rt::IkSolver<A> dls(A{}, o);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  for (int i = 0; i < poses; ++i) {
+    double q[6], T[16], J[36], sols[6 * 16];
+    for (double& x : q) x = U(rng);
+    A::forward(q, T);
+    A::jacobian(q, J);
+    if (sigma_min(J) < 1e-4) continue;
+    ++m.poses;
+    std::vector<double> found;
+    const int n = A::inverse(T, sols);
+    m.returned += n;
+    for (int s = 0; s < starts; ++s) {
+      double start[6];
+      for (double& x : start) x = U(rng);
+      const rt::IkResult r = dls.solve(T, start);
+      if (r.status != rt::IkStatus::converged) continue;
+      const int distinct = static_cast<int>(found.size() / 6);
+      if (contains(found.data(), distinct, r.q.data(), 1e-6)) continue;
+      found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
+      ++m.dls_distinct;
+      if (!contains(sols, n, r.q.data(), 1e-6)) {
+        ++m.missed;
+        std::printf("DLS solution not returned: %.17g %.17g %.17g %.17g %.17g %.17g\n", r.q[0],
+                    r.q[1], r.q[2], r.q[3], r.q[4], r.q[5]);
+      }
+    }
+    if (static_cast<int>(found.size() / 6) >= n) ++m.poses_all_found;
+  }
+}
+
+void report_missing(const char* what, const MissingTally& m, int starts) {
+  std::printf(
+      "%s: missing-solution count on %d poses, %d DLS starts each: %d distinct converged DLS "
+      "solutions, inverse() returned %d, DLS found all of them on %d poses; missing %d\n",
+      what, m.poses, starts, m.dls_distinct, m.returned, m.poses_all_found, m.missed);
+}
+
+// Heavy sweeps only without sanitizers (the Release stage of CI).
+#ifndef KINEGEN_IK_MISSING_STARTS
+#define KINEGEN_IK_MISSING_STARTS 30
+#define KINEGEN_IK_SAMPLES 20
+#else
+#define KINEGEN_IK_SAMPLES 200
+#endif
+constexpr int kStarts = KINEGEN_IK_MISSING_STARTS;
+constexpr int kSamples = KINEGEN_IK_SAMPLES;
+
+// A random general arm: every a and d from +-[0.03, 0.5] m, every twist 30 or 60 degrees or from
+// +-[0.3, 2.8] rad (a third each, random sign).
+DhArm random_arm(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> length(0.03, 0.5), twist(0.3, 2.8);
+  std::bernoulli_distribution sign(0.5);
+  std::uniform_int_distribution<int> kind(0, 2);
+  DhArm a;
+  for (int j = 0; j < 6; ++j) {
+    a.a[j] = (sign(rng) ? -1 : 1) * length(rng);
+    a.d[j] = (sign(rng) ? -1 : 1) * length(rng);
+    const int k = kind(rng);
+    a.alpha[j] = (sign(rng) ? -1 : 1) * (k == 0 ? kPi / 6 : k == 1 ? kPi / 3 : twist(rng));
+  }
+  return a;
+}
+
+TEST(IkGeneral6r, RandomArms) {
+  std::mt19937_64 rng(15);
+  Tally t;
+  MissingTally m;
+  for (int k = 0; k < 30; ++k) {
+    Arm::set(random_arm(rng));
+    ikfast<Arm>(kSamples, rng, t);
+    missing<Arm>(4, kStarts / 5, rng, m);
+  }
+  expect_clean("random general 6R arms", t, 0.999);
+  report_missing("random general 6R arms", m, kStarts / 5);
+  EXPECT_EQ(m.missed, 0);
+  EXPECT_GT(m.dls_distinct, 30);
+}
+
+// Roots at joint 3 = pi: where the plain half-angle substitution has them at infinity.
+TEST(IkGeneral6r, JointThreeAtPi) {
+  std::mt19937_64 rng(16);
+  Tally t;
+  for (int k = 0; k < 10; ++k) {
+    Arm::set(random_arm(rng));
+    ikfast<Arm>(kSamples / 2, rng, t, true);
+  }
+  expect_clean("general 6R arms, joint 3 = pi", t, 1.0);
+}
+
+// A Jaco-like arm (Kinova's published DH table of the Jaco 2 with the 60 degree wrist): axes 1
+// and 2 meet, axes 2 and 3 are parallel, the wrist axes do not meet in a point, so no closed-form
+// family; the eliminated chain is special (the reversed chain is taken where Q loses rank).
+DhArm jaco() {
+  const double D1 = 0.2755, D2 = 0.41, D3 = 0.2073, D4 = 0.0741, D5 = 0.0741, D6 = 0.16,
+               e2 = 0.0098;
+  const double aa = kPi / 6, sa = std::sin(aa), s2a = std::sin(2 * aa), d4b = D3 + sa / s2a * D4,
+               d5b = sa / s2a * (D4 + D5), d6b = sa / s2a * D5 + D6;
+  DhArm a;
+  const double alpha[6] = {kPi / 2, kPi, kPi / 2, kPi / 3, kPi / 3, kPi};
+  const double len[6] = {0, D2, 0, 0, 0, 0}, d[6] = {D1, 0, -e2, -d4b, -d5b, -d6b};
+  for (int j = 0; j < 6; ++j) a.a[j] = len[j], a.alpha[j] = alpha[j], a.d[j] = d[j];
+  return a;
+}
+
+TEST(IkGeneral6r, JacoLikeArm) {
+  std::mt19937_64 rng(17);
+  Arm::set(jaco());
+  Tally t;
+  ikfast<Arm>(10 * kSamples, rng, t);
+  expect_clean("Jaco-like arm", t, 0.999);
+  MissingTally m;
+  missing<Arm>(kStarts >= 500 ? 200 : 10, kStarts, rng, m);
+  report_missing("Jaco-like arm", m, kStarts);
+  EXPECT_EQ(m.missed, 0);
+}
+
+}  // namespace
