@@ -19,13 +19,16 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 #include <kinegen/runtime/ik.hpp>
+#include <kinegen/runtime/ik_general_6r.hpp>
 #include <kinegen/runtime/kdl_chain.hpp>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "ik_robots.hpp"
+#include "support/dh_arm.hpp"
 
 namespace {
 
@@ -39,6 +42,45 @@ constexpr double kLooseTolerance = 1e-6;
 struct Problem {
   Eigen::Matrix4d target;
   std::vector<double> start;
+};
+
+// A general 6R arm (tests/robots/ik_general at its default parameters: no axes meet, none are
+// parallel, no closed form): forward() and jacobian() by the numeric DH code of the tests (the
+// generated ones of that arm are not compiled into the benchmark), the same for every solver.
+struct General6r {
+  static constexpr std::string_view name = "general6r";
+  static constexpr int dof = 6;
+  static constexpr rt::DhRow rows[6] = {{rt::JointType::Revolute, 0.12, 1.1, 0.31, 0},
+                                        {rt::JointType::Revolute, 0.45, 0.4, 0.13, 0},
+                                        {rt::JointType::Revolute, 0.08, -1.3, -0.09, 0},
+                                        {rt::JointType::Revolute, 0.11, 0.9, 0.38, 0},
+                                        {rt::JointType::Revolute, 0.07, -0.7, 0.06, 0},
+                                        {rt::JointType::Revolute, 0.05, 0.3, 0.09, 0}};
+  static kinegen::test::DhArm arm() {
+    kinegen::test::DhArm a{};
+    for (int j = 0; j < 6; ++j) a.a[j] = rows[j].a, a.alpha[j] = rows[j].alpha, a.d[j] = rows[j].d;
+    return a;
+  }
+  static rt::DhTable table() { return {rt::Convention::Standard, 6, rows}; }
+  void forward(const double* q, double* T) const { arm().forward(q, T); }
+  void jacobian(const double* q, double* J) const { arm().jacobian(q, J); }
+  static std::vector<std::pair<double, double>> limits() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return std::vector<std::pair<double, double>>(6, {-inf, inf});
+  }
+  static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
+  // Every solution: the runtime's general 6R solver, as the generated inverse() calls it.
+  static int inverse(const double* T, double* q) {
+    static const kinegen::test::DhArm a = arm();
+    double h[6][3], o[6][3], M[16];
+    a.geometry(h, o, M);
+    auto fk = [](const double* x, double* F) { a.forward(x, F); };
+    auto jac = [](const double* x, double* J) { a.jacobian(x, J); };
+    auto fk_trig = [](const double* x, const double*, const double*, double* F) {
+      a.forward(x, F);
+    };
+    return rt::inverse_general_6r(h, o, M, T, fk, jac, fk_trig, 16, q);
+  }
 };
 
 template <class R>
@@ -212,7 +254,7 @@ void register_analytic(Inverse inverse) {
   benchmark::RegisterBenchmark(("ik/kinegen_analytic/" + name).c_str(), [inverse](
                                                                             benchmark::State& s) {
     const std::vector<Problem> ps = problems<R>(1024);
-    double q[8 * 6];
+    double q[16 * 6];
     std::size_t i = 0;
     double solutions = 0, calls = 0, reached = 0;
     for (auto _ : s) {
@@ -263,6 +305,7 @@ int main(int argc, char** argv) {
     table<Rx90>(trials);
     table<Stanford>(trials);
     table<Iiwa7>(trials);
+    table<General6r>(trials);
     std::printf("\n");
     std::fflush(stdout);
   }
@@ -271,6 +314,7 @@ int main(int argc, char** argv) {
   register_robot<Rx90>();
   register_robot<Stanford>();
   register_robot<Iiwa7>();
+  register_robot<General6r>();
   namespace puma = kinegen::robots::puma560;
   namespace ur5 = kinegen::robots::ur5;
   namespace rx90 = kinegen::robots::rx90;
@@ -280,6 +324,7 @@ int main(int argc, char** argv) {
       [](const double* T, double* q) { return ur5::inverse(T, ur5::Params{}, q); });
   register_analytic<Rx90>(
       [](const double* T, double* q) { return rx90::inverse(T, rx90::Params{}, q); });
+  register_analytic<General6r>(&General6r::inverse);
   int bargc = static_cast<int>(rest.size());
   benchmark::Initialize(&bargc, rest.data());
   benchmark::RunSpecifiedBenchmarks();

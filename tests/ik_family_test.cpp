@@ -61,6 +61,14 @@ TEST(IkFamily, TestArms) {
   EXPECT_EQ(p.family, IkMethod::Family::SphericalWrist);
   EXPECT_EQ(p.position_rank, 2);  // axes 1 and 2 skew: the quartic case
   EXPECT_EQ(family_of_file(dir + "ik_parallel.yaml").family, IkMethod::Family::ParallelAxes);
+  // The general 6R arm (every length and twist a parameter): the elimination, up to 16, derived
+  // within the generation budget (< 2 s).
+  const auto t0 = std::chrono::steady_clock::now();
+  const IkMethod g = family_of_file(dir + "ik_general.yaml");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+  EXPECT_EQ(g.family, IkMethod::Family::General6R) << g.reason;
+  EXPECT_EQ(g.max_solutions, 16);
+  EXPECT_TRUE(g.reason.empty());
   EXPECT_TRUE(family_of_file(std::string(KINEGEN_ROBOTS_DIR) + "/stanford.yaml").prismatic_third);
   EXPECT_FALSE(p.reversed);
   // The families on the reversed chain.
@@ -122,13 +130,15 @@ TEST(IkFamily, JustOffTheFamily) {
   EXPECT_EQ(on.position_rank, 1);
   EXPECT_FALSE(on.first_row_zero);  // joints 1 and 2 meet
   // a5 != 0: axes 5 and 6 no longer meet axis 4's point.
+  // Off the closed-form families, six revolute joints get the general 6R method (issue 15),
+  // whose description keeps the closed-form detector's reason.
   const IkMethod off = family_of_text(with(kWrist, "A5", "0.01"));
-  EXPECT_EQ(off.family, IkMethod::Family::None);
-  EXPECT_NE(off.reason.find("no spherical wrist"), std::string::npos) << off.reason;
+  EXPECT_EQ(off.family, IkMethod::Family::General6R);
+  EXPECT_NE(off.method.find("no spherical wrist"), std::string::npos) << off.method;
   // A parameter offset is off the family for every value but 0, so the exact test says no too.
   const IkMethod param = family_of_text(
       with(with(kWrist, "A5", "a5"), "{a2: 0.4, d4: 0.4}", "{a2: 0.4, d4: 0.4, a5: 0}"));
-  EXPECT_EQ(param.family, IkMethod::Family::None);
+  EXPECT_EQ(param.family, IkMethod::Family::General6R);
 }
 
 const char* kParallel13 = R"(name: p13
@@ -152,12 +162,12 @@ TEST(IkFamily, Parallel13JustOffTheFamily) {
   EXPECT_EQ(on.parallel_first, 0);
   EXPECT_FALSE(on.reversed);
   const IkMethod skew = family_of_text(with(with(kParallel13, "A5", "0.01"), "ALPHA1", "0"));
-  EXPECT_EQ(skew.family, IkMethod::Family::None);
-  EXPECT_NE(skew.reason.find("joints 1-3 are parallel, but the axes of joints 5 and 6 do not meet"),
+  EXPECT_EQ(skew.family, IkMethod::Family::General6R);
+  EXPECT_NE(skew.method.find("joints 1-3 are parallel, but the axes of joints 5 and 6 do not meet"),
             std::string::npos)
-      << skew.reason;
+      << skew.method;
   const IkMethod tilted = family_of_text(with(with(kParallel13, "A5", "0"), "ALPHA1", "1deg"));
-  EXPECT_EQ(tilted.family, IkMethod::Family::None) << tilted.method;
+  EXPECT_EQ(tilted.family, IkMethod::Family::General6R) << tilted.method;
 }
 
 const char* kSlides = R"(name: sl
@@ -207,6 +217,8 @@ TEST(IkFamily, PrismaticPositionJoints) {
                                             "{type: prismatic, a: 0, alpha: 90deg, d: 0}"));
   EXPECT_EQ(late.family, F::None);
   EXPECT_NE(late.reason.find("joint 4 is prismatic"), std::string::npos) << late.reason;
+  // No general method with prismatic joints: the reason points at the numeric solver.
+  EXPECT_NE(late.reason.find("kinegen::runtime::IkSolver"), std::string::npos) << late.reason;
 }
 
 const char* kFive = R"(name: five

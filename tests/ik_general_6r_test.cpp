@@ -16,8 +16,11 @@
 #include <kinegen/runtime/ik_general_6r.hpp>
 #include <random>
 #include <vector>
+
+#include "support/dh_arm.hpp"
 #ifdef KINEGEN_IK_GENERAL_HEADER
 #include <kinegen/robots/ik_general.hpp>
+#include <kinegen/robots/ik_general_spec.hpp>
 #endif
 
 namespace {
@@ -25,64 +28,7 @@ namespace {
 namespace rt = kinegen::runtime;
 constexpr double kPi = 3.14159265358979323846;
 
-struct DhArm {
-  double a[6], alpha[6], d[6];
-  // T_0^6 at q; frames[i] = T_0^i (i = 0..6), column-major 4x4 each.
-  void frames(const double* q, double (*F)[16]) const {
-    double R[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, p[3] = {0, 0, 0};
-    auto store = [&](double* f) {
-      for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) f[4 * c + r] = R[r][c];
-      for (int r = 0; r < 3; ++r) f[12 + r] = p[r], f[4 * r + 3] = 0;
-      f[15] = 1;
-    };
-    store(F[0]);
-    for (int i = 0; i < 6; ++i) {
-      const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]),
-                   sa = std::sin(alpha[i]);
-      // A = Rz(t) Tz(d) Tx(a) Rx(alpha)
-      const double A[3][3] = {{ct, -st * ca, st * sa}, {st, ct * ca, -ct * sa}, {0, sa, ca}};
-      const double t[3] = {a[i] * ct, a[i] * st, d[i]};
-      double R2[3][3], p2[3];
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c)
-          R2[r][c] = R[r][0] * A[0][c] + R[r][1] * A[1][c] + R[r][2] * A[2][c];
-        p2[r] = p[r] + R[r][0] * t[0] + R[r][1] * t[1] + R[r][2] * t[2];
-      }
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) R[r][c] = R2[r][c];
-        p[r] = p2[r];
-      }
-      store(F[i + 1]);
-    }
-  }
-  void forward(const double* q, double* T) const {
-    double F[7][16];
-    frames(q, F);
-    for (int k = 0; k < 16; ++k) T[k] = F[6][k];
-  }
-  void jacobian(const double* q, double* J) const {
-    double F[7][16];
-    frames(q, F);
-    for (int j = 0; j < 6; ++j) {
-      const double* z = F[j] + 8;
-      const double dp[3] = {F[6][12] - F[j][12], F[6][13] - F[j][13], F[6][14] - F[j][14]};
-      J[6 * j + 0] = z[1] * dp[2] - z[2] * dp[1];
-      J[6 * j + 1] = z[2] * dp[0] - z[0] * dp[2];
-      J[6 * j + 2] = z[0] * dp[1] - z[1] * dp[0];
-      for (int r = 0; r < 3; ++r) J[6 * j + 3 + r] = z[r];
-    }
-  }
-  // Axes z_{j} through o_{j} of frames 0..5 at q = 0, and the tool pose at q = 0.
-  void geometry(double (*h)[3], double (*o)[3], double* M) const {
-    const double q0[6] = {0, 0, 0, 0, 0, 0};
-    double F[7][16];
-    frames(q0, F);
-    for (int j = 0; j < 6; ++j)
-      for (int r = 0; r < 3; ++r) h[j][r] = F[j][8 + r], o[j][r] = F[j][12 + r];
-    for (int k = 0; k < 16; ++k) M[k] = F[6][k];
-  }
-};
+using kinegen::test::DhArm;
 
 // The arm under test, held statically (the DLS solver takes a type); fk and jac by DhArm, the
 // solver's geometry from its zero configuration.
@@ -315,5 +261,98 @@ TEST(IkGeneral6r, JacoLikeArm) {
   report_missing("Jaco-like arm", m, kStarts);
   EXPECT_EQ(m.missed, 0);
 }
+
+// A pose with 16 real solutions, the most a 6R arm has: no published arm and pose data were at
+// hand, so this one was found by a search over random arms and configurations (rows {a, alpha,
+// d}); the count is checked independently: DLS from many random starts finds 16 distinct
+// solutions and every one of them is among inverse()'s.
+TEST(IkGeneral6r, SixteenRealSolutions) {
+  const double rows[6][3] = {{0.93444372887702909, -2.7582122826873889, 0.40255192899017089},
+                             {-0.14874185366800186, 1.7575000393310556, 0.4551586232922773},
+                             {0.78657426425242893, 0.7740886537859808, -0.02995117188060048},
+                             {0.053692847256991527, 1.4326339693866716, 0.1128574378429148},
+                             {0.7832953465092769, 1.1491396448382845, 0.1169404605311255},
+                             {-0.37013808960385197, -0.17030533600156719, -0.23774776199911396}};
+  DhArm arm;
+  for (int j = 0; j < 6; ++j)
+    arm.a[j] = rows[j][0], arm.alpha[j] = rows[j][1], arm.d[j] = rows[j][2];
+  Arm::set(arm);
+  const double q[6] = {-0.62884206134017662, -2.8396557709940637, 0.60313979861372247,
+                       -0.70413324618398765, 1.4976796132994632,  -0.94362062212516007};
+  double T[16], sols[6 * 16], F[16];
+  Arm::forward(q, T);
+  const int n = Arm::inverse(T, sols);
+  EXPECT_EQ(n, 16);
+  EXPECT_TRUE(contains(sols, n, q, 1e-9));
+  for (int k = 0; k < n; ++k) {
+    Arm::forward(sols + 6 * k, F);
+    EXPECT_LE(pose_error(F, T), 1e-10);
+  }
+  rt::IkOptions o;
+  o.max_restarts = 0;
+  const rt::IkSolver<Arm> dls(Arm{}, o);
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  std::vector<double> found;
+  const int starts = kStarts >= 500 ? 4000 : 300;
+  for (int s = 0; s < starts; ++s) {
+    double start[6];
+    for (double& x : start) x = U(rng);
+    const rt::IkResult r = dls.solve(T, start);
+    if (r.status != rt::IkStatus::converged) continue;
+    if (contains(found.data(), static_cast<int>(found.size() / 6), r.q.data(), 1e-6)) continue;
+    found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
+    EXPECT_TRUE(contains(sols, n, r.q.data(), 1e-6));
+  }
+  std::printf("16-solution pose: inverse() returned %d, DLS from %d starts found %d distinct\n", n,
+              starts, static_cast<int>(found.size() / 6));
+  if (kStarts >= 500) {
+    EXPECT_EQ(static_cast<int>(found.size() / 6), 16);
+  }
+}
+
+#ifdef KINEGEN_IK_GENERAL_HEADER
+namespace gen = kinegen::robots::ik_general;
+
+// The generated inverse() of tests/robots/ik_general (standard DH, every a, d and twist a
+// parameter) on random Params: the same draws as random_arm().
+struct Generated {
+  static inline gen::Params params{};
+  static constexpr int dof = 6;
+  static rt::DhTable table() { return kinegen::robots::ik_general::spec::table; }
+  static void forward(const double* q, double* t) { gen::forward(q, params, t); }
+  static void jacobian(const double* q, double* j) { gen::jacobian(q, params, j); }
+  static rt::JointLimits limits() { return {}; }
+  static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
+  static int inverse(const double* T, double* q) { return gen::inverse(T, params, q); }
+};
+
+TEST(IkGeneral6r, GeneratedInverseOnRandomArms) {
+  static_assert(gen::max_ik_solutions == 16);
+  std::mt19937_64 rng(19);
+  Tally t;
+  MissingTally m;
+  for (int k = 0; k < 30; ++k) {
+    const DhArm a = random_arm(rng);
+    gen::Params& p = Generated::params;
+    double* fields[18] = {&p.a1, &p.a2, &p.a3, &p.a4,  &p.a5,  &p.a6,  &p.d1,  &p.d2,  &p.d3,
+                          &p.d4, &p.d5, &p.d6, &p.al1, &p.al2, &p.al3, &p.al4, &p.al5, &p.al6};
+    for (int j = 0; j < 6; ++j)
+      *fields[j] = a.a[j], *fields[6 + j] = a.d[j], *fields[12 + j] = a.alpha[j];
+    ikfast<Generated>(kSamples / 4, rng, t);
+    missing<Generated>(2, kStarts / 5, rng, m);
+  }
+  // float: the same solver (in double inside), the solutions to float round-off.
+  float Tf[16], qf[6 * 16];
+  double qd[6] = {0.1, -0.4, 0.9, 1.3, -2.0, 0.5}, Td[16];
+  Generated::forward(qd, Td);
+  for (int k = 0; k < 16; ++k) Tf[k] = static_cast<float>(Td[k]);
+  EXPECT_GE(gen::inverse(Tf, Generated::params, qf), 1);
+  Generated::params = {};
+  expect_clean("generated inverse(), random general arms", t, 0.999);
+  report_missing("generated inverse(), random general arms", m, kStarts / 5);
+  EXPECT_EQ(m.missed, 0);
+}
+#endif
 
 }  // namespace
