@@ -56,15 +56,19 @@ IkMethod general_6r(const Ring& ring, const Chain& chain, const ArmModel& model,
   m.method =
       "general 6R (" + closed.reason.substr(0, closed.reason.find(';')) +
       "): Raghavan-Roth elimination in Manocha-Canny's matrix form on the zero-configuration "
-      "screw geometry. Joint 3 is eliminated: joint 6 drops out of a point and a direction of "
-      "its axis, joints 1 and 2 from 8 of the 14 equations (the left null space of their 14 x 8 "
-      "coefficient matrix Q), which leaves a 12 x 12 matrix quadratic in the half-angle of joint "
-      "3 acting on the monomials of the half-angles of joints 4 and 5, solved as a 24 x 24 "
-      "companion eigenproblem (16 roots). Joint 3 because it splits the chain 2 + 3 + 1 as the "
-      "method needs without reordering; at run time its half-angle is shifted by the one of four "
-      "angles that conditions the leading matrix best (so roots at joint 3 = pi are kept), and "
-      "where Q is rank-deficient for a pose the reversed chain is solved (joint 4 eliminated). "
-      "Every root is polished by Gauss-Newton and checked against forward()";
+      "screw geometry. The closure is a loop of the six joints and seven links (the pose is the "
+      "one from joint 6 back to joint 1), and the elimination starts at one of its joints: the "
+      "last joint of the six drops out of a point and a direction of its axis, the first two "
+      "from 8 of the 14 equations (the left null space of their 14 x 8 coefficient matrix Q), "
+      "which leaves a 12 x 12 matrix quadratic in the half-angle of the third, acting on the "
+      "monomials of the half-angles of the fourth and fifth, solved as a 24 x 24 companion "
+      "eigenproblem (16 roots). The start is chosen per pose for conditioning: the joint whose "
+      "outgoing link is farthest from joining axes that meet or are parallel (those make the "
+      "pencil singular; where that is joint 1, joint 3 is the eliminated one), and the next "
+      "such joint where Q is rank-deficient. The half-angle is shifted "
+      "by the one of four angles that conditions the leading matrix best (so roots at the "
+      "eliminated joint = pi are kept). Every root is polished by Gauss-Newton and checked "
+      "against forward()";
   return m;
 }
 
