@@ -35,7 +35,7 @@ using kinegen::test::DhArm;
 struct Arm {
   static inline DhArm arm{};
   static inline rt::DhRow rows[6]{};
-  static constexpr int dof = 6;
+  [[maybe_unused]] static constexpr int dof = 6;
   static void set(const DhArm& a) {
     arm = a;
     for (int j = 0; j < 6; ++j) rows[j] = {rt::JointType::Revolute, a.a[j], a.alpha[j], a.d[j], 0};
@@ -318,7 +318,7 @@ namespace gen = kinegen::robots::ik_general;
 // parameter) on random Params: the same draws as random_arm().
 struct Generated {
   static inline gen::Params params{};
-  static constexpr int dof = 6;
+  [[maybe_unused]] static constexpr int dof = 6;
   static rt::DhTable table() { return kinegen::robots::ik_general::spec::table; }
   static void forward(const double* q, double* t) { gen::forward(q, params, t); }
   static void jacobian(const double* q, double* j) { gen::jacobian(q, params, j); }
