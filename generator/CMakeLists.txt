@@ -46,6 +46,7 @@ add_library(kinegen_core STATIC
   analysis/block_decoupling.cpp
   ik/ik_method.cpp
   ik/free_joint.cpp
+  ik/general_6r.cpp
   report/report.cpp
   report/solution_text.cpp
   report/text_layout.cpp
