@@ -246,9 +246,12 @@ inline int trig2_roots(const Trig2<S>& F, Angle<S>* t) {
       if (abs(den) == S(0)) den = C(eps<S>(), S(0));
       const C step = P(z[k]) / den;
       z[k] -= step;
-      change = abs(step) > change ? abs(step) : change;
+      // Relative to the root's size: a root far off the circle (|z| >> 1) never moves by less
+      // than an absolute few eps, so an absolute stop ran to the cap on a quarter of the calls.
+      const S zk = abs(z[k]), rel = abs(step) / (zk > S(1) ? zk : S(1));
+      change = rel > change ? rel : change;
     }
-    if (change <= S(4) * eps<S>()) break;
+    if (change <= S(64) * eps<S>()) break;
   }
   int n = 0;
   for (const C& zk : z) {
