@@ -3,8 +3,11 @@
 // a twist that breaks the parallel axes), which must get no closed form and say why.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "ik/ik_method.hpp"
 #include "spec/dh_model.hpp"
@@ -305,6 +308,62 @@ TEST(IkFamily, PlanarArms) {
       family_of_text(with(planar("0", "revolute", "0.2", "[vx, vy, wz]"), "a: L2", "a: 0"));
   EXPECT_EQ(coincide.family, F::None);
   EXPECT_NE(coincide.reason.find("coincide"), std::string::npos) << coincide.reason;
+}
+
+// Four joints on vx vy vz wz: with a revolute axis off base z there is no closed form, and the
+// reason's rate of a tool column's heading is checked against a central difference of that
+// heading under random rotations.
+TEST(IkFamily, FourJointYawRows) {
+  using F = IkMethod::Family;
+  const char* palletizer = R"(name: pal
+convention: standard
+parameters: {d1: 0.4, a2: 0.5, a3: 0.45, a4: 0.1}
+joints:
+  - {type: revolute, a: 0, alpha: 90deg, d: d1}
+  - {type: revolute, a: a2, alpha: 0, d: 0}
+  - {type: revolute, a: a3, alpha: 0, d: 0}
+  - {type: revolute, a: a4, alpha: AL4, d: 0}
+task_rows: [vx, vy, vz, wz]
+)";
+  for (const char* al4 : {"0", "-90deg"}) {
+    const IkMethod off = family_of_text(with(palletizer, "AL4", al4));
+    EXPECT_EQ(off.family, F::None) << al4;
+    EXPECT_NE(off.reason.find("four joints on vx vy vz wz"), std::string::npos) << off.reason;
+    EXPECT_NE(off.reason.find("the axis of joint 2 is not"), std::string::npos) << off.reason;
+  }
+  // The same arm with the angular row wx names base x, whose axis 1 is not parallel to.
+  const IkMethod wx = family_of_text(with(with(palletizer, "AL4", "0"), "wz]", "wx]"));
+  EXPECT_NE(wx.reason.find("the axis of joint 1 is not"), std::string::npos) << wx.reason;
+  // robots/scara.yaml (every revolute axis along z) keeps the planar family: RobotsDirectory.
+
+  std::mt19937 rng(1414);
+  std::uniform_real_distribution<double> u(-1, 1);
+  using V = std::array<double, 3>;
+  auto rotate = [](const V& w, double t, const V& c) {  // Rodrigues: exp(t [w]x) c
+    const double n = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), a = n * t;
+    const V k{w[0] / n, w[1] / n, w[2] / n};
+    const V kc{k[1] * c[2] - k[2] * c[1], k[2] * c[0] - k[0] * c[2], k[0] * c[1] - k[1] * c[0]};
+    const double kd = k[0] * c[0] + k[1] * c[1] + k[2] * c[2];
+    V r;
+    for (int i = 0; i < 3; ++i)
+      r[i] = c[i] * std::cos(a) + kc[i] * std::sin(a) + k[i] * kd * (1 - std::cos(a));
+    return r;
+  };
+  double worst = 0;
+  for (int sample = 0; sample < 300; ++sample) {
+    const int ax = sample % 3, i = (ax + 1) % 3, j = (ax + 2) % 3;
+    const V w{u(rng), u(rng), u(rng)}, c{u(rng), u(rng), u(rng)};
+    if (c[i] * c[i] + c[j] * c[j] < 0.05) continue;
+    auto heading = [&](const V& v) { return std::atan2(v[j], v[i]); };
+    const double h = 1e-5;
+    double diff = heading(rotate(w, h, c)) - heading(rotate(w, -h, c));
+    diff = std::remainder(diff, 2 * M_PI) / (2 * h);
+    const double wc = w[0] * c[0] + w[1] * c[1] + w[2] * c[2];
+    const double cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    const double formula = w[ax] - c[ax] * (wc - w[ax] * c[ax]) / (cc - c[ax] * c[ax]);
+    worst = std::max(worst, std::fabs(diff - formula));
+  }
+  EXPECT_LT(worst, 1e-6);
 }
 
 // What `kinegen analyze` states: the JSON key inverse_kinematics and the text section.

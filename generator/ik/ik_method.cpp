@@ -76,6 +76,40 @@ IkGeometry zero_configuration(const Ring& ring, const Chain& chain) {
 
 namespace {
 
+// Four joints on vx vy vz and one angular row w_k: with every revolute axis parallel to base k
+// the turn about k is the sum of the revolute angles, read exactly from a level tool column, and
+// w_k is its rate. A revolute axis off k at q = 0 tilts the tool's columns, and the heading of a
+// column c then turns at w_k - c_k (w . c - w_k c_k) / |c - c_k e_k|^2, which is w_k only while
+// c is level or w is perpendicular to its level part; no closed form on those rows is derived for
+// such arms. (A column kept level by horizontal axes, as on a palletizer's, does turn at w_k, but
+// then joints 2-4 move the point in one vertical plane and the four rows are singular everywhere.)
+// Empty where that is not the case.
+std::string tilted_yaw_reason(const Ring& ring, const Chain& chain, const ArmModel& model) {
+  std::vector<int> task = model.task_rows;
+  std::sort(task.begin(), task.end());
+  if (model.dof() != 4 || task.size() != 4 || task[0] != 0 || task[1] != 1 || task[2] != 2 ||
+      task[3] < 3)
+    return {};
+  const int k = task[3] - 3;
+  const IkGeometry geo = zero_configuration(ring, chain);
+  const Geo g(ring);
+  Vec e{ex(0), ex(0), ex(0)};
+  e[k] = 1;
+  for (int j = 0; j < 4; ++j) {
+    if (chain.prismatic(j) || g.parallel(geo.axis[j], e)) continue;
+    const char* axis = k == 0 ? "x" : (k == 1 ? "y" : "z");
+    return std::string("four joints on vx vy vz w") + axis +
+           ": a closed form is derived where every revolute axis is parallel to base " + axis +
+           " (the turn about it is then the sum of the revolute angles and w" + axis +
+           " its rate); the axis of joint " + std::to_string(j + 1) +
+           " is not, so the tool's columns tilt and the heading of a column c turns at w" + axis +
+           " - c_" + axis + " (w . c - w" + axis + " c_" + axis + ") / (|c|^2 - c_" + axis +
+           "^2), which is w" + axis + " only while c_" + axis +
+           " = 0 or w is perpendicular to its level part; no closed form on these rows";
+  }
+  return {};
+}
+
 // Three revolute axes parallel to one base axis k and at most one prismatic joint along it, on
 // the task rows that motion controls: v_i, v_j (i, j != k), w_k, and v_k with the prismatic joint.
 IkMethod derive_planar(const Ring& ring, const Chain& chain, const ArmModel& model) {
@@ -89,6 +123,10 @@ IkMethod derive_planar(const Ring& ring, const Chain& chain, const ArmModel& mod
       "rows of that motion" +
       counts;
   if (static_cast<int>(model.task_rows.size()) != n || n < 3 || n > 4) return m;
+  if (const std::string tilted = tilted_yaw_reason(ring, chain, model); !tilted.empty()) {
+    m.reason = tilted;
+    return m;
+  }
   int revolute = 0;
   for (int j = 0; j < n; ++j) {
     if (!chain.prismatic(j)) {
