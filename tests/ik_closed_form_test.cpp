@@ -28,6 +28,8 @@
 #include <kinegen/robots/ik_parallel_spec.hpp>
 #include <kinegen/robots/ik_pieper.hpp>
 #include <kinegen/robots/ik_pieper_spec.hpp>
+#include <kinegen/robots/ik_skew_scara.hpp>
+#include <kinegen/robots/ik_skew_scara_spec.hpp>
 #include <kinegen/robots/ik_wrist_first.hpp>
 #include <kinegen/robots/ik_wrist_first_spec.hpp>
 #include <kinegen/robots/planar3r.hpp>
@@ -687,6 +689,8 @@ namespace {
   };
 KINEGEN_IK_PLANAR(PlanarScara, scara, 2, false, -1)
 KINEGEN_IK_PLANAR(Planar3R, planar3r, -1, false, -1)
+// A SCARA whose prismatic joint slides at 30 degrees to the vertical axes (issue 14).
+KINEGEN_IK_PLANAR(SkewScara, ik_skew_scara, 2, false, -1)
 // Five-joint arms on vx vy vz wx wy. ik_five_wrist (tool point off the wrist): inverse() solves
 // the whole pose (the arm reaches a five-dimensional set of poses), DLS solutions on the task
 // rows counted only where they reproduce the whole pose. ik_five_parallel and ik_five_wrist_rows:
@@ -963,6 +967,57 @@ TEST(IkClosedForm, FiveJointFloat) {
   five_float<FiveWrist>("ik_five_wrist");
   five_float<FiveParallel>("ik_five_parallel");
   five_float<FiveWristRows>("ik_five_wrist_rows");
+}
+// The SCARA with the slanted prismatic joint: the IKFast-style figures on its own and 30 random
+// arms, inverse<float>, and its singular poses (the elbow stretched or folded in the plane,
+// where the two branches meet in one solution): found by bisection on the task Jacobian's
+// determinant along joint 2, every solution right to 1e-10 and the pose's own q among them.
+TEST(IkClosedForm, SkewScara) {
+  run_planar<SkewScara>("ik_skew_scara");
+  five_float<SkewScara>("ik_skew_scara");
+  const SkewScara::Robot r;
+  std::mt19937_64 rng(1414);
+  auto det = [&](double* q, double q2) {
+    q[1] = q2;
+    double J[6 * 4];
+    r.jacobian(q, J);
+    const std::vector<int> rows = SkewScara::Robot::task_rows();
+    Eigen::Matrix4d m;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) m(i, j) = J[6 * j + rows[static_cast<size_t>(i)]];
+    return m.determinant();
+  };
+  int checked = 0;
+  for (int pose = 0; pose < 30; ++pose) {
+    double q[4];
+    random_q<SkewScara>(rng, q);
+    const int grid = 64;
+    for (int g = 0; g < grid; ++g) {
+      double lo = -kPi + 2 * kPi * g / grid, hi = lo + 2 * kPi / grid;
+      const double dlo = det(q, lo);
+      if (!(dlo * det(q, hi) < 0)) continue;
+      for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+        const double mid = (lo + hi) / 2;
+        (det(q, mid) * dlo > 0 ? lo : hi) = mid;
+      }
+      q[1] = (lo + hi) / 2;
+      double T[16], F[16], sols[4 * SkewScara::max_solutions];
+      r.forward(q, T);
+      const int n = SkewScara::inverse(T, r.p, sols);
+      EXPECT_GE(n, 1) << "pose " << pose;
+      for (int k = 0; k < n; ++k) {
+        r.forward(sols + 4 * k, F);
+        EXPECT_LE(pose_error(F, T), 1e-10) << "pose " << pose;
+      }
+      // At the tangency the angle is fixed only to the square root of the rounding (1e4 eps
+      // slack in trig(): about 2e-6 rad), the pose to second order.
+      EXPECT_TRUE(planar_contains<SkewScara>(sols, n, q, 1e-5)) << "pose " << pose;
+      EXPECT_LT(task_sigma_min<SkewScara>(r, q), 1e-6);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 40);
+  std::printf("ik_skew_scara: %d singular poses (elbow stretched or folded)\n", checked);
 }
 TEST(IkClosedForm, FiveJointWrist) { run_planar<FiveWrist>("ik_five_wrist", 1); }
 TEST(IkClosedForm, FiveJointWristRandom) { run_planar<FiveWrist>("ik_five_wrist", 2); }

@@ -335,6 +335,23 @@ task_rows: [vx, vy, vz, wz]
   const IkMethod wx = family_of_text(with(with(palletizer, "AL4", "0"), "wz]", "wx]"));
   EXPECT_NE(wx.reason.find("the axis of joint 1 is not"), std::string::npos) << wx.reason;
   // robots/scara.yaml (every revolute axis along z) keeps the planar family: RobotsDirectory.
+  // The prismatic joint at 30 degrees to z: the planar family still; level, none.
+  const IkMethod skew = family_of_file(KINEGEN_SOURCE_DIR "/tests/robots/ik_skew_scara.yaml");
+  EXPECT_EQ(skew.family, F::Planar) << skew.reason;
+  EXPECT_TRUE(skew.prismatic_inclined);
+  EXPECT_EQ(skew.prismatic_joint, 2);
+  EXPECT_EQ(family_of_text(R"(name: lvl
+convention: standard
+parameters: {L1: 0.35, L2: 0.3}
+joints:
+  - {type: revolute, a: L1, alpha: 0, d: 0.2}
+  - {type: revolute, a: L2, alpha: 90deg, d: 0}
+  - {type: prismatic, a: 0, alpha: -90deg, d: 0, theta: 0}
+  - {type: revolute, a: 0, alpha: 0, d: 0.1}
+task_rows: [vx, vy, vz, wz]
+)")
+                .family,
+            F::None);
 
   std::mt19937 rng(1414);
   std::uniform_real_distribution<double> u(-1, 1);

@@ -27,7 +27,7 @@ add_dependencies(ik_factor_names_test kinegen)
 # Closed-form inverse(): the robots/ arms that get one, and two test arms generated at build time
 # whose lengths (and twists) are parameters, so that the test draws random arms of each family.
 foreach(arm ik_pieper ik_parallel ik_wrist_first ik_parallel_35 ik_parallel_13 ik_parallel_46
-        ik_cylindrical ik_gantry ik_five_wrist ik_five_parallel ik_five_wrist_rows)
+        ik_cylindrical ik_gantry ik_five_wrist ik_five_parallel ik_five_wrist_rows ik_skew_scara)
   kinegen_generate(${arm}_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/${arm}.yaml
                    OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/${arm})
 endforeach()
@@ -36,7 +36,7 @@ target_link_libraries(ik_closed_form_test PRIVATE ik_pieper_kin ik_parallel_kin 
                                                   ik_parallel_35_kin ik_parallel_13_kin
                                                   ik_parallel_46_kin ik_cylindrical_kin ik_gantry_kin
                                                   ik_five_wrist_kin ik_five_parallel_kin
-                                                  ik_five_wrist_rows_kin)
+                                                  ik_five_wrist_rows_kin ik_skew_scara_kin)
 # The missing-solution count with issue 14's 500 DLS starts per pose only without sanitizers
 # (about 3 s per robot in Release; ten times that under ASan).
 if(NOT KINEGEN_SANITIZE)
@@ -58,5 +58,6 @@ if(KINEGEN_CLANGXX)
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_five_wrist
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_five_parallel
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_five_wrist_rows
+            -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_skew_scara
             -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_closed_form_test.cpp)
 endif()

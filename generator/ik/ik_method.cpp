@@ -147,8 +147,14 @@ IkMethod derive_planar(const Ring& ring, const Chain& chain, const ArmModel& mod
     if (g.parallel(h[0], e)) k = c;
   }
   if (k < 0) return m;
+  // The prismatic joint may slide at an angle to k: the turns keep its rise along k, which the
+  // height then fixes (level, it would leave v_k to no joint).
   for (int j = 1; j < n; ++j)
-    if (!g.parallel(h[j], h[0])) return m;
+    if (j != m.prismatic_joint && !g.parallel(h[j], h[0])) return m;
+  if (m.prismatic_joint >= 0) {
+    if (g.zero(h[m.prismatic_joint][k])) return m;
+    m.prismatic_inclined = !g.parallel(h[m.prismatic_joint], h[0]);
+  }
   std::vector<int> rows{(k + 1) % 3, (k + 2) % 3, 3 + k};
   if (m.prismatic_joint >= 0) rows.push_back(k);
   std::vector<int> task = model.task_rows;
@@ -173,11 +179,16 @@ IkMethod derive_planar(const Ring& ring, const Chain& chain, const ArmModel& mod
   m.max_solutions = 2;
   const char* axis = k == 0 ? "x" : (k == 1 ? "y" : "z");
   m.method = std::string("planar arm (three revolute axes parallel to ") + axis +
-             (m.prismatic_joint >= 0 ? ", a prismatic joint along it" : "") +
+             (m.prismatic_inclined     ? ", a prismatic joint at an angle to it"
+              : m.prismatic_joint >= 0 ? ", a prismatic joint along it"
+                                       : "") +
              "): the angle about " + axis +
              " fixes the sum of the joint angles, the point where "
              "the last revolute axis meets the plane a planar 2R (subproblem 3, then 1)" +
-             (m.prismatic_joint >= 0 ? "; the prismatic joint from the height" : "");
+             (m.prismatic_inclined     ? "; the prismatic joint from the height first, its slide "
+                                         "moving the later axes"
+              : m.prismatic_joint >= 0 ? "; the prismatic joint from the height"
+                                       : "");
   return m;
 }
 

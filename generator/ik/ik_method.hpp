@@ -55,6 +55,9 @@ struct IkMethod {
   // velocities and the rotation about that axis (and the velocity along it with the prismatic
   // joint). The angle is read from T's column `angle_column` (a tool axis normal to plane_axis).
   int plane_axis = -1, prismatic_joint = -1, angle_column = -1;
+  // The prismatic joint slides at an angle to plane_axis (not along it): its travel from the
+  // height, its slide then moving the later axes in the plane.
+  bool prismatic_inclined = false;
   IkGeometry geometry;
 };
 

@@ -185,9 +185,12 @@ std::string inverse(const Analysis& a, const api::Function& f) {
     s += "// Every joint solution q of forward(q, p) = T on the task rows, in closed form.\n" +
          comment_lines("Method: " + m.method + ".") +
          comment_lines(
-             "The arm moves in planes normal to " + axis + ": inverse() reads the position " + pos +
-             " and the angle about " + axis + " of the tool's column " + std::to_string(c) + " (" +
-             entry(4 * c + std::min(i, j)) + ", " + entry(4 * c + std::max(i, j)) +
+             (m.prismatic_inclined ? "The revolute joints turn about " + axis +
+                                         ", the prismatic joint slides at an angle to it"
+                                   : "The arm moves in planes normal to " + axis) +
+             ": inverse() reads the position " + pos + " and the angle about " + axis +
+             " of the tool's column " + std::to_string(c) + " (" + entry(4 * c + std::min(i, j)) +
+             ", " + entry(4 * c + std::max(i, j)) +
              "); the other entries of T are fixed by the arm and not read. q: room for "
              "max_ik_solutions * dof values; solution i is written at q + i * dof, each angle in "
              "[-pi, pi]. Returns the number of solutions: 0 where T is out of reach (never NaN). "

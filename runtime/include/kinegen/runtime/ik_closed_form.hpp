@@ -929,11 +929,13 @@ struct ReversedCollector {
 };
 
 // A planar arm: revolute joints r0 < r1 < r2 about axes parallel to h (each h or -h), at most one
-// prismatic joint along h. T controls the position and the angle phi about h of T's column
-// `column` against the home pose's (the other entries of T are fixed by the arm and not read).
-// The joints compose to Rot(h, phi), so the point o_r0 + R1 (o_r1 - o_r0) + R1 R2 (o_r2 - o_r1)
-// is known in the plane: a planar 2R (subproblem 3, then 1); the sum gives the third angle and
-// the height along h the prismatic joint.
+// prismatic joint, along h or at an angle to it. T controls the position and the angle phi about
+// h of T's column `column` against the home pose's (the other entries of T are fixed by the arm and
+// not read). The turns about h keep heights along h, so the height gives the prismatic joint's
+// travel d first; its slide, a translation by d h_p, then moves every later axis and the tool by
+// d h_p at home. With that geometry the joints compose to Rot(h, phi), so the point
+// o_r0 + R1 (o_r1 - o_r0) + R1 R2 (o_r2 - o_r1) is known in the plane: a planar 2R (subproblem 3,
+// then 1); the sum gives the third angle.
 template <class S, class FkTrig>
 inline int solve_planar(const double (*hd)[3], const double (*od)[3], const double* Md, const S* T,
                         FkTrig& fk_trig, int dof, int prismatic, int column, int capacity, S* q) {
@@ -948,7 +950,14 @@ inline int solve_planar(const double (*hd)[3], const double (*od)[3], const doub
   for (int j = 0; j < dof; ++j)
     if (j != prismatic) r[k++] = j;
   const V3<S> hh = h[r[0]];
-  const V3<S> pM{S(Md[12]), S(Md[13]), S(Md[14])}, pT{T[12], T[13], T[14]};
+  V3<S> pM{S(Md[12]), S(Md[13]), S(Md[14])};
+  const V3<S> pT{T[12], T[13], T[14]};
+  const S d = prismatic >= 0 ? dot(pT - pM, hh) / dot(h[prismatic], hh) : S(0);
+  if (prismatic >= 0) {
+    const V3<S> slide = h[prismatic] * d;
+    for (int j = prismatic + 1; j < dof; ++j) o[j] = o[j] + slide;
+    pM = pM + slide;
+  }
   const V3<S> mc{S(Md[4 * column]), S(Md[4 * column + 1]), S(Md[4 * column + 2])};
   const V3<S> tc{T[4 * column], T[4 * column + 1], T[4 * column + 2]};
   const Angle<S> phi = sp1(hh, perp(hh, mc), perp(hh, tc));
@@ -959,8 +968,6 @@ inline int solve_planar(const double (*hd)[3], const double (*od)[3], const doub
   const int n2 = trig(S(2) * dot(a12, a23), S(2) * dot(a12, cross(h1, a23)),
                       dot(a12, a12) + dot(a23, a23) - dot(w, w), t2);
   const bool f0 = dot(h[r[0]], hh) < S(0), f1 = dot(h1, hh) < S(0), f2 = dot(h[r[2]], hh) < S(0);
-  const S d =
-      prismatic >= 0 ? (dot(h[prismatic], hh) < S(0) ? S(-1) : S(1)) * dot(pT - pM, hh) : S(0);
   int n = 0;
   for (int e = 0; e < n2; ++e) {
     const Angle<S> q1 = sp1(h[r[0]], a12 + turn(h1, t2[e])(a23), w);
