@@ -399,6 +399,14 @@ TEST(IkFamily, AnalyzeReportsIt) {
   const auto pl = nlohmann::json::parse(planar.out).at("inverse_kinematics");
   EXPECT_EQ(pl.at("family"), "planar");
   EXPECT_EQ(pl.at("max_solutions"), 2);
+  const CliResult skew =
+      run_kinegen("analyze tests/robots/ik_skew_scara.yaml --format json --quiet");
+  ASSERT_EQ(skew.status, 0) << skew.err;
+  const auto sk = nlohmann::json::parse(skew.out).at("inverse_kinematics");
+  EXPECT_EQ(sk.at("family"), "planar");
+  EXPECT_EQ(sk.at("max_solutions"), 2);
+  EXPECT_NE(sk.at("method").get<std::string>().find("a prismatic joint at an angle to it"),
+            std::string::npos);
   const CliResult iiwa = run_kinegen("analyze robots/iiwa7.yaml --format json --quiet");
   ASSERT_EQ(iiwa.status, 0) << iiwa.err;
   const auto none = nlohmann::json::parse(iiwa.out).at("inverse_kinematics");
