@@ -251,7 +251,16 @@ inline int trig2_roots(const Trig2<S>& F, Angle<S>* t) {
       const S zk = abs(z[k]), rel = abs(step) / (zk > S(1) ? zk : S(1));
       change = rel > change ? rel : change;
     }
-    if (change <= S(64) * eps<S>()) break;
+    // Or when every |P(z)| is at the rounding level of its evaluation (sum |a_i| |z|^i): near
+    // close roots the steps stall above 64 eps in rounding noise and ran to the cap.
+    bool settled = true;
+    for (int k = 0; k < 4 && settled; ++k) {
+      const S r = abs(z[k]);
+      S b = abs(a[4]);
+      for (int i = 3; i >= 0; --i) b = b * r + abs(a[i]);
+      settled = abs(P(z[k])) <= S(16) * eps<S>() * b;
+    }
+    if (change <= S(64) * eps<S>() || settled) break;
   }
   int n = 0;
   for (const C& zk : z) {
