@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -119,11 +120,16 @@ IkMethod derive_free_joint_ik(const ArmModel& model) {
   const int middle = (n - 1) / 2;
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return std::abs(a - middle) < std::abs(b - middle); });
+  // A closed form first; the general 6R elimination (16 solutions, slower) only where no joint
+  // leaves one.
   std::string tried;
+  std::optional<IkMethod> general;
   for (int j : order) {
     IkMethod m = with_free(model, j);
     const std::string name = model.joints[j].name;
-    if (m.family != IkMethod::Family::None) {
+    if (m.family == IkMethod::Family::General6R) {
+      if (!general) general = std::move(m);
+    } else if (m.family != IkMethod::Family::None) {
       m.free_choice =
           "the first joint, by distance from the middle joint (ties: the lower), "
           "whose fixing leaves a closed-form six-joint arm of rank 6" +
@@ -132,11 +138,18 @@ IkMethod derive_free_joint_ik(const ArmModel& model) {
     }
     tried += (tried.empty() ? "" : ", ") + name;
   }
+  if (general) {
+    general->free_choice =
+        "no joint leaves a closed-form six-joint arm when fixed; the first joint, by distance "
+        "from the middle joint (ties: the lower), whose fixing leaves a general six-joint arm of "
+        "rank 6";
+    return std::move(*general);
+  }
   IkMethod m;
   m.reason =
       "seven joints: no joint (of " + joint_list(model) +
-      ") leaves, when fixed, a six-joint arm with a closed form (a spherical wrist or three "
-      "parallel axes, at the start or at the end); the general 6R path for the rest is issue 15";
+      ") leaves, when fixed, a six-joint arm of rank 6 with an analytic inverse (a closed form, "
+      "or the general 6R elimination for six revolute joints)";
   return m;
 }
 
