@@ -122,7 +122,9 @@ if(EXISTS ${KINEGEN_CONTRACT_CHECK})
     COMMAND ${CMAKE_COMMAND} -DWRITER=$<TARGET_FILE:write_random_arms> -DKINEGEN=$<TARGET_FILE:kinegen>
             -DCHECK=${KINEGEN_CONTRACT_CHECK} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/random_arms
             -DSEEDS=1,2,3,7,12,16,20,23,25,26,29
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/contract_check_random_arms.cmake)
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/contract_check_random_arms.cmake
+    # The checker compiles headers with -Iruntime/include (inverse() includes the runtime).
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
 # The sanitizer build proves its sanitizers are live: each canary must be reported.

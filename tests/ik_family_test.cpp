@@ -76,7 +76,7 @@ TEST(IkFamily, FreeJoint) {
     EXPECT_EQ(f.family == IkMethod::Family::None, j == 3) << j << ": " << f.reason;
   }
   // An offset that breaks the wrist's common point (a6 != 0) and one that breaks the shoulder's
-  // (a1 != 0): no joint leaves a closed form.
+  // (a1 != 0): no joint leaves a closed form, so the general 6R elimination takes the rest.
   const std::string broken = R"(name: broken
 convention: standard
 joints:
@@ -89,8 +89,9 @@ joints:
   - {type: revolute, a: 0, alpha: 0, d: 0.126}
 )";
   const IkMethod b = family_of_text(broken);
-  EXPECT_EQ(b.family, IkMethod::Family::None);
-  EXPECT_NE(b.reason.find("no joint"), std::string::npos) << b.reason;
+  EXPECT_EQ(b.family, IkMethod::Family::General6R) << b.reason;
+  EXPECT_NE(b.free_choice.find("no joint leaves a closed-form"), std::string::npos)
+      << b.free_choice;
 }
 
 TEST(IkFamily, TestArms) {
