@@ -452,6 +452,27 @@ inline S wrap(S a) {
   return a > pi ? a - two_pi : (a < -pi ? a + two_pi : a);
 }
 
+// Appends solution x (dof values) to the n at q, unless one of them is the same (angles modulo
+// 2 pi, lengths as they are, both to 10 sqrt(eps): a boundary where two branches meet gives one
+// solution) or the room is full.
+template <class S, class IsLength>
+inline void append_new_solution(S* q, int& n, int capacity, const S* x, int dof,
+                                IsLength is_length) {
+  using std::fabs;
+  using std::sqrt;
+  const S same = S(10) * sqrt(eps<S>());
+  for (int i = 0; i < n; ++i) {
+    int k = 0;
+    while (k < dof &&
+           fabs(is_length(k) ? q[dof * i + k] - x[k] : wrap(q[dof * i + k] - x[k])) <= same)
+      ++k;
+    if (k == dof) return;
+  }
+  if (n >= capacity) return;
+  for (int k = 0; k < dof; ++k) q[dof * n + k] = x[k];
+  ++n;
+}
+
 // Collects candidate solutions: each checked against the target by the arm's forward() fed with
 // the cosines and sines the solver computed (fk_trig: forward()'s products without its sin and
 // cos), polished once by forward() and jacobian() where that residual is above round-off, kept
@@ -486,16 +507,7 @@ struct Collector {
       if (!(err <= S(1e5) * eps<S>())) return;
       for (int k = 0; k < 6; ++k) x[k] = length(k) ? x[k] : wrap(x[k]);
     }
-    const S same = S(10) * sqrt(eps<S>());
-    for (int i = 0; i < n; ++i) {
-      int k = 0;
-      while (k < 6 && fabs(length(k) ? q[6 * i + k] - x[k] : wrap(q[6 * i + k] - x[k])) <= same)
-        ++k;
-      if (k == 6) return;
-    }
-    if (n >= capacity) return;
-    for (int k = 0; k < 6; ++k) q[6 * n + k] = x[k];
-    ++n;
+    append_new_solution(q, n, capacity, x, 6, [&](int k) { return length(k); });
   }
 };
 // Joints 4-6 (indices 3-5) for a given first three: R(h3,q3) R(h4,q4) R(h5,q5) = W, W known
@@ -880,16 +892,8 @@ struct FiveCollector {
       if (!(err < before)) break;
     }
     if (!(err <= S(1e5) * eps<S>())) return;
-    const S same = S(10) * sqrt(eps<S>());
     for (int k = 0; k < 5; ++k) x[k] = wrap(x[k]);
-    for (int i = 0; i < n; ++i) {
-      int k = 0;
-      while (k < 5 && fabs(wrap(q[5 * i + k] - x[k])) <= same) ++k;
-      if (k == 5) return;
-    }
-    if (n >= capacity) return;
-    for (int k = 0; k < 5; ++k) q[5 * n + k] = x[k];
-    ++n;
+    append_new_solution(q, n, capacity, x, 5, [](int) { return false; });
   }
 };
 
@@ -1013,18 +1017,7 @@ inline int solve_planar(const double (*hd)[3], const double (*od)[3], const doub
     const S sine = fabs(dot(hh, cross(fa, ta))) / norms;
     err = sine > err ? sine : err;
     if (!(err <= S(1e5) * eps<S>()) || !(dot(fa, ta) > S(0))) continue;
-    const S same = S(10) * sqrt(eps<S>());
-    bool duplicate = false;
-    for (int i = 0; i < n && !duplicate; ++i) {
-      int j = 0;
-      while (j < dof &&
-             fabs(j == prismatic ? q[dof * i + j] - x[j] : wrap(q[dof * i + j] - x[j])) <= same)
-        ++j;
-      duplicate = j == dof;
-    }
-    if (duplicate || n >= capacity) continue;
-    for (int j = 0; j < dof; ++j) q[dof * n + j] = x[j];
-    ++n;
+    append_new_solution(q, n, capacity, x, dof, [&](int j) { return j == prismatic; });
   }
   return n;
 }

@@ -125,16 +125,8 @@ struct RowsCollector {
       if (!(err < before)) break;
     }
     if (!(err <= S(1e5) * eps<S>())) return;
-    const S same = S(10) * sqrt(eps<S>());
     for (int k = 0; k < 5; ++k) x[k] = wrap(x[k]);
-    for (int i = 0; i < n; ++i) {
-      int k = 0;
-      while (k < 5 && fabs(wrap(q[5 * i + k] - x[k])) <= same) ++k;
-      if (k == 5) return;
-    }
-    if (n >= capacity) return;
-    for (int k = 0; k < 5; ++k) q[5 * n + k] = x[k];
-    ++n;
+    append_new_solution(q, n, capacity, x, 5, [](int) { return false; });
   }
   // Joints 4 and 5 for given joints 1-3 (solve_spherical's wrist step, axes 4 and 5 meeting at
   // the tool point): R(h4, q4) R(h5, q5) w = v, v = (joints 1-3)^T e_k = to_wrist(w), since the
