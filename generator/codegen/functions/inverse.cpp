@@ -141,7 +141,12 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   CodeBuilder b;
   ParamLowering low(m.sub ? *m.sub->ring : *a.ring, b);
   auto vec3 = [&](const std::array<ex, 3>& v) {
-    return "{" + low.text(v[0]) + ", " + low.text(v[1]) + ", " + low.text(v[2]) + "}";
+    // One statement per component: the operands of + are unsequenced, and text() writes
+    // temporaries as it goes, so GCC and clang would number them differently.
+    const std::string x = low.text(v[0]);
+    const std::string y = low.text(v[1]);
+    const std::string z = low.text(v[2]);
+    return "{" + x + ", " + y + ", " + z + "}";
   };
   const int dof = static_cast<int>(m.geometry.axis.size());
   const std::string n = std::to_string(dof);
