@@ -770,7 +770,8 @@ bool read_entry(int k, bool prismatic, int rows = -1) {
 template <class A>
 void planar_ikfast(const typename A::Robot& r, int samples, std::mt19937_64& rng, Tally& t) {
   for (int i = 0; i < samples; ++i) {
-    double q[A::dof], T[16], F[16], sols[A::dof * A::max_solutions], other[A::dof * A::max_solutions];
+    double q[A::dof], T[16], F[16], sols[A::dof * A::max_solutions],
+        other[A::dof * A::max_solutions];
     random_q<A>(rng, q);
     r.forward(q, T);
     if constexpr (A::rows >= 0)
