@@ -45,6 +45,8 @@ add_library(kinegen_core STATIC
   analysis/rank_branches.cpp
   analysis/block_decoupling.cpp
   ik/ik_method.cpp
+  ik/ik_geometry.cpp
+  ik/planar_family.cpp
   ik/free_joint.cpp
   ik/general_6r.cpp
   report/report.cpp
