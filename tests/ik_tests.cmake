@@ -82,7 +82,7 @@ if(KINEGEN_CLANGXX AND NOT KINEGEN_SANITIZE)
 endif()
 
 # The general 6R inverse kinematics (issue 15): the runtime solver on random standard-DH arms, a
-# Jaco-like arm and a pose with 16 real solutions; in Release also the generated inverse() of
+# Jaco-like arm and Manocha and Canny's published example; in Release also the generated inverse() of
 # tests/robots/ik_general (its analysis takes about 25 s and its header is large, so the
 # sanitizer stage, which runs the same solver above, skips it) and the 500-start DLS count.
 kinegen_ik_test(ik_general_6r_test)
@@ -92,4 +92,13 @@ if(NOT KINEGEN_SANITIZE)
   target_link_libraries(ik_general_6r_test PRIVATE ik_general_kin)
   target_compile_definitions(ik_general_6r_test PRIVATE KINEGEN_IK_MISSING_STARTS=500
                                                         KINEGEN_IK_GENERAL_HEADER)
+  # The generated general 6R header (its factor names are string literals beyond the 65,536
+  # characters the standard asks for) and the solver under clang++ with -Wpedantic -Werror.
+  if(KINEGEN_CLANGXX)
+    add_test(NAME ik_general_6r_compiles_with_clang
+      COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
+              -DKINEGEN_IK_GENERAL_HEADER -I${PROJECT_SOURCE_DIR}/runtime/include
+              -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_general -I${CMAKE_CURRENT_LIST_DIR}
+              -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_general_6r_test.cpp)
+  endif()
 endif()

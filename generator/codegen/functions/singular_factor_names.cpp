@@ -24,10 +24,22 @@ std::string literal_switch(const api::Function& f, const std::string& type,
          "[i] : " + none + ";\n}\n";
 }
 
+// The C++ standard asks compilers to support string literals of 65,536 characters at least, and
+// clang -Wpedantic warns beyond that; the factors of a general arm print longer (100 kB), and both
+// compilers take them, so the lookup says so for its own lines only.
+constexpr std::size_t kPortableLiteral = 65536;
+
 std::string string_switch(const api::Function& f, const std::vector<std::string>& v) {
   std::vector<std::string> quoted;
-  for (const auto& s : v) quoted.push_back(CodeBuilder::quote(s));
-  return literal_switch(f, "const char*", "names", quoted, "\"\"");
+  bool long_literal = false;
+  for (const auto& s : v) {
+    quoted.push_back(CodeBuilder::quote(s));
+    long_literal = long_literal || s.size() >= kPortableLiteral;
+  }
+  const std::string body = literal_switch(f, "const char*", "names", quoted, "\"\"");
+  if (!long_literal) return body;
+  return "#pragma GCC diagnostic push\n#pragma GCC diagnostic ignored \"-Woverlength-strings\"\n" +
+         body + "#pragma GCC diagnostic pop\n";
 }
 
 }  // namespace
