@@ -19,6 +19,7 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 #include <kinegen/runtime/ik.hpp>
+#include <kinegen/runtime/ik_free_joint.hpp>
 #include <kinegen/runtime/ik_general_6r.hpp>
 #include <kinegen/runtime/kdl_chain.hpp>
 #include <limits>
@@ -316,6 +317,43 @@ void register_analytic_free(int free, Inverse inverse) {
       ->Unit(benchmark::kMicrosecond);
 }
 
+// The runtime's sweep over the free joint (sweep_free_joint: inverse() at `count` values spanning
+// the free joint's limits, every solution within the limits, nearest to the seed first) for a
+// planner's query: targets as above, the seed the q each came from.
+template <class R, class Inverse>
+void register_sweep_free(int free, int count, int max_solutions, Inverse inverse) {
+  const std::string name(R::name);
+  benchmark::RegisterBenchmark(
+      ("ik/kinegen_sweep_free/" + name + "/" + std::to_string(count)).c_str(),
+      [free, count, max_solutions, inverse](benchmark::State& s) {
+        const rt::JointLimits limits = R::limits();
+        const rt::JointLimits ranges = rt::sampling_ranges(R::table(), limits);
+        std::mt19937_64 rng(20260101);
+        std::vector<Eigen::Matrix4d> targets(256, Eigen::Matrix4d::Identity());
+        std::vector<std::vector<double>> seeds;
+        for (auto& t : targets) {
+          seeds.push_back(rt::random_configuration(R::table(), rng, ranges));
+          R{}.forward(seeds.back().data(), t.data());
+        }
+        std::size_t i = 0;
+        double solutions = 0, calls = 0;
+        for (auto _ : s) {
+          const double* T = targets[i].data();
+          auto at = [&](const double* f, double* q) { return inverse(T, f, q); };
+          const auto swept =
+              rt::sweep_free_joint(at, R::dof, max_solutions, seeds[i].data(), free, count, limits);
+          benchmark::DoNotOptimize(swept.data());
+          solutions += static_cast<double>(swept.size());
+          calls += 1;
+          i = (i + 1) % targets.size();
+        }
+        char label[40];
+        std::snprintf(label, sizeof label, "solutions=%.1f", calls > 0 ? solutions / calls : 0.0);
+        s.SetLabel(label);
+      })
+      ->Unit(benchmark::kMicrosecond);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -368,6 +406,10 @@ int main(int argc, char** argv) {
                                 [](const double* T, const double* f, double* q) {
                                   return iiwa::inverse(T, f, iiwa::Params{}, q);
                                 });
+  register_sweep_free<Iiwa7>(iiwa::ik_free_joints[0], 32, iiwa::max_ik_solutions,
+                             [](const double* T, const double* f, double* q) {
+                               return iiwa::inverse(T, f, iiwa::Params{}, q);
+                             });
   register_analytic<General6r>(&General6r::inverse);
   int bargc = static_cast<int>(rest.size());
   benchmark::Initialize(&bargc, rest.data());

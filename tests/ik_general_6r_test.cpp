@@ -4,8 +4,8 @@
 // equals the pose to 1e-10) and missing solutions against an independent count (the distinct
 // converged solutions of the runtime's DLS solver from many random starts). Random standard-DH
 // arms with twists of 30 and 60 degrees and others and every a and d non-zero, a Jaco-like arm
-// (60 degree wrist twists), a pose with 16 real solutions, roots at joint 3 = pi; with
-// KINEGEN_IK_GENERAL_HEADER (Release builds) also the generated inverse() of
+// (60 degree wrist twists), the published 16-solution example of Manocha and Canny, roots at
+// joint 3 = pi; with KINEGEN_IK_GENERAL_HEADER (Release builds) also the generated inverse() of
 // tests/robots/ik_general with random Params.
 #include <gtest/gtest.h>
 
@@ -262,32 +262,76 @@ TEST(IkGeneral6r, JacoLikeArm) {
   EXPECT_EQ(m.missed, 0);
 }
 
-// A pose with 16 real solutions, the most a 6R arm has: no published arm and pose data were at
-// hand, so this one was found by a search over random arms and configurations (rows {a, alpha,
-// d}); the count is checked independently: DLS from many random starts finds 16 distinct
-// solutions and every one of them is among inverse()'s.
-TEST(IkGeneral6r, SixteenRealSolutions) {
-  const double rows[6][3] = {{0.93444372887702909, -2.7582122826873889, 0.40255192899017089},
-                             {-0.14874185366800186, 1.7575000393310556, 0.4551586232922773},
-                             {0.78657426425242893, 0.7740886537859808, -0.02995117188060048},
-                             {0.053692847256991527, 1.4326339693866716, 0.1128574378429148},
-                             {0.7832953465092769, 1.1491396448382845, 0.1169404605311255},
-                             {-0.37013808960385197, -0.17030533600156719, -0.23774776199911396}};
+// The published example of Manocha and Canny (IEEE Trans. Robotics and Automation 10(5), 1994,
+// section V.F, after problem 6 of Wampler and Morgan 1991, a variant of the arm of Manseur and Doty
+// 1989): the standard-DH arm of their Table I (twists 90 and 1 degrees), the hand pose they print
+// to four digits (projected onto the rotations; the signs are those that all sixteen rows of
+// their Table III reproduce) and the sixteen real solutions of their Table III (degrees, two
+// decimals). inverse() must return sixteen solutions, each within the table's rounding (and the
+// pose's) of one row, and DLS from many random starts must find no other.
+TEST(IkGeneral6r, ManochaCannyPublishedExample) {
+  const double a[6] = {0.3, 1.0, 0.0, 1.5, 0.0, 0.0}, d[6] = {0.0, 0.0, 0.2, 0.0, 0.0, 0.0},
+               alpha_deg[6] = {90, 1, 90, 1, 90, 1};
   DhArm arm;
   for (int j = 0; j < 6; ++j)
-    arm.a[j] = rows[j][0], arm.alpha[j] = rows[j][1], arm.d[j] = rows[j][2];
+    arm.a[j] = a[j], arm.d[j] = d[j], arm.alpha[j] = alpha_deg[j] * kPi / 180;
   Arm::set(arm);
-  const double q[6] = {-0.62884206134017662, -2.8396557709940637, 0.60313979861372247,
-                       -0.70413324618398765, 1.4976796132994632,  -0.94362062212516007};
-  double T[16], sols[6 * 16], F[16];
-  Arm::forward(q, T);
+  const double printed[3][4] = {{-0.7601, -0.6416, 0.1022, -1.1401},
+                                {0.1333, 0.0, 0.9910, 0.0},
+                                {-0.6359, 0.7669, 0.0855, 0.0}};
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = printed[r][c];
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  R = svd.matrixU() * svd.matrixV().transpose();
+  double T[16] = {};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T[4 * c + r] = R(r, c);
+    T[12 + r] = printed[r][3];
+  }
+  T[15] = 1;
+  const double table[16][6] = {{-96.28, -6.27, 179.96, 38.48, 52.55, -39.40},
+                               {-120.78, 172.33, -179.07, 31.33, -146.71, 142.82},
+                               {88.67, -176.72, -176.72, -63.24, 157.19, 140.43},
+                               {113.84, 5.30, -177.74, -55.92, -62.98, -43.37},
+                               {-178.12, 108.19, -147.73, -5.69, -164.67, 179.58},
+                               {168.32, -103.89, 146.60, -17.24, -171.87, 98.16},
+                               {-12.94, -105.09, -114.97, 3.02, 7.41, -79.42},
+                               {2.51, 108.07, 112.04, -10.52, 0.00, -0.10},
+                               {2.51, 108.07, -67.95, -169.47, 179.99, 179.89},
+                               {-12.94, -105.09, 65.02, 176.97, 172.58, 100.57},
+                               {168.32, -103.89, -33.39, -162.75, -8.12, -81.83},
+                               {-178.12, 108.19, 32.26, -174.30, -15.32, -0.41},
+                               {88.67, -176.72, 3.27, -116.75, 22.80, -39.56},
+                               {-96.28, -6.27, -0.03, 141.51, 127.44, 140.59},
+                               {-120.78, 172.33, 0.92, 148.66, -33.28, -37.17},
+                               {113.84, 5.30, 2.25, -124.07, -117.01, 136.62}};
+  double sols[6 * 16], F[16];
   const int n = Arm::inverse(T, sols);
-  EXPECT_EQ(n, 16);
-  EXPECT_TRUE(contains(sols, n, q, 1e-9));
+  ASSERT_EQ(n, 16);
   for (int k = 0; k < n; ++k) {
     Arm::forward(sols + 6 * k, F);
     EXPECT_LE(pose_error(F, T), 1e-10);
   }
+  // Each row matches one returned solution and no two rows the same one.
+  double worst = 0;
+  std::vector<bool> used(16, false);
+  for (const auto& row : table) {
+    int best = -1;
+    double best_d = 1e9;
+    for (int k = 0; k < n; ++k) {
+      double dk = 0;
+      for (int j = 0; j < 6; ++j) dk = std::max(dk, wrapped(sols[6 * k + j] - row[j] * kPi / 180));
+      if (dk < best_d) best_d = dk, best = k;
+    }
+    ASSERT_GE(best, 0);
+    EXPECT_FALSE(used[best]) << "two rows of the table match solution " << best;
+    used[best] = true;
+    worst = std::max(worst, best_d);
+  }
+  std::printf("Manocha-Canny example: %d solutions, worst deviation from Table III %.3f deg\n", n,
+              worst * 180 / kPi);
+  EXPECT_LE(worst * 180 / kPi, 0.05);
   rt::IkOptions o;
   o.max_restarts = 0;
   const rt::IkSolver<Arm> dls(Arm{}, o);
@@ -304,8 +348,8 @@ TEST(IkGeneral6r, SixteenRealSolutions) {
     found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
     EXPECT_TRUE(contains(sols, n, r.q.data(), 1e-6));
   }
-  std::printf("16-solution pose: inverse() returned %d, DLS from %d starts found %d distinct\n", n,
-              starts, static_cast<int>(found.size() / 6));
+  std::printf("Manocha-Canny example: DLS from %d starts found %d distinct solutions\n", starts,
+              static_cast<int>(found.size() / 6));
   if (kStarts >= 500) {
     EXPECT_EQ(static_cast<int>(found.size() / 6), 16);
   }

@@ -1,0 +1,168 @@
+// The general 6R solver's deflation (kinegen/runtime/ik_general_6r.hpp): the eight spurious roots
+// y = +-i removed from the matrix polynomial before the eigenproblem, which then is 16 x 16.
+#pragma once
+
+#include <kinegen/runtime/ik_general_6r_equations.hpp>
+
+namespace kinegen::runtime::ik6r {
+
+// The eight spurious roots y = +-i (det Sigma = (1 + y^2)^4 g(y)) removed before the eigenproblem,
+// as Manocha and Canny do by shifted QR steps, here by rows. At y = i the six rows Sigma6(y) (in
+// {1, c4, s4} x {1, c5, s5}) are 2 e^(-i delta) (Rc + i Rs), of rank at most 4: each vector
+// equation's x and y rows agree there up to the factor i. So two left kernel vectors w make
+// w^T Sigma6(y) divisible by y - i; the real and imaginary parts of the quotient are two real rows
+// of degree 1. A kernel vector that is real (w^T Rc = w^T Rs = 0, as on arms with special twists)
+// makes its row divisible by 1 + y^2, a row of degree 0 that removes two columns instead. With the
+// rows that complete them the six rows lose (1 + y^2)^2, and the 12 x 12 matrix polynomial (each
+// row again times x4) becomes one whose linearization is 16 x 16, not 24 x 24: v = (u, s), m = Z u
+// (Z the kernel of the degree-0 rows), s = y A2 m over the rows of degree 2.
+using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 16>;
+struct Deflation {
+  int n0 = 0;                     // real kernel vectors (rows of degree 0)
+  Eigen::Matrix<double, 6, 6> G;  // rows: n0 real, then Re/Im pairs, then the complement
+  Eigen::Matrix<std::complex<double>, 6, 2> w;  // the complex kernel vectors used (2 - n0)
+  bool ok = false;
+};
+
+inline Deflation deflation(const Solver& sv) {
+  using Cx = std::complex<double>;
+  Deflation d;
+  // Real kernel vectors: the kernel of Rc Rc^T + Rs Rs^T (a rank decision only chooses the
+  // formulation; a wrong one shows as a failed check below or a polished-away error of the order
+  // of the threshold, never as a wrong solution, which the Collector rejects).
+  const Eigen::Matrix<double, 6, 6> Gram = sv.Rc * sv.Rc.transpose() + sv.Rs * sv.Rs.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> ge(Gram);
+  const auto& lam = ge.eigenvalues();  // ascending
+  while (d.n0 < 2 && lam(d.n0) < 1e-14 * lam(5)) ++d.n0;
+  // The complex kernel (exactly two-dimensional by the structure): w^T K = 0, i.e. conj(w) is
+  // orthogonal to K's range, the last two columns of K's pivoted QR.
+  const Eigen::Matrix<Cx, 6, 9> K = sv.Rc.cast<Cx>() + Cx(0, 1) * sv.Rs.cast<Cx>();
+  const Eigen::ColPivHouseholderQR<Eigen::Matrix<Cx, 6, 9>> kq(K);
+  const Eigen::Matrix<Cx, 6, 6> QK = kq.householderQ();
+  Eigen::Matrix<Cx, 6, 2> w = QK.rightCols<2>().conjugate();
+  Eigen::Matrix<double, 6, 6> S;
+  int cols = 0;
+  for (int k = 0; k < d.n0; ++k) S.col(cols++) = ge.eigenvectors().col(k);
+  if (d.n0 == 1) {
+    // The complex kernel vector least along the real one.
+    const Eigen::Matrix<Cx, 6, 1> r = S.col(0).cast<Cx>();
+    int best = 0;
+    double size = -1;
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Matrix<Cx, 6, 1> v = w.col(k) - r * (r.transpose() * w.col(k))(0);
+      if (v.norm() > size) size = v.norm(), best = k, w.col(0) = v / v.norm();
+    }
+    (void)best;
+  }
+  for (int k = 0; k < 2 - d.n0; ++k) {
+    S.col(cols++) = w.col(k).real();
+    S.col(cols++) = w.col(k).imag();
+  }
+  const int used = cols;  // 4 - n0
+  // Q's first columns span the first columns of S4 whatever the padding, so its last 6 - used
+  // complete them.
+  Eigen::Matrix<double, 6, 4> S4 = Eigen::Matrix<double, 6, 4>::Zero();
+  S4.leftCols(used) = S.leftCols(used);
+  const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 4>> sq(S4);
+  const auto dg = sq.matrixQR().diagonal().head(used).cwiseAbs();
+  if (!(dg.minCoeff() > 1e-8 * dg.maxCoeff())) return d;
+  const Eigen::Matrix<double, 6, 6> QS = sq.householderQ();
+  d.G.leftCols(used) = S.leftCols(used);
+  d.G.rightCols(6 - used) = QS.rightCols(6 - used);
+  d.w = w;
+  d.ok = true;
+  return d;
+}
+
+// The reduced problem for the shift delta: u's matrix M (16 x 16, eigenvalues the genuine roots
+// y), Z (m = Z u), and the pivot ratio of the leading matrix (its conditioning).
+struct Reduced {
+  Eigen::Matrix<double, 16, 16> M;
+  MatX Z;
+  int nc = 12;
+  double ratio = 0;
+};
+
+inline Reduced reduce(const Solver& sv, const Deflation& df, double cd, double sd) {
+  using Cx = std::complex<double>;
+  const Eigen::Matrix<double, 6, 9> a = sv.R0 - cd * sv.Rc - sd * sv.Rs,
+                                    b = 2 * (cd * sv.Rs - sd * sv.Rc),
+                                    c = sv.R0 + cd * sv.Rc + sd * sv.Rs;
+  // Six rows (coefficients of y^2, y, 1) and their degrees.
+  Eigen::Matrix<double, 6, 9> ra, rb, rc;
+  int deg[6];
+  int row = 0;
+  for (int k = 0; k < df.n0; ++k, ++row) {
+    // r^T Sigma6 = (1 + y^2) r^T R0: the quotient r^T R0.
+    ra.row(row).setZero(), rb.row(row).setZero();
+    rc.row(row) = df.G.col(row).transpose() * sv.R0;
+    deg[row] = 0;
+  }
+  const Cx I(0, 1);
+  for (int k = 0; k < 2 - df.n0; ++k, row += 2) {
+    // (alpha y^2 + beta y + gamma) / (y - i) = alpha y + (beta + i alpha).
+    const Eigen::Matrix<Cx, 1, 9> alpha = df.w.col(k).transpose() * a.cast<Cx>();
+    const Eigen::Matrix<Cx, 1, 9> q0 = df.w.col(k).transpose() * b.cast<Cx>() + I * alpha;
+    ra.row(row).setZero(), ra.row(row + 1).setZero();
+    rb.row(row) = alpha.real(), rb.row(row + 1) = alpha.imag();
+    rc.row(row) = q0.real(), rc.row(row + 1) = q0.imag();
+    deg[row] = deg[row + 1] = 1;
+  }
+  for (; row < 6; ++row) {
+    ra.row(row) = df.G.col(row).transpose() * a;
+    rb.row(row) = df.G.col(row).transpose() * b;
+    rc.row(row) = df.G.col(row).transpose() * c;
+    deg[row] = 2;
+  }
+  Mat12 A12, B12, C12;
+  Solver::expand(ra, A12);
+  Solver::expand(rb, B12);
+  Solver::expand(rc, C12);
+  Reduced out;
+  // Z: the kernel of the degree-0 rows (expand puts row r at r and r + 6).
+  const int n0r = 2 * df.n0;
+  out.nc = 12 - n0r;
+  if (n0r > 0) {
+    Eigen::Matrix<double, 12, 4> C0t = Eigen::Matrix<double, 12, 4>::Zero();  // padded as S4
+    for (int k = 0; k < df.n0; ++k)
+      C0t.col(2 * k) = C12.row(k), C0t.col(2 * k + 1) = C12.row(k + 6);
+    const Eigen::HouseholderQR<Eigen::Matrix<double, 12, 4>> zq(C0t);
+    const Mat12 QZ = zq.householderQ();
+    out.Z = QZ.rightCols(out.nc);
+  } else {
+    out.Z = Mat12::Identity();
+  }
+  const int nc = out.nc;
+  int lin[12], quad[12], nl = 0, nq = 0;
+  for (int r = 0; r < 12; ++r) {
+    const int dr = deg[r % 6];
+    if (dr == 1) lin[nl++] = r;
+    if (dr == 2) quad[nq++] = r;
+  }
+  // y E v + F v = 0, v = (u, s), s = y A_q Z u:
+  //   rows l:  y B_l Z u + C_l Z u = 0
+  //   rows q:  y (s + B_q Z u) + C_q Z u = 0
+  //   s:       y A_q Z u - s = 0
+  // E v' = r is Lead u' = (r_l; r_s) with Lead = (B_l Z; A_q Z), s' = r_q - B_q Z u'.
+  MatX Lead(nc, nc), Fr = MatX::Zero(nc, 16);
+  for (int k = 0; k < nl; ++k) {
+    Lead.row(k) = B12.row(lin[k]) * out.Z;
+    Fr.row(k).head(nc) = C12.row(lin[k]) * out.Z;
+  }
+  for (int k = 0; k < nq; ++k) {
+    Lead.row(nl + k) = A12.row(quad[k]) * out.Z;
+    Fr(nl + k, nc + k) = -1;
+  }
+  const Eigen::PartialPivLU<MatX> lu(Lead);
+  out.ratio = pivot_ratio(lu);
+  const MatX X = lu.solve(Fr);
+  out.M.topRows(nc) = -X;
+  for (int k = 0; k < nq; ++k) {
+    Eigen::Matrix<double, 1, 16> Fq = Eigen::Matrix<double, 1, 16>::Zero();
+    Fq.head(nc) = C12.row(quad[k]) * out.Z;
+    out.M.row(nc + k) = -(Fq - B12.row(quad[k]) * out.Z * X);
+  }
+  return out;
+}
+
+}  // namespace kinegen::runtime::ik6r

@@ -1,0 +1,309 @@
+// The general 6R solver's equations (kinegen/runtime/ik_general_6r.hpp): the arm as a closed loop
+// of links and joint rotations, the 14 equations of Raghavan and Roth in the products of sines and
+// cosines of joints 1, 2 (right) and 3, 4, 5 (left), Q's left null space and the half-angle
+// expansion that makes them a 12 x 12 matrix polynomial in y = tan((q3 - delta) / 2).
+#pragma once
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+#include <kinegen/runtime/ik_closed_form.hpp>
+
+namespace kinegen::runtime::ik6r {
+
+// A rigid motion x -> R x + t.
+struct Rigid {
+  double R[3][3], t[3];
+};
+inline Rigid compose(const Rigid& a, const Rigid& b) {
+  Rigid c;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k)
+      c.R[r][k] = a.R[r][0] * b.R[0][k] + a.R[r][1] * b.R[1][k] + a.R[r][2] * b.R[2][k];
+    c.t[r] = a.R[r][0] * b.t[0] + a.R[r][1] * b.t[1] + a.R[r][2] * b.t[2] + a.t[r];
+  }
+  return c;
+}
+inline Rigid inverse(const Rigid& a) {
+  Rigid c;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) c.R[r][k] = a.R[k][r];
+  for (int r = 0; r < 3; ++r)
+    c.t[r] = -(c.R[r][0] * a.t[0] + c.R[r][1] * a.t[1] + c.R[r][2] * a.t[2]);
+  return c;
+}
+inline Rigid rot_z(double c, double s) { return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}, {0, 0, 0}}; }
+
+// A function of two joint angles a (outer) and b (inner) in the basis {1, ca, sa} x {1, cb, sb}:
+// k[i][j] multiplies basis_i(a) basis_j(b).
+struct Bi {
+  double k[3][3];
+};
+struct BiVec {
+  Bi v[3];
+};
+// Products of two Bi in {1, c, s, cos 2t, sin 2t} per angle (c^2 = (1 + cos 2t) / 2, ...).
+struct Bi2 {
+  double k[5][5];
+};
+
+inline void product_terms(int i, int j, int* idx, double* w, int& n) {
+  // (basis i) * (basis j) of one angle in {1, c, s, cos 2t, sin 2t}.
+  n = 0;
+  if (i == 0 || j == 0) {
+    idx[0] = i + j;
+    w[0] = 1;
+    n = 1;
+  } else if (i == 1 && j == 1) {
+    idx[0] = 0, w[0] = 0.5, idx[1] = 3, w[1] = 0.5, n = 2;
+  } else if (i == 2 && j == 2) {
+    idx[0] = 0, w[0] = 0.5, idx[1] = 3, w[1] = -0.5, n = 2;
+  } else {
+    idx[0] = 4, w[0] = 0.5, n = 1;
+  }
+}
+
+inline void add_product(const Bi& x, const Bi& y, double scale, Bi2& out) {
+  for (int i1 = 0; i1 < 3; ++i1)
+    for (int j1 = 0; j1 < 3; ++j1) {
+      const double xv = x.k[i1][j1] * scale;
+      if (xv == 0) continue;
+      for (int i2 = 0; i2 < 3; ++i2) {
+        int ia[2], na;
+        double wa[2];
+        product_terms(i1, i2, ia, wa, na);
+        for (int j2 = 0; j2 < 3; ++j2) {
+          const double v = xv * y.k[i2][j2];
+          if (v == 0) continue;
+          int ib[2], nb;
+          double wb[2];
+          product_terms(j1, j2, ib, wb, nb);
+          for (int p = 0; p < na; ++p)
+            for (int r = 0; r < nb; ++r) out.k[ia[p]][ib[r]] += v * wa[p] * wb[r];
+        }
+      }
+    }
+}
+
+// The degree-one part (Raghavan and Roth: the degree-two terms cancel in the 14 equations).
+inline Bi linear_part(const Bi2& a) {
+  Bi r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r.k[i][j] = a.k[i][j];
+  return r;
+}
+
+inline Bi2 zero2() {
+  Bi2 z;
+  for (auto& row : z.k)
+    for (double& e : row) e = 0;
+  return z;
+}
+
+inline Bi dot(const BiVec& a, const BiVec& b) {
+  Bi2 s = zero2();
+  for (int c = 0; c < 3; ++c) add_product(a.v[c], b.v[c], 1, s);
+  return linear_part(s);
+}
+inline BiVec cross(const BiVec& a, const BiVec& b) {
+  BiVec r;
+  for (int c = 0; c < 3; ++c) {
+    const int i = (c + 1) % 3, j = (c + 2) % 3;
+    Bi2 s = zero2();
+    add_product(a.v[i], b.v[j], 1, s);
+    add_product(a.v[j], b.v[i], -1, s);
+    r.v[c] = linear_part(s);
+  }
+  return r;
+}
+// (p.p) l - 2 (p.l) p.
+inline BiVec reflection(const Bi& pp, const Bi& pl, const BiVec& p, const BiVec& l) {
+  BiVec r;
+  for (int c = 0; c < 3; ++c) {
+    Bi2 s = zero2();
+    add_product(pp, l.v[c], 1, s);
+    add_product(pl, p.v[c], -2, s);
+    r.v[c] = linear_part(s);
+  }
+  return r;
+}
+
+// K1 Rz(a) K2 Rz(b) v for a point (translations apply) or a direction.
+inline BiVec chain2(const Rigid& K1, const Rigid& K2, const double* v, bool point) {
+  double w[3][3] = {};  // [component][basis of b]
+  // Rz(b) v: x = cb vx - sb vy, y = sb vx + cb vy, z = vz.
+  w[0][1] = v[0], w[0][2] = -v[1];
+  w[1][1] = v[1], w[1][2] = v[0];
+  w[2][0] = v[2];
+  double u[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int j = 0; j < 3; ++j)
+      u[r][j] = K2.R[r][0] * w[0][j] + K2.R[r][1] * w[1][j] + K2.R[r][2] * w[2][j] +
+                (point && j == 0 ? K2.t[r] : 0.0);
+  // Rz(a) u in the basis {1, ca, sa} x {1, cb, sb}.
+  double z[3][3][3] = {};  // [component][basis of a][basis of b]
+  for (int j = 0; j < 3; ++j) {
+    z[0][1][j] = u[0][j], z[0][2][j] = -u[1][j];
+    z[1][1][j] = u[1][j], z[1][2][j] = u[0][j];
+    z[2][0][j] = u[2][j];
+  }
+  BiVec out;
+  for (int r = 0; r < 3; ++r)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        out.v[r].k[i][j] = K1.R[r][0] * z[0][i][j] + K1.R[r][1] * z[1][i][j] +
+                           K1.R[r][2] * z[2][i][j] + (point && i == 0 && j == 0 ? K1.t[r] : 0.0);
+  return out;
+}
+
+// The 14 vector and scalar quantities of p and l.
+struct Fourteen {
+  BiVec p, l, pxl, refl;
+  Bi pp, pl;
+};
+inline Fourteen fourteen(const BiVec& p, const BiVec& l) {
+  Fourteen f{p, l, cross(p, l), {}, dot(p, p), dot(p, l)};
+  f.refl = reflection(f.pp, f.pl, p, l);
+  return f;
+}
+
+// A frame on the line (o, h): origin o, z along h.
+inline Rigid frame_on(const ik_detail::V3<double>& o, const ik_detail::V3<double>& h) {
+  const ik_detail::V3<double> x = ik_detail::normal_to(h), y = ik_detail::cross(h, x);
+  return {{{x.x, y.x, h.x}, {x.y, y.y, h.y}, {x.z, y.z, h.z}}, {o.x, o.y, o.z}};
+}
+
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+using Mat24 = Eigen::Matrix<double, 24, 24>;
+
+// Half-angle map of the basis {1, c, s} to powers 0..2 of x, times (1 + x^2).
+inline constexpr double kHalf[3][3] = {{1, 0, 1}, {1, 0, -1}, {0, 2, 0}};
+
+// The solver's state for one pose: the links, the reduced equations and Q's factorization.
+struct Solver {
+  // The chain as solved, starting at joint `shift` of the arm (a cyclic rotation of the closure):
+  // Rz(t0) L[0] Rz(t1) ... L[4] Rz(t5) = L[5], t_i the angle of joint (shift + i) mod 6.
+  Rigid L[6];
+  int shift = 0;
+  Eigen::Matrix<double, 14, 9> P0, Pc, Ps;
+  Eigen::Matrix<double, 14, 8> Q;
+  Eigen::HouseholderQR<Eigen::Matrix<double, 14, 8>> qr;
+  Eigen::Matrix<double, 6, 9> R0, Rc, Rs;  // the left null space of Q times P0, Pc, Ps
+
+  // The closure Rz(q1) C0 Rz(q2) C1 ... C4 Rz(q6) C5 = I of the arm's links C_j = F_j^-1 F_j+1
+  // and C5 = (F_0^-1 G F_5)^-1 (the pose closes the loop from joint 6 back to joint 1).
+  static void loop_links(const ik_detail::Problem<double>& P, Rigid* C) {
+    Rigid F[6];
+    for (int j = 0; j < 6; ++j) F[j] = frame_on(P.o[j], P.h[j]);
+    for (int j = 0; j < 5; ++j) C[j] = compose(inverse(F[j]), F[j + 1]);
+    Rigid G;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) G.R[r][c] = P.GR[r][c];
+      G.t[r] = P.Gp[r];
+    }
+    C[5] = inverse(compose(compose(inverse(F[0]), G), F[5]));
+  }
+  // How far the two axes a link joins are from meeting or being parallel: |t . (z x z')|, the
+  // common normal's length times the sine of the twist (0 for axes that meet or are parallel,
+  // where the first two joints' equations degenerate).
+  static double generality(const Rigid& C) {
+    return std::fabs(C.t[0] * -C.R[1][2] + C.t[1] * C.R[0][2]);
+  }
+
+  void build(const Rigid* C, int k) {
+    shift = k;
+    for (int i = 0; i < 5; ++i) L[i] = C[(k + i) % 6];
+    L[5] = inverse(C[(k + 5) % 6]);
+    // Left: Rz(q3) [L23 Rz(q4) L34 Rz(q5) (L45 point, L45 direction)] (0-based links).
+    const double o6[3] = {L[4].t[0], L[4].t[1], L[4].t[2]};
+    const double z6[3] = {L[4].R[0][2], L[4].R[1][2], L[4].R[2][2]};
+    const Fourteen left = fourteen(chain2(L[2], L[3], o6, true), chain2(L[2], L[3], z6, false));
+    // Right: L12^-1 Rz(-q2) L01^-1 Rz(-q1) (G' origin, G' z): angles -q2 (outer), -q1 (inner).
+    const double og[3] = {L[5].t[0], L[5].t[1], L[5].t[2]};
+    const double zg[3] = {L[5].R[0][2], L[5].R[1][2], L[5].R[2][2]};
+    const Rigid K1 = inverse(L[1]), K2 = inverse(L[0]);
+    const Fourteen right = fourteen(chain2(K1, K2, og, true), chain2(K1, K2, zg, false));
+    P0.setZero();
+    Pc.setZero();
+    Ps.setZero();
+    int row = 0;
+    auto right_row = [&](const Bi& b) {
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (i || j) Q(row, 3 * i + j - 1) = b.k[i][j];
+      P0(row, 0) -= b.k[0][0];
+    };
+    auto set = [](Eigen::Matrix<double, 14, 9>& M, int r, const Bi& a, double sign) {
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M(r, 3 * i + j) += sign * a.k[i][j];
+    };
+    auto vec = [&](const BiVec& a, const BiVec& b) {
+      // Rz(q3) a = b: x: c3 ax - s3 ay; y: s3 ax + c3 ay; z: az.
+      set(Pc, row, a.v[0], 1), set(Ps, row, a.v[1], -1), right_row(b.v[0]), ++row;
+      set(Pc, row, a.v[1], 1), set(Ps, row, a.v[0], 1), right_row(b.v[1]), ++row;
+      set(P0, row, a.v[2], 1), right_row(b.v[2]), ++row;
+    };
+    vec(left.p, right.p);
+    vec(left.l, right.l);
+    vec(left.pxl, right.pxl);
+    vec(left.refl, right.refl);
+    set(P0, row, left.pp, 1), right_row(right.pp), ++row;
+    set(P0, row, left.pl, 1), right_row(right.pl), ++row;
+    qr.compute(Q);
+    const Eigen::Matrix<double, 14, 14> H = qr.householderQ();
+    const Eigen::Matrix<double, 6, 14> N = H.rightCols<6>().transpose();
+    R0 = N * P0;
+    Rc = N * Pc;
+    Rs = N * Ps;
+  }
+
+  // Sigma's coefficient of y^e (e = 2, 1, 0) for the shift (cd, sd) = (cos, sin) of delta.
+  void sigma(double cd, double sd, Mat12& A, Mat12& B, Mat12& C) const {
+    const Eigen::Matrix<double, 6, 9> a = R0 - cd * Rc - sd * Rs, b = 2 * (cd * Rs - sd * Rc),
+                                      c = R0 + cd * Rc + sd * Rs;
+    expand(a, A);
+    expand(b, B);
+    expand(c, C);
+  }
+  // Six rows in {1, c4, s4} x {1, c5, s5} to twelve in x4^u x5^w (u 0..3, w 0..2; column 3u + w):
+  // each row times (1 + x4^2)(1 + x5^2), and again times x4.
+  static void expand(const Eigen::Matrix<double, 6, 9>& R, Mat12& out) {
+    out.setZero();
+    for (int r = 0; r < 6; ++r)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double v = R(r, 3 * i + j);
+          if (v == 0) continue;
+          for (int u = 0; u < 3; ++u)
+            for (int w = 0; w < 3; ++w) {
+              const double k = v * kHalf[i][u] * kHalf[j][w];
+              out(r, 3 * u + w) += k;
+              out(r + 6, 3 * (u + 1) + w) += k;
+            }
+        }
+  }
+};
+
+// The ratio of the smallest to the largest pivot of A's partial-pivot LU (a cheap condition
+// measure; 0 where A is singular).
+template <class LU>
+inline double pivot_ratio(const LU& lu) {
+  const auto d = lu.matrixLU().diagonal().cwiseAbs();
+  const double mx = d.maxCoeff();
+  return mx > 0 ? d.minCoeff() / mx : 0.0;
+}
+
+// The angle q with tan(q / 2) = a / b (b = 0: q = pi).
+inline double half_angle(double a, double b) {
+  return 2 * std::atan2(b < 0 ? -a : a, std::fabs(b));
+}
+
+// Q's conditioning on this chain: the ratio of the smallest to the largest diagonal entry of
+// its R factor (0 where Q has rank below 8: that chain's elimination loses solutions).
+inline double q_ratio(const Solver& sv) {
+  const auto d = sv.qr.matrixQR().diagonal().cwiseAbs();
+  const double mx = d.maxCoeff();
+  return mx > 0 ? d.minCoeff() / mx : 0.0;
+}
+
+}  // namespace kinegen::runtime::ik6r
