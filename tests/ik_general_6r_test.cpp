@@ -139,13 +139,30 @@ struct MissingTally {
   int poses = 0, dls_distinct = 0, returned = 0, missed = 0, poses_all_found = 0;
 };
 
+// The distinct converged solutions (merged at 1e-6, six values each) of the runtime's DLS solver
+// from `starts` random starts on pose T: the independent count.
+template <class A>
+std::vector<double> dls_solutions(const double* T, int starts, std::mt19937_64& rng) {
+  rt::IkOptions o;
+  o.max_restarts = 0;
+  const rt::IkSolver<A> dls(A{}, o);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  std::vector<double> found;
+  for (int s = 0; s < starts; ++s) {
+    double start[6];
+    for (double& x : start) x = U(rng);
+    const rt::IkResult r = dls.solve(T, start);
+    if (r.status != rt::IkStatus::converged) continue;
+    if (contains(found.data(), static_cast<int>(found.size() / 6), r.q.data(), 1e-6)) continue;
+    found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
+  }
+  return found;
+}
+
 // Per pose the distinct converged solutions of the DLS solver from `starts` random starts (merged
 // at 1e-6); each must be among inverse()'s.
 template <class A>
 void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
-  rt::IkOptions o;
-  o.max_restarts = 0;
-  const rt::IkSolver<A> dls(A{}, o);
   std::uniform_real_distribution<double> U(-kPi, kPi);
   for (int i = 0; i < poses; ++i) {
     double q[6], T[16], J[36], sols[6 * 16];
@@ -154,22 +171,15 @@ void missing(int poses, int starts, std::mt19937_64& rng, MissingTally& m) {
     A::jacobian(q, J);
     if (sigma_min(J) < 1e-4) continue;
     ++m.poses;
-    std::vector<double> found;
     const int n = A::inverse(T, sols);
     m.returned += n;
-    for (int s = 0; s < starts; ++s) {
-      double start[6];
-      for (double& x : start) x = U(rng);
-      const rt::IkResult r = dls.solve(T, start);
-      if (r.status != rt::IkStatus::converged) continue;
-      const int distinct = static_cast<int>(found.size() / 6);
-      if (contains(found.data(), distinct, r.q.data(), 1e-6)) continue;
-      found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
+    const std::vector<double> found = dls_solutions<A>(T, starts, rng);
+    for (std::size_t k = 0; k < found.size(); k += 6) {
       ++m.dls_distinct;
-      if (!contains(sols, n, r.q.data(), 1e-6)) {
+      if (!contains(sols, n, found.data() + k, 1e-6)) {
         ++m.missed;
-        std::printf("DLS solution not returned: %.17g %.17g %.17g %.17g %.17g %.17g\n", r.q[0],
-                    r.q[1], r.q[2], r.q[3], r.q[4], r.q[5]);
+        std::printf("DLS solution not returned: %.17g %.17g %.17g %.17g %.17g %.17g\n", found[k],
+                    found[k + 1], found[k + 2], found[k + 3], found[k + 4], found[k + 5]);
       }
     }
     if (static_cast<int>(found.size() / 6) >= n) ++m.poses_all_found;
@@ -332,22 +342,11 @@ TEST(IkGeneral6r, ManochaCannyPublishedExample) {
   std::printf("Manocha-Canny example: %d solutions, worst deviation from Table III %.3f deg\n", n,
               worst * 180 / kPi);
   EXPECT_LE(worst * 180 / kPi, 0.05);
-  rt::IkOptions o;
-  o.max_restarts = 0;
-  const rt::IkSolver<Arm> dls(Arm{}, o);
   std::mt19937_64 rng(18);
-  std::uniform_real_distribution<double> U(-kPi, kPi);
-  std::vector<double> found;
   const int starts = kStarts >= 500 ? 4000 : 300;
-  for (int s = 0; s < starts; ++s) {
-    double start[6];
-    for (double& x : start) x = U(rng);
-    const rt::IkResult r = dls.solve(T, start);
-    if (r.status != rt::IkStatus::converged) continue;
-    if (contains(found.data(), static_cast<int>(found.size() / 6), r.q.data(), 1e-6)) continue;
-    found.insert(found.end(), r.q.begin(), r.q.begin() + 6);
-    EXPECT_TRUE(contains(sols, n, r.q.data(), 1e-6));
-  }
+  const std::vector<double> found = dls_solutions<Arm>(T, starts, rng);
+  for (std::size_t k = 0; k < found.size(); k += 6)
+    EXPECT_TRUE(contains(sols, n, found.data() + k, 1e-6));
   std::printf("Manocha-Canny example: DLS from %d starts found %d distinct solutions\n", starts,
               static_cast<int>(found.size() / 6));
   if (kStarts >= 500) {

@@ -94,15 +94,14 @@ inline bool solve_deflated(const Solver& sv, Col& col) {
   const Deflation df = deflation(sv);
   if (!df.ok) return false;
   Reduced best;
-  best.ratio = -1;
-  double cd = 1, sd = 0;
-  constexpr int kShifts = 4;
-  for (int k = 0; k < kShifts; ++k) {
-    const double dl = 0.4 + 2 * 3.14159265358979323846 * k / kShifts;
-    Reduced r = reduce(sv, df, std::cos(dl), std::sin(dl));
-    if (r.ratio > best.ratio) best = r, cd = std::cos(dl), sd = std::sin(dl);
-    if (r.ratio > 1e-3) break;
-  }
+  double cd, sd;
+  best_shift(
+      [&](double c, double s, double kept) {
+        Reduced r = reduce(sv, df, c, s);
+        if (r.ratio > kept) best = r;
+        return r.ratio;
+      },
+      cd, sd);
   if (!(best.ratio > 1e-12)) return false;
   Eigen::EigenSolver<Eigen::Matrix<double, 16, 16>> es(best.M, true);
   if (es.info() != Eigen::Success) return false;
@@ -120,24 +119,21 @@ inline bool solve_deflated(const Solver& sv, Col& col) {
 
 template <class Col>
 inline void solve_full(const Solver& sv, Col& col) {
-  // delta: the best conditioned leading matrix of a few shifts.
-  Mat12 A, B, C;
+  // delta: the best conditioned leading matrix of a few shifts (the first shift always sets A, B
+  // and C; zeroed for the compiler, which cannot see that through best_shift).
+  Mat12 A = Mat12::Zero(), B = Mat12::Zero(), C = Mat12::Zero();
   Eigen::PartialPivLU<Mat12> lu;
-  double best = -1, cd = 1, sd = 0;
-  constexpr int kShifts = 4;
-  for (int k = 0; k < kShifts; ++k) {
-    const double d = 0.4 + 2 * 3.14159265358979323846 * k / kShifts;
-    Mat12 a, b, c;
-    sv.sigma(std::cos(d), std::sin(d), a, b, c);
-    lu.compute(a);
-    const double ratio = pivot_ratio(lu);
-    if (ratio > best) {
-      best = ratio;
-      cd = std::cos(d), sd = std::sin(d);
-      A = a, B = b, C = c;
-    }
-    if (ratio > 1e-3) break;
-  }
+  double cd, sd;
+  best_shift(
+      [&](double c, double s, double kept) {
+        Mat12 a, b, cc;
+        sv.sigma(c, s, a, b, cc);
+        lu.compute(a);
+        const double ratio = pivot_ratio(lu);
+        if (ratio > kept) A = a, B = b, C = cc;
+        return ratio;
+      },
+      cd, sd);
   lu.compute(A);
   Mat24 Cm;
   Cm.setZero();
@@ -168,7 +164,6 @@ struct Polisher {
   Fk& fk;
   Jac& jac;
   Col& col;
-  int n = 0;
   int duplicates = 0;  // candidates that polished onto a solution already kept
   void add(const ik_detail::Angle<double>* c) {
     S x[6], F[16];
@@ -185,7 +180,6 @@ struct Polisher {
     col.add(a);
     if (col.n == before && col.n < col.capacity && err <= S(1e5) * ik_detail::eps<S>())
       ++duplicates;
-    n = col.n;
   }
 };
 

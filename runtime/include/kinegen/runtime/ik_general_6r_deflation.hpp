@@ -40,30 +40,27 @@ inline Deflation deflation(const Solver& sv) {
   const Eigen::ColPivHouseholderQR<Eigen::Matrix<Cx, 6, 9>> kq(K);
   const Eigen::Matrix<Cx, 6, 6> QK = kq.householderQ();
   Eigen::Matrix<Cx, 6, 2> w = QK.rightCols<2>().conjugate();
-  Eigen::Matrix<double, 6, 6> S;
+  // The rows' span: the n0 real kernel vectors, then Re and Im of the complex ones (4 - n0 columns,
+  // zero padded: Q's first columns span S's first columns whatever the padding, so its last
+  // 6 - used complete them).
+  Eigen::Matrix<double, 6, 4> S = Eigen::Matrix<double, 6, 4>::Zero();
   int cols = 0;
   for (int k = 0; k < d.n0; ++k) S.col(cols++) = ge.eigenvectors().col(k);
   if (d.n0 == 1) {
     // The complex kernel vector least along the real one.
     const Eigen::Matrix<Cx, 6, 1> r = S.col(0).cast<Cx>();
-    int best = 0;
     double size = -1;
     for (int k = 0; k < 2; ++k) {
       const Eigen::Matrix<Cx, 6, 1> v = w.col(k) - r * (r.transpose() * w.col(k))(0);
-      if (v.norm() > size) size = v.norm(), best = k, w.col(0) = v / v.norm();
+      if (v.norm() > size) size = v.norm(), w.col(0) = v / v.norm();
     }
-    (void)best;
   }
   for (int k = 0; k < 2 - d.n0; ++k) {
     S.col(cols++) = w.col(k).real();
     S.col(cols++) = w.col(k).imag();
   }
   const int used = cols;  // 4 - n0
-  // Q's first columns span the first columns of S4 whatever the padding, so its last 6 - used
-  // complete them.
-  Eigen::Matrix<double, 6, 4> S4 = Eigen::Matrix<double, 6, 4>::Zero();
-  S4.leftCols(used) = S.leftCols(used);
-  const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 4>> sq(S4);
+  const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 4>> sq(S);
   const auto dg = sq.matrixQR().diagonal().head(used).cwiseAbs();
   if (!(dg.minCoeff() > 1e-8 * dg.maxCoeff())) return d;
   const Eigen::Matrix<double, 6, 6> QS = sq.householderQ();
@@ -85,9 +82,8 @@ struct Reduced {
 
 inline Reduced reduce(const Solver& sv, const Deflation& df, double cd, double sd) {
   using Cx = std::complex<double>;
-  const Eigen::Matrix<double, 6, 9> a = sv.R0 - cd * sv.Rc - sd * sv.Rs,
-                                    b = 2 * (cd * sv.Rs - sd * sv.Rc),
-                                    c = sv.R0 + cd * sv.Rc + sd * sv.Rs;
+  Eigen::Matrix<double, 6, 9> a, b, c;
+  sv.shifted(cd, sd, a, b, c);
   // Six rows (coefficients of y^2, y, 1) and their degrees.
   Eigen::Matrix<double, 6, 9> ra, rb, rc;
   int deg[6];
@@ -123,7 +119,7 @@ inline Reduced reduce(const Solver& sv, const Deflation& df, double cd, double s
   const int n0r = 2 * df.n0;
   out.nc = 12 - n0r;
   if (n0r > 0) {
-    Eigen::Matrix<double, 12, 4> C0t = Eigen::Matrix<double, 12, 4>::Zero();  // padded as S4
+    Eigen::Matrix<double, 12, 4> C0t = Eigen::Matrix<double, 12, 4>::Zero();  // padded as S
     for (int k = 0; k < df.n0; ++k)
       C0t.col(2 * k) = C12.row(k), C0t.col(2 * k + 1) = C12.row(k + 6);
     const Eigen::HouseholderQR<Eigen::Matrix<double, 12, 4>> zq(C0t);

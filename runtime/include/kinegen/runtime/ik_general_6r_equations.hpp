@@ -257,10 +257,18 @@ struct Solver {
     Rs = N * Ps;
   }
 
-  // Sigma's coefficient of y^e (e = 2, 1, 0) for the shift (cd, sd) = (cos, sin) of delta.
+  // The six rows' coefficients of y^2, y and 1 (times 1 + y^2) for the shift (cd, sd) = (cos,
+  // sin) of delta: c3 = cos(t + delta), s3 = sin(t + delta) with y = tan(t / 2).
+  void shifted(double cd, double sd, Eigen::Matrix<double, 6, 9>& a, Eigen::Matrix<double, 6, 9>& b,
+               Eigen::Matrix<double, 6, 9>& c) const {
+    a = R0 - cd * Rc - sd * Rs;
+    b = 2 * (cd * Rs - sd * Rc);
+    c = R0 + cd * Rc + sd * Rs;
+  }
+  // Sigma's coefficient of y^e (e = 2, 1, 0) for that shift.
   void sigma(double cd, double sd, Mat12& A, Mat12& B, Mat12& C) const {
-    const Eigen::Matrix<double, 6, 9> a = R0 - cd * Rc - sd * Rs, b = 2 * (cd * Rs - sd * Rc),
-                                      c = R0 + cd * Rc + sd * Rs;
+    Eigen::Matrix<double, 6, 9> a, b, c;
+    shifted(cd, sd, a, b, c);
     expand(a, A);
     expand(b, B);
     expand(c, C);
@@ -283,6 +291,21 @@ struct Solver {
         }
   }
 };
+
+// The shift delta of a few (their cos, sin to `try_shift`, which returns the conditioning it
+// gives, larger better): the first good one, else the best; (cd, sd) of the one kept.
+template <class TryShift>
+inline void best_shift(TryShift try_shift, double& cd, double& sd) {
+  constexpr int kShifts = 4;
+  double best = -1;
+  cd = 1, sd = 0;
+  for (int k = 0; k < kShifts; ++k) {
+    const double d = 0.4 + 2 * 3.14159265358979323846 * k / kShifts;
+    const double ratio = try_shift(std::cos(d), std::sin(d), best);
+    if (ratio > best) best = ratio, cd = std::cos(d), sd = std::sin(d);
+    if (ratio > 1e-3) break;
+  }
+}
 
 // The ratio of the smallest to the largest pivot of A's partial-pivot LU (a cheap condition
 // measure; 0 where A is singular).
