@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The scaling table of bench/RESULTS.md: `kinegen analyze` CPU time (user + sys, median of 5 runs
-# under 2 s, of 3 under 10 s, else one run) and peak RSS, on seeded random arms of 3 to 12 joints
-# (bench/write_scaling_arms.py) and on every robot in robots/, for each build given.
+# The scaling table of bench/RESULTS.md: `kinegen analyze` CPU time (user + sys, median of 5
+# runs; a run stopped with exit 3 is not repeated) and peak RSS, on seeded random arms of 3 to 12
+# joints (bench/write_scaling_arms.py, two seeds of each kind) and on every robot in robots/, for
+# each build given.
 # Usage: bench/analysis_scaling.sh [--max-seconds S] [--work DIR] LABEL=KINEGEN...
 # A build's measurements are kept in DIR/LABEL.tsv and reused when the file exists (so that a
 # long baseline is measured once); the table goes to stdout.
@@ -20,9 +21,9 @@ arms=()
 for f in "$src"/robots/*.yaml; do arms+=("$f"); done
 gen() { "$src/bench/write_scaling_arms.py" "$work/arms" "$@"; }
 for n in 3 4 5 6 7 8 10 12; do
-  while read -r f; do arms+=("$f"); done < <(gen right "$n" 1 2; gen offset "$n" 1)
-  if ((n <= 8)); then while read -r f; do arms+=("$f"); done < <(gen odd "$n" 1); fi
-  if ((n <= 6)); then while read -r f; do arms+=("$f"); done < <(gen symbolic "$n" 1); fi
+  while read -r f; do arms+=("$f"); done < <(gen right "$n" 1 2; gen offset "$n" 1 2)
+  if ((n <= 8)); then while read -r f; do arms+=("$f"); done < <(gen odd "$n" 1 2); fi
+  if ((n <= 6)); then while read -r f; do arms+=("$f"); done < <(gen symbolic "$n" 1 2); fi
 done
 measure() {  # KINEGEN SPEC -> "cpu_seconds rss_kb exit"
   /usr/bin/time -f "%U %S %M %x" -o "$work/time.out" "$1" analyze "$2" --quiet \
@@ -41,8 +42,8 @@ for arg in "$@"; do
   for spec in "${arms[@]}"; do
     read -r cpu rss rc < <(measure "$bin" "$spec")
     runs=1
-    if [[ $rc == 0 ]] && (($(echo "$cpu < 10" | bc))); then
-      runs=$(($(echo "$cpu < 2" | bc) ? 5 : 3))
+    if [[ $rc == 0 ]]; then
+      runs=5
       cpus=("$cpu")
       for ((k = 1; k < runs; ++k)); do
         read -r c r _ < <(measure "$bin" "$spec")
@@ -82,7 +83,7 @@ for name in order:
         if rc == 0:
             t = f"{cpu:.2f}" + ("" if runs >= 5 else f" ({runs} run{'s' if runs > 1 else ''})")
         elif rc == 3:
-            t = f"> {limit} (exit 3)"
+            t = f"exit 3 after {cpu:.1f}"
         else:
             t = f"exit {rc}"
         row += f" {t} | {rss / 1024:.0f} |" if rss else f" {t} | ? |"
@@ -92,7 +93,7 @@ for name in order:
         if ra == 0 and rb == 0 and b > 0:
             row += f" {a / b:.1f}x |"
         elif ra == 3 and rb == 0 and b > 0:
-            row += f" > {float(limit) / b:.0f}x |"
+            row += f" > {a / b:.0f}x |"
         else:
             row += " |"
     print(row)

@@ -20,12 +20,14 @@ add_library(kinegen_core STATIC
   urdf/dh_extraction.cpp
   urdf/dh_spec_writer.cpp
   symbolic/ring.cpp
+  symbolic/ring_divisor.cpp
   symbolic/chain.cpp
   symbolic/kinematics.cpp
   symbolic/determinant.cpp
   symbolic/factorization.cpp
   symbolic/flint_form.cpp
   symbolic/flint_poly.cpp
+  symbolic/half_angle.cpp
   symbolic/irreducible.cpp
   symbolic/canonical.cpp
   symbolic/angle_sums.cpp
@@ -42,6 +44,7 @@ add_library(kinegen_core STATIC
   analysis/singular_conditions.cpp
   analysis/analysis.cpp
   analysis/rank_analysis.cpp
+  analysis/shared_minor_factors.cpp
   analysis/rank_branches.cpp
   analysis/block_decoupling.cpp
   ik/ik_method.cpp

@@ -9,10 +9,13 @@
 #include "analysis/analysis.hpp"
 #include "spec/spec_parser.hpp"
 #include "support/analyze_spec.hpp"
+#include "support/random_arm.hpp"
 #include "support/robots.hpp"
+#include "symbolic/factorization.hpp"
 #include "symbolic/flint_poly.hpp"
 #include "symbolic/irreducible.hpp"
 #include "symbolic/kinematics.hpp"
+#include "symbolic/ring_divisor.hpp"
 
 namespace kinegen::test {
 namespace {
@@ -297,6 +300,65 @@ TEST(FlintPoly, IrreducibilityProofAgreesWithFactoring) {
   const ex a = R.poly(6, 2), b = R.poly(5, 2), h = R.vars[0] * R.vars[1] - R.vars[2] + 2;
   EXPECT_FALSE(proved_coprime(to_flint(ring, expand(a * h), d), to_flint(ring, expand(b * h), d)));
   EXPECT_TRUE(proved_coprime(to_flint(ring, a, d), to_flint(ring, b, d)));
+}
+
+// Exact divisibility in the ring (what the rank-drop search of arms with 8 and more joints uses
+// instead of factoring every minor), against the factorisations: every factor of det J divides
+// it exactly to its power, and the ring's traps (s divides 1 - c^2 twice over but not 1 - c,
+// although 2t divides its half-angle image 2t^2). On every robot and on seeded random arms (odd
+// twists such as 30 and 150 degrees, twists as parameters).
+// False where the arm has no determinant to check.
+bool expect_multiplicities_of_factorisation(const RobotSpec& spec) {
+  Analysis a = analyze(spec, {true});
+  if (!a.square || a.identically_singular) return false;
+  const Ring& ring = *a.ring;
+  std::vector<RingFactor> fs;
+  for (const auto& f : a.factorization.factors)
+    if (!ring.is_number(f.expr)) fs.push_back(f);
+  for (size_t i = 0; i < fs.size(); ++i) {
+    SCOPED_TRACE(to_string(fs[i].expr));
+    EXPECT_EQ(multiplicity_in_ring(ring, fs[i].expr, a.det, fs[i].power + 2), fs[i].power);
+    EXPECT_EQ(multiplicity_in_ring(ring, fs[i].expr, a.det, 1), 1);
+    // The det with this factor taken out once, and its square.
+    ex rest = a.factorization.sign;
+    for (size_t j = 0; j < fs.size(); ++j) rest *= pow(fs[j].expr, fs[j].power - (i == j ? 1 : 0));
+    EXPECT_EQ(multiplicity_in_ring(ring, fs[i].expr, rest, 9), fs[i].power - 1);
+    EXPECT_EQ(multiplicity_in_ring(ring, fs[i].expr, ring.reduce(rest * rest), 9),
+              2 * (fs[i].power - 1));
+  }
+  const auto& j = ring.joints();
+  for (size_t k = 0; k < j.size(); ++k) {
+    if (j[k].type != JointType::Revolute) continue;
+    const ex c = j[k].c, s = j[k].s;
+    EXPECT_EQ(multiplicity_in_ring(ring, s, 1 - c, 3), 0);
+    EXPECT_EQ(multiplicity_in_ring(ring, s, 1 - c * c, 3), 2);
+    EXPECT_EQ(multiplicity_in_ring(ring, 1 + c, 1 - c * c, 3), 1);
+    EXPECT_EQ(multiplicity_in_ring(ring, 1 - c, s * s * s, 3), 1);
+    EXPECT_EQ(multiplicity_in_ring(ring, c, s, 3), 0);
+  }
+  return true;
+}
+
+class RingMultiplicity : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RingMultiplicity, EqualsThePowersOfTheFactorisation) {
+  if (!expect_multiplicities_of_factorisation(parse_robot_spec_file(robot_path(GetParam()))))
+    GTEST_SKIP() << "no determinant";
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, RingMultiplicity, ::testing::ValuesIn(robot_names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(RingMultiplicity, RandomArmsEqualThePowersOfTheFactorisation) {
+  int checked = 0;
+  for (uint64_t seed = 1; seed <= 28; ++seed) {
+    const std::string text = seed % 3 == 0   ? random_angle_param_arm_spec(seed)
+                             : seed % 3 == 1 ? random_arm_spec(seed, true)
+                                             : random_arm_spec(seed);
+    SCOPED_TRACE("the arm:\n" + text);
+    checked += expect_multiplicities_of_factorisation(parse_robot_spec_text(text, "random.yaml"));
+  }
+  EXPECT_GE(checked, 12);
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <kinegen/runtime/measures.hpp>
 #include <kinegen/runtime/reference.hpp>
+#include <optional>
 #include <random>
 
 #include "analysis/analysis.hpp"
@@ -11,6 +13,8 @@
 #include "support/analyze_spec.hpp"
 #include "support/random_arm.hpp"
 #include "support/robots.hpp"
+#include "symbolic/determinant.hpp"
+#include "symbolic/factorization.hpp"
 #include "symbolic/numeric_eval.hpp"
 
 namespace kinegen::test {
@@ -268,6 +272,40 @@ TEST_P(RandomRedundantArm, RankDropsAndLockedDeterminantsMatchTheReference) {
         runtime::task_jacobian(robot.table(), d.sample.data(), robot.spec.task_rows);
     EXPECT_LT(rank_of(J), a.generic_rank) << d.plain[0];
     EXPECT_EQ(rank_of(J), d.rank) << d.plain[0];
+  }
+  if (n == 8 && a.generic_rank == 6) {
+    // The factors shared by the 28 minors, found by exact division, are those that factoring
+    // every minor gives (the joint factors common to all, as for 7 joints).
+    EXPECT_TRUE(a.rank_drop->locked.empty());
+    EXPECT_FALSE(a.rank_drop->locked_note.empty());
+    const Ring& ring = *a.ring;
+    std::optional<std::vector<ex>> common;
+    std::vector<int> cols(6);
+    for (int skip1 = 0; skip1 < 8; ++skip1)
+      for (int skip2 = skip1 + 1; skip2 < 8; ++skip2) {
+        cols.clear();
+        for (int c = 0; c < 8; ++c)
+          if (c != skip1 && c != skip2) cols.push_back(c);
+        const ex minor = determinant_of_columns(ring, a.jacobian, cols);
+        if (minor.is_zero()) continue;
+        std::vector<ex> joint_factors;
+        for (const auto& f : factor_in_ring(ring, minor).factors)
+          if (ring.has_joint_symbols(f.expr)) joint_factors.push_back(f.expr);
+        if (!common) {
+          common = joint_factors;
+          continue;
+        }
+        std::erase_if(*common, [&](const ex& f) {
+          return std::none_of(joint_factors.begin(), joint_factors.end(),
+                              [&](const ex& g) { return g.is_equal(f); });
+        });
+      }
+    ASSERT_TRUE(common);
+    ASSERT_EQ(a.rank_drop->common_factors.size(), common->size());
+    for (const auto& sc : a.rank_drop->common_factors)
+      EXPECT_TRUE(std::any_of(common->begin(), common->end(), [&](const ex& f) {
+        return f.is_equal(sc.factor.expr);
+      })) << sc.factor.expr;
   }
   if (n != 7 || a.generic_rank != 6) return;
   ASSERT_EQ(a.rank_drop->locked.size(), 7u);

@@ -8,8 +8,8 @@
 #include <set>
 
 #include "analysis/rank_branches.hpp"
+#include "analysis/shared_minor_factors.hpp"
 #include "symbolic/canonical.hpp"
-#include "symbolic/determinant.hpp"
 #include "symbolic/factorization.hpp"
 #include "symbolic/kinematics.hpp"
 #include "symbolic/numeric_jacobian.hpp"
@@ -19,28 +19,6 @@ namespace kinegen {
 using namespace GiNaC;
 
 namespace {
-
-void subsets(int n, int k, std::vector<std::vector<int>>& out) {
-  std::vector<int> cur;
-  std::function<void(int)> rec = [&](int start) {
-    if (static_cast<int>(cur.size()) == k) {
-      out.push_back(cur);
-      return;
-    }
-    for (int i = start; i < n; ++i) {
-      cur.push_back(i);
-      rec(i + 1);
-      cur.pop_back();
-    }
-  };
-  rec(0);
-}
-
-SymMatrix rows_of(const SymMatrix& m, const std::vector<int>& rows) {
-  SymMatrix out;
-  for (int r : rows) out.push_back(m[r]);
-  return out;
-}
 
 using Kind = JointValue::Kind;
 
@@ -139,95 +117,33 @@ RankAnalysis analyze_rank_drop(Ring& ring, const SymMatrix& J, int rank, const J
   for (int k = 0; k < 3 && ra.witness.rank < rank; ++k)
     ra.witness = exact_rank(ring, J, random_rational_point(ring, rng));
   const NumericJacobian numeric_J(ring, J);
-  const NumericEvaluator& evaluator = numeric_J.evaluator();
   ra.null_motion = explain_null_space(ring, numeric_J, rank);
   if (rank == 0) return ra;
 
-  // Every r x r minor, factored; the factors all of them share (with their least power).
-  std::vector<std::vector<int>> R, C;
-  subsets(m, rank, R);
-  subsets(n, rank, C);
-  bool first = true;
-  std::vector<RingFactor> common;
-  // Keeps of `common` the joint factors that f has too, with the least power.
-  auto share = [&](const RingFactorization& f) {
-    std::vector<RingFactor> joint_factors;
+  // One locked joint (n = 7): each 6x6 minor is a sub-arm's det, listed with its factors. With
+  // more joints each minor locks several and there are C(n, 6) of them (28 to 924): only what
+  // they share is found, by exact division.
+  const bool locked_joints = m == 6 && n == 7 && rank == 6;
+  const SharedMinorFactors shared = shared_minor_factors(ring, J, rank, locked_joints);
+  ra.minors = shared.minors;
+  ra.nonzero_minors = shared.nonzero_minors;
+  if (m == 6 && n > 7 && rank == 6)
+    ra.locked_note = "each 6x6 sub-arm locks " + std::to_string(n - 6) + " of the " +
+                     std::to_string(n) + " joints; its det is one of the " +
+                     std::to_string(shared.minors) +
+                     " minors, which are not factored one by one (their shared factors are "
+                     "below, found by exact division)";
+  for (const auto& [cols, f] : shared.each) {
+    LockedJoint lj;
+    for (int j = 0; j < n; ++j)
+      if (std::find(cols.begin(), cols.end(), j) == cols.end()) lj.joint = j;
+    lj.det = f;
+    uint64_t seed = 100 + lj.joint;
     for (const auto& g : f.factors)
-      if (ring.has_joint_symbols(g.expr)) joint_factors.push_back(g);
-    if (first) {
-      common = joint_factors;
-      first = false;
-      return;
-    }
-    std::vector<RingFactor> keep;
-    for (const auto& c : common)
-      for (const auto& g : joint_factors)
-        if (c.expr.is_equal(g.expr)) keep.push_back({c.expr, std::min(c.power, g.power)});
-    common = keep;
-  };
-  std::vector<ex> pending;  // nonzero minors, still to factor
-  const bool locked_joints = m == 6 && n > 6 && rank == 6;
-  for (const auto& cols : C)
-    for (const auto& rows : R) {
-      ++ra.minors;
-      ex minor = determinant_of_columns(ring, rows_of(J, rows), cols);
-      // n > 6: every 6x6 minor is a locked-joint determinant, identically zero ones included.
-      auto add_locked = [&](const RingFactorization& f) {
-        LockedJoint lj;
-        for (int j = 0; j < n; ++j)
-          if (std::find(cols.begin(), cols.end(), j) == cols.end()) lj.joint = j;
-        lj.det = f;
-        uint64_t seed = 100 + lj.joint;
-        for (const auto& g : f.factors)
-          lj.conditions.push_back(describe_factor(ring, g, roles, seed++, box));
-        ra.locked.push_back(std::move(lj));
-      };
-      if (minor.is_zero() && locked_joints) add_locked(factor_in_ring(ring, minor));
-      if (minor.is_zero()) continue;
-      ++ra.nonzero_minors;
-      if (locked_joints) {
-        const RingFactorization f = factor_in_ring(ring, minor);
-        add_locked(f);
-        share(f);
-      } else {
-        pending.push_back(minor);
-      }
-    }
-  // Smallest minors first: factoring is what costs, and the shared set is usually empty after
-  // the first two or three.
-  std::stable_sort(pending.begin(), pending.end(),
-                   [](const ex& a, const ex& b) { return term_count(a) < term_count(b); });
-  // Before factoring a minor (the costly step: GiNaC's factor on a few hundred terms can take
-  // tens of seconds), a numeric test: a factor f divides the minor only if the minor vanishes
-  // wherever f does, so one point with f = 0 where the minor is far from zero rules f out. When
-  // that rules out every shared factor left, the remaining minors need no factoring at all.
-  std::mt19937_64 scale_rng(31);
-  std::map<ex, std::vector<double>, ex_is_less> point_on;  // a configuration where the factor is 0
-  auto rules_out_every_shared_factor = [&](const ex& minor) {
-    const auto compiled = evaluator.compile(minor);
-    double scale = 0;
-    for (int k = 0; k < 4; ++k)
-      scale =
-          std::max(scale, std::fabs(NumericEvaluator::eval(
-                              compiled, evaluator.slots(random_configuration(ring, scale_rng)))));
-    for (const auto& f : common) {
-      auto it = point_on.find(f.expr);
-      if (it == point_on.end())
-        it = point_on.emplace(f.expr, describe_factor(ring, f, roles, 900).sample).first;
-      if (it->second.empty()) return false;  // no real point found on f = 0: factor to know
-      if (std::fabs(NumericEvaluator::eval(compiled, evaluator.slots(it->second))) <= 1e-6 * scale)
-        return false;
-    }
-    return true;
-  };
-  for (const auto& minor : pending) {
-    if (!first && common.empty()) break;  // nothing left to share
-    if (!first && rules_out_every_shared_factor(minor)) {
-      common.clear();
-      break;
-    }
-    share(factor_in_ring(ring, minor));
+      lj.conditions.push_back(describe_factor(ring, g, roles, seed++, box));
+    ra.locked.push_back(std::move(lj));
   }
+  const std::vector<RingFactor>& common = shared.common;
   uint64_t seed = 500;
   std::mt19937_64 branch_rng(4242);
   for (const auto& c : common) {

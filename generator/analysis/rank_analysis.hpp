@@ -35,7 +35,7 @@ struct RankDrop {
   LimitsCheck limits = LimitsCheck::NotLimited;  // where the set lies against the joint limits
 };
 
-struct LockedJoint {  // n > 6: the square sub-arm with one joint locked
+struct LockedJoint {  // n = 7: the square sub-arm with one joint locked
   int joint = -1;
   RingFactorization det;
   std::vector<SingularCondition> conditions;
@@ -47,8 +47,9 @@ struct RankAnalysis {
   size_t minors = 0, nonzero_minors = 0;
   std::vector<SingularCondition> common_factors;  // factors every nonzero r x r minor shares
   std::vector<RankDrop> drops;
-  std::string search_statement;  // what the joint-value search covers, plainly
-  std::vector<LockedJoint> locked;
+  std::string search_statement;     // what the joint-value search covers, plainly
+  std::vector<LockedJoint> locked;  // n = 7 only
+  std::string locked_note;          // n > 7: why no sub-arm's det is listed
   std::vector<std::string> null_motion;
 };
 

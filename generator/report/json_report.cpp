@@ -301,6 +301,9 @@ std::string render_json(const Analysis& a, const ReportOptions& opt) {
       w.end_object();
     }
     w.end_array();
+    // Only for n > 7, where the list above is empty, saying why.
+    if (!a.rank_drop->locked_note.empty())
+      w.key("locked_joint_determinants_note").value(a.rank_drop->locked_note);
   }
   w.key("blocks");
   if (!a.blocks) {

@@ -278,6 +278,10 @@ std::string render_text(const Analysis& a, bool md, const ReportOptions& opt) {
            std::to_string(r.rank) + " there (" + std::to_string(r.nonzero_minors) + " of the " +
            std::to_string(r.minors) + " minors of that size are not identically zero).");
     for (auto& m : r.null_motion) o.line(bullet + m);
+    if (!r.locked_note.empty()) {
+      o.heading("Locked-joint determinants (6x6 sub-arms)");
+      o.line(r.locked_note + ".");
+    }
     if (!r.locked.empty()) {
       o.heading("Locked-joint determinants (6x6 sub-arms)");
       o.line(

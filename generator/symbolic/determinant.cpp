@@ -82,15 +82,27 @@ struct FlintLaplace {
 
 }  // namespace
 
+FlintMinors::FlintMinors(const Ring& ring, const SymMatrix& m) : nf_(ring) {
+  for (const auto& row : m) {
+    entries_.emplace_back();
+    for (const auto& e : row) entries_.back().push_back(nf_.from_ex(e));
+  }
+}
+
+FlintQPoly FlintMinors::minor(const std::vector<int>& rows, const std::vector<int>& cols) const {
+  FlintLaplace l{nf_, {}, {}};
+  for (int r : rows) {
+    l.m.emplace_back();
+    for (int c : cols) l.m.back().push_back(entries_[r][c]);
+  }
+  return l.minor(0, (1u << cols.size()) - 1);
+}
+
 ex determinant_of_columns(const Ring& ring, const SymMatrix& m, const std::vector<int>& cols) {
   try {
-    const FlintNormalForm nf(ring);
-    FlintLaplace l{nf, {}, {}};
-    for (const auto& row : m) {
-      l.m.emplace_back();
-      for (int c : cols) l.m.back().push_back(nf.from_ex(row[c]));
-    }
-    return from_flint(l.minor(0, (1u << cols.size()) - 1));
+    std::vector<int> rows(m.size());
+    for (size_t r = 0; r < rows.size(); ++r) rows[r] = static_cast<int>(r);
+    return from_flint(FlintMinors(ring, m).minor(rows, cols));
   } catch (const std::invalid_argument&) {  // an entry outside the ring's symbols: GiNaC
   }
   Laplace l{ring, m, cols, {}};

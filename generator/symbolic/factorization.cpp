@@ -1,10 +1,16 @@
 #include "symbolic/factorization.hpp"
 
+#include <flint/fmpz_vec.h>
+
 #include <algorithm>
+#include <optional>
+#include <stdexcept>
 
 #include "symbolic/budget.hpp"
 #include "symbolic/canonical.hpp"
 #include "symbolic/flint_poly.hpp"
+#include "symbolic/half_angle.hpp"
+#include "symbolic/irreducible.hpp"
 
 namespace kinegen {
 
@@ -17,76 +23,6 @@ struct HalfAnglePair {
   int D = 0;     // degree of the input in (c, s)
   int pool = 0;  // roots at t = infinity (q = pi) not seen by the t-polynomial
 };
-
-// c^a s^b (1+t^2)^(D-a-b) -> (1-t^2)^a (2t)^b (1+t^2)^(D-a-b), one pair at a time, D the
-// degree in (c, s). In FLINT: GiNaC's expand of these products took most of the factoring time.
-FlintPoly to_half_angle(const FlintPoly& p, int c, int s, int t, int& D) {
-  const auto* ctx = p.ring().ctx();
-  const long dc = p.degree(c), ds = p.degree(s);
-  std::vector<std::pair<std::pair<long, long>, FlintPoly>> parts;
-  D = 0;
-  const slong vars[2] = {s, c};
-  for (long b = 0; b <= ds; ++b)
-    for (long a = 0; a <= dc; ++a) {
-      FlintPoly coeff(p.ring());
-      const ulong exps[2] = {static_cast<ulong>(b), static_cast<ulong>(a)};
-      fmpz_mpoly_get_coeff_vars_ui(coeff.get(), p.get(), vars, exps, 2, ctx);
-      if (coeff.is_zero()) continue;
-      parts.push_back({{a, b}, std::move(coeff)});
-      D = std::max(D, static_cast<int>(a + b));
-    }
-  FlintPoly out(p.ring()), one_minus_t2(p.ring()), one_plus_t2(p.ring()), two_t(p.ring()),
-      power(p.ring());
-  fmpz_mpoly_gen(two_t.get(), t, ctx);
-  fmpz_mpoly_mul(one_plus_t2.get(), two_t.get(), two_t.get(), ctx);
-  fmpz_mpoly_neg(one_minus_t2.get(), one_plus_t2.get(), ctx);
-  fmpz_mpoly_add_si(one_plus_t2.get(), one_plus_t2.get(), 1, ctx);
-  fmpz_mpoly_add_si(one_minus_t2.get(), one_minus_t2.get(), 1, ctx);
-  fmpz_mpoly_scalar_mul_si(two_t.get(), two_t.get(), 2, ctx);
-  for (auto& [ab, coeff] : parts) {
-    const auto [a, b] = ab;
-    fmpz_mpoly_pow_ui(power.get(), one_minus_t2.get(), static_cast<ulong>(a), ctx);
-    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
-    fmpz_mpoly_pow_ui(power.get(), two_t.get(), static_cast<ulong>(b), ctx);
-    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
-    fmpz_mpoly_pow_ui(power.get(), one_plus_t2.get(), static_cast<ulong>(D - a - b), ctx);
-    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
-    fmpz_mpoly_add(out.get(), out.get(), coeff.get(), ctx);
-  }
-  return out;
-}
-
-// g(t) / (1+t^2)^d in terms of c, s, times 2^d: t^k -> s^k (1+c)^(d-k) for k <= d,
-// s^(2d-k) (1-c)^(k-d) for k >= d (valid for deg g <= 2d), with s^2 written 1 - c^2 at once so
-// that the result is in normal form in this pair. In FLINT: the mapping of a large factor through
-// GiNaC's expand cost more than the factoring itself.
-FlintPoly from_half_angle(const FlintPoly& g, int t, int c, int s, int d) {
-  const auto* ctx = g.ring().ctx();
-  FlintPoly out(g.ring()), coeff(g.ring()), power(g.ring()), sv(g.ring());
-  FlintPoly one_plus_c(g.ring()), one_minus_c(g.ring()), one_minus_c2(g.ring());
-  fmpz_mpoly_gen(one_plus_c.get(), c, ctx);
-  fmpz_mpoly_neg(one_minus_c.get(), one_plus_c.get(), ctx);
-  fmpz_mpoly_add_si(one_plus_c.get(), one_plus_c.get(), 1, ctx);
-  fmpz_mpoly_add_si(one_minus_c.get(), one_minus_c.get(), 1, ctx);
-  fmpz_mpoly_mul(one_minus_c2.get(), one_plus_c.get(), one_minus_c.get(), ctx);
-  fmpz_mpoly_gen(sv.get(), s, ctx);
-  const long deg = g.degree(t);
-  const slong var = t;
-  for (long k = 0; k <= deg; ++k) {
-    const ulong kk = static_cast<ulong>(k);
-    fmpz_mpoly_get_coeff_vars_ui(coeff.get(), g.get(), &var, &kk, 1, ctx);
-    if (coeff.is_zero()) continue;
-    const long sp = k <= d ? k : 2 * d - k;
-    if (sp % 2) fmpz_mpoly_mul(coeff.get(), coeff.get(), sv.get(), ctx);
-    fmpz_mpoly_pow_ui(power.get(), one_minus_c2.get(), static_cast<ulong>(sp / 2), ctx);
-    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
-    fmpz_mpoly_pow_ui(power.get(), (k <= d ? one_plus_c : one_minus_c).get(),
-                      static_cast<ulong>(k <= d ? d - k : k - d), ctx);
-    fmpz_mpoly_mul(coeff.get(), coeff.get(), power.get(), ctx);
-    fmpz_mpoly_add(out.get(), out.get(), coeff.get(), ctx);
-  }
-  return out;
-}
 
 struct Item {
   FlintPoly g;
@@ -116,6 +52,23 @@ ex primitive_part(const Ring& ring, const ex& e, numeric& content) {
   if (terms.front().coeff < 0) content = -content;
   return expand(e / content);
 }
+
+namespace {
+
+// poly as one factor: sign * |content| * primitive part.
+RingFactorization whole(const Ring& ring, const ex& poly) {
+  RingFactorization out;
+  numeric content;
+  ex p = primitive_part(ring, poly, content);
+  out.sign = content < 0 ? -1 : 1;
+  out.factors = {{p, 1}};
+  if (abs(content) != 1) out.factors.push_back({abs(content), 1});
+  out.verified = true;
+  sort_factors(ring, out.factors);
+  return out;
+}
+
+}  // namespace
 
 RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   RingFactorization out;
@@ -149,16 +102,27 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
     h.pool = 2 * h.D - static_cast<int>(p.degree(t));
   }
 
+  // The factoring cannot be interrupted: check its input first.
+  budget_check_terms("factoring", static_cast<size_t>(p.terms()));
+  // Below a few hundred terms FLINT is as fast as the proof; above, the proof saves seconds.
+  std::optional<FlintFactorization> proved;
+  if (p.terms() >= 256) proved = factor_if_irreducible(p);
+  // Irreducible with no roots at infinity: mapped back, the one factor is poly up to a constant
+  // (1 + c, whose image is a constant, would have left a root at infinity).
+  if (proved && std::all_of(pairs.begin(), pairs.end(), [](auto& h) { return h.pool == 0; })) {
+    budget_check("factoring");
+    return whole(ring, poly);
+  }
   numeric constant = 1;
   std::vector<Item> items;
   // The factoring ring: the half-angle polynomial's variables sorted by name. FLINT's order of
   // factors follows only the input in that ring, never memory layout.
   const FlintRing fr(symbols_of(p));
-  // The factoring cannot be interrupted: check its input first.
-  budget_check_terms("factoring", static_cast<size_t>(p.terms()));
   {
-    const FlintFactorization fac = factor(in_ring(p, fr));
+    const FlintFactorization fac =
+        proved ? FlintFactorization{proved->constant, {}} : factor(in_ring(p, fr));
     constant = fac.constant / denominator;
+    if (proved) items.push_back({in_ring(proved->factors.front().poly, fr), 1});
     for (const auto& f : fac.factors) items.push_back({f.poly, f.power});
   }
   budget_check("factoring");
@@ -299,13 +263,8 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   for (auto& f : out.factors) product *= pow(f.expr, f.power);
   out.verified = ok && ring.reduce(product - poly).is_zero();
   if (!out.verified) {
-    numeric content;
-    ex p = primitive_part(ring, poly, content);
-    out.sign = content < 0 ? -1 : 1;
-    out.factors = {{p, 1}};
-    if (abs(content) != 1) out.factors.push_back({abs(content), 1});
+    out = whole(ring, poly);
     out.fell_back = true;
-    out.verified = true;
   }
   sort_factors(ring, out.factors);
   return out;

@@ -19,6 +19,7 @@ std::vector<GiNaC::symbol> ring_symbols(const Ring& ring) {
     add(j.c);
     add(j.s);
     add(j.q);
+    add(j.qd);  // velocity propagation and J-dot are printed through the normal form too
   }
   for (const auto& [s, v] : ring.parameters()) add(s);
   return out;

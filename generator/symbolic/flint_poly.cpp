@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "symbolic/irreducible.hpp"
-
 namespace kinegen {
 
 using namespace GiNaC;
@@ -144,16 +142,35 @@ std::vector<symbol> symbols_of(const FlintPoly& p) {
   return sorted_symbols(found);
 }
 
-FlintPoly in_ring(const FlintPoly& p, const FlintRing& target) {
-  std::vector<slong> to(std::max<size_t>(1, p.ring().vars().size()), -1);
-  for (size_t v = 0; v < p.ring().vars().size(); ++v) {
-    to[v] = target.index_of(p.ring().vars()[v]);
-    if (to[v] < 0 && p.degree(static_cast<int>(v)) > 0)
-      throw std::invalid_argument("in_ring: " + p.ring().vars()[v].get_name() +
+namespace {
+
+// Where each of `from`'s variables is in `to`; throws if one p depends on is missing.
+template <typename Poly>
+std::vector<slong> variable_map(const Poly& p, const FlintRing& to) {
+  const FlintRing& from = p.ring();
+  std::vector<slong> map(std::max<size_t>(1, from.vars().size()), -1);
+  for (size_t v = 0; v < from.vars().size(); ++v) {
+    map[v] = to.index_of(from.vars()[v]);
+    if (map[v] < 0 && p.degree(static_cast<int>(v)) > 0)
+      throw std::invalid_argument("in_ring: " + from.vars()[v].get_name() +
                                   " is not a variable of the target ring");
   }
+  return map;
+}
+
+}  // namespace
+
+FlintPoly in_ring(const FlintPoly& p, const FlintRing& target) {
+  const auto to = variable_map(p, target);
   FlintPoly out(target);
   fmpz_mpoly_compose_fmpz_mpoly_gen(out.get(), p.get(), to.data(), p.ring().ctx(), target.ctx());
+  return out;
+}
+
+FlintQPoly in_ring(const FlintQPoly& p, const FlintRing& target) {
+  const auto to = variable_map(p, target);
+  FlintQPoly out(target);
+  fmpq_mpoly_compose_fmpq_mpoly_gen(out.get(), p.get(), to.data(), p.ring().qctx(), target.qctx());
   return out;
 }
 
@@ -253,9 +270,6 @@ ex from_flint(const FlintQPoly& p) {
 }
 
 FlintFactorization factor(const FlintPoly& p) {
-  // Below a few hundred terms FLINT is as fast as the proof; above, the proof saves seconds.
-  if (p.terms() >= 256)
-    if (auto irreducible = factor_if_irreducible(p)) return std::move(*irreducible);
   const FlintRing& ring = p.ring();
   fmpz_mpoly_factor_t f;
   fmpz_mpoly_factor_init(f, ring.ctx());

@@ -72,6 +72,7 @@ class FlintQPoly {
   fmpq_mpoly_struct* get() { return p_; }
   const fmpq_mpoly_struct* get() const { return p_; }
   long terms() const { return fmpq_mpoly_length(p_, ring_->qctx()); }
+  long degree(int var) const { return fmpq_mpoly_degree_si(p_, var, ring_->qctx()); }
 
  private:
   const FlintRing* ring_;
@@ -94,6 +95,7 @@ GiNaC::ex from_flint(const FlintPoly& p);
 // p in another ring holding p's variables (by symbol); throws std::invalid_argument if one is
 // missing.
 FlintPoly in_ring(const FlintPoly& p, const FlintRing& target);
+FlintQPoly in_ring(const FlintQPoly& p, const FlintRing& target);
 GiNaC::numeric to_numeric(const fmpz_t z);
 
 struct FlintFactor {

@@ -44,12 +44,14 @@ Ring::Ring(const ArmModel& spec) {
     const std::string idx = default_names ? std::to_string(i + 1) : js.name;
     const std::string tidx = default_names ? idx : "(" + idx + ")";
     if (js.type == JointType::Revolute) {
-      name_symbol(v.c, {"c" + tidx, "cos(" + js.name + ")", "c_{" + idx + "}", 1000 + 100 * i});
-      name_symbol(v.s, {"s" + tidx, "sin(" + js.name + ")", "s_{" + idx + "}", 1000 + 100 * i + 1});
+      name_symbol(v.c,
+                  {"c" + tidx, "cos(" + js.name + ")", "c_{" + idx + "}", 1000 + 100 * i, true});
+      name_symbol(
+          v.s, {"s" + tidx, "sin(" + js.name + ")", "s_{" + idx + "}", 1000 + 100 * i + 1, true});
       trig_.push_back({v.c, v.s, i, {}, 0, "", false});
     } else {
       std::string latex = default_names ? "q_{" + idx + "}" : js.name;
-      name_symbol(v.q, {js.name, js.name, latex, 1000 + 100 * i + 2});
+      name_symbol(v.q, {js.name, js.name, latex, 1000 + 100 * i + 2, true});
     }
     joints_.push_back(v);
   }
@@ -249,8 +251,8 @@ const TrigPair& Ring::angle_sum_pair(const std::vector<int>& js) {
   symbol c("c" + idx), s("s" + idx);
   // Just after the first joint's own symbols: c2 < s2 < c23 < s23 < c234 < ... < c3
   const int rank = 1000 + 100 * js.front() + 10 + 2 * static_cast<int>(js.size());
-  name_symbol(c, {"c" + idx, "cos(" + arg + ")", "c_{" + idx + "}", rank});
-  name_symbol(s, {"s" + idx, "sin(" + arg + ")", "s_{" + idx + "}", rank + 1});
+  name_symbol(c, {"c" + idx, "cos(" + arg + ")", "c_{" + idx + "}", rank, true});
+  name_symbol(s, {"s" + idx, "sin(" + arg + ")", "s_{" + idx + "}", rank + 1, true});
   trig_.push_back({c, s, -1, js, 0, "", false});
   sum_pair_index_[js] = static_cast<int>(trig_.size()) - 1;
   return trig_.back();
@@ -327,12 +329,8 @@ const SymbolNames& Ring::names(const ex& sym) const {
 }
 
 bool Ring::is_joint_symbol(const ex& sym) const {
-  for (const auto& t : trig_)
-    if ((t.joint >= 0 || !t.sum_of.empty()) && (sym.is_equal(t.c) || sym.is_equal(t.s)))
-      return true;
-  for (const auto& j : joints_)
-    if (j.type == JointType::Prismatic && sym.is_equal(j.q)) return true;
-  return false;
+  const auto it = names_.find(sym);
+  return it != names_.end() && it->second.joint;
 }
 
 std::vector<int> Ring::joints_in(const ex& e) const {

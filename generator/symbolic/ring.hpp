@@ -19,10 +19,11 @@ using GiNaC::symbol;
 
 // How one symbol is written in each output format.
 struct SymbolNames {
-  std::string text;   // c2, s23, a2, q3
-  std::string plain;  // cos(q2), sin(q2+q3), a2, q3: readable back by any CAS
-  std::string latex;  // c_{2}, s_{23}, a_{2}, q_{3}
-  int rank = 0;       // canonical order: parameters first, then joints base to tool
+  std::string text;    // c2, s23, a2, q3
+  std::string plain;   // cos(q2), sin(q2+q3), a2, q3: readable back by any CAS
+  std::string latex;   // c_{2}, s_{23}, a_{2}, q_{3}
+  int rank = 0;        // canonical order: parameters first, then joints base to tool
+  bool joint = false;  // a joint variable: a revolute joint's or an angle sum's c or s, or a q
 };
 
 struct TrigPair {
