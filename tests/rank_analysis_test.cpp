@@ -7,6 +7,7 @@
 #include <kinegen/runtime/reference.hpp>
 #include <optional>
 #include <random>
+#include <tuple>
 
 #include "analysis/analysis.hpp"
 #include "report/solution_text.hpp"
@@ -249,10 +250,8 @@ TEST(RedundantArm, LockedJointDeterminantsEqualTheNumericMinors) {
 // memory layout, so it runs under the sanitizers too): the generic rank is the numeric one, every
 // reported rank drop has its rank at its sample (SVD), and with 7 joints every locked-joint
 // determinant equals the numeric 6x6 minor.
-class RandomRedundantArm : public ::testing::TestWithParam<int> {};
-
-TEST_P(RandomRedundantArm, RankDropsAndLockedDeterminantsMatchTheReference) {
-  const std::string text = random_redundant_arm_spec(GetParam());
+// compare_shared_factors (8 joints): factor every minor as well, slow on large arms.
+void expect_analysis_matches_reference(const std::string& text, bool compare_shared_factors) {
   SCOPED_TRACE("the arm:\n" + text);
   NumericRobot robot = numeric_robot_of(parse_robot_spec_text(text, "random_redundant.yaml"));
   Analysis a = analyze(robot.spec, {true});
@@ -265,7 +264,16 @@ TEST_P(RandomRedundantArm, RankDropsAndLockedDeterminantsMatchTheReference) {
                     rank_of(runtime::task_jacobian(robot.table(), q.data(), robot.spec.task_rows)));
   }
   EXPECT_EQ(a.generic_rank, rank);
-  ASSERT_TRUE(a.rank_drop);
+  if (a.square && !a.identically_singular) {  // the factored det is the numeric one
+    NumericEvaluator ev(*a.ring);
+    for (int k = 0; k < 20; ++k) {
+      auto q = robot.random_q(rng);
+      const double ref =
+          runtime::task_jacobian(robot.table(), q.data(), robot.spec.task_rows).determinant();
+      ASSERT_NEAR(product(ev, a.factorization, q), ref, 1e-10 * (1 + std::fabs(ref)));
+    }
+  }
+  if (!a.rank_drop) return;
   for (const auto& d : a.rank_drop->drops) {
     ASSERT_FALSE(d.sample.empty()) << d.plain[0];
     const Eigen::MatrixXd J =
@@ -273,7 +281,7 @@ TEST_P(RandomRedundantArm, RankDropsAndLockedDeterminantsMatchTheReference) {
     EXPECT_LT(rank_of(J), a.generic_rank) << d.plain[0];
     EXPECT_EQ(rank_of(J), d.rank) << d.plain[0];
   }
-  if (n == 8 && a.generic_rank == 6) {
+  if (compare_shared_factors && n == 8 && a.generic_rank == 6) {
     // The factors shared by the 28 minors, found by exact division, are those that factoring
     // every minor gives (the joint factors common to all, as for 7 joints).
     EXPECT_TRUE(a.rank_drop->locked.empty());
@@ -324,11 +332,42 @@ TEST_P(RandomRedundantArm, RankDropsAndLockedDeterminantsMatchTheReference) {
   }
 }
 
+class RandomRedundantArm : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomRedundantArm, RankDropsAndLockedDeterminantsMatchTheReference) {
+  expect_analysis_matches_reference(random_redundant_arm_spec(GetParam()), true);
+}
+
 #ifdef KINEGEN_SANITIZED
 // Seed 3 (3.4 s in Release) is left to the Release stage: the CI budget.
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomRedundantArm, ::testing::Values(1, 2, 4, 5, 6, 7, 8));
 #else
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomRedundantArm, ::testing::Range(1, 9));
+#endif
+
+// The kinds of arm of the scaling table (bench/analysis_scaling.sh), with 6, 7 and 8 joints: the
+// factored det against the numeric one, the generic rank and every rank drop against SVD, the
+// locked-joint determinants against the numeric minors (the random redundant arms above compare
+// the shared factors with factoring every minor, which takes minutes on these). The largest take
+// 1 to 2 s in Release.
+class ScalingArm : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+TEST_P(ScalingArm, AnalysisMatchesTheReference) {
+  const auto& [style, n] = GetParam();
+  expect_analysis_matches_reference(scaling_arm_spec(style, n, 1), false);
+}
+
+#ifdef KINEGEN_SANITIZED
+// The CI budget: the largest (symbolic 6R, odd twists) in the Release stage.
+INSTANTIATE_TEST_SUITE_P(Arms, ScalingArm,
+                         ::testing::Combine(::testing::Values("right", "offset"),
+                                            ::testing::Values(6, 7, 8)));
+#else
+INSTANTIATE_TEST_SUITE_P(Arms, ScalingArm,
+                         ::testing::Combine(::testing::Values("right", "offset", "odd"),
+                                            ::testing::Values(6, 7, 8)));
+INSTANTIATE_TEST_SUITE_P(Symbolic, ScalingArm,
+                         ::testing::Combine(::testing::Values("symbolic"), ::testing::Values(6)));
 #endif
 
 }  // namespace

@@ -137,4 +137,46 @@ inline std::string random_redundant_arm_spec(uint64_t seed) {
          (params.empty() ? "" : "parameters:\n" + params) + "joints:\n" + joints;
 }
 
+// The kinds of arm of bench/analysis_scaling.sh (its Python writer draws other numbers): all
+// joints revolute, standard DH, every non-zero length a named parameter; "right": twists 0 or
+// +-90deg, some a_i and d_i zero; "odd": twists from 30deg, 60deg, 0.7 rad, 90deg and 0, some
+// lengths zero; "offset": every a_i and d_i non-zero, 90deg twists; "symbolic": every twist a
+// parameter too.
+inline std::string scaling_arm_spec(const std::string& style, int n, uint64_t seed) {
+  std::mt19937_64 rng(seed * 1000 + static_cast<uint64_t>(n));
+  auto pick = [&](uint64_t k) { return static_cast<int>(rng() % k); };
+  auto value = [&] { return "0." + std::to_string(100 + pick(400)); };
+  std::string params, joints;
+  for (int i = 1; i <= n; ++i) {
+    std::string row[2];
+    for (int k = 0; k < 2; ++k) {
+      const std::string name = std::string(k ? "d" : "a") + std::to_string(i);
+      if ((style == "right" || style == "odd") && pick(10) < 4) {
+        row[k] = "0";
+      } else {
+        params += "  " + name + ": " + value() + "\n";
+        row[k] = name;
+      }
+    }
+    std::string alpha;
+    if (style == "right") {
+      const char* t[] = {"90deg", "-90deg", "0"};
+      alpha = t[pick(3)];
+    } else if (style == "odd") {
+      const char* t[] = {"30deg", "60deg", "0.7", "90deg", "0"};
+      alpha = t[pick(5)];
+    } else if (style == "offset") {
+      alpha = "90deg";
+    } else {
+      alpha = "tw" + std::to_string(i);
+      params +=
+          "  " + alpha + ": 0." + std::to_string(3 + pick(11)) + std::to_string(pick(10)) + "\n";
+    }
+    joints += "  - {type: revolute, a: " + row[0] + ", alpha: " + alpha + ", d: " + row[1] +
+              ", theta: 0}\n";
+  }
+  return "name: " + style + std::to_string(n) + "_" + std::to_string(seed) +
+         "\nconvention: standard\nparameters:\n" + params + "joints:\n" + joints;
+}
+
 }  // namespace kinegen::test
