@@ -7,6 +7,7 @@
 
 #include "symbolic/budget.hpp"
 #include "symbolic/determinant.hpp"
+#include "symbolic/flint_minors.hpp"
 #include "symbolic/ring_divisor.hpp"
 
 namespace kinegen {

@@ -4,6 +4,7 @@
 
 #include "symbolic/budget.hpp"
 #include "symbolic/flint_form.hpp"
+#include "symbolic/flint_minors.hpp"
 
 namespace kinegen {
 
