@@ -92,8 +92,8 @@ for name in order:
         (a, ra), (b, rb) = cells
         if ra == 0 and rb == 0 and b > 0:
             row += f" {a / b:.1f}x |"
-        elif ra == 3 and rb == 0 and b > 0:
-            row += f" > {a / b:.0f}x |"
+        elif ra == 3 and rb == 0:
+            row += f" {labels[0]} stopped |"
         else:
             row += " |"
     print(row)
