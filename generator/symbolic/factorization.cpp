@@ -119,11 +119,11 @@ RingFactorization factor_in_ring(const Ring& ring, const ex& input) {
   // factors follows only the input in that ring, never memory layout.
   const FlintRing fr(symbols_of(p));
   {
-    const FlintFactorization fac =
-        proved ? FlintFactorization{proved->constant, {}} : factor(in_ring(p, fr));
+    FlintFactorization fac = proved ? std::move(*proved) : factor(in_ring(p, fr));
     constant = fac.constant / denominator;
-    if (proved) items.push_back({in_ring(proved->factors.front().poly, fr), 1});
-    for (const auto& f : fac.factors) items.push_back({f.poly, f.power});
+    // The proof's factor is in p's ring, FLINT's already in fr.
+    for (auto& f : fac.factors)
+      items.push_back({proved ? in_ring(f.poly, fr) : std::move(f.poly), f.power});
   }
   budget_check("factoring");
 
