@@ -18,6 +18,8 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
+#include <kinegen/robots/jaco6.hpp>
+#include <kinegen/robots/jaco6_spec.hpp>
 #include <kinegen/runtime/ik.hpp>
 #include <kinegen/runtime/ik_free_joint.hpp>
 #include <kinegen/runtime/ik_general_6r.hpp>
@@ -35,6 +37,7 @@ namespace {
 
 namespace rt = kinegen::runtime;
 using namespace kinegen::test::ik;
+using Jaco6 = kinegen::robots::jaco6::spec::Robot;
 
 constexpr double kTolerance = 1e-10;
 // KDL's LMA cannot meet 1e-10 rad (see the note in bench/RESULTS.md), so a looser figure too.
@@ -80,6 +83,30 @@ struct General6r {
     auto fk_trig = [](const double* x, const double*, const double*, double* F) {
       a.forward(x, F);
     };
+    return rt::inverse_general_6r(h, o, M, T, fk, jac, fk_trig, 16, q);
+  }
+};
+
+// jaco6 with the general 6R solver's equations built in double by the runtime from the screw
+// geometry (what an arm without generated ones gets) instead of the emitted ones; forward() and
+// jacobian() the generated ones, as in jaco6's inverse().
+struct Jaco6RuntimeEquations : Jaco6 {
+  static constexpr std::string_view name = "jaco6_runtime_equations";
+  static int inverse(const double* T, double* q) {
+    static const kinegen::test::DhArm a = [] {
+      kinegen::test::DhArm x{};
+      for (int j = 0; j < 6; ++j) {
+        const rt::DhRow& r = kinegen::robots::jaco6::spec::rows[j];
+        x.a[j] = r.a, x.alpha[j] = r.alpha, x.d[j] = r.d;
+      }
+      return x;
+    }();
+    double h[6][3], o[6][3], M[16];
+    a.geometry(h, o, M);
+    const kinegen::robots::jaco6::Params p{};
+    auto fk = [&](const double* x, double* F) { kinegen::robots::jaco6::forward(x, p, F); };
+    auto jac = [&](const double* x, double* J) { kinegen::robots::jaco6::jacobian(x, p, J); };
+    auto fk_trig = [&](const double* x, const double*, const double*, double* F) { fk(x, F); };
     return rt::inverse_general_6r(h, o, M, T, fk, jac, fk_trig, 16, q);
   }
 };
@@ -391,6 +418,7 @@ int main(int argc, char** argv) {
   register_robot<Rx90>();
   register_robot<Stanford>();
   register_robot<Iiwa7>();
+  register_robot<Jaco6>();
   register_robot<General6r>();
   namespace puma = kinegen::robots::puma560;
   namespace ur5 = kinegen::robots::ur5;
@@ -410,6 +438,12 @@ int main(int argc, char** argv) {
                              [](const double* T, const double* f, double* q) {
                                return iiwa::inverse(T, f, iiwa::Params{}, q);
                              });
+  // Kinova's JACO (robots/jaco6.yaml, no closed form): the generated inverse() on the equations
+  // the generator emitted, and the same solver, arm and targets with the equations built in double.
+  namespace jaco = kinegen::robots::jaco6;
+  register_analytic<Jaco6>(
+      [](const double* T, double* q) { return jaco::inverse(T, jaco::Params{}, q); });
+  register_analytic<Jaco6RuntimeEquations>(&Jaco6RuntimeEquations::inverse);
   register_analytic<General6r>(&General6r::inverse);
   int bargc = static_cast<int>(rest.size());
   benchmark::Initialize(&bargc, rest.data());

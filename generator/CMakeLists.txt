@@ -75,6 +75,7 @@ add_library(kinegen_core STATIC
   codegen/functions/singular_gradients.cpp
   codegen/functions/factor_form.cpp
   codegen/functions/inverse.cpp
+  codegen/functions/general_6r_equations.cpp
   codegen/functions/inverse_free.cpp
   cli/analysis_run.cpp
   cli/atomic_file.cpp
@@ -115,6 +116,8 @@ target_compile_options(kinegen_core PRIVATE ${KINEGEN_WARNINGS})
 target_link_libraries(kinegen_core PRIVATE CLI11::CLI11 ZLIB::ZLIB fmt::fmt tinyxml2::tinyxml2)
 find_package(Threads REQUIRED)
 target_link_libraries(kinegen_core PUBLIC Threads::Threads)
+# The general 6R equations are emitted by the runtime's own algebra (one text for both).
+target_link_libraries(kinegen_core PRIVATE kinegen_runtime)
 # An INTERFACE source, compiled into each program that links kinegen_core: the programs run
 # without address-space randomisation, so that GiNaC's term order is the same on every run.
 target_sources(kinegen_core INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/util/stable_layout.cpp>)

@@ -42,7 +42,7 @@ TEST(IkFamily, RobotsDirectory) {
                {"ur5", F::ParallelAxes, 0},       {"stanford", F::SphericalWrist, 1},
                {"iiwa7", F::SphericalWrist, 1},  // with q3 free: ik_free_joint.cpp
                {"scara", F::Planar, 0},           {"planar3r", F::Planar, 0},
-               {"seed_rrrrrr", F::None, 0}};
+               {"seed_rrrrrr", F::None, 0},       {"jaco6", F::General6R, 0}};
   for (const auto& c : cases) {
     const auto t0 = std::chrono::steady_clock::now();
     const IkMethod m = family_of_file(dir + "/" + c.robot + ".yaml");
@@ -50,7 +50,10 @@ TEST(IkFamily, RobotsDirectory) {
     EXPECT_EQ(m.family, c.family) << c.robot << ": " << m.reason;
     EXPECT_EQ(m.position_rank, c.rank) << c.robot;
     EXPECT_EQ(m.family == F::None, !m.reason.empty()) << c.robot;
-    EXPECT_EQ(m.max_solutions, m.family == F::None ? 0 : (m.family == F::Planar ? 2 : 8))
+    EXPECT_EQ(m.max_solutions, m.family == F::None        ? 0
+                               : m.family == F::Planar    ? 2
+                               : m.family == F::General6R ? 16
+                                                          : 8)
         << c.robot;
     EXPECT_LT(s, 1.0) << c.robot << ": the IK derivation took " << s << " s";
   }

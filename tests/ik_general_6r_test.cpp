@@ -12,6 +12,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <kinegen/robots/jaco6.hpp>
+#include <kinegen/robots/jaco6_spec.hpp>
 #include <kinegen/runtime/ik.hpp>
 #include <kinegen/runtime/ik_general_6r.hpp>
 #include <random>
@@ -234,6 +236,65 @@ TEST(IkGeneral6r, RandomArms) {
   EXPECT_GT(m.dls_distinct, 30);
 }
 
+// The 14 equations (kinegen/runtime/ik_general_6r_closure.hpp, the algebra the generated ones are
+// emitted by) hold at the joint angles of the pose, for every joint the closure may start at:
+// (P0 + c Pc + s Ps) m34 = Q m01 with the products of the basis {1, cos, sin} of the joints, the
+// pose from the arm's forward kinematics (not from the equations' links).
+TEST(IkGeneral6r, ClosureEquationsHoldAtTheJointAngles) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  double worst = 0;
+  int full_rank = 0, checks = 0;
+  for (int arm = 0; arm < 20; ++arm) {
+    const DhArm a = random_arm(rng);
+    double h[6][3], o[6][3], M[16];
+    a.geometry(h, o, M);
+    for (int pose = 0; pose < 5; ++pose) {
+      double q[6], T[16];
+      for (double& x : q) x = U(rng);
+      a.forward(q, T);
+      const auto P = rt::ik_problem<double>(h, o, M, T);
+      rt::ik6r::Rigid C[6], L[6];
+      rt::ik6r::Solver::loop_links(P, C);
+      rt::ik6r::DoubleAlgebra d;
+      for (int k = 0; k < 6; ++k) {
+        rt::ik6r::links_from(d, C, k, L);
+        const auto e = rt::ik6r::closure_equations(d, L);
+        double t[6];
+        for (int i = 0; i < 6; ++i) t[i] = q[(k + i) % 6];
+        const double b3[3] = {1, std::cos(t[3]), std::sin(t[3])};
+        const double b4[3] = {1, std::cos(t[4]), std::sin(t[4])};
+        const double b1[3] = {1, std::cos(-t[1]), std::sin(-t[1])};
+        const double b0[3] = {1, std::cos(-t[0]), std::sin(-t[0])};
+        Eigen::Matrix<double, 14, 8> Q;
+        for (int r = 0; r < 14; ++r) {
+          double left = 0, right = 0, size = 0;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+              const double c = e.P0[r][3 * i + j] + std::cos(t[2]) * e.Pc[r][3 * i + j] +
+                               std::sin(t[2]) * e.Ps[r][3 * i + j];
+              left += c * b3[i] * b4[j];
+              size += std::fabs(c);
+              if (i || j) {
+                right += e.Q[r][3 * i + j - 1] * b1[i] * b0[j];
+                size += std::fabs(e.Q[r][3 * i + j - 1]);
+                Q(r, 3 * i + j - 1) = e.Q[r][3 * i + j - 1];
+              }
+            }
+          worst = std::max(worst, std::fabs(left - right) / size);
+          ++checks;
+        }
+        const auto sv = Eigen::JacobiSVD<Eigen::Matrix<double, 14, 8>>(Q).singularValues();
+        if (sv(7) > 1e-8 * sv(0)) ++full_rank;
+      }
+    }
+  }
+  std::printf("closure equations: %d rows, worst relative residual %.2e; Q of rank 8 in %d of %d\n",
+              checks, worst, full_rank, checks / 14);
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_EQ(full_rank, checks / 14);  // general arms: no start degenerates
+}
+
 // Roots at joint 3 = pi: where the plain half-angle substitution has them at infinity.
 TEST(IkGeneral6r, JointThreeAtPi) {
   std::mt19937_64 rng(16);
@@ -354,6 +415,40 @@ TEST(IkGeneral6r, ManochaCannyPublishedExample) {
   }
 }
 
+// The committed generated inverse() of robots/jaco6.yaml (Kinova's JACO, 60 degree wrist: the
+// general 6R path on its emitted equations), against the Jaco-like test arm's numeric DH (the same
+// table, the offsets written to 1e-6 m in the spec) and the DLS count.
+namespace jaco6 = kinegen::robots::jaco6;
+struct Jaco6 {
+  [[maybe_unused]] static constexpr int dof = 6;
+  static rt::DhTable table() { return jaco6::spec::table; }
+  static void forward(const double* q, double* t) { jaco6::forward(q, jaco6::Params{}, t); }
+  static void jacobian(const double* q, double* j) { jaco6::jacobian(q, jaco6::Params{}, j); }
+  static rt::JointLimits limits() { return {}; }
+  static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
+  static int inverse(const double* T, double* q) { return jaco6::inverse(T, jaco6::Params{}, q); }
+};
+
+TEST(IkGeneral6r, GeneratedJaco6) {
+  static_assert(jaco6::max_ik_solutions == 16);
+  // The spec is the test arm's table: forward() agrees to the offsets' rounding.
+  const DhArm a = jaco();
+  const double q[6] = {0.3, -1.2, 2.1, -0.4, 1.7, -2.5};
+  double Ta[16], Tg[16];
+  a.forward(q, Ta);
+  Jaco6::forward(q, Tg);
+  EXPECT_LT(pose_error(Ta, Tg), 1e-6);
+  std::mt19937_64 rng(23);
+  Tally t;
+  ikfast<Jaco6>(5 * kSamples, rng, t);
+  expect_clean("generated inverse() of jaco6", t, 0.999);
+  MissingTally m;
+  missing<Jaco6>(kStarts >= 500 ? 40 : 4, kStarts / 5, rng, m);
+  report_missing("generated inverse() of jaco6", m, kStarts / 5);
+  EXPECT_EQ(m.missed, 0);
+  EXPECT_GT(m.dls_distinct, 0);
+}
+
 #ifdef KINEGEN_IK_GENERAL_HEADER
 namespace gen = kinegen::robots::ik_general;
 
@@ -369,6 +464,40 @@ struct Generated {
   static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
   static int inverse(const double* T, double* q) { return gen::inverse(T, params, q); }
 };
+
+// The generated inverse() (its 14 equations emitted by the generator, in the frames of the spec's
+// joints) against the runtime's solver on the same arm (the equations built in double from the
+// screw geometry, in frames of its own): the same solutions on every pose.
+TEST(IkGeneral6r, GeneratedEquationsGiveTheRuntimeSolversSolutions) {
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> U(-kPi, kPi);
+  int poses = 0, solutions = 0, differ = 0;
+  for (int k = 0; k < 10; ++k) {
+    const DhArm a = random_arm(rng);
+    Arm::set(a);
+    gen::Params& p = Generated::params;
+    double* fields[18] = {&p.a1, &p.a2, &p.a3, &p.a4,  &p.a5,  &p.a6,  &p.d1,  &p.d2,  &p.d3,
+                          &p.d4, &p.d5, &p.d6, &p.al1, &p.al2, &p.al3, &p.al4, &p.al5, &p.al6};
+    for (int j = 0; j < 6; ++j)
+      *fields[j] = a.a[j], *fields[6 + j] = a.d[j], *fields[12 + j] = a.alpha[j];
+    for (int i = 0; i < 10; ++i) {
+      double q[6], T[16], sg[6 * 16], sr[6 * 16];
+      for (double& x : q) x = U(rng);
+      a.forward(q, T);
+      const int ng = Generated::inverse(T, sg), nr = Arm::inverse(T, sr);
+      ++poses;
+      solutions += ng;
+      bool same = ng == nr;
+      for (int s = 0; same && s < ng; ++s) same = contains(sr, nr, sg + 6 * s, 1e-9);
+      if (!same) ++differ;
+    }
+  }
+  Generated::params = {};
+  std::printf("generated vs runtime equations: %d poses, %d solutions, %d poses differ\n", poses,
+              solutions, differ);
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(solutions, 2 * poses);
+}
 
 TEST(IkGeneral6r, GeneratedInverseOnRandomArms) {
   static_assert(gen::max_ik_solutions == 16);

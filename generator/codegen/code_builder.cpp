@@ -1,8 +1,10 @@
 #include "codegen/code_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 #include "util/shortest_double.hpp"
 
@@ -38,7 +40,7 @@ CodeValue CodeBuilder::temp(const std::string& expr, bool scalar, bool negated) 
   if (it != cse_.end()) {
     name = it->second;
   } else {
-    name = "t" + std::to_string(next_++);
+    name = prefix_ + std::to_string(next_++);
     cse_.emplace(expr, name);
     lines_.push_back(std::string("const ") + (scalar ? "double " : "S ") + name + " = " + expr +
                      ";");
@@ -103,6 +105,34 @@ std::string CodeBuilder::as_output(const CodeValue& v) {
     return "kg_zero + " + (v.negated ? "(-" + v.code + ")" : v.code);
   }
   return s;
+}
+
+std::vector<std::string> CodeBuilder::live_lines(const std::vector<std::string>& outputs) const {
+  auto is_temp = [&](std::string_view v) {
+    return v.size() > prefix_.size() && v.substr(0, prefix_.size()) == prefix_ &&
+           std::all_of(v.begin() + static_cast<long>(prefix_.size()), v.end(),
+                       [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  };
+  std::set<std::string, std::less<>> needed;
+  auto mark = [&](const std::string& text) {
+    for_each_word(text, [&](std::string_view v) {
+      if (is_temp(v)) needed.emplace(v);
+    });
+  };
+  for (const auto& l : outputs) mark(l);
+  std::vector<bool> keep(lines_.size(), false);
+  for (size_t i = lines_.size(); i-- > 0;) {
+    const std::string& l = lines_[i];
+    const size_t eq = l.find(" = ");
+    const size_t name_start = l.rfind(' ', eq - 1) + 1;
+    if (!needed.count(std::string_view(l).substr(name_start, eq - name_start))) continue;
+    keep[i] = true;
+    mark(l.substr(eq));
+  }
+  std::vector<std::string> out;
+  for (size_t i = 0; i < lines_.size(); ++i)
+    if (keep[i]) out.push_back(lines_[i]);
+  return out;
 }
 
 }  // namespace kinegen

@@ -2,8 +2,10 @@
 // non-trivial product or sum becomes one named temporary, keyed by its canonical text.
 #pragma once
 
+#include <cctype>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kinegen {
@@ -17,8 +19,28 @@ struct CodeValue {
   bool is_zero() const { return kind == Kind::Number && number == 0; }
 };
 
+// The identifiers of C++ text: maximal runs of [A-Za-z0-9_] (what regex \bNAME\b delimits). One
+// scan per text instead of a std::regex per name, which dominated emission time.
+template <class F>
+void for_each_word(const std::string& text, F&& f) {
+  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (size_t i = 0; i < text.size();) {
+    if (!word(text[i])) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < text.size() && word(text[j])) ++j;
+    f(std::string_view(text).substr(i, j - i));
+    i = j;
+  }
+}
+
 class CodeBuilder {
  public:
+  // Temporaries are named prefix0, prefix1, ...: code of two builders in one scope (a lambda's
+  // body inside the function's) needs two prefixes.
+  explicit CodeBuilder(std::string prefix = "t") : prefix_(std::move(prefix)) {}
   static CodeValue num(double x) { return {CodeValue::Kind::Number, x, "", false, true}; }
   static CodeValue sym(std::string code, bool scalar) {
     return {CodeValue::Kind::Symbol, 0, std::move(code), false, scalar};
@@ -32,6 +54,9 @@ class CodeBuilder {
   // An expression for an output slot of type S.
   std::string as_output(const CodeValue& v);
   const std::vector<std::string>& lines() const { return lines_; }
+  // The lines the given statements need, in order (a link's rotation, say, that no output reads
+  // is left out).
+  std::vector<std::string> live_lines(const std::vector<std::string>& outputs) const;
   bool uses_zero() const { return uses_zero_; }
   int multiplications() const { return muls_; }
   int additions() const { return adds_; }
@@ -43,6 +68,7 @@ class CodeBuilder {
   CodeValue temp(const std::string& expr, bool scalar, bool negated);
   static std::string operand(const CodeValue& v);  // without sign
 
+  std::string prefix_;
   std::vector<std::string> lines_;
   std::map<std::string, std::string> cse_;
   int next_ = 0, muls_ = 0, adds_ = 0;

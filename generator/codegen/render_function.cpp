@@ -12,33 +12,10 @@ namespace kinegen {
 
 namespace {
 
-// The identifiers of C++ text: maximal runs of [A-Za-z0-9_] (what regex \bNAME\b delimits). One
-// scan per function instead of a std::regex per name, which dominated emission time.
-template <class F>
-void for_each_word(const std::string& text, F&& f) {
-  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-  for (size_t i = 0; i < text.size();) {
-    if (!word(text[i])) {
-      ++i;
-      continue;
-    }
-    size_t j = i;
-    while (j < text.size() && word(text[j])) ++j;
-    f(std::string_view(text).substr(i, j - i));
-    i = j;
-  }
-}
-
 std::set<std::string, std::less<>> words_of(const std::string& text) {
   std::set<std::string, std::less<>> w;
   for_each_word(text, [&](std::string_view v) { w.emplace(v); });
   return w;
-}
-
-bool is_temp(std::string_view v) {
-  return v.size() > 1 && v[0] == 't' && std::all_of(v.begin() + 1, v.end(), [](char c) {
-           return std::isdigit(static_cast<unsigned char>(c));
-         });
 }
 
 }  // namespace
@@ -46,30 +23,12 @@ bool is_temp(std::string_view v) {
 std::string render_function(const Analysis& a, const std::string& signature, CodeBuilder& b,
                             const std::vector<std::string>& outputs) {
   // Keep only the temporaries the outputs need (the last link's rotation, say, is not in J).
-  std::set<std::string, std::less<>> needed;
-  auto mark = [&](const std::string& text) {
-    for_each_word(text, [&](std::string_view v) {
-      if (is_temp(v)) needed.emplace(v);
-    });
-  };
-  for (auto& l : outputs) mark(l);
-  const auto& lines = b.lines();
-  std::vector<bool> keep(lines.size(), false);
-  for (size_t i = lines.size(); i-- > 0;) {
-    const std::string& l = lines[i];
-    const size_t eq = l.find(" = ");
-    const size_t name_start = l.rfind(' ', eq - 1) + 1;
-    if (!needed.count(std::string_view(l).substr(name_start, eq - name_start))) continue;
-    keep[i] = true;
-    mark(l.substr(eq));
-  }
   std::string temporaries, results;
   int num_temporaries = 0;
-  for (size_t i = 0; i < lines.size(); ++i)
-    if (keep[i]) {
-      temporaries += "  " + lines[i] + "\n";
-      ++num_temporaries;
-    }
+  for (const auto& l : b.live_lines(outputs)) {
+    temporaries += "  " + l + "\n";
+    ++num_temporaries;
+  }
   for (auto& l : outputs) results += "  " + l + "\n";
   const auto used = words_of(temporaries + results);
   auto uses = [&](const std::string& name) { return used.count(name) > 0; };

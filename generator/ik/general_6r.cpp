@@ -69,8 +69,10 @@ IkMethod general_6r(const Ring& ring, const Chain& chain, const ArmModel& model,
       "next again where two solutions share the eliminated joint's angle (a double root, whose "
       "eigenvector gives one of them). The half-angle is shifted "
       "by the one of four angles that conditions the leading matrix best (so roots at the "
-      "eliminated joint = pi are kept). Every root is polished by Gauss-Newton and checked "
-      "against forward()";
+      "eliminated joint = pi are kept). The 14 equations' coefficients for each of the six "
+      "starts are emitted as straight-line polynomials in the pose and the parameters (the "
+      "arm's exact constants folded, its structural zeros gone); the eigenproblem runs in the "
+      "runtime. Every root is polished by Gauss-Newton and checked against forward()";
   return m;
 }
 

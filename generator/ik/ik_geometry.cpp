@@ -23,6 +23,12 @@ IkGeometry zero_configuration(const Ring& ring, const Chain& chain) {
     const int axis = chain.joint_axis(static_cast<int>(j));
     g.axis.push_back({at0(A.R[0][axis]), at0(A.R[1][axis]), at0(A.R[2][axis])});
     g.point.push_back({at0(A.p[0]), at0(A.p[1]), at0(A.p[2])});
+    Transform F;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) F.R[r][c] = at0(A.R[r][(axis + 1 + c) % 3]);
+      F.p[r] = at0(A.p[r]);
+    }
+    g.frame.push_back(F);
   }
   g.home = P.back();
   for (auto& row : g.home.R)

@@ -16,6 +16,9 @@ namespace kinegen {
 struct IkGeometry {
   std::vector<std::array<ex, 3>> axis, point;  // per joint, q = 0, base frame
   Transform home;                              // tool pose at q = 0
+  // Per joint, the frame before its op at q = 0 with its columns turned so that z is the axis
+  // (origin on the axis): the joint turns by q about that frame's z (the general 6R equations).
+  std::vector<Transform> frame;
 };
 
 struct FreeJointArm;  // ik/free_joint.hpp

@@ -4,6 +4,7 @@
 
 #include "codegen/code_builder.hpp"
 #include "codegen/functions/functions.hpp"
+#include "codegen/functions/general_6r_equations.hpp"
 #include "codegen/functions/inverse_free.hpp"
 #include "codegen/lowering.hpp"
 #include "codegen/render_function.hpp"
@@ -164,6 +165,13 @@ std::string inverse(const Analysis& a, const api::Function& f) {
            (r == 3 ? (c == 3 ? "1.0" : "0.0")
                    : low.text(c < 3 ? m.geometry.home.R[r][c] : m.geometry.home.p[r]));
   M += "};\n";
+  // The general 6R solver's equations, lowered after h, o and M: their links' values join the
+  // same temporaries.
+  GeneratedEquations equations;
+  if (m.family == IkMethod::Family::General6R)
+    equations = general_6r_equations(m.sub ? *m.sub->ring : *a.ring, m.geometry,
+                                     [&](const ex& e) { return low.value(e); });
+  M += equations.lambdas;
   std::string temps;
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
@@ -173,7 +181,8 @@ std::string inverse(const Analysis& a, const api::Function& f) {
                 ", " + std::to_string(m.controlled_axis) + ", " + std::to_string(m.position_rank) +
                 ", " + (m.first_row_zero ? "true" : "false") + ", max_ik_solutions, q)"
       : m.family == IkMethod::Family::General6R
-          ? std::string("inverse_general_6r(h, o, M, T, fk, jac, fk_trig, max_ik_solutions, q)")
+          ? "inverse_general_6r(h, o, M, T, fk, jac, fk_trig, " + equations.call +
+                ", max_ik_solutions, q)"
       : m.virtual_joint
           ? "inverse_five(h, o, M, T, fk, jac, fk_trig, " + std::to_string(m.virtual_joint) + ", " +
                 std::to_string(m.position_rank) + ", " + (m.first_row_zero ? "true" : "false") +

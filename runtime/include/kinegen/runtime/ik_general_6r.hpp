@@ -33,6 +33,7 @@
 #include <kinegen/runtime/ik_closed_form.hpp>
 #include <kinegen/runtime/ik_general_6r_deflation.hpp>
 #include <kinegen/runtime/ik_general_6r_equations.hpp>
+#include <tuple>
 
 namespace kinegen::runtime::ik6r {
 
@@ -155,6 +156,35 @@ inline void solve_full(const Solver& sv, Col& col) {
   }
 }
 
+// Where the solver's equations for the closure started at joint k come from: built in double
+// from the loop's links (NumericEquations), or evaluated by the six functions the generator emits
+// for the arm, one per start, each writing the non-zero coefficients of EquationsOf<double> from
+// the pose T (GeneratedEquations; generator/codegen/functions/general_6r_equations.cpp).
+struct NumericEquations {
+  void operator()(Solver& sv, const Rigid* C, int k, const double*) const { sv.build(C, k); }
+};
+
+template <class... F>
+struct GeneratedEquations {
+  static_assert(sizeof...(F) == 6, "one function per joint the closure may start at");
+  std::tuple<F...> starts;
+  void operator()(Solver& sv, const Rigid* C, int k, const double* T) const {
+    sv.set_links(C, k);
+    EquationsOf<double> e{};
+    call<0>(k, T, e);
+    sv.load(e);
+  }
+  template <int I>
+  void call(int k, const double* T, EquationsOf<double>& e) const {
+    if (k == I) return std::get<I>(starts)(T, e);
+    if constexpr (I + 1 < 6) call<I + 1>(k, T, e);
+  }
+};
+template <class... F>
+GeneratedEquations<F...> generated_equations(F... f) {
+  return {std::tuple<F...>(f...)};
+}
+
 // A candidate in the arm's joint order: polished by Gauss-Newton on the arm's forward() and
 // jacobian() (a few steps at most, while they halve the residual), then handed to the
 // closed-form Collector, which checks it, wraps it and keeps it once.
@@ -195,9 +225,9 @@ namespace kinegen::runtime {
 // the start is the joint whose outgoing link is farthest from that (for a Jaco-like arm, where
 // every link of the arm is special, the pose's link from joint 6 to joint 1), and the next one
 // where Q is rank-deficient there or a double root lost a solution.
-template <class S, class Fk, class Jac, class FkTrig>
+template <class S, class Fk, class Jac, class FkTrig, class Equations>
 int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
-                       Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+                       Fk fk, Jac jac, FkTrig fk_trig, Equations equations, int capacity, S* q) {
   using namespace ik6r;
   double Td[16];
   for (int k = 0; k < 16; ++k) Td[k] = double(T[k]);
@@ -222,7 +252,7 @@ int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double*
   // the next start, which eliminates another joint, adds what was lost (at most three starts).
   Solver sv;
   for (int i = 0, solved = 0; i < 6 && solved < 3; ++i) {
-    sv.build(C, order[i]);
+    equations(sv, C, order[i], Td);
     if (!(q_ratio(sv) > 1e-9) && !(i == 5 && solved == 0)) continue;
     pol.duplicates = 0;
     if (!solve_deflated(sv, pol)) solve_full(sv, pol);
@@ -230,6 +260,14 @@ int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double*
     if (pol.duplicates == 0 || col.n >= capacity) break;
   }
   return col.n;
+}
+
+// The same with the 14 equations built in double from the screw geometry (an arm without
+// generated ones).
+template <class S, class Fk, class Jac, class FkTrig>
+int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double* M, const S* T,
+                       Fk fk, Jac jac, FkTrig fk_trig, int capacity, S* q) {
+  return inverse_general_6r(h, o, M, T, fk, jac, fk_trig, ik6r::NumericEquations{}, capacity, q);
 }
 
 }  // namespace kinegen::runtime

@@ -8,164 +8,20 @@
 #include <cmath>
 #include <complex>
 #include <kinegen/runtime/ik_closed_form.hpp>
+#include <kinegen/runtime/ik_general_6r_closure.hpp>
 
 namespace kinegen::runtime::ik6r {
 
-// A rigid motion x -> R x + t.
-struct Rigid {
-  double R[3][3], t[3];
-};
+using Rigid = RigidOf<double>;
 inline Rigid compose(const Rigid& a, const Rigid& b) {
-  Rigid c;
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k)
-      c.R[r][k] = a.R[r][0] * b.R[0][k] + a.R[r][1] * b.R[1][k] + a.R[r][2] * b.R[2][k];
-    c.t[r] = a.R[r][0] * b.t[0] + a.R[r][1] * b.t[1] + a.R[r][2] * b.t[2] + a.t[r];
-  }
-  return c;
+  DoubleAlgebra d;
+  return compose(d, a, b);
 }
 inline Rigid inverse(const Rigid& a) {
-  Rigid c;
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) c.R[r][k] = a.R[k][r];
-  for (int r = 0; r < 3; ++r)
-    c.t[r] = -(c.R[r][0] * a.t[0] + c.R[r][1] * a.t[1] + c.R[r][2] * a.t[2]);
-  return c;
+  DoubleAlgebra d;
+  return inverse(d, a);
 }
 inline Rigid rot_z(double c, double s) { return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}, {0, 0, 0}}; }
-
-// A function of two joint angles a (outer) and b (inner) in the basis {1, ca, sa} x {1, cb, sb}:
-// k[i][j] multiplies basis_i(a) basis_j(b).
-struct Bi {
-  double k[3][3];
-};
-struct BiVec {
-  Bi v[3];
-};
-// Products of two Bi in {1, c, s, cos 2t, sin 2t} per angle (c^2 = (1 + cos 2t) / 2, ...).
-struct Bi2 {
-  double k[5][5];
-};
-
-inline void product_terms(int i, int j, int* idx, double* w, int& n) {
-  // (basis i) * (basis j) of one angle in {1, c, s, cos 2t, sin 2t}.
-  n = 0;
-  if (i == 0 || j == 0) {
-    idx[0] = i + j;
-    w[0] = 1;
-    n = 1;
-  } else if (i == 1 && j == 1) {
-    idx[0] = 0, w[0] = 0.5, idx[1] = 3, w[1] = 0.5, n = 2;
-  } else if (i == 2 && j == 2) {
-    idx[0] = 0, w[0] = 0.5, idx[1] = 3, w[1] = -0.5, n = 2;
-  } else {
-    idx[0] = 4, w[0] = 0.5, n = 1;
-  }
-}
-
-inline void add_product(const Bi& x, const Bi& y, double scale, Bi2& out) {
-  for (int i1 = 0; i1 < 3; ++i1)
-    for (int j1 = 0; j1 < 3; ++j1) {
-      const double xv = x.k[i1][j1] * scale;
-      if (xv == 0) continue;
-      for (int i2 = 0; i2 < 3; ++i2) {
-        int ia[2], na;
-        double wa[2];
-        product_terms(i1, i2, ia, wa, na);
-        for (int j2 = 0; j2 < 3; ++j2) {
-          const double v = xv * y.k[i2][j2];
-          if (v == 0) continue;
-          int ib[2], nb;
-          double wb[2];
-          product_terms(j1, j2, ib, wb, nb);
-          for (int p = 0; p < na; ++p)
-            for (int r = 0; r < nb; ++r) out.k[ia[p]][ib[r]] += v * wa[p] * wb[r];
-        }
-      }
-    }
-}
-
-// The degree-one part (Raghavan and Roth: the degree-two terms cancel in the 14 equations).
-inline Bi linear_part(const Bi2& a) {
-  Bi r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.k[i][j] = a.k[i][j];
-  return r;
-}
-
-inline Bi2 zero2() {
-  Bi2 z;
-  for (auto& row : z.k)
-    for (double& e : row) e = 0;
-  return z;
-}
-
-inline Bi dot(const BiVec& a, const BiVec& b) {
-  Bi2 s = zero2();
-  for (int c = 0; c < 3; ++c) add_product(a.v[c], b.v[c], 1, s);
-  return linear_part(s);
-}
-inline BiVec cross(const BiVec& a, const BiVec& b) {
-  BiVec r;
-  for (int c = 0; c < 3; ++c) {
-    const int i = (c + 1) % 3, j = (c + 2) % 3;
-    Bi2 s = zero2();
-    add_product(a.v[i], b.v[j], 1, s);
-    add_product(a.v[j], b.v[i], -1, s);
-    r.v[c] = linear_part(s);
-  }
-  return r;
-}
-// (p.p) l - 2 (p.l) p.
-inline BiVec reflection(const Bi& pp, const Bi& pl, const BiVec& p, const BiVec& l) {
-  BiVec r;
-  for (int c = 0; c < 3; ++c) {
-    Bi2 s = zero2();
-    add_product(pp, l.v[c], 1, s);
-    add_product(pl, p.v[c], -2, s);
-    r.v[c] = linear_part(s);
-  }
-  return r;
-}
-
-// K1 Rz(a) K2 Rz(b) v for a point (translations apply) or a direction.
-inline BiVec chain2(const Rigid& K1, const Rigid& K2, const double* v, bool point) {
-  double w[3][3] = {};  // [component][basis of b]
-  // Rz(b) v: x = cb vx - sb vy, y = sb vx + cb vy, z = vz.
-  w[0][1] = v[0], w[0][2] = -v[1];
-  w[1][1] = v[1], w[1][2] = v[0];
-  w[2][0] = v[2];
-  double u[3][3];
-  for (int r = 0; r < 3; ++r)
-    for (int j = 0; j < 3; ++j)
-      u[r][j] = K2.R[r][0] * w[0][j] + K2.R[r][1] * w[1][j] + K2.R[r][2] * w[2][j] +
-                (point && j == 0 ? K2.t[r] : 0.0);
-  // Rz(a) u in the basis {1, ca, sa} x {1, cb, sb}.
-  double z[3][3][3] = {};  // [component][basis of a][basis of b]
-  for (int j = 0; j < 3; ++j) {
-    z[0][1][j] = u[0][j], z[0][2][j] = -u[1][j];
-    z[1][1][j] = u[1][j], z[1][2][j] = u[0][j];
-    z[2][0][j] = u[2][j];
-  }
-  BiVec out;
-  for (int r = 0; r < 3; ++r)
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        out.v[r].k[i][j] = K1.R[r][0] * z[0][i][j] + K1.R[r][1] * z[1][i][j] +
-                           K1.R[r][2] * z[2][i][j] + (point && i == 0 && j == 0 ? K1.t[r] : 0.0);
-  return out;
-}
-
-// The 14 vector and scalar quantities of p and l.
-struct Fourteen {
-  BiVec p, l, pxl, refl;
-  Bi pp, pl;
-};
-inline Fourteen fourteen(const BiVec& p, const BiVec& l) {
-  Fourteen f{p, l, cross(p, l), {}, dot(p, p), dot(p, l)};
-  f.refl = reflection(f.pp, f.pl, p, l);
-  return f;
-}
 
 // A frame on the line (o, h): origin o, z along h.
 inline Rigid frame_on(const ik_detail::V3<double>& o, const ik_detail::V3<double>& h) {
@@ -210,45 +66,28 @@ struct Solver {
     return std::fabs(C.t[0] * -C.R[1][2] + C.t[1] * C.R[0][2]);
   }
 
+  // The equations of the closure started at joint k (links_from), in double.
   void build(const Rigid* C, int k) {
+    DoubleAlgebra d;
+    set_links(C, k);
+    load(closure_equations(d, L));
+  }
+  // The links alone, for back-substitution, where the equations come from generated code (load).
+  void set_links(const Rigid* C, int k) {
+    DoubleAlgebra d;
     shift = k;
-    for (int i = 0; i < 5; ++i) L[i] = C[(k + i) % 6];
-    L[5] = inverse(C[(k + 5) % 6]);
-    // Left: Rz(q3) [L23 Rz(q4) L34 Rz(q5) (L45 point, L45 direction)] (0-based links).
-    const double o6[3] = {L[4].t[0], L[4].t[1], L[4].t[2]};
-    const double z6[3] = {L[4].R[0][2], L[4].R[1][2], L[4].R[2][2]};
-    const Fourteen left = fourteen(chain2(L[2], L[3], o6, true), chain2(L[2], L[3], z6, false));
-    // Right: L12^-1 Rz(-q2) L01^-1 Rz(-q1) (G' origin, G' z): angles -q2 (outer), -q1 (inner).
-    const double og[3] = {L[5].t[0], L[5].t[1], L[5].t[2]};
-    const double zg[3] = {L[5].R[0][2], L[5].R[1][2], L[5].R[2][2]};
-    const Rigid K1 = inverse(L[1]), K2 = inverse(L[0]);
-    const Fourteen right = fourteen(chain2(K1, K2, og, true), chain2(K1, K2, zg, false));
-    P0.setZero();
-    Pc.setZero();
-    Ps.setZero();
-    int row = 0;
-    auto right_row = [&](const Bi& b) {
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          if (i || j) Q(row, 3 * i + j - 1) = b.k[i][j];
-      P0(row, 0) -= b.k[0][0];
-    };
-    auto set = [](Eigen::Matrix<double, 14, 9>& M, int r, const Bi& a, double sign) {
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) M(r, 3 * i + j) += sign * a.k[i][j];
-    };
-    auto vec = [&](const BiVec& a, const BiVec& b) {
-      // Rz(q3) a = b: x: c3 ax - s3 ay; y: s3 ax + c3 ay; z: az.
-      set(Pc, row, a.v[0], 1), set(Ps, row, a.v[1], -1), right_row(b.v[0]), ++row;
-      set(Pc, row, a.v[1], 1), set(Ps, row, a.v[0], 1), right_row(b.v[1]), ++row;
-      set(P0, row, a.v[2], 1), right_row(b.v[2]), ++row;
-    };
-    vec(left.p, right.p);
-    vec(left.l, right.l);
-    vec(left.pxl, right.pxl);
-    vec(left.refl, right.refl);
-    set(P0, row, left.pp, 1), right_row(right.pp), ++row;
-    set(P0, row, left.pl, 1), right_row(right.pl), ++row;
+    links_from(d, C, k, L);
+  }
+  void load(const EquationsOf<double>& e) {
+    for (int r = 0; r < 14; ++r) {
+      for (int c = 0; c < 9; ++c)
+        P0(r, c) = e.P0[r][c], Pc(r, c) = e.Pc[r][c], Ps(r, c) = e.Ps[r][c];
+      for (int c = 0; c < 8; ++c) Q(r, c) = e.Q[r][c];
+    }
+    factor();
+  }
+  // Q's QR and the left null space of Q applied to P: the six equations in joints 3-5 alone.
+  void factor() {
     qr.compute(Q);
     const Eigen::Matrix<double, 14, 14> H = qr.householderQ();
     const Eigen::Matrix<double, 6, 14> N = H.rightCols<6>().transpose();
