@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <kinegen/robots/iiwa7.hpp>
 #include <kinegen/robots/iiwa7_spec.hpp>
+#include <kinegen/robots/ik_free_general.hpp>
+#include <kinegen/robots/ik_free_general_spec.hpp>
 #include <kinegen/robots/ik_srs.hpp>
 #include <kinegen/robots/ik_srs_spec.hpp>
 #include <kinegen/robots/panda_arm.hpp>
@@ -49,12 +51,16 @@ constexpr double kPi = 3.14159265358979323846;
 KINEGEN_FREE_ARM(Iiwa, iiwa7)
 KINEGEN_FREE_ARM(Panda, panda_arm)
 KINEGEN_FREE_ARM(Srs, ik_srs)
+KINEGEN_FREE_ARM(FreeGeneral, ik_free_general)
 #undef KINEGEN_FREE_ARM
 
 // The generator's rule: joint 3 on both S-R-S arms (the elbow joint 4 would fix the shoulder-wrist
 // distance), joint 4 on the Panda (its wrist axes do not meet; its shoulder axes 1-3 do).
 static_assert(Iiwa::free == 2 && Iiwa::dof == 7 && Iiwa::max_solutions == 8);
 static_assert(Srs::free == 2 && Panda::free == 3);
+// tests/robots/ik_free_general: no joint leaves a closed form, so the middle joint 4 and the
+// general 6R path on the other six (up to 16 solutions).
+static_assert(FreeGeneral::free == 3 && FreeGeneral::max_solutions == 16);
 
 // The six other joints as an arm of their own, the free joint held at `value`: the DLS solver's
 // view for the independent count.
@@ -249,6 +255,12 @@ void run_robot(const char* name, int samples, int poses, int all_found) {
 TEST(IkFreeJoint, Iiwa7) { run_robot<Iiwa>("iiwa7 (q3 free)", 10000, 200, 90); }
 // 100 poses: the Panda's DLS count costs twice the iiwa's per pose.
 TEST(IkFreeJoint, Panda) { run_robot<Panda>("panda_arm (joint 4 free)", 10000, 100, 80); }
+
+// The general 6R path in the free joint's value (its emitted equations written in the free
+// angle's cosine and sine).
+TEST(IkFreeJoint, GeneralArm) {
+  run_robot<FreeGeneral>("ik_free_general (joint 4 free, general 6R)", 2000, 60, 80);
+}
 
 // Random S-R-S arms: every length and elbow offset from +-[0.03, 0.5] m, random signs.
 TEST(IkFreeJoint, RandomSrsArms) {

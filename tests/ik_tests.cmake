@@ -66,8 +66,12 @@ endif()
 # arm generated at build time whose lengths, offsets and twists are parameters (random arms).
 kinegen_generate(ik_srs_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/ik_srs.yaml
                  OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_srs)
+# And a seven-joint arm of general geometry: no joint leaves a closed form, so its six others take
+# the general 6R path on the emitted equations, in the free joint's value.
+kinegen_generate(ik_free_general_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/ik_free_general.yaml
+                 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_free_general)
 kinegen_ik_test(ik_free_joint_test)
-target_link_libraries(ik_free_joint_test PRIVATE ik_srs_kin)
+target_link_libraries(ik_free_joint_test PRIVATE ik_srs_kin ik_free_general_kin)
 if(NOT KINEGEN_SANITIZE)
   target_compile_definitions(ik_free_joint_test PRIVATE KINEGEN_IK_MISSING_STARTS=500)
 endif()
@@ -78,6 +82,7 @@ if(KINEGEN_CLANGXX AND NOT KINEGEN_SANITIZE)
     COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
             -I${PROJECT_SOURCE_DIR}/generated -I${PROJECT_SOURCE_DIR}/runtime/include
             -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_srs
+            -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_free_general
             -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_free_joint_test.cpp)
 endif()
 

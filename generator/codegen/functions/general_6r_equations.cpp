@@ -4,23 +4,13 @@
 #include <map>
 #include <vector>
 
+#include "symbolic/kinematics.hpp"
+
 namespace kinegen::emitters {
 
 namespace {
 
 namespace ik6r = runtime::ik6r;
-
-// Ring polynomials as the closure algebra's values (the exact links).
-struct ExactAlgebra {
-  using Value = ex;
-  ex zero() const { return 0; }
-  ex one() const { return 1; }
-  ex add(const ex& a, const ex& b) const { return a + b; }
-  ex sub(const ex& a, const ex& b) const { return a - b; }
-  ex mul(const ex& a, const ex& b) const { return a * b; }
-  ex neg(const ex& a) const { return -a; }
-  bool is_zero(const ex& a) const { return a.is_zero(); }
-};
 
 // Code values as the closure algebra's values: the emitted statements.
 struct CodeValueAlgebra {
@@ -90,7 +80,7 @@ std::string code(const CodeValue& v) {
 
 GeneratedEquations general_6r_equations(const Ring& ring, const IkGeometry& g,
                                         const std::function<CodeValue(const ex&)>& lower) {
-  ExactAlgebra x;
+  RingAlgebra x{ring};  // the exact links (compose and inverse need no is_zero)
   // The loop Rz(q1) C0 Rz(q2) ... C4 Rz(q6) C5 = I: C_j = F_j^-1 F_j+1 of the joints' frames, and
   // C5 = (F_0^-1 T M^-1 F_5)^-1 = (F_5^-1 M) T^-1 F_0, the pose's link.
   ik6r::RigidOf<ex> F[6];

@@ -40,8 +40,8 @@ std::string free_joint_inverse(const Analysis& a, const IkMethod& m, const api::
   std::string s;
   s += "// The joints inverse() takes as given, 0-based (joint " + name + ").\n";
   s += "inline constexpr int ik_free_joints[] = {" + std::to_string(m.free_joint) + "};\n\n";
-  s += "// Every joint solution q of forward(q, p) = T with joint " + name +
-       " at free[0], in closed form.\n";
+  s += "// Every joint solution q of forward(q, p) = T with joint " + name + " at free[0], " +
+       (m.family == IkMethod::Family::General6R ? "by elimination" : "in closed form") + ".\n";
   s += comment_lines("Free joint " + name + ": " + m.free_choice + ". The other six (" +
                      sub_joint_names(m) + ", numbered 1-6 in what follows): " + m.method + ".");
   s += comment_lines(
