@@ -169,13 +169,13 @@ add_test(NAME consumer_project
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_project -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_project_test.cmake)
 
+set(KINEGEN_SHARED_URDF_DIR ${PROJECT_SOURCE_DIR}/../shared/urdf CACHE PATH
+    "the real URDF files the URDF tests read")
 include(${CMAKE_CURRENT_SOURCE_DIR}/ik_tests.cmake)
 
 # Bad input and faults (issue 7): the bad-spec catalogue and the analysis limits through the real
 # binary, output faults (unwritable target, killed generator), and the spec and URDF fuzzers
 # (label fuzz; the URDF one is seeded with the real URDFs of ../shared/urdf too).
-set(KINEGEN_SHARED_URDF_DIR ${PROJECT_SOURCE_DIR}/../shared/urdf CACHE PATH
-    "the real URDF files the URDF tests read")
 kinegen_test(bad_specs_test bad_specs_test.cpp)
 add_dependencies(bad_specs_test kinegen)
 kinegen_test(output_faults_test output_faults_test.cpp)

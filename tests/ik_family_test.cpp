@@ -14,7 +14,10 @@
 #include "spec/dh_model.hpp"
 #include "spec/spec_parser.hpp"
 #include "support/cli_run.hpp"
+#include "support/random_urdf.hpp"
 #include "symbolic/chain.hpp"
+#include "urdf/urdf_model.hpp"
+#include "urdf/urdf_xml.hpp"
 
 namespace kinegen {
 namespace {
@@ -57,6 +60,25 @@ TEST(IkFamily, RobotsDirectory) {
         << c.robot;
     EXPECT_LT(s, 1.0) << c.robot << ": the IK derivation took " << s << " s";
   }
+}
+
+// A URDF mimic joint moves its master's variable in a second transform (or at another rate): no
+// solver takes that, so no arm with one gets an analytic inverse(), whatever its joints' axes, and
+// the reason names the joint.
+TEST(IkFamily, MimicJointsHaveNoAnalyticInverse) {
+  int mimic = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    const test::RandomUrdf r = test::random_urdf(seed);
+    const ArmModel model = urdf::urdf_arm_model_of(
+        urdf::parse_urdf_xml("random_" + std::to_string(seed) + ".urdf", r.text),
+        {"base", r.tip, "", 1e-9});
+    const IkMethod m = family_of_model(model);
+    if (!r.has_mimic) continue;
+    ++mimic;
+    EXPECT_EQ(m.family, IkMethod::Family::None) << r.text;
+    EXPECT_NE(m.reason.find("mimic"), std::string::npos) << m.reason;
+  }
+  EXPECT_GE(mimic, 5);
 }
 
 // Seven joints: the six-joint model with the free joint a parameter, through the same detection.

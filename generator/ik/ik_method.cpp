@@ -210,7 +210,7 @@ IkMethod classify_revolute(const Geo& g, const std::vector<Vec>& h, const std::v
   }
   m.reason =
       "no spherical wrist at joints 4-6 (their axes do not meet in one point) and no three "
-      "consecutive parallel axes; the general 6R solution is issue 15";
+      "consecutive parallel axes";
   return m;
 }
 
@@ -315,7 +315,28 @@ IkMethod derive_closed_form(const Ring& ring, const Chain& chain, const ArmModel
 
 }  // namespace
 
+// Every solver turns or slides each joint along one axis at unit rate: a joint whose variable
+// moves more than one op (a URDF mimic joint) or at another rate is not such a screw.
+std::string coupled_joint(const Chain& chain, const ArmModel& model) {
+  std::vector<int> ops(chain.joint_op.size(), 0);
+  for (const auto& op : chain.ops)
+    if (op.joint >= 0) ++ops[op.joint];
+  for (size_t j = 0; j < ops.size(); ++j) {
+    const ex& k = chain.ops[chain.joint_op[j]].scale;
+    if (ops[j] != 1 || !(k.is_equal(1) || k.is_equal(-1)))
+      return "joint " + model.joints[j].name +
+             (ops[j] != 1 ? " moves more than one transform (a mimic joint follows it)"
+                          : " moves at a rate other than 1 or -1 (a mimic multiplier)") +
+             ": the analytic solvers take each joint as one unit screw motion; the numeric "
+             "solver kinegen::runtime::IkSolver (kinegen/runtime/ik.hpp) applies";
+  }
+  return "";
+}
+
 IkMethod derive_ik(const Ring& ring, const Chain& chain, const ArmModel& model) {
+  IkMethod m;
+  m.reason = coupled_joint(chain, model);
+  if (!m.reason.empty()) return m;
   return general_6r(ring, chain, model, derive_closed_form(ring, chain, model));
 }
 
