@@ -103,6 +103,7 @@ if(NOT KINEGEN_SANITIZE)
     add_test(NAME ik_general_6r_compiles_with_clang
       COMMAND ${KINEGEN_CLANGXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
               -DKINEGEN_IK_GENERAL_HEADER -I${PROJECT_SOURCE_DIR}/runtime/include
+              -I${PROJECT_SOURCE_DIR}/generated
               -I${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_general -I${CMAKE_CURRENT_LIST_DIR}
               -isystem /usr/include/eigen3 ${CMAKE_CURRENT_LIST_DIR}/ik_general_6r_test.cpp)
   endif()
