@@ -32,6 +32,7 @@
 #include <complex>
 #include <kinegen/runtime/ik_closed_form.hpp>
 #include <kinegen/runtime/ik_general_6r_deflation.hpp>
+#include <kinegen/runtime/ik_general_6r_eigen.hpp>
 #include <kinegen/runtime/ik_general_6r_equations.hpp>
 
 namespace kinegen::runtime::ik6r {
@@ -40,16 +41,12 @@ namespace kinegen::runtime::ik6r {
 // 3u + w), to col.add(angles of P's joints).
 template <class Col>
 inline void back_substitute(const Solver& sv, double cd, double sd, double y,
-                            const Eigen::Matrix<std::complex<double>, 12, 1>& m, Col& col) {
+                            const Eigen::Matrix<double, 12, 1>& m, Col& col) {
   const double t3 = std::atan2(sd, cd) + 2 * std::atan(y);
   const double c3 = std::cos(t3), s3 = std::sin(t3);
-  // m made real by its largest entry; then x4 = m(u + 1, w) / m(u, w) and x5 = m(u, w + 1) /
-  // m(u, w) from the pair of largest norm (an angle by half-angle atan2, so x = infinity is q =
-  // pi).
-  int top = 0;
-  for (int k = 1; k < 12; ++k)
-    if (std::abs(m(k)) > std::abs(m(top))) top = k;
-  const Eigen::Matrix<double, 12, 1> r = (m / m(top)).real();
+  // x4 = m(u + 1, w) / m(u, w) and x5 = m(u, w + 1) / m(u, w) from the pair of largest norm (an
+  // angle by half-angle atan2, so x = infinity is q = pi; m's scale and sign cancel).
+  const Eigen::Matrix<double, 12, 1>& r = m;
   double big4 = -1, big5 = -1, t4 = 0, t5 = 0;
   for (int u = 0; u < 4; ++u)
     for (int w = 0; w < 3; ++w) {
@@ -69,7 +66,7 @@ inline void back_substitute(const Solver& sv, double cd, double sd, double y,
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m45(3 * i + j) = b4[i] * b5[j];
   const Eigen::Matrix<double, 14, 1> rhs = (sv.P0 + c3 * sv.Pc + s3 * sv.Ps) * m45;
-  const Eigen::Matrix<double, 8, 1> m12 = sv.qr.solve(rhs);
+  const Eigen::Matrix<double, 8, 1> m12 = sv.solve_q(rhs);
   // m12 = products of {1, cos(-q2), sin(-q2)} x {1, cos(-q1), sin(-q1)} without the constant;
   // q6 from the closure: Rz(q6) = (Rz(q1) L01 ... L45)^-1 G'.
   const double t1 = -std::atan2(m12(1), m12(0)), t2 = -std::atan2(m12(5), m12(2));
@@ -103,18 +100,11 @@ inline bool solve_deflated(const Solver& sv, Col& col) {
       },
       cd, sd);
   if (!(best.ratio > 1e-12)) return false;
-  Eigen::EigenSolver<Eigen::Matrix<double, 16, 16>> es(best.M, true);
-  if (es.info() != Eigen::Success) return false;
-  const auto& values = es.eigenvalues();
-  const auto& vectors = es.eigenvectors();
-  for (int e = 0; e < 16; ++e) {
-    const std::complex<double> lam = values(e);
-    if (std::abs(lam.imag()) > 1e-3 * (1 + std::abs(lam))) continue;
-    const Eigen::Matrix<std::complex<double>, 12, 1> m =
-        best.Z.cast<std::complex<double>>() * vectors.col(e).head(best.nc);
-    back_substitute(sv, cd, sd, lam.real(), m, col);
-  }
-  return true;
+  return real_eigenpairs<16>(best.M, [&](double y, const double* x) {
+    const Eigen::Matrix<double, 12, 1> m =
+        best.Z * Eigen::Map<const Eigen::Matrix<double, 16, 1>>(x).head(best.nc);
+    back_substitute(sv, cd, sd, y, m, col);
+  });
 }
 
 template <class Col>
@@ -140,19 +130,12 @@ inline void solve_full(const Solver& sv, Col& col) {
   Cm.topRightCorner<12, 12>().setIdentity();
   Cm.bottomLeftCorner<12, 12>() = -lu.solve(C);
   Cm.bottomRightCorner<12, 12>() = -lu.solve(B);
-  Eigen::EigenSolver<Mat24> es(Cm, true);
-  if (es.info() != Eigen::Success) return;
-  const auto& values = es.eigenvalues();
-  const auto& vectors = es.eigenvectors();
-  for (int e = 0; e < 24; ++e) {
-    const std::complex<double> lam = values(e);
-    if (std::abs(lam.imag()) > 1e-3 * (1 + std::abs(lam))) continue;  // complex, or y = +-i
-    const double y = lam.real();
+  real_eigenpairs<24>(Cm, [&](double y, const double* x) {
     // The monomials x4^u x5^w at 3u + w (top half of the eigenvector; the bottom is y times it).
-    Eigen::Matrix<std::complex<double>, 12, 1> m = vectors.col(e).head<12>();
-    if (std::abs(y) > 1) m = vectors.col(e).tail<12>();
+    const Eigen::Map<const Eigen::Matrix<double, 24, 1>> v(x);
+    const Eigen::Matrix<double, 12, 1> m = std::fabs(y) > 1 ? v.tail<12>() : v.head<12>();
     back_substitute(sv, cd, sd, y, m, col);
-  }
+  });
 }
 
 // A candidate in the arm's joint order: polished by Gauss-Newton on the arm's forward() and
@@ -223,7 +206,7 @@ int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double*
   Solver sv;
   for (int i = 0, solved = 0; i < 6 && solved < 3; ++i) {
     sv.build(C, order[i]);
-    if (!(q_ratio(sv) > 1e-9) && !(i == 5 && solved == 0)) continue;
+    if (!(sv.q_ratio() > 1e-9) && !(i == 5 && solved == 0)) continue;
     pol.duplicates = 0;
     if (!solve_deflated(sv, pol)) solve_full(sv, pol);
     ++solved;

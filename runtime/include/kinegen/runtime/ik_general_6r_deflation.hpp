@@ -80,6 +80,43 @@ struct Reduced {
   double ratio = 0;
 };
 
+// The linearization of the reduced rows (in u, NC columns: fixed sizes for each case of n0).
+template <int NC>
+inline void reduce_tail(const Mat12& AZ, const Mat12& BZ, const Mat12& CZ, const int* deg,
+                        Reduced& out) {
+  constexpr int NQ = 16 - NC;
+  int lin[12], quad[12], nl = 0, nq = 0;
+  for (int r = 0; r < 12; ++r) {
+    const int dr = deg[r % 6];
+    if (dr == 1) lin[nl++] = r;
+    if (dr == 2) quad[nq++] = r;
+  }
+  // y E v + F v = 0, v = (u, s), s = y A_q Z u:
+  //   rows l:  y B_l Z u + C_l Z u = 0
+  //   rows q:  y (s + B_q Z u) + C_q Z u = 0
+  //   s:       y A_q Z u - s = 0
+  // E v' = r is Lead u' = (r_l; r_s) with Lead = (B_l Z; A_q Z), s' = r_q - B_q Z u'.
+  Eigen::Matrix<double, NC, NC> Lead;
+  Eigen::Matrix<double, NC, 16> Fr = Eigen::Matrix<double, NC, 16>::Zero();
+  for (int k = 0; k < nl; ++k) {
+    Lead.row(k) = BZ.row(lin[k]).template head<NC>();
+    Fr.row(k).template head<NC>() = CZ.row(lin[k]).template head<NC>();
+  }
+  for (int k = 0; k < NQ; ++k) {
+    Lead.row(nl + k) = AZ.row(quad[k]).template head<NC>();
+    Fr(nl + k, NC + k) = -1;
+  }
+  const Eigen::PartialPivLU<Eigen::Matrix<double, NC, NC>> lu(Lead);
+  out.ratio = pivot_ratio(lu);
+  const Eigen::Matrix<double, NC, 16> X = lu.solve(Fr);
+  out.M.template topRows<NC>() = -X;
+  for (int k = 0; k < NQ; ++k) {
+    Eigen::Matrix<double, 1, 16> Fq = Eigen::Matrix<double, 1, 16>::Zero();
+    Fq.template head<NC>() = CZ.row(quad[k]).template head<NC>();
+    out.M.row(NC + k) = BZ.row(quad[k]).template head<NC>() * X - Fq;
+  }
+}
+
 inline Reduced reduce(const Solver& sv, const Deflation& df, double cd, double sd) {
   using Cx = std::complex<double>;
   Eigen::Matrix<double, 6, 9> a, b, c;
@@ -128,35 +165,23 @@ inline Reduced reduce(const Solver& sv, const Deflation& df, double cd, double s
   } else {
     out.Z = Mat12::Identity();
   }
-  const int nc = out.nc;
-  int lin[12], quad[12], nl = 0, nq = 0;
-  for (int r = 0; r < 12; ++r) {
-    const int dr = deg[r % 6];
-    if (dr == 1) lin[nl++] = r;
-    if (dr == 2) quad[nq++] = r;
+  // Sigma's columns in u (m = Z u); Z = I without degree-0 rows, the general arm's case.
+  Mat12 AZ = A12, BZ = B12, CZ = C12;
+  if (n0r > 0) {
+    AZ.leftCols(out.nc) = A12 * out.Z;
+    BZ.leftCols(out.nc) = B12 * out.Z;
+    CZ.leftCols(out.nc) = C12 * out.Z;
   }
-  // y E v + F v = 0, v = (u, s), s = y A_q Z u:
-  //   rows l:  y B_l Z u + C_l Z u = 0
-  //   rows q:  y (s + B_q Z u) + C_q Z u = 0
-  //   s:       y A_q Z u - s = 0
-  // E v' = r is Lead u' = (r_l; r_s) with Lead = (B_l Z; A_q Z), s' = r_q - B_q Z u'.
-  MatX Lead(nc, nc), Fr = MatX::Zero(nc, 16);
-  for (int k = 0; k < nl; ++k) {
-    Lead.row(k) = B12.row(lin[k]) * out.Z;
-    Fr.row(k).head(nc) = C12.row(lin[k]) * out.Z;
-  }
-  for (int k = 0; k < nq; ++k) {
-    Lead.row(nl + k) = A12.row(quad[k]) * out.Z;
-    Fr(nl + k, nc + k) = -1;
-  }
-  const Eigen::PartialPivLU<MatX> lu(Lead);
-  out.ratio = pivot_ratio(lu);
-  const MatX X = lu.solve(Fr);
-  out.M.topRows(nc) = -X;
-  for (int k = 0; k < nq; ++k) {
-    Eigen::Matrix<double, 1, 16> Fq = Eigen::Matrix<double, 1, 16>::Zero();
-    Fq.head(nc) = C12.row(quad[k]) * out.Z;
-    out.M.row(nc + k) = -(Fq - B12.row(quad[k]) * out.Z * X);
+  switch (out.nc) {
+    case 12:
+      reduce_tail<12>(AZ, BZ, CZ, deg, out);
+      break;
+    case 10:
+      reduce_tail<10>(AZ, BZ, CZ, deg, out);
+      break;
+    default:
+      reduce_tail<8>(AZ, BZ, CZ, deg, out);
+      break;
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <kinegen/runtime/ik_closed_form.hpp>
+#include <limits>
 
 namespace kinegen::runtime::ik6r {
 
@@ -42,77 +43,44 @@ struct Bi {
 struct BiVec {
   Bi v[3];
 };
-// Products of two Bi in {1, c, s, cos 2t, sin 2t} per angle (c^2 = (1 + cos 2t) / 2, ...).
-struct Bi2 {
-  double k[5][5];
+// The degree-one part of a product of two Bi (Raghavan and Roth: the degree-two terms cancel in
+// the 14 equations): per angle c^2 = (1 + cos 2t) / 2, s^2 = (1 - cos 2t) / 2 and cs = sin 2t / 2,
+// so (basis i1) (basis i2) contributes w times basis i: the seven pairs below (c s contributes
+// nothing).
+struct LinearTerm {
+  int i1, i2, i;
+  double w;
 };
+inline constexpr LinearTerm kLinear[7] = {{0, 0, 0, 1}, {0, 1, 1, 1},   {1, 0, 1, 1},  {0, 2, 2, 1},
+                                          {2, 0, 2, 1}, {1, 1, 0, 0.5}, {2, 2, 0, 0.5}};
 
-inline void product_terms(int i, int j, int* idx, double* w, int& n) {
-  // (basis i) * (basis j) of one angle in {1, c, s, cos 2t, sin 2t}.
-  n = 0;
-  if (i == 0 || j == 0) {
-    idx[0] = i + j;
-    w[0] = 1;
-    n = 1;
-  } else if (i == 1 && j == 1) {
-    idx[0] = 0, w[0] = 0.5, idx[1] = 3, w[1] = 0.5, n = 2;
-  } else if (i == 2 && j == 2) {
-    idx[0] = 0, w[0] = 0.5, idx[1] = 3, w[1] = -0.5, n = 2;
-  } else {
-    idx[0] = 4, w[0] = 0.5, n = 1;
+// out += scale * linear part of x y.
+inline void add_product(const Bi& x, const Bi& y, double scale, Bi& out) {
+  for (const LinearTerm& a : kLinear) {
+    // The inner angle's product of row a.i1 of x and row a.i2 of y first.
+    const double* xr = x.k[a.i1];
+    const double* yr = y.k[a.i2];
+    double r[3] = {0, 0, 0};
+    for (const LinearTerm& b : kLinear) r[b.i] += b.w * xr[b.i1] * yr[b.i2];
+    const double w = scale * a.w;
+    for (int j = 0; j < 3; ++j) out.k[a.i][j] += w * r[j];
   }
 }
 
-inline void add_product(const Bi& x, const Bi& y, double scale, Bi2& out) {
-  for (int i1 = 0; i1 < 3; ++i1)
-    for (int j1 = 0; j1 < 3; ++j1) {
-      const double xv = x.k[i1][j1] * scale;
-      if (xv == 0) continue;
-      for (int i2 = 0; i2 < 3; ++i2) {
-        int ia[2], na;
-        double wa[2];
-        product_terms(i1, i2, ia, wa, na);
-        for (int j2 = 0; j2 < 3; ++j2) {
-          const double v = xv * y.k[i2][j2];
-          if (v == 0) continue;
-          int ib[2], nb;
-          double wb[2];
-          product_terms(j1, j2, ib, wb, nb);
-          for (int p = 0; p < na; ++p)
-            for (int r = 0; r < nb; ++r) out.k[ia[p]][ib[r]] += v * wa[p] * wb[r];
-        }
-      }
-    }
-}
-
-// The degree-one part (Raghavan and Roth: the degree-two terms cancel in the 14 equations).
-inline Bi linear_part(const Bi2& a) {
-  Bi r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r.k[i][j] = a.k[i][j];
-  return r;
-}
-
-inline Bi2 zero2() {
-  Bi2 z;
-  for (auto& row : z.k)
-    for (double& e : row) e = 0;
-  return z;
-}
+inline Bi zero() { return Bi{}; }
 
 inline Bi dot(const BiVec& a, const BiVec& b) {
-  Bi2 s = zero2();
+  Bi s = zero();
   for (int c = 0; c < 3; ++c) add_product(a.v[c], b.v[c], 1, s);
-  return linear_part(s);
+  return s;
 }
 inline BiVec cross(const BiVec& a, const BiVec& b) {
   BiVec r;
   for (int c = 0; c < 3; ++c) {
     const int i = (c + 1) % 3, j = (c + 2) % 3;
-    Bi2 s = zero2();
-    add_product(a.v[i], b.v[j], 1, s);
-    add_product(a.v[j], b.v[i], -1, s);
-    r.v[c] = linear_part(s);
+    r.v[c] = zero();
+    add_product(a.v[i], b.v[j], 1, r.v[c]);
+    add_product(a.v[j], b.v[i], -1, r.v[c]);
   }
   return r;
 }
@@ -120,10 +88,9 @@ inline BiVec cross(const BiVec& a, const BiVec& b) {
 inline BiVec reflection(const Bi& pp, const Bi& pl, const BiVec& p, const BiVec& l) {
   BiVec r;
   for (int c = 0; c < 3; ++c) {
-    Bi2 s = zero2();
-    add_product(pp, l.v[c], 1, s);
-    add_product(pl, p.v[c], -2, s);
-    r.v[c] = linear_part(s);
+    r.v[c] = zero();
+    add_product(pp, l.v[c], 1, r.v[c]);
+    add_product(pl, p.v[c], -2, r.v[c]);
   }
   return r;
 }
@@ -187,8 +154,11 @@ struct Solver {
   int shift = 0;
   Eigen::Matrix<double, 14, 9> P0, Pc, Ps;
   Eigen::Matrix<double, 14, 8> Q;
-  Eigen::HouseholderQR<Eigen::Matrix<double, 14, 8>> qr;
   Eigen::Matrix<double, 6, 9> R0, Rc, Rs;  // the left null space of Q times P0, Pc, Ps
+  // Q's Householder QR (factor()): R on and above the diagonal, reflector k = I - tau v v^T with
+  // v = (1, qf(k + 1 .., k)) on rows k .. 13 below it.
+  Eigen::Matrix<double, 14, 8> qf;
+  double qtau[8] = {};
 
   // The closure Rz(q1) C0 Rz(q2) C1 ... C4 Rz(q6) C5 = I of the arm's links C_j = F_j^-1 F_j+1
   // and C5 = (F_0^-1 G F_5)^-1 (the pose closes the loop from joint 6 back to joint 1).
@@ -249,12 +219,72 @@ struct Solver {
     vec(left.refl, right.refl);
     set(P0, row, left.pp, 1), right_row(right.pp), ++row;
     set(P0, row, left.pl, 1), right_row(right.pl), ++row;
-    qr.compute(Q);
-    const Eigen::Matrix<double, 14, 14> H = qr.householderQ();
-    const Eigen::Matrix<double, 6, 14> N = H.rightCols<6>().transpose();
-    R0 = N * P0;
-    Rc = N * Pc;
-    Rs = N * Ps;
+    factor();
+  }
+
+  // Q's QR and R0, Rc, Rs from P0, Pc, Ps and Q (however they were filled). Hand-written at this
+  // fixed size: Eigen's blocked Householder kernels and forming the full 14 x 14 Q cost more than
+  // the arithmetic.
+  void factor() {
+    qf = Q;
+    for (int k = 0; k < 8; ++k) {
+      double* col = &qf(0, k);
+      const double c0 = col[k];
+      double tail = 0;
+      for (int r = k + 1; r < 14; ++r) tail += col[r] * col[r];
+      if (tail <= std::numeric_limits<double>::min()) {
+        qtau[k] = 0;
+        continue;
+      }
+      double beta = std::sqrt(c0 * c0 + tail);
+      if (c0 >= 0) beta = -beta;
+      for (int r = k + 1; r < 14; ++r) col[r] /= c0 - beta;
+      qtau[k] = (beta - c0) / beta;
+      col[k] = beta;
+      for (int j = k + 1; j < 8; ++j) reflect(k, &qf(0, j));
+    }
+    // N^T, the last six columns of Q's orthogonal factor H_0 ... H_7 (an orthonormal basis of
+    // Q's left null space), and N P.
+    Eigen::Matrix<double, 14, 6> Nt = Eigen::Matrix<double, 14, 6>::Zero();
+    for (int j = 0; j < 6; ++j) {
+      double* x = &Nt(0, j);
+      x[8 + j] = 1;
+      for (int k = 7; k >= 0; --k) reflect(k, x);
+    }
+    R0.noalias() = Nt.transpose().lazyProduct(P0);
+    Rc.noalias() = Nt.transpose().lazyProduct(Pc);
+    Rs.noalias() = Nt.transpose().lazyProduct(Ps);
+  }
+
+  // The least-squares solution of Q m = rhs (Q of full rank 8).
+  Eigen::Matrix<double, 8, 1> solve_q(Eigen::Matrix<double, 14, 1> rhs) const {
+    for (int k = 0; k < 8; ++k) reflect(k, rhs.data());
+    Eigen::Matrix<double, 8, 1> m;
+    for (int r = 7; r >= 0; --r) {
+      double s = rhs(r);
+      for (int c = r + 1; c < 8; ++c) s -= qf(r, c) * m(c);
+      m(r) = s / qf(r, r);
+    }
+    return m;
+  }
+
+  // Q's conditioning on this chain: the ratio of the smallest to the largest diagonal entry of
+  // its R factor (0 where Q has rank below 8: that chain's elimination loses solutions).
+  double q_ratio() const {
+    const auto d = qf.diagonal().cwiseAbs();
+    const double mx = d.maxCoeff();
+    return mx > 0 ? d.minCoeff() / mx : 0.0;
+  }
+
+  // x = H_k x for a 14-vector (H_k symmetric: the same applies Q's factor and its transpose).
+  void reflect(int k, double* x) const {
+    if (qtau[k] == 0) return;
+    const double* v = &qf(0, k);
+    double s = x[k];
+    for (int r = k + 1; r < 14; ++r) s += v[r] * x[r];
+    s *= qtau[k];
+    x[k] -= s;
+    for (int r = k + 1; r < 14; ++r) x[r] -= s * v[r];
   }
 
   // The six rows' coefficients of y^2, y and 1 (times 1 + y^2) for the shift (cd, sd) = (cos,
@@ -319,14 +349,6 @@ inline double pivot_ratio(const LU& lu) {
 // The angle q with tan(q / 2) = a / b (b = 0: q = pi).
 inline double half_angle(double a, double b) {
   return 2 * std::atan2(b < 0 ? -a : a, std::fabs(b));
-}
-
-// Q's conditioning on this chain: the ratio of the smallest to the largest diagonal entry of
-// its R factor (0 where Q has rank below 8: that chain's elimination loses solutions).
-inline double q_ratio(const Solver& sv) {
-  const auto d = sv.qr.matrixQR().diagonal().cwiseAbs();
-  const double mx = d.maxCoeff();
-  return mx > 0 ? d.minCoeff() / mx : 0.0;
 }
 
 }  // namespace kinegen::runtime::ik6r
