@@ -104,7 +104,10 @@ GeneratedEquations general_6r_equations(const Ring& ring, const IkGeometry& g,
       T.t[r] = CodeBuilder::sym("kg_T[" + std::to_string(12 + r) + "]", true);
     }
     for (int j = 0; j < 5; ++j) C[j] = arm[j];
-    C[5] = compose(alg, compose(alg, tool, inverse(alg, T)), base);
+    // One call at a time (see sum_of_products in the closure header).
+    const auto pose_inverse = inverse(alg, T);
+    const auto tool_from_pose = compose(alg, tool, pose_inverse);
+    C[5] = compose(alg, tool_from_pose, base);
     ik6r::links_from(alg, C, k, L);
     const auto e = ik6r::closure_equations(alg, L);
     std::vector<std::string> assign;

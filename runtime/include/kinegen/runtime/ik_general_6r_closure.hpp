@@ -22,17 +22,29 @@ struct RigidOf {  // x -> R x + t
   V R[3][3], t[3];
 };
 
+// x0 y0 + x1 y1 + x2 y2, one operation after another: the generator's algebra names a temporary
+// per operation, and the operands of one call are unsequenced, so nested calls would number them
+// in the compiler's order (GCC's and clang's differ, and the emitted bytes with them).
+template <class Alg, class V>
+V sum_of_products(Alg& a, const V& x0, const V& y0, const V& x1, const V& y1, const V& x2,
+                  const V& y2) {
+  const V p0 = a.mul(x0, y0);
+  const V p1 = a.mul(x1, y1);
+  const V s = a.add(p0, p1);
+  const V p2 = a.mul(x2, y2);
+  return a.add(s, p2);
+}
+
 template <class Alg>
 RigidOf<typename Alg::Value> compose(Alg& a, const RigidOf<typename Alg::Value>& x,
                                      const RigidOf<typename Alg::Value>& y) {
   RigidOf<typename Alg::Value> c;
   for (int r = 0; r < 3; ++r) {
     for (int k = 0; k < 3; ++k)
-      c.R[r][k] = a.add(a.add(a.mul(x.R[r][0], y.R[0][k]), a.mul(x.R[r][1], y.R[1][k])),
-                        a.mul(x.R[r][2], y.R[2][k]));
-    c.t[r] = a.add(
-        a.add(a.add(a.mul(x.R[r][0], y.t[0]), a.mul(x.R[r][1], y.t[1])), a.mul(x.R[r][2], y.t[2])),
-        x.t[r]);
+      c.R[r][k] =
+          sum_of_products(a, x.R[r][0], y.R[0][k], x.R[r][1], y.R[1][k], x.R[r][2], y.R[2][k]);
+    const auto turned = sum_of_products(a, x.R[r][0], y.t[0], x.R[r][1], y.t[1], x.R[r][2], y.t[2]);
+    c.t[r] = a.add(turned, x.t[r]);
   }
   return c;
 }
@@ -43,8 +55,7 @@ RigidOf<typename Alg::Value> inverse(Alg& a, const RigidOf<typename Alg::Value>&
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) c.R[r][k] = x.R[k][r];
   for (int r = 0; r < 3; ++r)
-    c.t[r] = a.neg(
-        a.add(a.add(a.mul(c.R[r][0], x.t[0]), a.mul(c.R[r][1], x.t[1])), a.mul(c.R[r][2], x.t[2])));
+    c.t[r] = a.neg(sum_of_products(a, c.R[r][0], x.t[0], c.R[r][1], x.t[1], c.R[r][2], x.t[2]));
   return c;
 }
 
@@ -110,7 +121,8 @@ void add_product(Alg& a, const BiOf<typename Alg::Value>& x, const BiOf<typename
           for (int p = 0; p < na; ++p)
             for (int r = 0; r < nb; ++r) {
               if (ia[p] > 2 || ib[r] > 2) continue;
-              const auto v = a.mul(a.num(scale * wa[p] * wb[r]), a.mul(x.k[i1][j1], y.k[i2][j2]));
+              const auto xy = a.mul(x.k[i1][j1], y.k[i2][j2]);
+              const auto v = a.mul(a.num(scale * wa[p] * wb[r]), xy);
               out.k[ia[p]][ib[r]] = a.add(out.k[ia[p]][ib[r]], v);
             }
         }
@@ -171,8 +183,7 @@ BiVecOf<typename Alg::Value> chain2(Alg& a, const RigidOf<typename Alg::Value>& 
   V u[3][3];
   for (int r = 0; r < 3; ++r)
     for (int j = 0; j < 3; ++j) {
-      u[r][j] = a.add(a.add(a.mul(K2.R[r][0], w[0][j]), a.mul(K2.R[r][1], w[1][j])),
-                      a.mul(K2.R[r][2], w[2][j]));
+      u[r][j] = sum_of_products(a, K2.R[r][0], w[0][j], K2.R[r][1], w[1][j], K2.R[r][2], w[2][j]);
       if (point && j == 0) u[r][j] = a.add(u[r][j], K2.t[r]);
     }
   V z[3][3][3];  // Rz(a) u by component, basis of a, basis of b
@@ -188,9 +199,8 @@ BiVecOf<typename Alg::Value> chain2(Alg& a, const RigidOf<typename Alg::Value>& 
   for (int r = 0; r < 3; ++r)
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
-        out.v[r].k[i][j] =
-            a.add(a.add(a.mul(K1.R[r][0], z[0][i][j]), a.mul(K1.R[r][1], z[1][i][j])),
-                  a.mul(K1.R[r][2], z[2][i][j]));
+        out.v[r].k[i][j] = sum_of_products(a, K1.R[r][0], z[0][i][j], K1.R[r][1], z[1][i][j],
+                                           K1.R[r][2], z[2][i][j]);
         if (point && i == 0 && j == 0) out.v[r].k[i][j] = a.add(out.v[r].k[i][j], K1.t[r]);
       }
   return out;
@@ -228,13 +238,15 @@ EquationsOf<typename Alg::Value> closure_equations(Alg& a, const RigidOf<typenam
   }
   const V o6[3] = {L[4].t[0], L[4].t[1], L[4].t[2]};
   const V z6[3] = {L[4].R[0][2], L[4].R[1][2], L[4].R[2][2]};
-  const FourteenOf<V> left =
-      fourteen(a, chain2(a, L[2], L[3], o6, true), chain2(a, L[2], L[3], z6, false));
+  const BiVecOf<V> lp = chain2(a, L[2], L[3], o6, true);  // in order (see sum_of_products)
+  const BiVecOf<V> ll = chain2(a, L[2], L[3], z6, false);
+  const FourteenOf<V> left = fourteen(a, lp, ll);
   const V og[3] = {L[5].t[0], L[5].t[1], L[5].t[2]};
   const V zg[3] = {L[5].R[0][2], L[5].R[1][2], L[5].R[2][2]};
   const RigidOf<V> K1 = inverse(a, L[1]), K2 = inverse(a, L[0]);
-  const FourteenOf<V> right =
-      fourteen(a, chain2(a, K1, K2, og, true), chain2(a, K1, K2, zg, false));
+  const BiVecOf<V> rp = chain2(a, K1, K2, og, true);
+  const BiVecOf<V> rl = chain2(a, K1, K2, zg, false);
+  const FourteenOf<V> right = fourteen(a, rp, rl);
   int row = 0;
   auto right_row = [&](const BiOf<V>& b) {
     for (int i = 0; i < 3; ++i)
