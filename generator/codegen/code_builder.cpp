@@ -16,6 +16,11 @@ std::string CodeBuilder::literal(double x) {
   return s;
 }
 
+std::string CodeBuilder::expression(const CodeValue& v) {
+  if (v.kind == CodeValue::Kind::Number) return literal(v.number);
+  return (v.negated ? "-" : "") + v.code;
+}
+
 std::string CodeBuilder::quote(const std::string& s) {
   std::string q = "\"";
   for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);

@@ -61,6 +61,8 @@ class CodeBuilder {
   int multiplications() const { return muls_; }
   int additions() const { return adds_; }
 
+  // v as a C++ expression of its own type (a literal, or the name with its sign).
+  static std::string expression(const CodeValue& v);
   static std::string literal(double x);
   static std::string quote(const std::string& s);  // a C++ string literal
 

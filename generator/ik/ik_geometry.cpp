@@ -23,11 +23,9 @@ IkGeometry zero_configuration(const Ring& ring, const Chain& chain) {
     const int axis = chain.joint_axis(static_cast<int>(j));
     // The joint moves by scale * q about (along) the op's axis; a URDF axis written negative has
     // scale -1, so q turns about the opposite direction (derive_ik admits only 1 and -1).
+    // The frame's columns (next, next but one, axis), or (next but one, next, -axis) for scale
+    // -1: right-handed with z along the joint's direction; the axis and point are its z and origin.
     const ex& k = chain.ops[chain.joint_op[j]].scale;
-    g.axis.push_back({at0(k * A.R[0][axis]), at0(k * A.R[1][axis]), at0(k * A.R[2][axis])});
-    g.point.push_back({at0(A.p[0]), at0(A.p[1]), at0(A.p[2])});
-    // Columns (next, next but one, axis), or (next but one, next, -axis) for scale -1: right-handed
-    // with z along the joint's direction.
     const bool flip = k.is_equal(-1);
     const int cols[3] = {(axis + (flip ? 2 : 1)) % 3, (axis + (flip ? 1 : 2)) % 3, axis};
     Transform F;
@@ -35,6 +33,8 @@ IkGeometry zero_configuration(const Ring& ring, const Chain& chain) {
       for (int c = 0; c < 3; ++c) F.R[r][c] = at0((c == 2 ? k : 1) * A.R[r][cols[c]]);
       F.p[r] = at0(A.p[r]);
     }
+    g.axis.push_back({F.R[0][2], F.R[1][2], F.R[2][2]});
+    g.point.push_back(F.p);
     g.frame.push_back(F);
   }
   g.home = P.back();

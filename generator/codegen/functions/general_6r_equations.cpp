@@ -1,7 +1,6 @@
 #include "codegen/functions/general_6r_equations.hpp"
 
 #include <kinegen/runtime/ik_general_6r_closure.hpp>
-#include <map>
 #include <vector>
 
 #include "symbolic/kinematics.hpp"
@@ -42,56 +41,31 @@ ik6r::RigidOf<ex> reduced(const Ring& ring, ik6r::RigidOf<ex> r) {
   return r;
 }
 
-// The links' entries as values the lambdas read: a parameter's cosine or sine (a call, which the
-// compiler may not merge) named once outside them.
-class LinkValues {
- public:
-  explicit LinkValues(const std::function<CodeValue(const ex&)>& lower) : lower_(lower) {}
-  ik6r::RigidOf<CodeValue> operator()(const ik6r::RigidOf<ex>& r) {
-    ik6r::RigidOf<CodeValue> c;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) c.R[i][j] = value(r.R[i][j]);
-      c.t[i] = value(r.t[i]);
-    }
-    return c;
+ik6r::RigidOf<CodeValue> lowered(const ik6r::RigidOf<ex>& r,
+                                 const std::function<CodeValue(const ex&)>& lower) {
+  ik6r::RigidOf<CodeValue> c;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) c.R[i][j] = lower(r.R[i][j]);
+    c.t[i] = lower(r.t[i]);
   }
-  const std::string& lines() const { return lines_; }
-
- private:
-  CodeValue value(const ex& e) {
-    CodeValue v = lower_(e);
-    if (v.kind != CodeValue::Kind::Symbol || v.code.find('(') == std::string::npos) return v;
-    auto [it, added] = names_.emplace(v.code, "kg_link" + std::to_string(names_.size()));
-    if (added) lines_ += "  const double " + it->second + " = " + v.code + ";\n";
-    v.code = it->second;
-    return v;
-  }
-  const std::function<CodeValue(const ex&)>& lower_;
-  std::map<std::string, std::string> names_;
-  std::string lines_;
-};
-
-std::string code(const CodeValue& v) {
-  if (v.kind == CodeValue::Kind::Number) return CodeBuilder::literal(v.number);
-  return (v.negated ? "-" : "") + v.code;
+  return c;
 }
 
 }  // namespace
 
-GeneratedEquations general_6r_equations(const Ring& ring, const IkGeometry& g,
-                                        const std::function<CodeValue(const ex&)>& lower) {
+EmittedEquations general_6r_equations(const Ring& ring, const IkGeometry& g,
+                                      const std::function<CodeValue(const ex&)>& lower) {
   RingAlgebra x{ring};  // the exact links (compose and inverse need no is_zero)
   // The loop Rz(q1) C0 Rz(q2) ... C4 Rz(q6) C5 = I: C_j = F_j^-1 F_j+1 of the joints' frames, and
   // C5 = (F_0^-1 T M^-1 F_5)^-1 = (F_5^-1 M) T^-1 F_0, the pose's link.
   ik6r::RigidOf<ex> F[6];
   for (int j = 0; j < 6; ++j) F[j] = rigid(g.frame[j]);
-  LinkValues link(lower);
   ik6r::RigidOf<CodeValue> arm[5];
-  for (int j = 0; j < 5; ++j) arm[j] = link(reduced(ring, compose(x, inverse(x, F[j]), F[j + 1])));
-  const auto tool = link(reduced(ring, compose(x, inverse(x, F[5]), rigid(g.home))));
-  const auto base = link(reduced(ring, F[0]));
-  GeneratedEquations out;
-  out.lambdas = link.lines();
+  for (int j = 0; j < 5; ++j)
+    arm[j] = lowered(reduced(ring, compose(x, inverse(x, F[j]), F[j + 1])), lower);
+  const auto tool = lowered(reduced(ring, compose(x, inverse(x, F[5]), rigid(g.home))), lower);
+  const auto base = lowered(reduced(ring, F[0]), lower);
+  EmittedEquations out;
   out.call = "kinegen::runtime::ik6r::generated_equations(";
   for (int k = 0; k < 6; ++k) {
     const std::string name = "kg_eq" + std::to_string(k);
@@ -114,7 +88,7 @@ GeneratedEquations general_6r_equations(const Ring& ring, const IkGeometry& g,
     auto put = [&](const char* m, int r, int c, const CodeValue& v) {
       if (!v.is_zero())
         assign.push_back("kg_e." + std::string(m) + "[" + std::to_string(r) + "][" +
-                         std::to_string(c) + "] = " + code(v) + ";");
+                         std::to_string(c) + "] = " + CodeBuilder::expression(v) + ";");
     };
     for (int r = 0; r < 14; ++r) {
       for (int c = 0; c < 9; ++c) put("P0", r, c, e.P0[r][c]);

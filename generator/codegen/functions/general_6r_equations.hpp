@@ -11,14 +11,14 @@
 
 namespace kinegen::emitters {
 
-struct GeneratedEquations {
+struct EmittedEquations {
   std::string lambdas;  // kg_eq0 ... kg_eq5, to be placed after the geometry's temporaries
   std::string call;     // the solver's argument that hands them over
 };
 
 // `lower` turns a ring polynomial of the arm (parameters, constant angles) into a value of the
 // function's own builder; the lambdas capture those values by reference.
-GeneratedEquations general_6r_equations(const Ring& ring, const IkGeometry& g,
-                                        const std::function<CodeValue(const ex&)>& lower);
+EmittedEquations general_6r_equations(const Ring& ring, const IkGeometry& g,
+                                      const std::function<CodeValue(const ex&)>& lower);
 
 }  // namespace kinegen::emitters

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <set>
 
 #include "codegen/code_builder.hpp"
 #include "codegen/functions/functions.hpp"
@@ -41,14 +42,14 @@ class ParamLowering {
     return sum;
   }
 
-  std::string text(const ex& e) {
-    const CodeValue v = value(e);
-    if (v.kind == CodeValue::Kind::Number) return CodeBuilder::literal(v.number);
-    return (v.negated ? "-" : "") + v.code;
-  }
+  std::string text(const ex& e) { return CodeBuilder::expression(value(e)); }
+
+  // A parameter angle's cosine and sine, named once for everything lowered (a call to std::cos
+  // the compiler may not merge otherwise): the lines to put before the builder's temporaries.
+  const std::string& trig_constants() const { return trig_lines_; }
 
  private:
-  CodeValue symbol_value(const ex& s) const {
+  CodeValue symbol_value(const ex& s) {
     for (const auto& [sym, val] : ring_.parameters())
       if (sym == s)
         return CodeBuilder::sym(
@@ -59,12 +60,15 @@ class ParamLowering {
       if (t.joint >= 0 || !t.sum_of.empty()) continue;
       const bool c = t.c == s;
       if (!c && t.s != s) continue;
-      if (!t.param.empty())
-        return CodeBuilder::sym(
-            t.param == kFreeJointParameter
-                ? std::string(c ? kFreeCos : kFreeSin)
-                : std::string(c ? "std::cos" : "std::sin") + "(p." + t.param + ")",
-            true);
+      if (!t.param.empty()) {
+        if (t.param == kFreeJointParameter)
+          return CodeBuilder::sym(std::string(c ? kFreeCos : kFreeSin), true);
+        const std::string name = std::string(c ? "kg_cos_" : "kg_sin_") + t.param;
+        if (trig_named_.insert(name).second)
+          trig_lines_ += "  [[maybe_unused]] const double " + name + " = " +
+                         (c ? "std::cos" : "std::sin") + "(p." + t.param + ");\n";
+        return CodeBuilder::sym(name, true);
+      }
       return CodeBuilder::num(c ? std::cos(t.value) : std::sin(t.value));
     }
     throw std::logic_error("emit_inverse: a joint symbol in the zero-configuration geometry");
@@ -72,6 +76,8 @@ class ParamLowering {
 
   const Ring& ring_;
   CodeBuilder& b_;
+  std::set<std::string> trig_named_;
+  std::string trig_lines_;
 };
 
 }  // namespace
@@ -167,12 +173,12 @@ std::string inverse(const Analysis& a, const api::Function& f) {
   M += "};\n";
   // The general 6R solver's equations, lowered after h, o and M: their links' values join the
   // same temporaries.
-  GeneratedEquations equations;
+  EmittedEquations equations;
   if (m.family == IkMethod::Family::General6R)
     equations = general_6r_equations(m.sub ? *m.sub->ring : *a.ring, m.geometry,
                                      [&](const ex& e) { return low.value(e); });
   M += equations.lambdas;
-  std::string temps;
+  std::string temps = low.trig_constants();
   for (const auto& l : b.lines()) temps += "  " + l + "\n";
 
   const std::string solve =
