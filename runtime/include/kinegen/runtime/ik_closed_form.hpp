@@ -395,9 +395,9 @@ inline void pose_error_rows(const S* T, const S* F, S* e) {
 
 // Solves the N x N system A dx = A[.][N] (partial pivoting) and moves x to x + dx only if that
 // lowers the residual; returns the residual kept. Skipped where A is singular to working
-// precision.
+// precision. pose (if given) receives the pose at the new x when the step is kept.
 template <int N, class S, class Fk>
-inline S step_if_better(const S* T, Fk& fk, S (&A)[N][N + 1], S* x, S err) {
+inline S step_if_better(const S* T, Fk& fk, S (&A)[N][N + 1], S* x, S err, S* pose = nullptr) {
   using std::fabs;
   for (int c = 0; c < N; ++c) {
     int best = c;
@@ -424,22 +424,23 @@ inline S step_if_better(const S* T, Fk& fk, S (&A)[N][N + 1], S* x, S err) {
   const S better = pose_residual(T, fk, y, F);
   if (!(better < err)) return err;
   for (int k = 0; k < N; ++k) x[k] = y[k];
+  if (pose)
+    for (int k = 0; k < 16; ++k) pose[k] = F[k];
   return better;
 }
 
 // One Gauss-Newton step on the pose for round-off (J dx = pose error); kept only if it lowers the
-// residual.
+// residual. F is the pose at x, and again at x on return (the caller's forward() not repeated).
 template <class S, class Fk, class Jac>
-inline S polish(const S* T, Fk& fk, Jac& jac, S* x, S err) {
-  S F[16], J[36], e[6], A[6][7];
-  fk(x, F);
+inline S polish_at(const S* T, Fk& fk, Jac& jac, S* x, S* F, S err) {
+  S J[36], e[6], A[6][7];
   jac(x, J);
   pose_error_rows(T, F, e);
   for (int r = 0; r < 6; ++r) {
     for (int c = 0; c < 6; ++c) A[r][c] = J[6 * c + r];
     A[r][6] = e[r];
   }
-  return step_if_better(T, fk, A, x, err);
+  return step_if_better(T, fk, A, x, err, F);
 }
 
 // An angle to [-pi, pi]: one fold where |a| <= 3 pi (every candidate angle is a sum of at most
@@ -503,7 +504,7 @@ struct Collector {
     S err = residual(T, F);
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
     if (err > S(16) * eps<S>()) {
-      err = polish(T, fk, jac, x, pose_residual(T, fk, x, F));
+      err = polish_at(T, fk, jac, x, F, err);  // F: the pose at x, from fk_trig
       if (!(err <= S(1e5) * eps<S>())) return;
       for (int k = 0; k < 6; ++k) x[k] = length(k) ? x[k] : wrap(x[k]);
     }

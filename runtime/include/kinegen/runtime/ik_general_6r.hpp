@@ -39,49 +39,50 @@
 namespace kinegen::runtime::ik6r {
 
 // Joint angles from one root y of the reduced problem and its monomial vector m (x4^u x5^w at
-// 3u + w), to col.add(angles of P's joints).
+// 3u + w), to col.add(angles of P's joints). Each angle with its cosine and sine from the ratios
+// that determine it (one atan2 each, no sin or cos).
 template <class Col>
 inline void back_substitute(const Solver& sv, double cd, double sd, double y,
                             const Eigen::Matrix<double, 12, 1>& m, Col& col) {
-  const double t3 = std::atan2(sd, cd) + 2 * std::atan(y);
-  const double c3 = std::cos(t3), s3 = std::sin(t3);
+  using ik_detail::Angle;
+  // q3 = delta + 2 atan(y): tan((q3 - delta) / 2) = y, i.e. y / 1 (or 1 / (1 / y) for large y).
+  const Angle<double> a3 = ik_detail::angle_xy(cd, sd, 1.0) +
+                           (std::fabs(y) <= 1 ? half_angle_of(y, 1.0) : half_angle_of(1.0, 1 / y));
   // x4 = m(u + 1, w) / m(u, w) and x5 = m(u, w + 1) / m(u, w) from the pair of largest norm (an
   // angle by half-angle atan2, so x = infinity is q = pi; m's scale and sign cancel).
-  const Eigen::Matrix<double, 12, 1>& r = m;
-  double big4 = -1, big5 = -1, t4 = 0, t5 = 0;
+  double big4 = -1, big5 = -1, a4[2] = {0, 1}, a5[2] = {0, 1};
   for (int u = 0; u < 4; ++u)
     for (int w = 0; w < 3; ++w) {
-      const double b = r(3 * u + w);
+      const double b = m(3 * u + w);
       if (u < 3) {
-        const double a = r(3 * (u + 1) + w), size = a * a + b * b;
-        if (size > big4) big4 = size, t4 = half_angle(a, b);
+        const double a = m(3 * (u + 1) + w), size = a * a + b * b;
+        if (size > big4) big4 = size, a4[0] = a, a4[1] = b;
       }
       if (w < 2) {
-        const double a = r(3 * u + w + 1), size = a * a + b * b;
-        if (size > big5) big5 = size, t5 = half_angle(a, b);
+        const double a = m(3 * u + w + 1), size = a * a + b * b;
+        if (size > big5) big5 = size, a5[0] = a, a5[1] = b;
       }
     }
-  const double c4 = std::cos(t4), s4 = std::sin(t4), c5 = std::cos(t5), s5 = std::sin(t5);
-  const double b4[3] = {1, c4, s4}, b5[3] = {1, c5, s5};
+  const Angle<double> g4 = half_angle_of(a4[0], a4[1]), g5 = half_angle_of(a5[0], a5[1]);
+  const double b4[3] = {1, g4.c, g4.s}, b5[3] = {1, g5.c, g5.s};
   Eigen::Matrix<double, 9, 1> m45;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m45(3 * i + j) = b4[i] * b5[j];
-  const Eigen::Matrix<double, 14, 1> rhs = (sv.P0 + c3 * sv.Pc + s3 * sv.Ps) * m45;
+  const Eigen::Matrix<double, 14, 1> rhs = (sv.P0 + a3.c * sv.Pc + a3.s * sv.Ps) * m45;
   const Eigen::Matrix<double, 8, 1> m12 = sv.solve_q(rhs);
   // m12 = products of {1, cos(-q2), sin(-q2)} x {1, cos(-q1), sin(-q1)} without the constant;
   // q6 from the closure: Rz(q6) = (Rz(q1) L01 ... L45)^-1 G'.
-  const double t1 = -std::atan2(m12(1), m12(0)), t2 = -std::atan2(m12(5), m12(2));
-  const double t[5] = {t1, t2, t3, t4, t5};
-  Rigid Hc = rot_z(std::cos(t1), std::sin(t1));
+  const Angle<double> g1 = -direction(m12(0), m12(1)), g2 = -direction(m12(2), m12(5));
+  const Angle<double> g[5] = {g1, g2, a3, g4, g5};
+  Rigid Hc = rot_z(g1.c, g1.s);
   for (int j = 0; j < 5; ++j) {
     Hc = compose(Hc, sv.L[j]);
-    if (j + 1 < 5) Hc = compose(Hc, rot_z(std::cos(t[j + 1]), std::sin(t[j + 1])));
+    if (j + 1 < 5) Hc = compose(Hc, rot_z(g[j + 1].c, g[j + 1].s));
   }
   const Rigid R6 = compose(inverse(Hc), sv.L[5]);
-  const double t6 = std::atan2(R6.R[1][0], R6.R[0][0]);
-  const double ts[6] = {t1, t2, t3, t4, t5, t6};
-  ik_detail::Angle<double> x[6];
-  for (int i = 0; i < 6; ++i) x[(sv.shift + i) % 6] = ik_detail::angle_of(ts[i]);
+  const Angle<double> gs[6] = {g1, g2, a3, g4, g5, direction(R6.R[0][0], R6.R[1][0])};
+  Angle<double> x[6];
+  for (int i = 0; i < 6; ++i) x[(sv.shift + i) % 6] = gs[i];
   col.add(x);
 }
 
@@ -102,8 +103,11 @@ inline bool solve_deflated(const Solver& sv, Col& col) {
       cd, sd);
   if (!(best.ratio > 1e-12)) return false;
   return real_eigenpairs<16>(best.M, [&](double y, const double* x) {
-    const Eigen::Matrix<double, 12, 1> m =
-        best.Z * Eigen::Map<const Eigen::Matrix<double, 16, 1>>(x).head(best.nc);
+    Eigen::Matrix<double, 12, 1> m = Eigen::Map<const Eigen::Matrix<double, 12, 1>>(x);
+    if (best.nc < 12) {  // m = Z u, u the first nc entries
+      m.tail(12 - best.nc).setZero();
+      m = best.Z.lazyProduct(m).eval();
+    }
     back_substitute(sv, cd, sd, y, m, col);
   });
 }
@@ -182,13 +186,16 @@ struct Polisher {
     S x[6], F[16];
     for (int k = 0; k < 6; ++k) x[k] = S(c[k].t);
     S err = ik_detail::pose_residual(T, fk, x, F);
+    const S first = err;
     for (int it = 0; it < 4 && err > S(16) * ik_detail::eps<S>(); ++it) {
       const S before = err;
-      err = ik_detail::polish(T, fk, jac, x, err);
+      err = ik_detail::polish_at(T, fk, jac, x, F, err);
       if (!(err < S(0.5) * before)) break;
     }
-    ik_detail::Angle<S> a[6];
-    for (int k = 0; k < 6; ++k) a[k] = ik_detail::angle_of(x[k]);
+    ik_detail::Angle<S> a[6];  // the candidate's cosines and sines where no step moved it
+    for (int k = 0; k < 6; ++k)
+      a[k] = err == first ? ik_detail::Angle<S>{x[k], S(c[k].c), S(c[k].s)}
+                          : ik_detail::angle_of(x[k]);
     const int before = col.n;
     col.add(a);
     if (col.n == before && col.n < col.capacity && err <= S(1e5) * ik_detail::eps<S>())

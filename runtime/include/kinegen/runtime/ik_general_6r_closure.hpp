@@ -79,18 +79,15 @@ template <class V>
 struct BiVecOf {
   BiOf<V> v[3];
 };
-// (basis i) * (basis j) of one angle in {1, c, s, cos 2t, sin 2t}: n terms w * basis idx.
-inline void product_terms(int i, int j, int* idx, double* w, int& n) {
-  if (i == 0 || j == 0) {
-    idx[0] = i + j, w[0] = 1, n = 1;
-  } else if (i == 1 && j == 1) {
-    idx[0] = 0, w[0] = 0.5, idx[1] = 3, w[1] = 0.5, n = 2;
-  } else if (i == 2 && j == 2) {
-    idx[0] = 0, w[0] = 0.5, idx[1] = 3, w[1] = -0.5, n = 2;
-  } else {
-    idx[0] = 4, w[0] = 0.5, n = 1;
-  }
-}
+// (basis i) * (basis j) of one angle in {1, c, s}, its part of degree at most one: w times
+// basis idx (c c = (1 + cos 2t) / 2 and s s = (1 - cos 2t) / 2 keep 1/2; c s = sin 2t / 2 has
+// none, idx -1).
+struct ProductTerm {
+  int idx;
+  double w;
+};
+inline constexpr ProductTerm kProductTerm[3][3] = {
+    {{0, 1}, {1, 1}, {2, 1}}, {{1, 1}, {0, 0.5}, {-1, 0}}, {{2, 1}, {-1, 0}, {0, 0.5}}};
 
 template <class Alg>
 BiOf<typename Alg::Value> zero_bi(Alg& a) {
@@ -100,9 +97,9 @@ BiOf<typename Alg::Value> zero_bi(Alg& a) {
   return z;
 }
 
-// out += scale x y, only its part of degree at most one in each angle, in the basis
-// {1, c, s, cos 2t, sin 2t} (Raghavan and Roth: the degree-two terms cancel in the 14 equations,
-// so they are never formed).
+// out += scale x y, only its part of degree at most one in each angle, in the basis {1, c, s}
+// (Raghavan and Roth: the terms in cos 2t and sin 2t cancel in the 14 equations, so they are
+// never formed).
 template <class Alg>
 void add_product(Alg& a, const BiOf<typename Alg::Value>& x, const BiOf<typename Alg::Value>& y,
                  double scale, BiOf<typename Alg::Value>& out) {
@@ -110,21 +107,14 @@ void add_product(Alg& a, const BiOf<typename Alg::Value>& x, const BiOf<typename
     for (int j1 = 0; j1 < 3; ++j1) {
       if (a.is_zero(x.k[i1][j1])) continue;
       for (int i2 = 0; i2 < 3; ++i2) {
-        int ia[2], na;
-        double wa[2];
-        product_terms(i1, i2, ia, wa, na);
+        const ProductTerm ta = kProductTerm[i1][i2];
+        if (ta.idx < 0) continue;
         for (int j2 = 0; j2 < 3; ++j2) {
-          if (a.is_zero(y.k[i2][j2])) continue;
-          int ib[2], nb;
-          double wb[2];
-          product_terms(j1, j2, ib, wb, nb);
-          for (int p = 0; p < na; ++p)
-            for (int r = 0; r < nb; ++r) {
-              if (ia[p] > 2 || ib[r] > 2) continue;
-              const auto xy = a.mul(x.k[i1][j1], y.k[i2][j2]);
-              const auto v = a.mul(a.num(scale * wa[p] * wb[r]), xy);
-              out.k[ia[p]][ib[r]] = a.add(out.k[ia[p]][ib[r]], v);
-            }
+          const ProductTerm tb = kProductTerm[j1][j2];
+          if (tb.idx < 0 || a.is_zero(y.k[i2][j2])) continue;
+          const auto xy = a.mul(x.k[i1][j1], y.k[i2][j2]);
+          const auto v = a.mul(a.num(scale * ta.w * tb.w), xy);
+          out.k[ta.idx][tb.idx] = a.add(out.k[ta.idx][tb.idx], v);
         }
       }
     }

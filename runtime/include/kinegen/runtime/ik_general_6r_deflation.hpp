@@ -16,7 +16,6 @@ namespace kinegen::runtime::ik6r {
 // rows that complete them the six rows lose (1 + y^2)^2, and the 12 x 12 matrix polynomial (each
 // row again times x4) becomes one whose linearization is 16 x 16, not 24 x 24: v = (u, s), m = Z u
 // (Z the kernel of the degree-0 rows), s = y A2 m over the rows of degree 2.
-using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 16>;
 struct Deflation {
   int n0 = 0;                     // real kernel vectors (rows of degree 0)
   Eigen::Matrix<double, 6, 6> G;  // rows: n0 real, then Re/Im pairs, then the complement
@@ -75,7 +74,7 @@ inline Deflation deflation(const Solver& sv) {
 // y), Z (m = Z u), and the pivot ratio of the leading matrix (its conditioning).
 struct Reduced {
   Eigen::Matrix<double, 16, 16> M;
-  MatX Z;
+  Mat12 Z;  // its first nc columns (the rest zero): fixed size, for Eigen's small-matrix kernels
   int nc = 12;
   double ratio = 0;
 };
@@ -161,16 +160,17 @@ inline Reduced reduce(const Solver& sv, const Deflation& df, double cd, double s
       C0t.col(2 * k) = C12.row(k), C0t.col(2 * k + 1) = C12.row(k + 6);
     const Eigen::HouseholderQR<Eigen::Matrix<double, 12, 4>> zq(C0t);
     const Mat12 QZ = zq.householderQ();
-    out.Z = QZ.rightCols(out.nc);
+    out.Z.setZero();
+    out.Z.leftCols(out.nc) = QZ.rightCols(out.nc);
   } else {
-    out.Z = Mat12::Identity();
+    out.Z.setIdentity();
   }
   // Sigma's columns in u (m = Z u); Z = I without degree-0 rows, the general arm's case.
   Mat12 AZ = A12, BZ = B12, CZ = C12;
   if (n0r > 0) {
-    AZ.leftCols(out.nc) = A12 * out.Z;
-    BZ.leftCols(out.nc) = B12 * out.Z;
-    CZ.leftCols(out.nc) = C12 * out.Z;
+    AZ.noalias() = A12.lazyProduct(out.Z);
+    BZ.noalias() = B12.lazyProduct(out.Z);
+    CZ.noalias() = C12.lazyProduct(out.Z);
   }
   switch (out.nc) {
     case 12:

@@ -41,20 +41,24 @@ struct RealEigen {
   }
 
   // A's eigenvector for the real eigenvalue lambda (one of wr with wi = 0, or the real part of a
-  // nearly real pair), normalized to unit length; two steps of inverse iteration on the
-  // Hessenberg form (lambda is accurate to rounding, so the first already converges but for the
-  // start vector's share of the other eigenvectors, which the second removes).
+  // nearly real pair), normalized to unit length: one step of inverse iteration on the Hessenberg
+  // form. lambda is accurate to rounding, so the step amplifies its eigenvector over every other
+  // by the gap over eps |A|: at the relative gap of 1e-4 that real_eigenpairs() requires, what is
+  // left of the others is below 1e-11, which the Gauss-Newton polish removes.
   // Returns the eigenvalue's reciprocal condition |y^T x| / (|y| |x|) (y the left eigenvector,
   // by the same LU transposed): its rounding error is about eps |A| over it.
   double vector(double lambda, double* x) const {
     const double mu = lambda / scale;
     // Partial-pivot LU of hess - mu I: the row swaps only ever pair k with k + 1.
-    double u[N][N];  // column-major, upper triangular after the elimination
+    // Column-major, upper triangular after the elimination; below the subdiagonal never read
+    // (zero in the Hessenberg form, and the elimination only touches rows k and k + 1 of
+    // columns c >= k).
+    double u[N][N];
     double l[N] = {};
     bool swapped[N] = {};
     double norm = 0;
     for (int c = 0; c < N; ++c)
-      for (int r = 0; r < N; ++r) {
+      for (int r = 0; r <= std::min(N - 1, c + 1); ++r) {
         u[c][r] = hess[c][r] - (r == c ? mu : 0.0);
         norm = std::max(norm, std::fabs(u[c][r]));
       }
@@ -72,46 +76,34 @@ struct RealEigen {
       for (int c = k + 1; c < N; ++c) u[c][k + 1] -= l[k] * u[c][k];
     }
     if (u[N - 1][N - 1] == 0) u[N - 1][N - 1] = tiny;
+    // The pivots' reciprocals, independent of each other: the two solves below then have no
+    // division in their chains of dependent steps.
+    double pinv[N];
+    for (int k = 0; k < N; ++k) pinv[k] = 1 / u[k][k];
+    // U z = 1 (L^-1 1 would be as good a start), column by column: each step an update of the
+    // rows above along one contiguous column, with no chain of dependent sums.
     double z[N];
-    for (int r = 0; r < N; ++r) z[r] = 1;  // the first step solves U z = 1 (L^-1 1 is as good)
-    for (int step = 0; step < 2; ++step) {
-      if (step > 0)
-        for (int k = 0; k + 1 < N; ++k) {
-          if (swapped[k]) std::swap(z[k], z[k + 1]);
-          z[k + 1] -= l[k] * z[k];
-        }
-      for (int r = N - 1; r >= 0; --r) {
-        double s = z[r];
-        for (int c = r + 1; c < N; ++c) s -= u[c][r] * z[c];
-        z[r] = s / u[r][r];
-      }
-      double big = 0;
-      for (int r = 0; r < N; ++r) big = std::max(big, std::fabs(z[r]));
-      if (!(big > 0) || !std::isfinite(big)) big = 1;
-      for (int r = 0; r < N; ++r) z[r] /= big;
+    for (int r = 0; r < N; ++r) z[r] = 1;
+    for (int c = N - 1; c >= 0; --c) {
+      z[c] *= pinv[c];
+      for (int r = 0; r < c; ++r) z[r] -= u[c][r] * z[c];
     }
     // The left vector: (hess - mu I)^T y = 1 is U^T w = 1, then y = E_0^T ... E_{N-2}^T w with
     // E_k = L_k P_k the k-th elimination step.
     double y[N];
-    for (int r = 0; r < N; ++r) y[r] = 1;
-    for (int step = 0; step < 2; ++step) {
-      for (int k = 0; k < N; ++k) {
-        double s = y[k];
-        for (int r = 0; r < k; ++r) s -= u[k][r] * y[r];
-        y[k] = s / u[k][k];
-      }
-      for (int k = N - 2; k >= 0; --k) {
-        y[k] -= l[k] * y[k + 1];
-        if (swapped[k]) std::swap(y[k], y[k + 1]);
-      }
-      double big = 0;
-      for (int r = 0; r < N; ++r) big = std::max(big, std::fabs(y[r]));
-      if (!(big > 0) || !std::isfinite(big)) big = 1;
-      for (int r = 0; r < N; ++r) y[r] /= big;
+    for (int k = 0; k < N; ++k) {
+      double s = 1;
+      for (int r = 0; r < k; ++r) s -= u[k][r] * y[r];
+      y[k] = s * pinv[k];
+    }
+    for (int k = N - 2; k >= 0; --k) {
+      y[k] -= l[k] * y[k + 1];
+      if (swapped[k]) std::swap(y[k], y[k + 1]);
     }
     double yx = 0, yy = 0, zz = 0;
     for (int r = 0; r < N; ++r) yx += y[r] * z[r], yy += y[r] * y[r], zz += z[r] * z[r];
-    const double cond = yy > 0 && zz > 0 ? std::fabs(yx) / std::sqrt(yy * zz) : 0.0;
+    const double cond =
+        yy > 0 && zz > 0 && std::isfinite(yy * zz) ? std::fabs(yx) / std::sqrt(yy * zz) : 0.0;
     // Back to A's basis: x = H_0 H_1 ... H_{N-3} z.
     for (int k = N - 3; k >= 0; --k) {
       if (tau[k] == 0) continue;
@@ -140,7 +132,8 @@ struct RealEigen {
       double beta = std::sqrt(c0 * c0 + tail);
       if (c0 >= 0) beta = -beta;
       double* v = ess[k];
-      for (int r = k + 2; r < N; ++r) v[r] = col[r] / (c0 - beta), col[r] = 0;
+      const double inv = 1 / (c0 - beta);
+      for (int r = k + 2; r < N; ++r) v[r] = col[r] * inv, col[r] = 0;
       tau[k] = (beta - c0) / beta;
       col[k + 1] = beta;
       // From the left on columns k + 1 ..: each column c -= tau (v . c) v.
@@ -273,7 +266,9 @@ struct RealEigen {
       if (tail <= std::numeric_limits<double>::min()) continue;  // beta = v0, nothing to do
       double beta = std::sqrt(v0 * v0 + tail);
       if (v0 >= 0) beta = -beta;
-      const double e1 = v1 / (v0 - beta), e2 = v2 / (v0 - beta), tau = (beta - v0) / beta;
+      // One division for the reflector's two entries (the chase waits on each step's reflector).
+      const double inv = 1 / (v0 - beta);
+      const double e1 = v1 * inv, e2 = v2 * inv, tau = (beta - v0) / beta;
       if (first_iter && k > il)
         t[k - 1][k] = -t[k - 1][k];
       else if (!first_iter) {
@@ -329,7 +324,7 @@ inline bool real_eigenpairs(const Eigen::Matrix<double, N, N>& A, F&& f) {
   const RealEigen<N> es(A);
   if (!es.ok) return false;
   auto is_real = [](double re, double im) {
-    return std::fabs(im) <= 1e-3 * (1 + std::hypot(re, im));
+    return std::fabs(im) <= 1e-3 * (1 + std::sqrt(re * re + im * im));
   };
   // Two eigenvalues closer than kCluster (relative) share their vectors' directions too much for
   // inverse iteration (its error grows as the inverse square of the gap for a near-double root),
@@ -341,9 +336,12 @@ inline bool real_eigenpairs(const Eigen::Matrix<double, N, N>& A, F&& f) {
   bool clustered = false;
   for (int e = 0; e < N && !clustered; ++e) {
     if (!is_real(es.wr[e], es.wi[e])) continue;
-    for (int g = 0; g < N && !clustered; ++g)
-      clustered = g != e && std::hypot(es.wr[e] - es.wr[g], es.wi[e] - es.wi[g]) <
-                                kCluster * (1 + std::hypot(es.wr[e], es.wi[e]));
+    const double size = 1 + std::sqrt(es.wr[e] * es.wr[e] + es.wi[e] * es.wi[e]);
+    const double limit = kCluster * kCluster * size * size;  // distances compared squared
+    for (int g = 0; g < N && !clustered; ++g) {
+      const double dr = es.wr[e] - es.wr[g], di = es.wi[e] - es.wi[g];
+      clustered = g != e && dr * dr + di * di < limit;
+    }
   }
   if (!clustered) {
     double x[N][N];

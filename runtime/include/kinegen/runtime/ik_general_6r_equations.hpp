@@ -215,9 +215,14 @@ inline double pivot_ratio(const LU& lu) {
   return mx > 0 ? d.minCoeff() / mx : 0.0;
 }
 
-// The angle q with tan(q / 2) = a / b (b = 0: q = pi).
-inline double half_angle(double a, double b) {
-  return 2 * std::atan2(b < 0 ? -a : a, std::fabs(b));
+// The angle with tan(q / 2) = a / b, as an Angle (b = 0: q = pi): one atan2, no sin or cos.
+inline ik_detail::Angle<double> half_angle_of(double a, double b) {
+  const double n = a * a + b * b;
+  return ik_detail::angle_xy((b - a) * (b + a), 2 * a * b, n);
+}
+// The Angle of (x, y) = r (cos q, sin q) for any r > 0.
+inline ik_detail::Angle<double> direction(double x, double y) {
+  return ik_detail::angle_xy(x, y, std::sqrt(x * x + y * y));
 }
 
 }  // namespace kinegen::runtime::ik6r
