@@ -491,7 +491,6 @@ struct Collector {
   bool length(int k) const { return k == prismatic || ((lengths >> k) & 1u); }
   void add(const Angle<S>* c) {
     using std::fabs;
-    using std::sqrt;
     S x[6], qc[6], qs[6], F[16];
     for (int k = 0; k < 6; ++k) {
       x[k] = length(k) ? c[k].t : wrap(c[k].t);
@@ -501,10 +500,28 @@ struct Collector {
     for (int k = 0; k < 6; ++k)
       if (!(fabs(x[k]) <= (length(k) ? S(1e6) : S(4)))) return;  // NaN
     fk_trig(x, qc, qs, F);
-    S err = residual(T, F);
+    keep(x, F, residual(T, F));
+  }
+  // A candidate x whose pose F = forward(x) and residual the caller has (the general 6R solver
+  // polishes its candidates first): the same checks without forward() again.
+  void add_posed(const S* c, S* F, S err) {
+    using std::fabs;
+    S x[6];
+    for (int k = 0; k < 6; ++k) {
+      x[k] = length(k) ? c[k] : wrap(c[k]);
+      if (!(fabs(x[k]) <= (length(k) ? S(1e6) : S(4)))) return;  // NaN
+    }
+    keep(x, F, err);
+  }
+
+ private:
+  // x with pose F and residual err: polished once where err is above round-off, kept where it
+  // then reproduces the pose, once.
+  void keep(S* x, S* F, S err) {
+    using std::sqrt;
     if (!(err <= S(0.1) * sqrt(eps<S>()))) return;
     if (err > S(16) * eps<S>()) {
-      err = polish_at(T, fk, jac, x, F, err);  // F: the pose at x, from fk_trig
+      err = polish_at(T, fk, jac, x, F, err);  // F: the pose at x
       if (!(err <= S(1e5) * eps<S>())) return;
       for (int k = 0; k < 6; ++k) x[k] = length(k) ? x[k] : wrap(x[k]);
     }

@@ -173,8 +173,8 @@ GeneratedEquations<F...> generated_equations(F... f) {
 }
 
 // A candidate in the arm's joint order: polished by Gauss-Newton on the arm's forward() and
-// jacobian() (a few steps at most, while they halve the residual), then handed to the
-// closed-form Collector, which checks it, wraps it and keeps it once.
+// jacobian() (a few steps at most, while they halve the residual), then handed with its pose to
+// the closed-form Collector, which checks it, wraps it and keeps it once.
 template <class S, class Col, class Fk, class Jac>
 struct Polisher {
   const S* T;
@@ -186,18 +186,13 @@ struct Polisher {
     S x[6], F[16];
     for (int k = 0; k < 6; ++k) x[k] = S(c[k].t);
     S err = ik_detail::pose_residual(T, fk, x, F);
-    const S first = err;
     for (int it = 0; it < 4 && err > S(16) * ik_detail::eps<S>(); ++it) {
       const S before = err;
       err = ik_detail::polish_at(T, fk, jac, x, F, err);
       if (!(err < S(0.5) * before)) break;
     }
-    ik_detail::Angle<S> a[6];  // the candidate's cosines and sines where no step moved it
-    for (int k = 0; k < 6; ++k)
-      a[k] = err == first ? ik_detail::Angle<S>{x[k], S(c[k].c), S(c[k].s)}
-                          : ik_detail::angle_of(x[k]);
     const int before = col.n;
-    col.add(a);
+    col.add_posed(x, F, err);
     if (col.n == before && col.n < col.capacity && err <= S(1e5) * ik_detail::eps<S>())
       ++duplicates;
   }

@@ -2,7 +2,9 @@
 // y = +-i removed from the matrix polynomial before the eigenproblem, which then is 16 x 16.
 #pragma once
 
+#include <algorithm>
 #include <kinegen/runtime/ik_general_6r_equations.hpp>
+#include <limits>
 
 namespace kinegen::runtime::ik6r {
 
@@ -23,6 +25,32 @@ struct Deflation {
   bool ok = false;
 };
 
+// Whether the symmetric positive semidefinite 6 x 6 matrix a has lambda_min > 1e-14 lambda_max
+// for certain (a numeric filter before the eigensolver, which decides where this cannot): its
+// LDL^T with diagonal pivoting has |L_ij| <= 1, so ||L^-1||^2 <= 459 (the entries of L^-1 are at
+// most 2^(i - j - 1)) and lambda_max <= trace <= 36 d_max: lambda_min / lambda_max >=
+// d_min / (459 * 36 d_max) > 6e-13 where d_min > 1e-8 d_max.
+inline bool clearly_definite(Eigen::Matrix<double, 6, 6> a) {
+  double dmax = 0;
+  for (int k = 0; k < 6; ++k) {
+    int p = k;
+    for (int i = k + 1; i < 6; ++i)
+      if (a(i, i) > a(p, p)) p = i;
+    if (p != k) {
+      a.row(k).swap(a.row(p));
+      a.col(k).swap(a.col(p));
+    }
+    const double d = a(k, k);
+    if (k == 0) dmax = d;
+    if (!(d > 1e-8 * dmax) || !(dmax > 0)) return false;
+    for (int i = k + 1; i < 6; ++i) {
+      const double l = a(i, k) / d;
+      for (int j = k + 1; j < 6; ++j) a(i, j) -= l * a(k, j);
+    }
+  }
+  return true;
+}
+
 inline Deflation deflation(const Solver& sv) {
   using Cx = std::complex<double>;
   Deflation d;
@@ -30,9 +58,12 @@ inline Deflation deflation(const Solver& sv) {
   // formulation; a wrong one shows as a failed check below or a polished-away error of the order
   // of the threshold, never as a wrong solution, which the Collector rejects).
   const Eigen::Matrix<double, 6, 6> Gram = sv.Rc * sv.Rc.transpose() + sv.Rs * sv.Rs.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> ge(Gram);
-  const auto& lam = ge.eigenvalues();  // ascending
-  while (d.n0 < 2 && lam(d.n0) < 1e-14 * lam(5)) ++d.n0;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> ge;
+  if (!clearly_definite(Gram)) {  // the general arm's case is not: no kernel
+    ge.compute(Gram);
+    const auto& lam = ge.eigenvalues();  // ascending
+    while (d.n0 < 2 && lam(d.n0) < 1e-14 * lam(5)) ++d.n0;
+  }
   // The complex kernel (exactly two-dimensional by the structure): w^T K = 0, i.e. conj(w) is
   // orthogonal to K's range, the last two columns of K's pivoted QR.
   const Eigen::Matrix<Cx, 6, 9> K = sv.Rc.cast<Cx>() + Cx(0, 1) * sv.Rs.cast<Cx>();
@@ -95,24 +126,55 @@ inline void reduce_tail(const Mat12& AZ, const Mat12& BZ, const Mat12& CZ, const
   //   rows q:  y (s + B_q Z u) + C_q Z u = 0
   //   s:       y A_q Z u - s = 0
   // E v' = r is Lead u' = (r_l; r_s) with Lead = (B_l Z; A_q Z), s' = r_q - B_q Z u'.
-  Eigen::Matrix<double, NC, NC> Lead;
-  Eigen::Matrix<double, NC, 16> Fr = Eigen::Matrix<double, NC, 16>::Zero();
-  for (int k = 0; k < nl; ++k) {
-    Lead.row(k) = BZ.row(lin[k]).template head<NC>();
-    Fr.row(k).template head<NC>() = CZ.row(lin[k]).template head<NC>();
-  }
+  // Lead X = Fr by partial-pivot LU, row-major, by hand at this fixed size (Eigen's
+  // general-size triangular solves cost more than the arithmetic here).
+  double lead[NC][NC], X[NC][16] = {};
+  for (int k = 0; k < nl; ++k)
+    for (int c = 0; c < NC; ++c) lead[k][c] = BZ(lin[k], c), X[k][c] = CZ(lin[k], c);
   for (int k = 0; k < NQ; ++k) {
-    Lead.row(nl + k) = AZ.row(quad[k]).template head<NC>();
-    Fr(nl + k, NC + k) = -1;
+    for (int c = 0; c < NC; ++c) lead[nl + k][c] = AZ(quad[k], c);
+    X[nl + k][NC + k] = -1;
   }
-  const Eigen::PartialPivLU<Eigen::Matrix<double, NC, NC>> lu(Lead);
-  out.ratio = pivot_ratio(lu);
-  const Eigen::Matrix<double, NC, 16> X = lu.solve(Fr);
-  out.M.template topRows<NC>() = -X;
+  double pmin = std::numeric_limits<double>::infinity(), pmax = 0;
+  for (int k = 0; k < NC; ++k) {
+    int p = k;
+    for (int r = k + 1; r < NC; ++r)
+      if (std::fabs(lead[r][k]) > std::fabs(lead[p][k])) p = r;
+    if (p != k) {
+      for (int c = 0; c < NC; ++c) std::swap(lead[k][c], lead[p][c]);
+      for (int c = 0; c < 16; ++c) std::swap(X[k][c], X[p][c]);
+    }
+    const double piv = lead[k][k];
+    pmin = std::min(pmin, std::fabs(piv)), pmax = std::max(pmax, std::fabs(piv));
+    if (piv == 0) {  // singular: this shift is not used (ratio 0)
+      out.ratio = 0;
+      out.M.setZero();
+      return;
+    }
+    const double inv = 1 / piv;
+    for (int r = k + 1; r < NC; ++r) {
+      const double f = lead[r][k] * inv;
+      for (int c = k + 1; c < NC; ++c) lead[r][c] -= f * lead[k][c];
+      for (int c = 0; c < 16; ++c) X[r][c] -= f * X[k][c];
+    }
+  }
+  out.ratio = pmin / pmax;
+  for (int k = NC - 1; k >= 0; --k) {
+    for (int j = k + 1; j < NC; ++j)
+      for (int c = 0; c < 16; ++c) X[k][c] -= lead[k][j] * X[j][c];
+    const double inv = 1 / lead[k][k];
+    for (int c = 0; c < 16; ++c) X[k][c] *= inv;
+  }
+  for (int r = 0; r < NC; ++r)
+    for (int c = 0; c < 16; ++c) out.M(r, c) = -X[r][c];
   for (int k = 0; k < NQ; ++k) {
-    Eigen::Matrix<double, 1, 16> Fq = Eigen::Matrix<double, 1, 16>::Zero();
-    Fq.template head<NC>() = CZ.row(quad[k]).template head<NC>();
-    out.M.row(NC + k) = BZ.row(quad[k]).template head<NC>() * X - Fq;
+    double row[16] = {};
+    for (int c = 0; c < NC; ++c) row[c] = -CZ(quad[k], c);
+    for (int j = 0; j < NC; ++j) {
+      const double b = BZ(quad[k], j);
+      for (int c = 0; c < 16; ++c) row[c] += b * X[j][c];
+    }
+    for (int c = 0; c < 16; ++c) out.M(NC + k, c) = row[c];
   }
 }
 

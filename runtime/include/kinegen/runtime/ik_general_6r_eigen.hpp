@@ -40,84 +40,114 @@ struct RealEigen {
     for (int k = 0; k < N; ++k) wr[k] *= scale, wi[k] *= scale;
   }
 
-  // A's eigenvector for the real eigenvalue lambda (one of wr with wi = 0, or the real part of a
-  // nearly real pair), normalized to unit length: one step of inverse iteration on the Hessenberg
-  // form. lambda is accurate to rounding, so the step amplifies its eigenvector over every other
-  // by the gap over eps |A|: at the relative gap of 1e-4 that real_eigenpairs() requires, what is
-  // left of the others is below 1e-11, which the Gauss-Newton polish removes.
-  // Returns the eigenvalue's reciprocal condition |y^T x| / (|y| |x|) (y the left eigenvector,
-  // by the same LU transposed): its rounding error is about eps |A| over it.
-  double vector(double lambda, double* x) const {
-    const double mu = lambda / scale;
+  // The eigenvectors of B real eigenvalues lambda[i] (of wr with wi = 0, or the real part
+  // of a nearly real pair) at once, normalized to unit length, to x[i]: one step of inverse
+  // iteration on the Hessenberg form. lambda is accurate to rounding, so the step amplifies its
+  // eigenvector over every other by the gap over eps |A|: at the relative gap of 1e-4 that
+  // real_eigenpairs() requires, what is left of the others is below 1e-11, which the Gauss-Newton
+  // polish removes. cond[i]: the eigenvalue's reciprocal condition |y^T x| / (|y| |x|) (y the
+  // left eigenvector, by the same LU transposed); its rounding error is about eps |A| over it.
+  // The steps for one eigenvalue form long chains of dependent operations (the LU's pivots, the
+  // triangular solves, the reflectors back); the batch runs kBatch of them side by side, the
+  // innermost index the eigenvalue, so that their chains overlap. Each eigenvalue gets the same
+  // operations as alone.
+  template <int B>
+  void vectors(const double (&lambda)[B], double (*x)[N], double (&cond)[B]) const {
+    double mu[B], norm[B] = {};
+    for (int i = 0; i < B; ++i) mu[i] = lambda[i] / scale;
     // Partial-pivot LU of hess - mu I: the row swaps only ever pair k with k + 1.
     // Column-major, upper triangular after the elimination; below the subdiagonal never read
     // (zero in the Hessenberg form, and the elimination only touches rows k and k + 1 of
     // columns c >= k).
-    double u[N][N];
-    double l[N] = {};
-    bool swapped[N] = {};
-    double norm = 0;
+    double u[N][N][B];
+    double l[N][B] = {};
+    bool swapped[N][B] = {};
     for (int c = 0; c < N; ++c)
-      for (int r = 0; r <= std::min(N - 1, c + 1); ++r) {
-        u[c][r] = hess[c][r] - (r == c ? mu : 0.0);
-        norm = std::max(norm, std::fabs(u[c][r]));
-      }
+      for (int r = 0; r <= std::min(N - 1, c + 1); ++r)
+        for (int i = 0; i < B; ++i) {
+          u[c][r][i] = hess[c][r] - (r == c ? mu[i] : 0.0);
+          norm[i] = std::max(norm[i], std::fabs(u[c][r][i]));
+        }
     // A pivot of exactly zero (lambda an eigenvalue to the last bit) is replaced by a tiny one, as
     // LAPACK's hein does: the solve then returns the eigenvector, scaled up.
-    const double tiny = std::max(norm, 1.0) * std::numeric_limits<double>::epsilon();
+    double tiny[B];
+    for (int i = 0; i < B; ++i)
+      tiny[i] = std::max(norm[i], 1.0) * std::numeric_limits<double>::epsilon();
     for (int k = 0; k + 1 < N; ++k) {
-      if (std::fabs(u[k][k + 1]) > std::fabs(u[k][k])) {
-        swapped[k] = true;
-        for (int c = k; c < N; ++c) std::swap(u[c][k], u[c][k + 1]);
+      for (int i = 0; i < B; ++i) swapped[k][i] = std::fabs(u[k][k + 1][i]) > std::fabs(u[k][k][i]);
+      for (int c = k; c < N; ++c)
+        for (int i = 0; i < B; ++i) {
+          const double a = u[c][k][i], b = u[c][k + 1][i];
+          u[c][k][i] = swapped[k][i] ? b : a;
+          u[c][k + 1][i] = swapped[k][i] ? a : b;
+        }
+      for (int i = 0; i < B; ++i) {
+        if (u[k][k][i] == 0) u[k][k][i] = tiny[i];
+        l[k][i] = u[k][k + 1][i] / u[k][k][i];
+        u[k][k + 1][i] = 0;
       }
-      if (u[k][k] == 0) u[k][k] = tiny;
-      l[k] = u[k][k + 1] / u[k][k];
-      u[k][k + 1] = 0;
-      for (int c = k + 1; c < N; ++c) u[c][k + 1] -= l[k] * u[c][k];
+      for (int c = k + 1; c < N; ++c)
+        for (int i = 0; i < B; ++i) u[c][k + 1][i] -= l[k][i] * u[c][k][i];
     }
-    if (u[N - 1][N - 1] == 0) u[N - 1][N - 1] = tiny;
+    for (int i = 0; i < B; ++i)
+      if (u[N - 1][N - 1][i] == 0) u[N - 1][N - 1][i] = tiny[i];
     // The pivots' reciprocals, independent of each other: the two solves below then have no
     // division in their chains of dependent steps.
-    double pinv[N];
-    for (int k = 0; k < N; ++k) pinv[k] = 1 / u[k][k];
-    // U z = 1 (L^-1 1 would be as good a start), column by column: each step an update of the
-    // rows above along one contiguous column, with no chain of dependent sums.
-    double z[N];
-    for (int r = 0; r < N; ++r) z[r] = 1;
+    double pinv[N][B];
+    for (int k = 0; k < N; ++k)
+      for (int i = 0; i < B; ++i) pinv[k][i] = 1 / u[k][k][i];
+    // U z = 1 (L^-1 1 would be as good a start), column by column.
+    double z[N][B];
+    for (int r = 0; r < N; ++r)
+      for (int i = 0; i < B; ++i) z[r][i] = 1;
     for (int c = N - 1; c >= 0; --c) {
-      z[c] *= pinv[c];
-      for (int r = 0; r < c; ++r) z[r] -= u[c][r] * z[c];
+      for (int i = 0; i < B; ++i) z[c][i] *= pinv[c][i];
+      for (int r = 0; r < c; ++r)
+        for (int i = 0; i < B; ++i) z[r][i] -= u[c][r][i] * z[c][i];
     }
     // The left vector: (hess - mu I)^T y = 1 is U^T w = 1, then y = E_0^T ... E_{N-2}^T w with
     // E_k = L_k P_k the k-th elimination step.
-    double y[N];
+    double y[N][B];
     for (int k = 0; k < N; ++k) {
-      double s = 1;
-      for (int r = 0; r < k; ++r) s -= u[k][r] * y[r];
-      y[k] = s * pinv[k];
+      double s[B];
+      for (int i = 0; i < B; ++i) s[i] = 1;
+      for (int r = 0; r < k; ++r)
+        for (int i = 0; i < B; ++i) s[i] -= u[k][r][i] * y[r][i];
+      for (int i = 0; i < B; ++i) y[k][i] = s[i] * pinv[k][i];
     }
-    for (int k = N - 2; k >= 0; --k) {
-      y[k] -= l[k] * y[k + 1];
-      if (swapped[k]) std::swap(y[k], y[k + 1]);
-    }
-    double yx = 0, yy = 0, zz = 0;
-    for (int r = 0; r < N; ++r) yx += y[r] * z[r], yy += y[r] * y[r], zz += z[r] * z[r];
-    const double cond =
-        yy > 0 && zz > 0 && std::isfinite(yy * zz) ? std::fabs(yx) / std::sqrt(yy * zz) : 0.0;
+    for (int k = N - 2; k >= 0; --k)
+      for (int i = 0; i < B; ++i) {
+        y[k][i] -= l[k][i] * y[k + 1][i];
+        const double a = y[k][i], b = y[k + 1][i];
+        y[k][i] = swapped[k][i] ? b : a;
+        y[k + 1][i] = swapped[k][i] ? a : b;
+      }
+    double yx[B] = {}, yy[B] = {}, zz[B] = {};
+    for (int r = 0; r < N; ++r)
+      for (int i = 0; i < B; ++i)
+        yx[i] += y[r][i] * z[r][i], yy[i] += y[r][i] * y[r][i], zz[i] += z[r][i] * z[r][i];
+    for (int i = 0; i < B; ++i)
+      cond[i] = yy[i] > 0 && zz[i] > 0 && std::isfinite(yy[i] * zz[i])
+                    ? std::fabs(yx[i]) / std::sqrt(yy[i] * zz[i])
+                    : 0.0;
     // Back to A's basis: x = H_0 H_1 ... H_{N-3} z.
     for (int k = N - 3; k >= 0; --k) {
       if (tau[k] == 0) continue;
-      double s = z[k + 1];
-      for (int r = k + 2; r < N; ++r) s += ess[k][r] * z[r];
-      s *= tau[k];
-      z[k + 1] -= s;
-      for (int r = k + 2; r < N; ++r) z[r] -= s * ess[k][r];
+      double s[B];
+      for (int i = 0; i < B; ++i) s[i] = z[k + 1][i];
+      for (int r = k + 2; r < N; ++r)
+        for (int i = 0; i < B; ++i) s[i] += ess[k][r] * z[r][i];
+      for (int i = 0; i < B; ++i) s[i] *= tau[k], z[k + 1][i] -= s[i];
+      for (int r = k + 2; r < N; ++r)
+        for (int i = 0; i < B; ++i) z[r][i] -= s[i] * ess[k][r];
     }
-    double n2 = 0;
-    for (int r = 0; r < N; ++r) n2 += z[r] * z[r];
-    const double inv = n2 > 0 ? 1 / std::sqrt(n2) : 1.0;
-    for (int r = 0; r < N; ++r) x[r] = z[r] * inv;
-    return cond;
+    double n2[B] = {};
+    for (int r = 0; r < N; ++r)
+      for (int i = 0; i < B; ++i) n2[i] += z[r][i] * z[r][i];
+    for (int i = 0; i < B; ++i) {
+      const double inv = n2[i] > 0 ? 1 / std::sqrt(n2[i]) : 1.0;
+      for (int r = 0; r < N; ++r) x[i][r] = z[r][i] * inv;
+    }
   }
 
  private:
@@ -344,13 +374,20 @@ inline bool real_eigenpairs(const Eigen::Matrix<double, N, N>& A, F&& f) {
     }
   }
   if (!clustered) {
-    double x[N][N];
     int lam[N], n = 0;
-    for (int e = 0; e < N && !clustered; ++e) {
-      if (!is_real(es.wr[e], es.wi[e])) continue;
-      clustered = !(es.vector(es.wr[e], x[n]) > kMinCond);
-      lam[n++] = e;
-    }
+    for (int e = 0; e < N; ++e)
+      if (is_real(es.wr[e], es.wi[e])) lam[n++] = e;
+    // In batches of four, the rest in pairs (the last one padded with its first eigenvalue).
+    double x[N + 1][N];
+    auto batch = [&]<int B>(int k0) {
+      double lb[B], cond[B];
+      for (int i = 0; i < B; ++i) lb[i] = es.wr[lam[k0 + i < n ? k0 + i : k0]];
+      es.template vectors<B>(lb, x + k0, cond);
+      for (int i = 0; i < B && k0 + i < n; ++i) clustered = clustered || !(cond[i] > kMinCond);
+    };
+    int k0 = 0;
+    for (; k0 + 4 <= n && !clustered; k0 += 4) batch.template operator()<4>(k0);
+    for (; k0 < n && !clustered; k0 += 2) batch.template operator()<2>(k0);
     if (!clustered) {
       for (int k = 0; k < n; ++k) f(es.wr[lam[k]], static_cast<const double*>(x[k]));
       return true;
