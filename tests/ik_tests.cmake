@@ -91,6 +91,7 @@ endif()
 # tests/robots/ik_general (its analysis takes about 25 s and its header is large, so the
 # sanitizer stage, which runs the same solver above, skips it) and the 500-start DLS count.
 kinegen_ik_test(ik_general_6r_test)
+kinegen_ik_test(small_householder_test)
 if(NOT KINEGEN_SANITIZE)
   kinegen_generate(ik_general_kin SPEC ${CMAKE_CURRENT_LIST_DIR}/robots/ik_general.yaml
                    OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_robots/ik_general)

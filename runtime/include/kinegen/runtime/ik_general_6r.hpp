@@ -71,16 +71,22 @@ inline void back_substitute(const Solver& sv, double cd, double sd, double y,
   const Eigen::Matrix<double, 14, 1> rhs = (sv.P0 + a3.c * sv.Pc + a3.s * sv.Ps) * m45;
   const Eigen::Matrix<double, 8, 1> m12 = sv.solve_q(rhs);
   // m12 = products of {1, cos(-q2), sin(-q2)} x {1, cos(-q1), sin(-q1)} without the constant;
-  // q6 from the closure: Rz(q6) = (Rz(q1) L01 ... L45)^-1 G'.
+  // q6 from the closure: Rz(q6) = (Rz(q1) L01 ... L45)^-1 G', of which only the rotation's first
+  // column is needed: H^T L5 e_x, by the factors of H^T applied to that vector one after another.
   const Angle<double> g1 = -direction(m12(0), m12(1)), g2 = -direction(m12(2), m12(5));
   const Angle<double> g[5] = {g1, g2, a3, g4, g5};
-  Rigid Hc = rot_z(g1.c, g1.s);
+  double v[3] = {sv.L[5].R[0][0], sv.L[5].R[1][0], sv.L[5].R[2][0]};
   for (int j = 0; j < 5; ++j) {
-    Hc = compose(Hc, sv.L[j]);
-    if (j + 1 < 5) Hc = compose(Hc, rot_z(g[j + 1].c, g[j + 1].s));
+    // v = Rz(g_j)^T v, then v = R(L_j)^T v.
+    const double vx = g[j].c * v[0] + g[j].s * v[1], vy = g[j].c * v[1] - g[j].s * v[0];
+    v[0] = vx, v[1] = vy;
+    const auto& R = sv.L[j].R;
+    const double w[3] = {R[0][0] * v[0] + R[1][0] * v[1] + R[2][0] * v[2],
+                         R[0][1] * v[0] + R[1][1] * v[1] + R[2][1] * v[2],
+                         R[0][2] * v[0] + R[1][2] * v[1] + R[2][2] * v[2]};
+    v[0] = w[0], v[1] = w[1], v[2] = w[2];
   }
-  const Rigid R6 = compose(inverse(Hc), sv.L[5]);
-  const Angle<double> gs[6] = {g1, g2, a3, g4, g5, direction(R6.R[0][0], R6.R[1][0])};
+  const Angle<double> gs[6] = {g1, g2, a3, g4, g5, direction(v[0], v[1])};
   Angle<double> x[6];
   for (int i = 0; i < 6; ++i) x[(sv.shift + i) % 6] = gs[i];
   col.add(x);
@@ -172,9 +178,10 @@ GeneratedEquations<F...> generated_equations(F... f) {
   return {std::tuple<F...>(f...)};
 }
 
-// A candidate in the arm's joint order: polished by Gauss-Newton on the arm's forward() and
-// jacobian() (a few steps at most, while they halve the residual), then handed with its pose to
-// the closed-form Collector, which checks it, wraps it and keeps it once.
+// A candidate in the arm's joint order: its pose by the arm's forward() on the cosines and sines
+// back-substitution found (fk_trig), polished by Gauss-Newton on forward() and jacobian() (a few
+// steps at most, while they halve the residual), then handed with its pose to the closed-form
+// Collector, which checks it, wraps it and keeps it once.
 template <class S, class Col, class Fk, class Jac>
 struct Polisher {
   const S* T;
@@ -183,9 +190,10 @@ struct Polisher {
   Col& col;
   int duplicates = 0;  // candidates that polished onto a solution already kept
   void add(const ik_detail::Angle<double>* c) {
-    S x[6], F[16];
-    for (int k = 0; k < 6; ++k) x[k] = S(c[k].t);
-    S err = ik_detail::pose_residual(T, fk, x, F);
+    S x[6], qc[6], qs[6], F[16];
+    for (int k = 0; k < 6; ++k) x[k] = S(c[k].t), qc[k] = S(c[k].c), qs[k] = S(c[k].s);
+    col.fk_trig(x, qc, qs, F);  // with the candidate's cosines and sines: no sin or cos
+    S err = ik_detail::residual(T, F);
     for (int it = 0; it < 4 && err > S(16) * ik_detail::eps<S>(); ++it) {
       const S before = err;
       err = ik_detail::polish_at(T, fk, jac, x, F, err);

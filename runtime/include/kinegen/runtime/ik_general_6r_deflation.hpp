@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <kinegen/runtime/ik_general_6r_equations.hpp>
+#include <kinegen/runtime/small_householder.hpp>
 #include <limits>
 
 namespace kinegen::runtime::ik6r {
@@ -65,11 +66,12 @@ inline Deflation deflation(const Solver& sv) {
     while (d.n0 < 2 && lam(d.n0) < 1e-14 * lam(5)) ++d.n0;
   }
   // The complex kernel (exactly two-dimensional by the structure): w^T K = 0, i.e. conj(w) is
-  // orthogonal to K's range, the last two columns of K's pivoted QR.
+  // orthogonal to K's range, the last two columns of the orthogonal factor of K's pivoted QR
+  // (four steps: the rank).
   const Eigen::Matrix<Cx, 6, 9> K = sv.Rc.cast<Cx>() + Cx(0, 1) * sv.Rs.cast<Cx>();
-  const Eigen::ColPivHouseholderQR<Eigen::Matrix<Cx, 6, 9>> kq(K);
-  const Eigen::Matrix<Cx, 6, 6> QK = kq.householderQ();
-  Eigen::Matrix<Cx, 6, 2> w = QK.rightCols<2>().conjugate();
+  const small_qr::HouseholderSteps<Cx, 6, 9> kq(K, 4, true);
+  Eigen::Matrix<Cx, 6, 2> w;
+  for (int j = 0; j < 2; ++j) w.col(j) = kq.q_col(4 + j).conjugate();
   // The rows' span: the n0 real kernel vectors, then Re and Im of the complex ones (4 - n0 columns,
   // zero padded: Q's first columns span S's first columns whatever the padding, so its last
   // 6 - used complete them).
@@ -90,12 +92,13 @@ inline Deflation deflation(const Solver& sv) {
     S.col(cols++) = w.col(k).imag();
   }
   const int used = cols;  // 4 - n0
-  const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 4>> sq(S);
-  const auto dg = sq.matrixQR().diagonal().head(used).cwiseAbs();
-  if (!(dg.minCoeff() > 1e-8 * dg.maxCoeff())) return d;
-  const Eigen::Matrix<double, 6, 6> QS = sq.householderQ();
+  const small_qr::HouseholderSteps<double, 6, 4> sq(S, used, false);
+  double dmin = sq.rdiag[0], dmax = sq.rdiag[0];
+  for (int k = 1; k < used; ++k)
+    dmin = std::min(dmin, sq.rdiag[k]), dmax = std::max(dmax, sq.rdiag[k]);
+  if (!(dmin > 1e-8 * dmax)) return d;
   d.G.leftCols(used) = S.leftCols(used);
-  d.G.rightCols(6 - used) = QS.rightCols(6 - used);
+  for (int j = used; j < 6; ++j) d.G.col(j) = sq.q_col(j);
   d.w = w;
   d.ok = true;
   return d;

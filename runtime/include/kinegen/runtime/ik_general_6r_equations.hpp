@@ -22,7 +22,6 @@ inline Rigid inverse(const Rigid& a) {
   DoubleAlgebra d;
   return inverse(d, a);
 }
-inline Rigid rot_z(double c, double s) { return {{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}, {0, 0, 0}}; }
 
 // A frame on the line (o, h): origin o, z along h.
 inline Rigid frame_on(const ik_detail::V3<double>& o, const ik_detail::V3<double>& h) {
