@@ -48,9 +48,16 @@ struct Problem {
   std::vector<double> start;
 };
 
+// A numeric arm's zero-configuration screw geometry, for the general 6R solver.
+struct Geometry {
+  double h[6][3], o[6][3], M[16];
+  explicit Geometry(const kinegen::test::DhArm& a) { a.geometry(h, o, M); }
+};
+
 // A general 6R arm (tests/robots/ik_general at its default parameters: no axes meet, none are
-// parallel, no closed form): forward() and jacobian() by the numeric DH code of the tests (the
-// generated ones of that arm are not compiled into the benchmark), the same for every solver.
+// parallel, no closed form): forward() and jacobian() by the numeric DH code of the tests with the
+// twists' cosines and sines computed once (the generated ones of that arm are not compiled into
+// the benchmark), the same for every solver.
 struct General6r {
   static constexpr std::string_view name = "general6r";
   static constexpr int dof = 6;
@@ -65,25 +72,29 @@ struct General6r {
     for (int j = 0; j < 6; ++j) a.a[j] = rows[j].a, a.alpha[j] = rows[j].alpha, a.d[j] = rows[j].d;
     return a;
   }
+  static const kinegen::test::DhArmCached& cached() {
+    static const kinegen::test::DhArmCached c(arm());
+    return c;
+  }
   static rt::DhTable table() { return {rt::Convention::Standard, 6, rows}; }
-  void forward(const double* q, double* T) const { arm().forward(q, T); }
-  void jacobian(const double* q, double* J) const { arm().jacobian(q, J); }
+  void forward(const double* q, double* T) const { cached().forward(q, T); }
+  void jacobian(const double* q, double* J) const { cached().jacobian(q, J); }
   static std::vector<std::pair<double, double>> limits() {
     constexpr double inf = std::numeric_limits<double>::infinity();
     return std::vector<std::pair<double, double>>(6, {-inf, inf});
   }
   static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
   // Every solution: the runtime's general 6R solver, as the generated inverse() calls it.
+  // The arm's screw geometry once (a constant of the arm, as in generated code).
   static int inverse(const double* T, double* q) {
-    static const kinegen::test::DhArm a = arm();
-    double h[6][3], o[6][3], M[16];
-    a.geometry(h, o, M);
-    auto fk = [](const double* x, double* F) { a.forward(x, F); };
-    auto jac = [](const double* x, double* J) { a.jacobian(x, J); };
-    auto fk_trig = [](const double* x, const double*, const double*, double* F) {
+    static const Geometry g(arm());
+    const kinegen::test::DhArmCached& a = cached();
+    auto fk = [&a](const double* x, double* F) { a.forward(x, F); };
+    auto jac = [&a](const double* x, double* J) { a.jacobian(x, J); };
+    auto fk_trig = [&a](const double* x, const double*, const double*, double* F) {
       a.forward(x, F);
     };
-    return rt::inverse_general_6r(h, o, M, T, fk, jac, fk_trig, 16, q);
+    return rt::inverse_general_6r(g.h, g.o, g.M, T, fk, jac, fk_trig, 16, q);
   }
 };
 
@@ -93,21 +104,19 @@ struct General6r {
 struct Jaco6RuntimeEquations : Jaco6 {
   static constexpr std::string_view name = "jaco6_runtime_equations";
   static int inverse(const double* T, double* q) {
-    static const kinegen::test::DhArm a = [] {
+    static const Geometry g([] {
       kinegen::test::DhArm x{};
       for (int j = 0; j < 6; ++j) {
         const rt::DhRow& r = kinegen::robots::jaco6::spec::rows[j];
         x.a[j] = r.a, x.alpha[j] = r.alpha, x.d[j] = r.d;
       }
       return x;
-    }();
-    double h[6][3], o[6][3], M[16];
-    a.geometry(h, o, M);
+    }());
     const kinegen::robots::jaco6::Params p{};
     auto fk = [&](const double* x, double* F) { kinegen::robots::jaco6::forward(x, p, F); };
     auto jac = [&](const double* x, double* J) { kinegen::robots::jaco6::jacobian(x, p, J); };
     auto fk_trig = [&](const double* x, const double*, const double*, double* F) { fk(x, F); };
-    return rt::inverse_general_6r(h, o, M, T, fk, jac, fk_trig, 16, q);
+    return rt::inverse_general_6r(g.h, g.o, g.M, T, fk, jac, fk_trig, 16, q);
   }
 };
 

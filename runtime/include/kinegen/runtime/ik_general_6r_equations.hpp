@@ -32,9 +32,6 @@ inline Rigid frame_on(const ik_detail::V3<double>& o, const ik_detail::V3<double
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Mat24 = Eigen::Matrix<double, 24, 24>;
 
-// Half-angle map of the basis {1, c, s} to powers 0..2 of x, times (1 + x^2).
-inline constexpr double kHalf[3][3] = {{1, 0, 1}, {1, 0, -1}, {0, 2, 0}};
-
 // The solver's state for one pose: the links, the reduced equations and Q's factorization.
 struct Solver {
   // The chain as solved, starting at joint `shift` of the arm (a cyclic rotation of the closure):
@@ -175,18 +172,23 @@ struct Solver {
   // each row times (1 + x4^2)(1 + x5^2), and again times x4.
   static void expand(const Eigen::Matrix<double, 6, 9>& R, Mat12& out) {
     out.setZero();
-    for (int r = 0; r < 6; ++r)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          const double v = R(r, 3 * i + j);
-          if (v == 0) continue;
-          for (int u = 0; u < 3; ++u)
-            for (int w = 0; w < 3; ++w) {
-              const double k = v * kHalf[i][u] * kHalf[j][w];
-              out(r, 3 * u + w) += k;
-              out(r + 6, 3 * (u + 1) + w) += k;
-            }
+    for (int r = 0; r < 6; ++r) {
+      // K^T V K with V(i, j) = R(r, 3 i + j) and K the half-angle map of the basis {1, c, s} to
+      // powers 0..2 of x, times 1 + x^2 (1 -> 1 + x^2, c -> 1 - x^2, s -> 2 x): in x4 for the
+      // rows of V, then in x5 for its columns.
+      double U[3][3], O[3][3];
+      for (int j = 0; j < 3; ++j) {
+        const double v0 = R(r, j), v1 = R(r, 3 + j), v2 = R(r, 6 + j);
+        U[0][j] = v0 + v1, U[1][j] = 2 * v2, U[2][j] = v0 - v1;
+      }
+      for (int u = 0; u < 3; ++u)
+        O[u][0] = U[u][0] + U[u][1], O[u][1] = 2 * U[u][2], O[u][2] = U[u][0] - U[u][1];
+      for (int u = 0; u < 3; ++u)
+        for (int w = 0; w < 3; ++w) {
+          out(r, 3 * u + w) = O[u][w];
+          out(r + 6, 3 * (u + 1) + w) = O[u][w];
         }
+    }
   }
 };
 
