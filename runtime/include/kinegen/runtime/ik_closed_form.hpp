@@ -502,13 +502,13 @@ struct Collector {
     fk_trig(x, qc, qs, F);
     keep(x, F, residual(T, F));
   }
-  // A candidate x whose pose F = forward(x) and residual the caller has (the general 6R solver
-  // polishes its candidates first): the same checks without forward() again.
-  void add_posed(const S* c, S* F, S err) {
+  // A candidate (joint values) whose pose F = forward(values) and residual the caller has (the
+  // general 6R solver polishes its candidates first): the same checks without forward() again.
+  void add_posed(const S* values, S* F, S err) {
     using std::fabs;
     S x[6];
     for (int k = 0; k < 6; ++k) {
-      x[k] = length(k) ? c[k] : wrap(c[k]);
+      x[k] = length(k) ? values[k] : wrap(values[k]);
       if (!(fabs(x[k]) <= (length(k) ? S(1e6) : S(4)))) return;  // NaN
     }
     keep(x, F, err);

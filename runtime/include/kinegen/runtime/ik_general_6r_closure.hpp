@@ -275,24 +275,9 @@ struct DoubleAlgebra {
   static double sub(double x, double y) { return x - y; }
   static double mul(double x, double y) { return x * y; }
   static double neg(double x) { return -x; }
-  static bool is_zero(double x) { return x == 0; }
+  // Nothing is zero by construction in double, and testing the values would be data-dependent
+  // branches on the closure's hot path (a zero term adds nothing).
+  static constexpr bool is_zero(double) { return false; }
 };
-
-// add_product in double without the zero tests, which save the generator's algebra its terms but
-// are data-dependent branches here (a zero term adds nothing; the same operations otherwise).
-inline void add_product(DoubleAlgebra&, const BiOf<double>& x, const BiOf<double>& y, double scale,
-                        BiOf<double>& out) {
-  for (int i1 = 0; i1 < 3; ++i1)
-    for (int j1 = 0; j1 < 3; ++j1)
-      for (int i2 = 0; i2 < 3; ++i2) {
-        const ProductTerm ta = kProductTerm[i1][i2];
-        if (ta.idx < 0) continue;
-        for (int j2 = 0; j2 < 3; ++j2) {
-          const ProductTerm tb = kProductTerm[j1][j2];
-          if (tb.idx < 0) continue;
-          out.k[ta.idx][tb.idx] += (scale * ta.w * tb.w) * (x.k[i1][j1] * y.k[i2][j2]);
-        }
-      }
-}
 
 }  // namespace kinegen::runtime::ik6r

@@ -223,10 +223,9 @@ inline Reduced reduce(const Solver& sv, const Deflation& df, double cd, double s
     Eigen::Matrix<double, 12, 4> C0t = Eigen::Matrix<double, 12, 4>::Zero();  // padded as S
     for (int k = 0; k < df.n0; ++k)
       C0t.col(2 * k) = C12.row(k), C0t.col(2 * k + 1) = C12.row(k + 6);
-    const Eigen::HouseholderQR<Eigen::Matrix<double, 12, 4>> zq(C0t);
-    const Mat12 QZ = zq.householderQ();
+    const small_qr::HouseholderSteps<double, 12, 4> zq(C0t, n0r, false);
     out.Z.setZero();
-    out.Z.leftCols(out.nc) = QZ.rightCols(out.nc);
+    for (int j = 0; j < out.nc; ++j) out.Z.col(j) = zq.q_col(n0r + j);
   } else {
     out.Z.setIdentity();
   }
