@@ -86,8 +86,12 @@ struct General6r {
   static std::vector<int> task_rows() { return {0, 1, 2, 3, 4, 5}; }
   // Every solution: the runtime's general 6R solver, as the generated inverse() calls it.
   // The arm's screw geometry once (a constant of the arm, as in generated code).
-  static int inverse(const double* T, double* q) {
+  static const Geometry& geometry() {
     static const Geometry g(arm());
+    return g;
+  }
+  static int inverse(const double* T, double* q) {
+    const Geometry& g = geometry();
     const kinegen::test::DhArmCached& a = cached();
     auto fk = [&a](const double* x, double* F) { a.forward(x, F); };
     auto jac = [&a](const double* x, double* J) { a.jacobian(x, J); };
@@ -103,7 +107,7 @@ struct General6r {
 // jacobian() the generated ones, as in jaco6's inverse().
 struct Jaco6RuntimeEquations : Jaco6 {
   static constexpr std::string_view name = "jaco6_runtime_equations";
-  static int inverse(const double* T, double* q) {
+  static const Geometry& geometry() {
     static const Geometry g([] {
       kinegen::test::DhArm x{};
       for (int j = 0; j < 6; ++j) {
@@ -112,6 +116,10 @@ struct Jaco6RuntimeEquations : Jaco6 {
       }
       return x;
     }());
+    return g;
+  }
+  static int inverse(const double* T, double* q) {
+    const Geometry& g = geometry();
     const kinegen::robots::jaco6::Params p{};
     auto fk = [&](const double* x, double* F) { kinegen::robots::jaco6::forward(x, p, F); };
     auto jac = [&](const double* x, double* J) { kinegen::robots::jaco6::jacobian(x, p, J); };
@@ -390,6 +398,78 @@ void register_sweep_free(int free, int count, int max_solutions, Inverse inverse
       ->Unit(benchmark::kMicrosecond);
 }
 
+// The general 6R solve's eigenvalue stage alone, on the 16 x 16 matrices that its first start
+// builds for the 1024 targets (captured before the timing loop, as inverse() builds them): the
+// solver's own Hessenberg and Francis QR (eigenvalues only), the same with the real eigenvalues'
+// vectors (what a solve runs), and, as the peer, Eigen's EigenSolver without vectors. How much of
+// a whole solve this stage is, and how fast it can be, is what bounds the solve's time.
+template <class R>
+void register_eigen_stage() {
+  using Matrix16 = Eigen::Matrix<double, 16, 16>;
+  auto matrices = [] {
+    std::vector<Matrix16> out;
+    const Geometry& g = R::geometry();
+    for (const Problem& p : problems<R>(1024)) {
+      const auto P = rt::ik_problem<double>(g.h, g.o, g.M, p.target.data());
+      rt::ik6r::Rigid C[6];
+      rt::ik6r::Solver::loop_links(P, C);
+      int order[6];
+      rt::ik6r::start_order(C, order);
+      rt::ik6r::Solver sv;
+      for (const int k : order) {
+        sv.build(C, k);
+        if (sv.q_ratio() > 1e-9) break;
+      }
+      rt::ik6r::Reduced best;
+      double cd, sd;
+      if (rt::ik6r::deflated_problem(sv, best, cd, sd)) out.push_back(best.M);
+    }
+    return out;
+  };
+  auto run = [matrices](const char* what, auto stage) {
+    benchmark::RegisterBenchmark(("ik/eigen_stage/" + std::string(R::name) + "/" + what).c_str(),
+                                 [matrices, stage](benchmark::State& s) {
+                                   const std::vector<Matrix16> ms = matrices();
+                                   std::size_t i = 0;
+                                   double reals = 0, calls = 0;
+                                   for (auto _ : s) {
+                                     reals += stage(ms[i]);
+                                     calls += 1;
+                                     i = (i + 1) % ms.size();
+                                   }
+                                   char label[40];
+                                   std::snprintf(label, sizeof label, "real=%.2f",
+                                                 calls > 0 ? reals / calls : 0.0);
+                                   s.SetLabel(label);
+                                 })
+        ->Unit(benchmark::kMicrosecond);
+  };
+  auto is_real = [](double re, double im) {
+    return std::fabs(im) <= 1e-3 * (1 + std::sqrt(re * re + im * im));
+  };
+  run("kinegen_eigenvalues", [is_real](const Matrix16& A) {
+    const rt::ik6r::RealEigen<16> es(A);
+    int n = 0;
+    for (int k = 0; k < 16; ++k) n += is_real(es.wr[k], es.wi[k]);
+    return n;
+  });
+  run("kinegen_eigenpairs", [](const Matrix16& A) {
+    int n = 0;
+    rt::ik6r::real_eigenpairs<16>(A, [&](double, const double* x) {
+      benchmark::DoNotOptimize(x[0]);
+      ++n;
+    });
+    return n;
+  });
+  run("eigen_eigenvalues", [is_real](const Matrix16& A) {
+    const Eigen::EigenSolver<Matrix16> es(A, false);
+    int n = 0;
+    for (int k = 0; k < 16; ++k)
+      n += is_real(es.eigenvalues()(k).real(), es.eigenvalues()(k).imag());
+    return n;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -454,6 +534,8 @@ int main(int argc, char** argv) {
       [](const double* T, double* q) { return jaco::inverse(T, jaco::Params{}, q); });
   register_analytic<Jaco6RuntimeEquations>(&Jaco6RuntimeEquations::inverse);
   register_analytic<General6r>(&General6r::inverse);
+  register_eigen_stage<General6r>();
+  register_eigen_stage<Jaco6RuntimeEquations>();
   int bargc = static_cast<int>(rest.size());
   benchmark::Initialize(&bargc, rest.data());
   benchmark::RunSpecifiedBenchmarks();

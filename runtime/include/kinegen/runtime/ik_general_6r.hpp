@@ -92,14 +92,12 @@ inline void back_substitute(const Solver& sv, double cd, double sd, double y,
   col.add(x);
 }
 
-// Every candidate of one chain (Problem P) to col.add(angles of P's joints), as Angle<double>;
-// false where the deflation does not apply (then solve_full()).
-template <class Col>
-inline bool solve_deflated(const Solver& sv, Col& col) {
+// The deflated eigenproblem of one chain: best.M, whose real eigenvalues are the eliminated
+// joint's half-angle tangents, at the shift (cd, sd) that conditioned it best; false where the
+// deflation does not apply (then solve_full()).
+inline bool deflated_problem(const Solver& sv, Reduced& best, double& cd, double& sd) {
   const Deflation df = deflation(sv);
   if (!df.ok) return false;
-  Reduced best;
-  double cd, sd;
   best_shift(
       [&](double c, double s, double kept) {
         Reduced r = reduce(sv, df, c, s);
@@ -107,7 +105,16 @@ inline bool solve_deflated(const Solver& sv, Col& col) {
         return r.ratio;
       },
       cd, sd);
-  if (!(best.ratio > 1e-12)) return false;
+  return best.ratio > 1e-12;
+}
+
+// Every candidate of one chain (Problem P) to col.add(angles of P's joints), as Angle<double>;
+// false where the deflation does not apply (then solve_full()).
+template <class Col>
+inline bool solve_deflated(const Solver& sv, Col& col) {
+  Reduced best;
+  double cd, sd;
+  if (!deflated_problem(sv, best, cd, sd)) return false;
   return real_eigenpairs<16>(best.M, [&](double y, const double* x) {
     Eigen::Matrix<double, 12, 1> m = Eigen::Map<const Eigen::Matrix<double, 12, 1>>(x);
     if (best.nc < 12) {  // m = Z u, u the first nc entries
@@ -116,6 +123,19 @@ inline bool solve_deflated(const Solver& sv, Col& col) {
     }
     back_substitute(sv, cd, sd, y, m, col);
   });
+}
+
+// The joints the closure may start at, best first: by the generality of their outgoing link
+// (Solver::generality), joint 1 first among equals.
+inline void start_order(const Rigid (&C)[6], int (&order)[6]) {
+  double score[6];
+  for (int k = 0; k < 6; ++k) order[k] = k, score[k] = Solver::generality(C[k]);
+  for (int i = 1; i < 6; ++i)
+    for (int j = i; j > 0 && score[order[j]] > score[order[j - 1]]; --j) {
+      const int tmp = order[j];
+      order[j] = order[j - 1];
+      order[j - 1] = tmp;
+    }
 }
 
 template <class Col>
@@ -230,15 +250,8 @@ int inverse_general_6r(const double (*h)[3], const double (*o)[3], const double*
   Polisher<S, Col, Fk, Jac> pol{T, fk, jac, col};
   Rigid C[6];
   Solver::loop_links(P, C);
-  int order[6] = {0, 1, 2, 3, 4, 5};
-  double score[6];
-  for (int k = 0; k < 6; ++k) score[k] = Solver::generality(C[k]);
-  for (int i = 1; i < 6; ++i)  // by generality, joint 1 first among equals
-    for (int j = i; j > 0 && score[order[j]] > score[order[j - 1]]; --j) {
-      const int tmp = order[j];
-      order[j] = order[j - 1];
-      order[j - 1] = tmp;
-    }
+  int order[6];
+  start_order(C, order);
   // Two solutions that share the eliminated joint's angle are one double root, whose eigenvector
   // gives one of them (on the arm of Manocha and Canny's example, solutions come in pairs that
   // share joints 1 and 2): a candidate that polishes onto a solution already kept shows it, and
