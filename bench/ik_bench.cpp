@@ -444,10 +444,8 @@ void register_eigen_stage() {
                                  })
         ->Unit(benchmark::kMicrosecond);
   };
-  auto is_real = [](double re, double im) {
-    return std::fabs(im) <= 1e-3 * (1 + std::sqrt(re * re + im * im));
-  };
-  run("kinegen_eigenvalues", [is_real](const Matrix16& A) {
+  using rt::ik6r::is_real;  // what the solver counts as real
+  run("kinegen_eigenvalues", [](const Matrix16& A) {
     const rt::ik6r::RealEigen<16> es(A);
     int n = 0;
     for (int k = 0; k < 16; ++k) n += is_real(es.wr[k], es.wi[k]);
@@ -461,7 +459,7 @@ void register_eigen_stage() {
     });
     return n;
   });
-  run("eigen_eigenvalues", [is_real](const Matrix16& A) {
+  run("eigen_eigenvalues", [](const Matrix16& A) {
     const Eigen::EigenSolver<Matrix16> es(A, false);
     int n = 0;
     for (int k = 0; k < 16; ++k)

@@ -346,16 +346,19 @@ struct RealEigen {
   }
 };
 
-// Calls f(lambda, x) for each real eigenvalue lambda of A (or nearly real: |Im| <= 1e-3 (1 +
-// |lambda|), a real root that rounding split into a pair) with an eigenvector x (N doubles; scale
-// and sign arbitrary). False where the QR iteration did not converge.
+// An eigenvalue re + i im taken as real: |im| <= 1e-3 (1 + |lambda|), a real root that rounding
+// may have split into a pair.
+inline bool is_real(double re, double im) {
+  return std::fabs(im) <= 1e-3 * (1 + std::sqrt(re * re + im * im));
+}
+
+// Calls f(lambda, x) for each real eigenvalue lambda of A (or nearly real, is_real()) with an
+// eigenvector x (N doubles; scale and sign arbitrary). False where the QR iteration did not
+// converge.
 template <int N, class F>
 inline bool real_eigenpairs(const Eigen::Matrix<double, N, N>& A, F&& f) {
   const RealEigen<N> es(A);
   if (!es.ok) return false;
-  auto is_real = [](double re, double im) {
-    return std::fabs(im) <= 1e-3 * (1 + std::sqrt(re * re + im * im));
-  };
   // Two eigenvalues closer than kCluster (relative) share their vectors' directions too much for
   // inverse iteration (its error grows as the inverse square of the gap for a near-double root),
   // and so does an eigenvalue of reciprocal condition below kMinCond (a near-defective cluster:

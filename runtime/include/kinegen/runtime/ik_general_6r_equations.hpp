@@ -5,10 +5,12 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <kinegen/runtime/ik_closed_form.hpp>
 #include <kinegen/runtime/ik_general_6r_closure.hpp>
+#include <kinegen/runtime/small_householder.hpp>
 #include <limits>
 
 namespace kinegen::runtime::ik6r {
@@ -41,10 +43,8 @@ struct Solver {
   Eigen::Matrix<double, 14, 9> P0, Pc, Ps;
   Eigen::Matrix<double, 14, 8> Q;
   Eigen::Matrix<double, 6, 9> R0, Rc, Rs;  // the left null space of Q times P0, Pc, Ps
-  // Q's Householder QR (factor()): R on and above the diagonal, reflector k = I - tau v v^T with
-  // v = (1, qf(k + 1 .., k)) on rows k .. 13 below it.
-  Eigen::Matrix<double, 14, 8> qf;
-  double qtau[8] = {};
+  // Q's Householder QR (factor(), unpivoted): R(r, c) = qr.a[c][r] for r <= c, Q = H_0 ... H_7.
+  small_qr::HouseholderSteps<double, 14, 8> qr;
 
   // The closure Rz(q1) C0 Rz(q2) C1 ... C4 Rz(q6) C5 = I of the arm's links C_j = F_j^-1 F_j+1
   // and C5 = (F_0^-1 G F_5)^-1 (the pose closes the loop from joint 6 back to joint 1).
@@ -87,35 +87,15 @@ struct Solver {
     factor();
   }
 
-  // Q's QR and R0, Rc, Rs from P0, Pc, Ps and Q (however they were filled). Hand-written at this
-  // fixed size: Eigen's blocked Householder kernels and forming the full 14 x 14 Q cost more than
-  // the arithmetic.
+  // Q's QR and R0, Rc, Rs from P0, Pc, Ps and Q (however they were filled), by the same
+  // fixed-size Householder steps as the deflation (Eigen's blocked kernels and forming the full
+  // 14 x 14 Q cost more than the arithmetic at this size).
   void factor() {
-    qf = Q;
-    for (int k = 0; k < 8; ++k) {
-      double* col = &qf(0, k);
-      const double c0 = col[k];
-      double tail = 0;
-      for (int r = k + 1; r < 14; ++r) tail += col[r] * col[r];
-      if (tail <= std::numeric_limits<double>::min()) {
-        qtau[k] = 0;
-        continue;
-      }
-      double beta = std::sqrt(c0 * c0 + tail);
-      if (c0 >= 0) beta = -beta;
-      for (int r = k + 1; r < 14; ++r) col[r] /= c0 - beta;
-      qtau[k] = (beta - c0) / beta;
-      col[k] = beta;
-      for (int j = k + 1; j < 8; ++j) reflect(k, &qf(0, j));
-    }
-    // N^T, the last six columns of Q's orthogonal factor H_0 ... H_7 (an orthonormal basis of
-    // Q's left null space), and N P.
-    Eigen::Matrix<double, 14, 6> Nt = Eigen::Matrix<double, 14, 6>::Zero();
-    for (int j = 0; j < 6; ++j) {
-      double* x = &Nt(0, j);
-      x[8 + j] = 1;
-      for (int k = 7; k >= 0; --k) reflect(k, x);
-    }
+    qr.compute(Q, 8, false);
+    // N^T, the last six columns of Q's orthogonal factor (an orthonormal basis of Q's left null
+    // space), and N P.
+    Eigen::Matrix<double, 14, 6> Nt;
+    for (int j = 0; j < 6; ++j) Nt.col(j) = qr.q_col(8 + j);
     R0.noalias() = Nt.transpose().lazyProduct(P0);
     Rc.noalias() = Nt.transpose().lazyProduct(Pc);
     Rs.noalias() = Nt.transpose().lazyProduct(Ps);
@@ -123,12 +103,12 @@ struct Solver {
 
   // The least-squares solution of Q m = rhs (Q of full rank 8).
   Eigen::Matrix<double, 8, 1> solve_q(Eigen::Matrix<double, 14, 1> rhs) const {
-    for (int k = 0; k < 8; ++k) reflect(k, rhs.data());
+    for (int k = 0; k < 8; ++k) qr.reflect(k, rhs.data());
     Eigen::Matrix<double, 8, 1> m;
     for (int r = 7; r >= 0; --r) {
       double s = rhs(r);
-      for (int c = r + 1; c < 8; ++c) s -= qf(r, c) * m(c);
-      m(r) = s / qf(r, r);
+      for (int c = r + 1; c < 8; ++c) s -= qr.a[c][r] * m(c);
+      m(r) = s / qr.a[r][r];
     }
     return m;
   }
@@ -136,20 +116,8 @@ struct Solver {
   // Q's conditioning on this chain: the ratio of the smallest to the largest diagonal entry of
   // its R factor (0 where Q has rank below 8: that chain's elimination loses solutions).
   double q_ratio() const {
-    const auto d = qf.diagonal().cwiseAbs();
-    const double mx = d.maxCoeff();
-    return mx > 0 ? d.minCoeff() / mx : 0.0;
-  }
-
-  // x = H_k x for a 14-vector (H_k symmetric: the same applies Q's factor and its transpose).
-  void reflect(int k, double* x) const {
-    if (qtau[k] == 0) return;
-    const double* v = &qf(0, k);
-    double s = x[k];
-    for (int r = k + 1; r < 14; ++r) s += v[r] * x[r];
-    s *= qtau[k];
-    x[k] -= s;
-    for (int r = k + 1; r < 14; ++r) x[r] -= s * v[r];
+    const double mx = *std::max_element(qr.rdiag, qr.rdiag + 8);
+    return mx > 0 ? *std::min_element(qr.rdiag, qr.rdiag + 8) / mx : 0.0;
   }
 
   // The six rows' coefficients of y^2, y and 1 (times 1 + y^2) for the shift (cd, sd) = (cos,

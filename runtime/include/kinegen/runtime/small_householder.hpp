@@ -1,8 +1,9 @@
-// Householder QR of a small fixed-size matrix, real or complex, for the general 6R solver's
-// deflation (kinegen/runtime/ik_general_6r_deflation.hpp): the first few steps only, with or
-// without column pivoting, and the orthogonal factor's columns one at a time. Hand-written because
-// at 6 x 9 Eigen's general-size blocked kernels and forming the whole factor cost several times
-// the arithmetic.
+// Householder QR of a small fixed-size matrix, real or complex, for the general 6R solver: Q's QR
+// (Solver::factor, 14 x 8) and the deflation's kernels
+// (kinegen/runtime/ik_general_6r_deflation.hpp, 6 x 9 complex and 6 x 4, 12 x 4 real): the first
+// few steps only, with or without column pivoting, and the orthogonal factor's columns one at a
+// time. Hand-written because at these sizes Eigen's general-size blocked kernels and forming the
+// whole factor cost several times the arithmetic.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,14 +29,19 @@ inline std::complex<double> phase(const std::complex<double>& x) {
 // with beta_k = -phase(x_k) |x| (no cancellation in u_k's first entry).
 template <class T, int M, int N>
 struct HouseholderSteps {
-  T a[N][M];             // the columns, reflected in place (column-major)
+  T a[N][M] = {};        // the columns, reflected in place (column-major): R in a[c][0 .. c]
   T u[N][M] = {};        // u_k on rows k .. M - 1
   double f[N] = {};      // 2 / (u_k^H u_k); 0 where the column was already zero
   double rdiag[N] = {};  // |beta_k|, R's diagonal in magnitude
   int perm[N] = {};      // column k of the reduced matrix is A's column perm[k]
   int steps = 0;
 
-  HouseholderSteps(const Eigen::Matrix<T, M, N>& A, int steps_, bool pivot) : steps(steps_) {
+  HouseholderSteps() = default;
+  HouseholderSteps(const Eigen::Matrix<T, M, N>& A, int steps_, bool pivot) {
+    compute(A, steps_, pivot);
+  }
+  void compute(const Eigen::Matrix<T, M, N>& A, int steps_, bool pivot) {
+    steps = steps_;
     for (int c = 0; c < N; ++c)
       for (int r = 0; r < M; ++r) a[c][r] = A(r, c);
     for (int c = 0; c < N; ++c) perm[c] = c;
@@ -54,6 +60,7 @@ struct HouseholderSteps {
       for (int r = k; r < M; ++r) norm2 += abs2(a[k][r]);
       const double norm = std::sqrt(norm2);
       rdiag[k] = norm;
+      f[k] = 0;
       if (!(norm > 0)) continue;  // f = 0: the identity
       const T beta = -phase(a[k][k]) * norm;
       for (int r = k; r < M; ++r) u[k][r] = a[k][r];
